@@ -1,0 +1,26 @@
+// Whole-file reads and atomic replacement: readers parse from memory, and writers never leave
+// a partial output file behind (the command line promises that).
+#pragma once
+#include <filesystem>
+#include <functional>
+#include <string>
+
+namespace vkp {
+
+// Every byte of a regular file, read in one go. Throws Error "path: no such file" (or naming
+// why it could not be read).
+std::string read_file_bytes(const std::string& path);
+
+// Calls write(temp), then renames temp over path. If write throws or the rename fails, temp
+// is removed and the error propagates (as an Error naming path).
+void replace_file_atomically(const std::filesystem::path& path, const std::filesystem::path& temp,
+                             const std::function<void(const std::filesystem::path&)>& write);
+
+// "dir/name.tmp.ext" beside "dir/name.ext": a temp name for writers (OpenCV) that pick the
+// format from the extension.
+std::filesystem::path temp_path_keeping_extension(const std::filesystem::path& path);
+
+// Writes bytes to path (not atomically; use inside replace_file_atomically). Throws Error.
+void write_file_bytes(const std::filesystem::path& path, const std::string& bytes);
+
+}  // namespace vkp

@@ -1,0 +1,76 @@
+#include "host/vulkan/compute_pipeline.h"
+
+#include "engine/error.h"
+#include "host/vulkan/vk_check.h"
+#include "shaders/shader_registry.h"
+
+namespace vkp::vk {
+
+ComputePipeline::ComputePipeline(const Device& device, VkPipelineCache cache, const PipelineDesc& desc,
+                                 uint32_t local_size)
+    : device_(device), desc_(desc), local_size_(local_size) {
+  try {
+    create(cache);
+  } catch (...) {
+    destroy();
+    throw;
+  }
+}
+
+void ComputePipeline::create(VkPipelineCache cache) {
+  const PipelineDesc& desc = desc_;
+  const Device& device = device_;
+  const VkDevice dev = device.handle();
+  const auto spirv = shader_spirv(desc.shader);
+  require(desc.push_constant_bytes <= device.limits().maxPushConstantsSize,
+          "shader " + desc.shader + ": push constants exceed the device's " +
+              std::to_string(device.limits().maxPushConstantsSize) + " bytes");
+
+  VkShaderModuleCreateInfo module{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
+  module.codeSize = spirv.size_bytes();
+  module.pCode = spirv.data();
+  check(vkCreateShaderModule(dev, &module, nullptr, &module_), "vkCreateShaderModule for " + desc.shader);
+
+  std::vector<VkDescriptorSetLayoutBinding> bindings(desc.storage_buffers);
+  for (uint32_t i = 0; i < desc.storage_buffers; ++i)
+    bindings[i] = {i, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
+  VkDescriptorSetLayoutCreateInfo set{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+  set.bindingCount = desc.storage_buffers;
+  set.pBindings = bindings.data();
+  check(vkCreateDescriptorSetLayout(dev, &set, nullptr, &set_layout_), "vkCreateDescriptorSetLayout for " + desc.shader);
+
+  const VkPushConstantRange push{VK_SHADER_STAGE_COMPUTE_BIT, 0, desc.push_constant_bytes};
+  VkPipelineLayoutCreateInfo layout{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+  layout.setLayoutCount = 1;
+  layout.pSetLayouts = &set_layout_;
+  layout.pushConstantRangeCount = desc.push_constant_bytes ? 1 : 0;
+  layout.pPushConstantRanges = &push;
+  check(vkCreatePipelineLayout(dev, &layout, nullptr, &layout_), "vkCreatePipelineLayout for " + desc.shader);
+
+  std::vector<uint32_t> values{local_size_};
+  values.insert(values.end(), desc.specialization.begin(), desc.specialization.end());
+  std::vector<VkSpecializationMapEntry> entries(values.size());
+  for (uint32_t i = 0; i < values.size(); ++i) entries[i] = {i, i * 4u, 4};
+  VkSpecializationInfo spec{static_cast<uint32_t>(entries.size()), entries.data(), values.size() * 4, values.data()};
+
+  VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
+  info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
+  info.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
+  info.stage.module = module_;
+  info.stage.pName = "main";
+  info.stage.pSpecializationInfo = &spec;
+  info.layout = layout_;
+  check(vkCreateComputePipelines(dev, cache, 1, &info, nullptr, &pipeline_), "vkCreateComputePipelines for " + desc.shader);
+}
+
+ComputePipeline::~ComputePipeline() { destroy(); }
+
+void ComputePipeline::destroy() {
+  const VkDevice dev = device_.handle();
+  vkDestroyPipeline(dev, pipeline_, nullptr);
+  vkDestroyPipelineLayout(dev, layout_, nullptr);
+  vkDestroyDescriptorSetLayout(dev, set_layout_, nullptr);
+  vkDestroyShaderModule(dev, module_, nullptr);
+}
+
+}  // namespace vkp::vk

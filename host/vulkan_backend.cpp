@@ -1,0 +1,177 @@
+#include "host/vulkan_backend.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <cstring>
+#include <span>
+
+#include "engine/error.h"
+#include "host/vulkan/buffer.h"
+#include "host/vulkan/command_recorder.h"
+#include "host/vulkan/compute_pipeline.h"
+#include "host/vulkan/device.h"
+#include "host/vulkan/instance.h"
+#include "host/vulkan/memory_allocator.h"
+#include "host/vulkan/pipeline_cache.h"
+
+namespace vkp {
+
+namespace {
+
+// Push-constant blocks, mirrored from the shaders; each starts with {base, count}.
+struct QuantizePush {
+  uint32_t base, count, pixels, bins;
+  float inv_bin_m;
+};
+struct GridPush {
+  uint32_t base, count, width, height, bins;
+};
+struct CopyPush {
+  uint32_t base, count;
+};
+
+template <class T>
+std::span<const std::byte> bytes_of(const T& v) {
+  return std::as_bytes(std::span<const T, 1>(&v, 1));
+}
+
+const vk::DeviceBuffer& dev(const Buffer& b) { return dynamic_cast<const vk::DeviceBuffer&>(b); }
+
+// 256 fills a GPU's schedulers (warps of 32, wavefronts of 64); lavapipe does as well with 64.
+uint32_t default_local_size(const vk::Device& d) {
+  const uint32_t want = d.info().properties.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU ? 64 : 256;
+  return std::min({want, d.limits().maxComputeWorkGroupSize[0], d.limits().maxComputeWorkGroupInvocations});
+}
+
+}  // namespace
+
+std::optional<int> device_from_environment() {
+  const char* env = std::getenv("VKPEOPLE_DEVICE");
+  if (env == nullptr || *env == '\0') return std::nullopt;
+  char* end = nullptr;
+  const long v = std::strtol(env, &end, 10);
+  require(*end == '\0' && v >= 0 && v < 1000, std::string("VKPEOPLE_DEVICE: expected a device index, got '") + env + "'");
+  return static_cast<int>(v);
+}
+
+VulkanBackend::VulkanBackend(const VulkanOptions& options) {
+  instance_ = std::make_unique<vk::Instance>(vk::InstanceOptions{options.validation, true});
+  auto devices = vk::describe_devices(*instance_);
+  const auto requested = options.device ? options.device : device_from_environment();
+  const size_t chosen = vk::choose_device(devices, requested);
+  device_ = std::make_unique<vk::Device>(*instance_, devices[chosen]);
+  const char* force = std::getenv("VKPEOPLE_FORCE_STAGING");
+  staging_ = options.force_staging || (force && std::strcmp(force, "1") == 0) || !device_->unified_memory();
+  allocator_ = std::make_unique<vk::MemoryAllocator>(*device_, !staging_);
+  cache_ = std::make_unique<vk::PipelineCache>(
+      *device_, options.pipeline_cache ? *options.pipeline_cache : vk::PipelineCache::default_path(device_->info()));
+  recorder_ = std::make_unique<vk::CommandRecorder>(*device_);
+  local_size_ = options.local_size ? options.local_size : default_local_size(*device_);
+}
+
+VulkanBackend::~VulkanBackend() {
+  // Order matters: everything made from the device goes before it, the device before the instance.
+  recorder_.reset();
+  pipelines_.clear();
+  cache_.reset();
+  allocator_.reset();
+  device_.reset();
+  instance_.reset();
+}
+
+DeviceInfo VulkanBackend::device() const {
+  const auto& info = device_->info();
+  std::string description = "vulkan: " + info.name();
+  if (!info.driver_name.empty()) description += " (" + info.driver_name + " " + info.driver_info + ")";
+  return {info.name(), description};
+}
+
+std::unique_ptr<Buffer> VulkanBackend::create_buffer(size_t bytes) {
+  return std::make_unique<vk::DeviceBuffer>(*device_, *allocator_, bytes, vk::MemoryUse::Device);
+}
+
+void VulkanBackend::run_upload(Buffer& dst, const void* src, size_t bytes, size_t offset) {
+  const auto& d = dev(dst);
+  if (d.mapped() != nullptr) {
+    std::memcpy(d.mapped() + offset, src, bytes);
+    return;
+  }
+  auto staging = std::make_unique<vk::DeviceBuffer>(*device_, *allocator_, bytes, vk::MemoryUse::Host);
+  std::memcpy(staging->mapped(), src, bytes);
+  recorder_->copy(*staging, 0, d, offset, bytes);  // runs with the next submission
+  recorder_->keep_until_done(std::move(staging));
+}
+
+void VulkanBackend::run_download(const Buffer& src, void* dst, size_t bytes, size_t offset) {
+  recorder_->submit_and_wait();  // pending uploads (none when the frame was submitted)
+  const auto& s = dev(src);
+  if (s.mapped() != nullptr) {
+    std::memcpy(dst, s.mapped() + offset, bytes);
+    return;
+  }
+  vk::DeviceBuffer staging(*device_, *allocator_, bytes, vk::MemoryUse::Host);
+  recorder_->copy(s, offset, staging, 0, bytes);
+  recorder_->submit_and_wait();
+  std::memcpy(dst, staging.mapped(), bytes);
+}
+
+void VulkanBackend::run_begin_frame() {}
+
+std::vector<KernelTime> VulkanBackend::run_submit() { return recorder_->submit_and_wait(); }
+
+const vk::ComputePipeline& VulkanBackend::pipeline(const vk::PipelineDesc& desc) {
+  std::string key = desc.shader;
+  for (uint32_t v : desc.specialization) key += "/" + std::to_string(v);
+  auto& slot = pipelines_[key];
+  if (!slot) slot = std::make_unique<vk::ComputePipeline>(*device_, cache_->handle(), desc, local_size_);
+  return *slot;
+}
+
+const vk::DeviceBuffer& VulkanBackend::constants(const void* data, size_t bytes) {
+  auto buf = std::make_unique<vk::DeviceBuffer>(*device_, *allocator_, bytes, vk::MemoryUse::Host);
+  std::memcpy(buf->mapped(), data, bytes);
+  const vk::DeviceBuffer& ref = *buf;
+  recorder_->keep_until_done(std::move(buf));
+  return ref;
+}
+
+void VulkanBackend::run_depth_quantize(const Buffer& depth, Buffer& bins, const DepthQuantizeParams& p) {
+  const std::vector<float> edges = p.binning.edges();
+  const vk::DeviceBuffer& edge_buf = constants(edges.data(), edges.size() * sizeof(float));
+  const QuantizePush push{0, static_cast<uint32_t>(depth_bins_bytes(p.pixels) / 4), static_cast<uint32_t>(p.pixels),
+                          static_cast<uint32_t>(p.binning.bins), 1.0f / p.binning.bin_m};
+  const vk::Binding b[] = {{&dev(depth), vk::Access::Read}, {&dev(bins), vk::Access::Write},
+                           {&edge_buf, vk::Access::Read}};
+  recorder_->dispatch(pipeline({"depth_quantize", 3, sizeof(QuantizePush), {}}), b, bytes_of(push), push.count,
+                      "depth_quantize");
+}
+
+void VulkanBackend::run_integral_histogram(const Buffer& bins, Buffer& integral, const IntegralHistogramShape& s) {
+  const auto w = static_cast<uint32_t>(s.width), h = static_cast<uint32_t>(s.height), nb = static_cast<uint32_t>(s.bins);
+  const GridPush rows{0, (h + 1) * nb, w, h, nb};
+  const vk::Binding rb[] = {{&dev(bins), vk::Access::Read}, {&dev(integral), vk::Access::Write}};
+  recorder_->dispatch(pipeline({"integral_histogram_rows", 2, sizeof(GridPush), {}}), rb, bytes_of(rows), rows.count,
+                      "integral_histogram_rows");
+  const GridPush cols{0, (w + 1) * nb, w, h, nb};
+  const vk::Binding cb[] = {{&dev(integral), vk::Access::ReadWrite}};
+  recorder_->dispatch(pipeline({"integral_histogram_cols", 1, sizeof(GridPush), {}}), cb, bytes_of(cols), cols.count,
+                      "integral_histogram_cols");
+}
+
+void VulkanBackend::run_rect_histogram(const Buffer& integral, const IntegralHistogramShape& s, const Buffer& rects,
+                                       int count, Buffer& counts) {
+  const GridPush push{0, static_cast<uint32_t>(count) * static_cast<uint32_t>(s.bins), static_cast<uint32_t>(s.width),
+                      static_cast<uint32_t>(s.height), static_cast<uint32_t>(s.bins)};
+  const vk::Binding b[] = {{&dev(integral), vk::Access::Read}, {&dev(rects), vk::Access::Read},
+                           {&dev(counts), vk::Access::Write}};
+  recorder_->dispatch(pipeline({"rect_histogram", 3, sizeof(GridPush), {}}), b, bytes_of(push), push.count,
+                      "rect_histogram");
+}
+
+void VulkanBackend::run_copy_buffer(const Buffer& src, Buffer& dst, size_t bytes) {
+  const CopyPush push{0, static_cast<uint32_t>(bytes / 4)};
+  const vk::Binding b[] = {{&dev(src), vk::Access::Read}, {&dev(dst), vk::Access::Write}};
+  recorder_->dispatch(pipeline({"copy_buffer", 2, sizeof(CopyPush), {}}), b, bytes_of(push), push.count, "copy_buffer");
+}
+
+}  // namespace vkp

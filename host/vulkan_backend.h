@@ -1,0 +1,78 @@
+// The Vulkan backend: the kernels of engine/backend.h as the compute shaders of shaders/.
+#pragma once
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "engine/backend.h"
+
+namespace vkp::vk {
+class Instance;
+class Device;
+class MemoryAllocator;
+class PipelineCache;
+class ComputePipeline;
+class CommandRecorder;
+class DeviceBuffer;
+struct PipelineDesc;
+struct PhysicalDeviceInfo;
+}  // namespace vkp::vk
+
+namespace vkp {
+
+struct VulkanOptions {
+  bool validation = false;         // Khronos validation layer; an error when it is not installed
+  std::optional<int> device;       // --device N; else $VKPEOPLE_DEVICE; else the best device
+  bool force_staging = false;      // device-local memory + staging even on unified memory (tests)
+  std::optional<std::filesystem::path> pipeline_cache;  // default: vk::PipelineCache::default_path
+  uint32_t local_size = 0;         // work-group size; 0 = chosen from the device
+};
+
+class VulkanBackend final : public Backend {
+ public:
+  explicit VulkanBackend(const VulkanOptions& options = {});
+  ~VulkanBackend() override;
+
+  DeviceInfo device() const override;
+  std::unique_ptr<Buffer> create_buffer(size_t bytes) override;
+
+  // The runtime underneath, for `vkpeople info`, benchmarks and tests.
+  vk::Instance& instance() { return *instance_; }
+  vk::Device& vk_device() { return *device_; }
+  vk::CommandRecorder& recorder() { return *recorder_; }
+  vk::PipelineCache& pipeline_cache() { return *cache_; }
+  bool staging() const { return staging_; }
+  uint32_t local_size() const { return local_size_; }
+
+ protected:
+  void run_upload(Buffer& dst, const void* src, size_t bytes, size_t offset) override;
+  void run_download(const Buffer& src, void* dst, size_t bytes, size_t offset) override;
+  void run_begin_frame() override;
+  std::vector<KernelTime> run_submit() override;
+  void run_depth_quantize(const Buffer& depth, Buffer& bins, const DepthQuantizeParams& params) override;
+  void run_integral_histogram(const Buffer& bins, Buffer& integral, const IntegralHistogramShape& shape) override;
+  void run_rect_histogram(const Buffer& integral, const IntegralHistogramShape& shape, const Buffer& rects, int count,
+                          Buffer& counts) override;
+  void run_copy_buffer(const Buffer& src, Buffer& dst, size_t bytes) override;
+
+ private:
+  const vk::ComputePipeline& pipeline(const vk::PipelineDesc& desc);
+  // A host-visible buffer holding `bytes` of `data`, alive until the frame completes.
+  const vk::DeviceBuffer& constants(const void* data, size_t bytes);
+
+  std::unique_ptr<vk::Instance> instance_;
+  std::unique_ptr<vk::Device> device_;
+  std::unique_ptr<vk::MemoryAllocator> allocator_;
+  std::unique_ptr<vk::PipelineCache> cache_;
+  std::unique_ptr<vk::CommandRecorder> recorder_;
+  std::map<std::string, std::unique_ptr<vk::ComputePipeline>> pipelines_;
+  bool staging_ = false;
+  uint32_t local_size_ = 64;
+};
+
+// The chosen device for a --device value / $VKPEOPLE_DEVICE ("" = not set).
+std::optional<int> device_from_environment();
+
+}  // namespace vkp

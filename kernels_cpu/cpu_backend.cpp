@@ -1,0 +1,88 @@
+#include "kernels_cpu/cpu_backend.h"
+
+#include <chrono>
+#include <cstring>
+#include <new>
+
+#include "kernels_cpu/depth_quantize.h"
+#include "kernels_cpu/integral_histogram.h"
+#include "kernels_cpu/rect_histogram.h"
+
+namespace vkp {
+
+namespace {
+
+// Host memory aligned for any element type a kernel reads through it.
+class HostBuffer final : public Buffer {
+ public:
+  explicit HostBuffer(size_t bytes) : bytes_(bytes), data_(new (std::align_val_t(64)) std::byte[bytes ? bytes : 1]) {}
+  ~HostBuffer() override { operator delete[](data_, std::align_val_t(64)); }
+  HostBuffer(const HostBuffer&) = delete;
+  HostBuffer& operator=(const HostBuffer&) = delete;
+
+  size_t size() const override { return bytes_; }
+  std::byte* data() const { return data_; }
+  template <class T>
+  std::span<T> as() const {
+    return {reinterpret_cast<T*>(data_), bytes_ / sizeof(T)};
+  }
+
+ private:
+  size_t bytes_;
+  std::byte* data_;
+};
+
+const HostBuffer& host(const Buffer& b) { return dynamic_cast<const HostBuffer&>(b); }
+
+}  // namespace
+
+DeviceInfo CpuBackend::device() const { return {"cpu", "cpu: reference kernels, one thread"}; }
+
+std::unique_ptr<Buffer> CpuBackend::create_buffer(size_t bytes) { return std::make_unique<HostBuffer>(bytes); }
+
+void CpuBackend::run_upload(Buffer& dst, const void* src, size_t bytes, size_t offset) {
+  std::memcpy(host(dst).data() + offset, src, bytes);
+}
+
+void CpuBackend::run_download(const Buffer& src, void* dst, size_t bytes, size_t offset) {
+  std::memcpy(dst, host(src).data() + offset, bytes);
+}
+
+void CpuBackend::run_begin_frame() { times_.clear(); }
+
+std::vector<KernelTime> CpuBackend::run_submit() { return std::move(times_); }
+
+template <class F>
+void CpuBackend::timed(const char* kernel, F&& run) {
+  const auto t0 = std::chrono::steady_clock::now();
+  run();
+  const std::chrono::duration<double, std::milli> dt = std::chrono::steady_clock::now() - t0;
+  times_.push_back({kernel, dt.count()});
+}
+
+void CpuBackend::run_depth_quantize(const Buffer& depth, Buffer& bins, const DepthQuantizeParams& p) {
+  timed("depth_quantize", [&] {
+    cpu::depth_quantize(host(depth).as<float>().first(p.pixels), p.binning,
+                        host(bins).as<uint8_t>().first(depth_bins_bytes(p.pixels)));
+  });
+}
+
+void CpuBackend::run_integral_histogram(const Buffer& bins, Buffer& integral, const IntegralHistogramShape& shape) {
+  timed("integral_histogram", [&] {
+    cpu::integral_histogram(host(bins).as<uint8_t>(), shape, host(integral).as<uint32_t>().first(shape.words()));
+  });
+}
+
+void CpuBackend::run_rect_histogram(const Buffer& integral, const IntegralHistogramShape& shape, const Buffer& rects,
+                                    int count, Buffer& counts) {
+  timed("rect_histogram", [&] {
+    cpu::rect_histogram(host(integral).as<uint32_t>().first(shape.words()), shape,
+                        host(rects).as<PixelRect>().first(count), host(counts).as<uint32_t>());
+  });
+}
+
+void CpuBackend::run_copy_buffer(const Buffer& src, Buffer& dst, size_t bytes) {
+  timed("copy_buffer", [&] { std::memcpy(host(dst).data(), host(src).data(), bytes); });
+}
+
+}  // namespace vkp

@@ -1,0 +1,33 @@
+// The reference backend: every kernel of engine/backend.h on the host, run as it is recorded.
+#pragma once
+#include <vector>
+
+#include "engine/backend.h"
+
+namespace vkp {
+
+class CpuBackend final : public Backend {
+ public:
+  DeviceInfo device() const override;
+  std::unique_ptr<Buffer> create_buffer(size_t bytes) override;
+
+ protected:
+  void run_upload(Buffer& dst, const void* src, size_t bytes, size_t offset) override;
+  void run_download(const Buffer& src, void* dst, size_t bytes, size_t offset) override;
+  void run_begin_frame() override;
+  std::vector<KernelTime> run_submit() override;
+  void run_depth_quantize(const Buffer& depth, Buffer& bins, const DepthQuantizeParams& params) override;
+  void run_integral_histogram(const Buffer& bins, Buffer& integral, const IntegralHistogramShape& shape) override;
+  void run_rect_histogram(const Buffer& integral, const IntegralHistogramShape& shape, const Buffer& rects, int count,
+                          Buffer& counts) override;
+  void run_copy_buffer(const Buffer& src, Buffer& dst, size_t bytes) override;
+
+ private:
+  // Runs one kernel now and records its wall time under its name.
+  template <class F>
+  void timed(const char* kernel, F&& run);
+
+  std::vector<KernelTime> times_;
+};
+
+}  // namespace vkp

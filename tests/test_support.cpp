@@ -1,0 +1,96 @@
+#include "test_support.h"
+
+#include <unistd.h>
+
+#include <cstdlib>
+#include <memory>
+
+#include "engine/error.h"
+#include "host/vulkan_backend.h"
+#include "kernels_cpu/cpu_backend.h"
+
+namespace vkp::test {
+
+namespace {
+
+struct TempRoot {
+  std::filesystem::path path =
+      std::filesystem::temp_directory_path() / ("vkpeople-tests-" + std::to_string(::getpid()));
+  ~TempRoot() {
+    std::error_code ec;
+    std::filesystem::remove_all(path, ec);
+  }
+};
+
+struct Backends {
+  std::unique_ptr<CpuBackend> cpu;
+  std::unique_ptr<VulkanBackend> vulkan;
+  bool tried_vulkan = false;
+  std::string reason;
+};
+
+Backends& backends() {
+  static Backends b;
+  return b;
+}
+
+}  // namespace
+
+std::filesystem::path shared_data_dir() {
+  std::filesystem::path dir = VKP_SHARED_DATA_DIR;
+  if (const char* env = std::getenv("VKPEOPLE_DATA_DIR"); env && *env) dir = env;
+  return std::filesystem::is_directory(dir) ? dir : std::filesystem::path();
+}
+
+std::filesystem::path shared_data_file(const std::string& relative) {
+  const auto dir = shared_data_dir();
+  if (dir.empty()) return {};
+  const auto file = dir / relative;
+  return std::filesystem::exists(file) ? file : std::filesystem::path();
+}
+
+std::filesystem::path temp_dir(const std::string& name) {
+  static TempRoot root;
+  const auto dir = root.path / name;
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+Backend& cpu_backend() {
+  auto& b = backends();
+  if (!b.cpu) b.cpu = std::make_unique<CpuBackend>();
+  return *b.cpu;
+}
+
+Backend* vulkan_backend() {
+  auto& b = backends();
+  if (!b.tried_vulkan) {
+    b.tried_vulkan = true;
+    try {
+      VulkanOptions options;
+      options.validation = true;
+      b.vulkan = std::make_unique<VulkanBackend>(options);
+    } catch (const Error& e) {
+      b.reason = e.what();
+    }
+  }
+  return b.vulkan.get();
+}
+
+Backend* vulkan_backend_if_created() { return backends().vulkan.get(); }
+
+std::string vulkan_unavailable_reason() { return backends().reason; }
+
+namespace {
+uint64_t g_expected_errors = 0;
+}
+uint64_t expected_validation_errors() { return g_expected_errors; }
+void add_expected_validation_errors(uint64_t n) { g_expected_errors += n; }
+
+void release_backends() {
+  backends().vulkan.reset();
+  backends().cpu.reset();
+}
+
+}  // namespace vkp::test

@@ -1,0 +1,51 @@
+// Helpers shared by the test suites: where the real data lives, temp dirs, the shared backends.
+#pragma once
+#include <filesystem>
+#include <cstdint>
+#include <cstdlib>
+#include <string>
+
+#include <gtest/gtest.h>
+
+namespace vkp {
+class Backend;
+}
+
+namespace vkp::test {
+
+// ../shared/data beside the checkout (or $VKPEOPLE_DATA_DIR); empty path if absent.
+std::filesystem::path shared_data_dir();
+
+// A file under shared/data, or "" when it is absent (callers GTEST_SKIP with a message).
+std::filesystem::path shared_data_file(const std::string& relative);
+
+// A fresh empty directory for one test, removed at process exit.
+std::filesystem::path temp_dir(const std::string& name);
+
+// The process-wide CPU backend and Vulkan backend (validation on); Vulkan is nullptr
+// when no device could be created, and vulkan_unavailable_reason() says why.
+Backend& cpu_backend();
+Backend* vulkan_backend();
+std::string vulkan_unavailable_reason();
+Backend* vulkan_backend_if_created();  // without creating it
+void release_backends();
+// Validation errors a test provoked on purpose (on its own instance), not counted as failures.
+uint64_t expected_validation_errors();
+void add_expected_validation_errors(uint64_t n);               // before exit, so validation sees an orderly teardown
+
+}  // namespace vkp::test
+
+// Skips the current test with a clear message when a shared data file is absent.
+#define VKP_REQUIRE_DATA(var, relative)                                                 \
+  const auto var = ::vkp::test::shared_data_file(relative);                             \
+  if (var.empty()) GTEST_SKIP() << "shared data file " << (relative)                    \
+                                << " not found (../shared/data absent): skipping"
+
+// Skips when there is no Vulkan device; in CI (CI=true) a missing device is a failure.
+#define VKP_REQUIRE_VULKAN(var)                                                         \
+  ::vkp::Backend* var = ::vkp::test::vulkan_backend();                                  \
+  if (var == nullptr) {                                                                 \
+    if (std::getenv("CI") != nullptr) FAIL() << "no Vulkan device in CI: "              \
+                                             << ::vkp::test::vulkan_unavailable_reason(); \
+    GTEST_SKIP() << "no Vulkan device: " << ::vkp::test::vulkan_unavailable_reason();   \
+  }
