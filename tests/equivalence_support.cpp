@@ -1,0 +1,70 @@
+#include "equivalence_support.h"
+
+#include <limits>
+
+namespace vkp::test {
+
+DepthFrame random_depth_frame(int width, int height, uint64_t seed, const DepthBinning& binning) {
+  DepthFrame f;
+  f.width = width;
+  f.height = height;
+  f.source = "random";
+  f.depth_m.resize(static_cast<size_t>(width) * height);
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<float> depth(-1.0f, 9.0f);
+  std::uniform_int_distribution<int> pick(0, 99);
+  const std::vector<float> edges = binning.edges();
+  std::uniform_int_distribution<size_t> edge(0, edges.size() - 1);
+  for (float& z : f.depth_m) {
+    const int p = pick(rng);
+    if (p < 5) z = std::numeric_limits<float>::quiet_NaN();
+    else if (p < 8) z = 0.0f;
+    else if (p < 9) z = (p % 2 ? 1.0f : -1.0f) * std::numeric_limits<float>::infinity();
+    else if (p < 10) z = std::numeric_limits<float>::denorm_min() * 7.0f;
+    else if (p < 15) z = edges[edge(rng)];                                    // exactly on an edge
+    else if (p < 20) z = std::nextafter(edges[edge(rng)], -1.0f);             // just below one
+    else z = depth(rng);
+  }
+  return f;
+}
+
+GuardedBuffer::GuardedBuffer(Backend& backend, size_t bytes)
+    : backend_(backend), bytes_(bytes), buffer_(backend.create_buffer(bytes + kGuardBytes)) {
+  std::vector<uint32_t> guard(kGuardBytes / 4, kSentinel);
+  backend_.upload(*buffer_, guard.data(), kGuardBytes, bytes_);
+}
+
+void GuardedBuffer::fill_payload(uint32_t word) {
+  std::vector<uint32_t> fill((bytes_ + 3) / 4, word);
+  backend_.upload(*buffer_, fill.data(), bytes_, 0);
+}
+
+bool GuardedBuffer::guard_intact() const {
+  std::vector<uint32_t> guard(kGuardBytes / 4);
+  backend_.download(*buffer_, guard.data(), kGuardBytes, bytes_);
+  for (uint32_t w : guard)
+    if (w != kSentinel) return false;
+  return true;
+}
+
+HistogramRun run_histograms(Backend& backend, const DepthFrame& frame, const DepthBinning& binning) {
+  const size_t pixels = frame.depth_m.size();
+  const IntegralHistogramShape shape{frame.width, frame.height, binning.bins};
+  auto depth = backend.create_buffer(pixels * sizeof(float));
+  GuardedBuffer bins(backend, depth_bins_bytes(pixels));
+  GuardedBuffer integral(backend, shape.bytes());
+  bins.fill_payload(0x5A5A5A5Au);
+  integral.fill_payload(0xA5A5A5A5u);
+  backend.upload(*depth, frame.depth_m.data(), pixels * sizeof(float));
+  backend.begin_frame();
+  backend.depth_quantize(*depth, bins.buffer(), {static_cast<int>(pixels), binning});
+  backend.integral_histogram(bins.buffer(), integral.buffer(), shape);
+  backend.submit();
+  HistogramRun run;
+  run.bins = bins.download<uint8_t>();
+  run.integral = integral.download<uint32_t>();
+  run.guards_intact = bins.guard_intact() && integral.guard_intact();
+  return run;
+}
+
+}  // namespace vkp::test

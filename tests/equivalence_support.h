@@ -1,0 +1,51 @@
+// Shared pieces of the CPU-vs-Vulkan equivalence suites: random depth frames that hit every
+// quantisation branch, and device buffers with guard regions that catch out-of-bounds writes.
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <random>
+#include <vector>
+
+#include "engine/backend.h"
+#include "engine/depth_frame.h"
+
+namespace vkp::test {
+
+// Depths uniform over [-1, 9] m with holes (NaN, 0, +-inf, denormals) and exact bin edges.
+DepthFrame random_depth_frame(int width, int height, uint64_t seed, const DepthBinning& binning = {});
+
+// A device buffer of `bytes` followed by a guard of sentinel words; check_guard() fails the
+// test if a kernel wrote past `bytes`.
+class GuardedBuffer {
+ public:
+  static constexpr uint32_t kSentinel = 0xDEADBEEFu;
+  static constexpr size_t kGuardBytes = 4096;
+
+  GuardedBuffer(Backend& backend, size_t bytes);
+  Buffer& buffer() { return *buffer_; }
+  size_t bytes() const { return bytes_; }
+  // Fills the payload with a pattern too, so a kernel that skips writing is caught.
+  void fill_payload(uint32_t word);
+  template <class T>
+  std::vector<T> download() const {
+    std::vector<T> out(bytes_ / sizeof(T));
+    backend_.download(*buffer_, out.data(), out.size() * sizeof(T));
+    return out;
+  }
+  bool guard_intact() const;
+
+ private:
+  Backend& backend_;
+  size_t bytes_;
+  std::unique_ptr<Buffer> buffer_;
+};
+
+// Runs upload + quantise + integral on one backend into guarded buffers; returns the integral.
+struct HistogramRun {
+  std::vector<uint8_t> bins;
+  std::vector<uint32_t> integral;
+  bool guards_intact = false;
+};
+HistogramRun run_histograms(Backend& backend, const DepthFrame& frame, const DepthBinning& binning);
+
+}  // namespace vkp::test

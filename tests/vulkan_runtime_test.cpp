@@ -1,0 +1,177 @@
+// The Vulkan runtime under the backend: validation reporting, device choice, memory, pipeline
+// cache, barriers, timestamps, and the argument checks both backends share.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "engine/error.h"
+#include "equivalence_support.h"
+#include "host/backend_factory.h"
+#include "host/vulkan/buffer.h"
+#include "host/vulkan/command_recorder.h"
+#include "host/vulkan/device.h"
+#include "host/vulkan/instance.h"
+#include "host/vulkan/memory_allocator.h"
+#include "host/vulkan/pipeline_cache.h"
+#include "host/vulkan_backend.h"
+#include "test_support.h"
+
+namespace vkp {
+namespace {
+
+vk::PhysicalDeviceInfo fake_device(int index, VkPhysicalDeviceType type, bool compute = true) {
+  vk::PhysicalDeviceInfo d;
+  d.index = index;
+  d.properties.deviceType = type;
+  std::snprintf(d.properties.deviceName, sizeof d.properties.deviceName, "fake%d", index);
+  if (compute) d.compute_family = 0;
+  return d;
+}
+
+TEST(VulkanDeviceChoice, PrefersDiscreteThenIntegratedThenVirtualThenCpu) {
+  std::vector<vk::PhysicalDeviceInfo> devices = {fake_device(0, VK_PHYSICAL_DEVICE_TYPE_CPU),
+                                                 fake_device(1, VK_PHYSICAL_DEVICE_TYPE_VIRTUAL_GPU),
+                                                 fake_device(2, VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU),
+                                                 fake_device(3, VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU)};
+  EXPECT_EQ(vk::choose_device(devices, std::nullopt), 3u);
+  devices.pop_back();
+  EXPECT_EQ(vk::choose_device(devices, std::nullopt), 2u);
+  devices.pop_back();
+  EXPECT_EQ(vk::choose_device(devices, std::nullopt), 1u);
+  devices.pop_back();
+  EXPECT_EQ(vk::choose_device(devices, std::nullopt), 0u);
+}
+
+TEST(VulkanDeviceChoice, HonoursTheRequestedIndexAndRejectsBadOnes) {
+  const std::vector<vk::PhysicalDeviceInfo> devices = {fake_device(0, VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU),
+                                                       fake_device(1, VK_PHYSICAL_DEVICE_TYPE_CPU),
+                                                       fake_device(2, VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU, false)};
+  EXPECT_EQ(vk::choose_device(devices, 1), 1u);
+  EXPECT_THROW(vk::choose_device(devices, 2), Error);  // no compute queue
+  try {
+    vk::choose_device(devices, 7);
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("--device 7"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(vk::choose_device({}, std::nullopt), Error);
+}
+
+TEST(VulkanRuntime, ValidationLayerErrorsAreCounted) {
+  VKP_REQUIRE_VULKAN(shared);
+  // A deliberate misuse on an instance of its own: a buffer of size 0 is invalid usage.
+  vk::Instance instance(vk::InstanceOptions{true, false});
+  auto devices = vk::describe_devices(instance);
+  vk::Device device(instance, devices.at(vk::choose_device(devices, std::nullopt)));
+  const uint64_t before = vk::Instance::process_validation_errors();
+  VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+  info.size = 0;
+  info.usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
+  VkBuffer buffer = VK_NULL_HANDLE;
+  if (vkCreateBuffer(device.handle(), &info, nullptr, &buffer) == VK_SUCCESS && buffer != VK_NULL_HANDLE)
+    vkDestroyBuffer(device.handle(), buffer, nullptr);
+  const uint64_t caused = vk::Instance::process_validation_errors() - before;
+  test::add_expected_validation_errors(caused);
+  EXPECT_GE(caused, 1u) << "the validation layer did not report a zero-sized buffer";
+  EXPECT_EQ(instance.validation_errors(), caused);
+}
+
+TEST(VulkanRuntime, AllocatorReusesFreedMemory) {
+  VKP_REQUIRE_VULKAN(shared);
+  auto& vk = dynamic_cast<VulkanBackend&>(*shared);
+  vk::MemoryAllocator alloc(vk.vk_device(), true);
+  {
+    std::vector<std::unique_ptr<vk::DeviceBuffer>> bufs;
+    for (size_t bytes : {4u, 1000u, 65536u, 3u << 20, 20u << 20, 1u})
+      bufs.push_back(std::make_unique<vk::DeviceBuffer>(vk.vk_device(), alloc, bytes, vk::MemoryUse::Device));
+    EXPECT_GE(alloc.bytes_in_use(), (23u << 20) + 65536u + 1000u);
+  }
+  EXPECT_EQ(alloc.bytes_in_use(), 0u);
+  const auto reserved = alloc.bytes_reserved();
+  for (int i = 0; i < 100; ++i) vk::DeviceBuffer b(vk.vk_device(), alloc, 1u << 20, vk::MemoryUse::Device);
+  EXPECT_EQ(alloc.bytes_reserved(), reserved) << "freed ranges were not reused";
+}
+
+TEST(VulkanRuntime, PipelineCacheRoundTripsAndIgnoresForeignFiles) {
+  VKP_REQUIRE_VULKAN(shared);
+  auto& vk = dynamic_cast<VulkanBackend&>(*shared);
+  const auto path = test::temp_dir("pipeline_cache") / "cache.bin";
+  {
+    std::ofstream(path) << "not a pipeline cache";
+    vk::PipelineCache garbage(vk.vk_device(), path);
+    EXPECT_FALSE(garbage.loaded_from_disk());
+  }  // saves a real one on destruction
+  vk::PipelineCache reloaded(vk.vk_device(), path);
+  EXPECT_TRUE(reloaded.loaded_from_disk());
+}
+
+TEST(VulkanRuntime, BarriersOnlyBetweenDependentKernels) {
+  VKP_REQUIRE_VULKAN(shared);
+  auto& vk = dynamic_cast<VulkanBackend&>(*shared);
+  auto a = vk.create_buffer(1024), b = vk.create_buffer(1024), c = vk.create_buffer(1024), d = vk.create_buffer(1024);
+  std::vector<uint32_t> data(256);
+  for (uint32_t i = 0; i < 256; ++i) data[i] = i * 7;
+  vk.upload(*a, data.data(), 1024);
+  const auto before = vk.recorder().barriers_recorded();
+  vk.begin_frame();
+  vk.copy_buffer(*a, *b, 1024);  // independent of the next one
+  vk.copy_buffer(*a, *c, 1024);
+  EXPECT_EQ(vk.recorder().barriers_recorded(), before);
+  vk.copy_buffer(*b, *d, 1024);  // reads what the first wrote
+  EXPECT_EQ(vk.recorder().barriers_recorded(), before + 1);
+  vk.submit();
+  std::vector<uint32_t> out(256);
+  vk.download(*d, out.data(), 1024);
+  EXPECT_EQ(out, data);
+}
+
+TEST(CopyBufferEquivalence, LargeCopyIsSplitAndExact) {
+  VKP_REQUIRE_VULKAN(vulkan);
+  // More words than maxComputeWorkGroupCount x work-group size: the dispatch must be split.
+  const size_t bytes = 24u << 20;
+  std::vector<uint32_t> data(bytes / 4);
+  for (size_t i = 0; i < data.size(); ++i) data[i] = static_cast<uint32_t>(i * 2654435761u);
+  for (Backend* backend : {&test::cpu_backend(), vulkan}) {
+    auto src = backend->create_buffer(bytes);
+    test::GuardedBuffer dst(*backend, bytes);
+    backend->upload(*src, data.data(), bytes);
+    backend->begin_frame();
+    backend->copy_buffer(*src, dst.buffer(), bytes);
+    const auto times = backend->submit();
+    ASSERT_EQ(times.size(), 1u);
+    EXPECT_GT(times[0].ms, 0.0) << backend->device().name << ": no kernel time";
+    EXPECT_EQ(dst.download<uint32_t>(), data) << backend->device().name;
+    EXPECT_TRUE(dst.guard_intact()) << backend->device().name;
+  }
+}
+
+TEST(BackendChecks, BadCallsAreRejectedAlikeOnBothBackends) {
+  VKP_REQUIRE_VULKAN(vulkan);
+  for (Backend* backend : {&test::cpu_backend(), vulkan}) {
+    auto small = backend->create_buffer(16);
+    auto big = backend->create_buffer(1 << 16);
+    std::vector<char> host(64);
+    EXPECT_THROW(backend->upload(*small, host.data(), 17), Error);
+    EXPECT_THROW(backend->depth_quantize(*big, *big, {16, {}}), Error) << "outside a frame";
+    backend->begin_frame();
+    EXPECT_THROW(backend->begin_frame(), Error);
+    EXPECT_THROW(backend->depth_quantize(*big, *small, {1000, {}}), Error) << "bins too small";
+    EXPECT_THROW(backend->depth_quantize(*big, *big, {16, {0, 0.0f, 0.3f}}), Error) << "zero bins";
+    EXPECT_THROW(backend->integral_histogram(*big, *small, {64, 64, 25}), Error) << "output too small";
+    EXPECT_THROW(backend->copy_buffer(*big, *small, 32), Error);
+    EXPECT_THROW(backend->copy_buffer(*big, *big, 6), Error) << "not a multiple of 4";
+    EXPECT_THROW(backend->download(*small, host.data(), 4), Error) << "inside a frame";
+    backend->submit();
+    EXPECT_THROW(backend->submit(), Error);
+  }
+}
+
+TEST(BackendFactory, NamesAndFallback) {
+  EXPECT_EQ(make_backend({"cpu", std::nullopt, false})->device().name, "cpu");
+  EXPECT_THROW(make_backend({"gpu", std::nullopt, false}), Error);
+  EXPECT_THROW(make_backend({"vulkan", 99, false}), Error);  // no such device: an error, not a fallback
+  EXPECT_NE(make_backend({"auto", std::nullopt, false}), nullptr);
+}
+
+}  // namespace
+}  // namespace vkp
