@@ -11,3 +11,4 @@ gtest_discover_tests(vkpeople_tests
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
   DISCOVERY_TIMEOUT 60
   PROPERTIES TIMEOUT 600)
+add_dependencies(vkpeople_tests vkpeople)  # the CLI tests run the built binary

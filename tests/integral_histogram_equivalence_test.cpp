@@ -18,6 +18,9 @@ struct Size {
   int width, height;
 };
 
+// Shown in ctest's test names instead of the raw bytes of the parameter.
+void PrintTo(const Size& s, std::ostream* os) { *os << s.width << "x" << s.height; }
+
 std::string size_name(const testing::TestParamInfo<Size>& p) {
   return std::to_string(p.param.width) + "x" + std::to_string(p.param.height);
 }

@@ -10,6 +10,15 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   auto info = vkp::cli::add_info_command(app);
   auto histogram = vkp::cli::add_histogram_command(app);
+  const auto known = [&](const char* name) {
+    for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
+      if (sub->get_name() == name) return true;
+    return false;
+  };
+  if (argc > 1 && argv[1][0] != '-' && !known(argv[1])) {
+    std::cerr << "vkpeople: unknown command '" << argv[1] << "' (see vkpeople --help)\n";
+    return 2;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

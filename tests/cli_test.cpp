@@ -1,0 +1,88 @@
+// The vkpeople command as scripts call it: exit codes, one-line errors, JSON outputs.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "engine/backend.h"
+#include "test_support.h"
+
+namespace vkp {
+namespace {
+
+struct CliRun {
+  int status = -1;
+  std::string out;  // stdout and stderr together
+};
+
+CliRun run(const std::string& args) {
+  const std::string cmd = std::string(VKP_BINARY_DIR) + "/bin/vkpeople " + args + " 2>&1";
+  CliRun r;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (p == nullptr) return r;
+  std::array<char, 4096> buf;
+  while (size_t n = fread(buf.data(), 1, buf.size(), p)) r.out.append(buf.data(), n);
+  const int st = pclose(p);
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return r;
+}
+
+CliRun run_stdout(const std::string& args) { return run(args + " 2>/dev/null"); }
+
+int lines(const std::string& s) {
+  int n = 0;
+  for (char c : s) n += c == '\n';
+  return n;
+}
+
+TEST(Cli, InfoJsonNamesTheChosenDevice) {
+  VKP_REQUIRE_VULKAN(vulkan);
+  const CliRun r = run_stdout("info --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_FALSE(j["devices"].empty());
+  EXPECT_EQ(j["chosen_name"].get<std::string>(), vulkan->device().name);
+  EXPECT_GT(j["devices"][0]["subgroup_size"].get<int>(), 0);
+}
+
+TEST(Cli, HistogramChecksumsAgreeAcrossBackends) {
+  VKP_REQUIRE_VULKAN(vulkan);
+  const CliRun cpu = run_stdout("histogram --generate 160x120:3 --backend cpu --json");
+  const CliRun vk = run_stdout("histogram --generate 160x120:3 --backend vulkan --json");
+  ASSERT_EQ(cpu.status, 0) << cpu.out;
+  ASSERT_EQ(vk.status, 0) << vk.out;
+  EXPECT_EQ(nlohmann::json::parse(cpu.out)["checksum"], nlohmann::json::parse(vk.out)["checksum"]);
+}
+
+TEST(Cli, BadInputGivesOneLineNamingIt) {
+  const struct {
+    std::string args, names;
+  } cases[] = {
+      {"histogram --input /nonexistent/missing.pcd --backend cpu", "missing.pcd"},
+      {"histogram --generate 0x5 --backend cpu", "--generate"},
+      {"histogram --generate 64x48 --bins 0", "--bins"},
+      {"histogram --generate 64x48 --backend tpu", "--backend"},
+      {"info --device -3", "--device"},
+      {"frobnicate", "frobnicate"},
+  };
+  for (const auto& c : cases) {
+    const CliRun r = run(c.args);
+    EXPECT_NE(r.status, 0) << c.args;
+    EXPECT_EQ(lines(r.out), 1) << c.args << " printed:\n" << r.out;
+    EXPECT_NE(r.out.find(c.names), std::string::npos) << c.args << " printed:\n" << r.out;
+  }
+}
+
+TEST(Cli, HelpExitsZero) {
+  for (const char* args : {"--help", "info --help", "histogram --help"}) {
+    const CliRun r = run(args);
+    EXPECT_EQ(r.status, 0) << args;
+    EXPECT_NE(r.out.find("--"), std::string::npos) << args;
+  }
+}
+
+}  // namespace
+}  // namespace vkp
