@@ -7,6 +7,12 @@
 
 namespace vkp {
 
+// Whether anything exists at path; false (not an exception) when it cannot be checked.
+bool file_exists(const std::string& path);
+
+// The extension in lower case with its dot (".pcd"), "" if none: inputs are typed by name.
+std::string lower_extension(const std::string& path);
+
 // Every byte of a regular file, read in one go. Throws Error "path: no such file" (or naming
 // why it could not be read).
 std::string read_file_bytes(const std::string& path);

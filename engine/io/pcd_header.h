@@ -28,15 +28,16 @@ struct PcdHeader {
   std::uint64_t record_bytes = 0;  // sum of the fields' bytes
   PcdData data = PcdData::Binary;
   std::size_t data_offset = 0;     // first byte after the DATA line
-
-  // The field with this name, or nullptr.
-  const PcdField* find(std::string_view name) const;
 };
 
 // Caps that keep all size arithmetic far from overflow and reject absurd headers early.
 inline constexpr std::uint64_t kPcdMaxPoints = 100'000'000;
 inline constexpr std::uint64_t kPcdMaxFields = 10'000;
 inline constexpr std::uint64_t kPcdMaxCount = 1'000'000;
+
+// Text from a file made safe to quote in a one-line message: at most 32 characters, control
+// and non-ASCII bytes shown as '?' (a binary file misnamed .pcd must not garble a terminal).
+std::string printable(std::string_view text);
 
 // Parses the header at the start of bytes. Requires an organized cloud (HEIGHT > 1) and
 // POINTS == WIDTH*HEIGHT. Throws Error "path: ..." on anything missing or malformed.

@@ -1,0 +1,92 @@
+#include "engine/io/depth_png.h"
+
+#include <cmath>
+#include <filesystem>
+#include <limits>
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "engine/error.h"
+#include "engine/io/file_io.h"
+
+namespace vkp {
+
+namespace {
+
+[[noreturn]] void fail(const std::string& path, const std::string& what) { throw Error(path + ": " + what); }
+
+std::string size_text(int w, int h) { return std::to_string(w) + "x" + std::to_string(h); }
+
+cv::Mat read_image(const std::string& path) {
+  if (!file_exists(path)) fail(path, "no such file");
+  cv::Mat img;
+  try {
+    img = cv::imread(path, cv::IMREAD_UNCHANGED);
+  } catch (const cv::Exception& e) {
+    fail(path, "cannot read as an image: " + e.err);
+  }
+  if (img.empty()) fail(path, "cannot read as an image (empty, truncated or not a PNG)");
+  if (img.type() != CV_16UC1)
+    fail(path, "depth PNG must be 16-bit single-channel (millimetres), is " + std::to_string(img.elemSize1() * 8) +
+                   "-bit with " + std::to_string(img.channels()) + " channel(s)");
+  return img;
+}
+
+// Millimetres as the PNG stores them; anything not representable is "no reading" (0). The
+// limit applies after rounding, so 65.5354 m is still 65535 mm.
+std::uint16_t to_mm(float depth_m) {
+  if (!(depth_m > 0) || !std::isfinite(depth_m)) return 0;
+  const double mm = std::round(static_cast<double>(depth_m) * 1000.0);
+  return mm > 65535.0 ? 0 : static_cast<std::uint16_t>(mm);
+}
+
+void write_image(const std::filesystem::path& temp, const cv::Mat& img, const std::string& path) {
+  bool ok = false;
+  try {
+    ok = cv::imwrite(temp.string(), img);
+  } catch (const cv::Exception& e) {
+    fail(path, "cannot write PNG: " + e.err);
+  }
+  if (!ok) fail(path, "cannot write PNG");
+}
+
+}  // namespace
+
+DepthFrame read_depth_png(const std::string& path, const Intrinsics& camera) {
+  const cv::Mat img = read_image(path);
+  if (img.cols != camera.width || img.rows != camera.height)
+    fail(path, "depth PNG is " + size_text(img.cols, img.rows) + " but the camera is " +
+                   size_text(camera.width, camera.height));
+  DepthFrame f;
+  f.width = img.cols;
+  f.height = img.rows;
+  f.depth_m.resize(static_cast<std::size_t>(img.cols) * img.rows);
+  for (int y = 0; y < img.rows; ++y) {
+    const auto* row = img.ptr<std::uint16_t>(y);
+    for (int x = 0; x < img.cols; ++x)
+      f.depth_m[static_cast<std::size_t>(y) * img.cols + x] =
+          row[x] == 0 ? std::numeric_limits<float>::quiet_NaN() : static_cast<float>(row[x]) / 1000.0f;
+  }
+  f.camera = camera;
+  f.source = path;
+  return f;
+}
+
+void write_depth_png(const std::string& path, const DepthFrame& frame) {
+  // imwrite picks the codec by extension, and only PNG keeps 16 bits here.
+  if (lower_extension(path) != ".png") fail(path, "depth image must be written as .png");
+  if (frame.width <= 0 || frame.height <= 0 ||
+      frame.depth_m.size() != static_cast<std::size_t>(frame.width) * frame.height)
+    fail(path, "cannot write a depth frame of " + size_text(frame.width, frame.height) + " with " +
+                   std::to_string(frame.depth_m.size()) + " values");
+  cv::Mat img(frame.height, frame.width, CV_16UC1);
+  for (int y = 0; y < frame.height; ++y) {
+    auto* row = img.ptr<std::uint16_t>(y);
+    for (int x = 0; x < frame.width; ++x) row[x] = to_mm(frame.at(x, y));
+  }
+  replace_file_atomically(path, temp_path_keeping_extension(path),
+                          [&](const std::filesystem::path& temp) { write_image(temp, img, path); });
+}
+
+}  // namespace vkp

@@ -1,0 +1,146 @@
+// Camera files: the plain fx/fy/cx/cy/width/height form and OpenCV's camera_matrix form, in
+// YAML and JSON, and the broken files that must be refused with the file and key named.
+#include <gtest/gtest.h>
+#include <opencv2/core.hpp>
+
+#include "engine/error.h"
+#include "engine/io/camera_file.h"
+#include "tests/synthetic_cloud.h"
+#include "tests/test_support.h"
+
+namespace vkp {
+namespace {
+
+namespace fs = std::filesystem;
+using test::write_bytes;
+
+void expect_camera(const Intrinsics& k, double fx, double fy, double cx, double cy, int w, int h) {
+  EXPECT_DOUBLE_EQ(k.fx, fx);
+  EXPECT_DOUBLE_EQ(k.fy, fy);
+  EXPECT_DOUBLE_EQ(k.cx, cx);
+  EXPECT_DOUBLE_EQ(k.cy, cy);
+  EXPECT_EQ(k.width, w);
+  EXPECT_EQ(k.height, h);
+}
+
+void expect_camera_error(const fs::path& path, const std::string& part) {
+  try {
+    read_camera_file(path.string());
+    ADD_FAILURE() << path << " was accepted";
+  } catch (const Error& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find(path.filename().string()), std::string::npos) << msg;
+    EXPECT_NE(msg.find(part), std::string::npos) << "expected '" << part << "' in: " << msg;
+    EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+  }
+}
+
+TEST(CameraFile, ReadsPlainKeysYaml) {
+  const auto path = test::temp_dir("camera_yaml") / "cam.yml";
+  write_bytes(path, "%YAML:1.0\n---\nfx: 525.0\nfy: 526.5\ncx: 319.5\ncy: 239.5\nwidth: 640\nheight: 480\n");
+  expect_camera(read_camera_file(path.string()), 525, 526.5, 319.5, 239.5, 640, 480);
+}
+
+TEST(CameraFile, ReadsPlainKeysJson) {
+  const auto path = test::temp_dir("camera_json") / "cam.json";
+  write_bytes(path, R"({"fx": 525, "fy": 525, "cx": 319.5, "cy": 239.5, "width": 640, "height": 480})");
+  expect_camera(read_camera_file(path.string()), 525, 525, 319.5, 239.5, 640, 480);
+}
+
+// The form OpenCV's calibration sample writes, produced here by OpenCV itself.
+void write_opencv_calibration(const fs::path& path, bool opencv_size_keys) {
+  cv::FileStorage fs(path.string(), cv::FileStorage::WRITE);
+  fs << (opencv_size_keys ? "image_width" : "width") << 640;
+  fs << (opencv_size_keys ? "image_height" : "height") << 480;
+  fs << "camera_matrix" << (cv::Mat_<double>(3, 3) << 525, 0, 319.5, 0, 524, 239.5, 0, 0, 1);
+  fs << "distortion_coefficients" << cv::Mat::zeros(1, 5, CV_64F);
+  fs << "avg_reprojection_error" << 0.2;
+}
+
+TEST(CameraFile, ReadsCameraMatrixYamlAndJson) {
+  const auto dir = test::temp_dir("camera_matrix");
+  for (const char* name : {"calib.yml", "calib.yaml", "calib.json"}) {
+    for (bool opencv_keys : {true, false}) {
+      SCOPED_TRACE(std::string(name) + (opencv_keys ? " image_width" : " width"));
+      write_opencv_calibration(dir / name, opencv_keys);
+      expect_camera(read_camera_file((dir / name).string()), 525, 524, 319.5, 239.5, 640, 480);
+    }
+  }
+}
+
+TEST(CameraFile, ReadsFloatCameraMatrix) {
+  const auto path = test::temp_dir("camera_matrix_f") / "calib.yml";
+  write_bytes(path,
+              "%YAML:1.0\n---\nimage_width: 320\nimage_height: 240\ncamera_matrix: !!opencv-matrix\n"
+              "   rows: 3\n   cols: 3\n   dt: f\n   data: [ 262.5, 0., 159.5, 0., 262.5, 119.5, 0., 0., 1. ]\n");
+  expect_camera(read_camera_file(path.string()), 262.5, 262.5, 159.5, 119.5, 320, 240);
+}
+
+TEST(CameraFile, WriteThenReadYamlAndJson) {
+  const auto dir = test::temp_dir("camera_write");
+  const Intrinsics k{525.123456789012, 524.5, 319.25, 239.75, 640, 480};
+  for (const char* name : {"out.yml", "out.yaml", "out.json", "OUT.JSON"}) {
+    SCOPED_TRACE(name);
+    const fs::path path = dir / name;
+    write_camera_file(path.string(), k);
+    expect_camera(read_camera_file(path.string()), k.fx, k.fy, k.cx, k.cy, k.width, k.height);
+  }
+  // Only the outputs remain: no temp files.
+  int files = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++files;
+  EXPECT_EQ(files, 4);
+  EXPECT_NE(test::read_bytes(dir / "out.json").find('{'), std::string::npos);
+}
+
+TEST(CameraFile, WriteRefusesBadExtensionAndBadIntrinsics) {
+  const auto dir = test::temp_dir("camera_write_bad");
+  EXPECT_THROW(write_camera_file((dir / "cam.txt").string(), Intrinsics{525, 525, 319.5, 239.5, 640, 480}), Error);
+  EXPECT_THROW(write_camera_file((dir / "cam.yml").string(), Intrinsics{0, 525, 319.5, 239.5, 640, 480}), Error);
+  EXPECT_THROW(write_camera_file((dir / "missing" / "cam.yml").string(), Intrinsics{525, 525, 319.5, 239.5, 640, 480}),
+               Error);
+  EXPECT_TRUE(fs::is_empty(dir));
+}
+
+TEST(CameraFile, RefusesBadFiles) {
+  const auto dir = test::temp_dir("camera_bad");
+  const std::string rest = "cx: 319.5\ncy: 239.5\nwidth: 640\nheight: 480\n";
+  struct Case {
+    const char* name;
+    std::string text;
+    const char* part;
+  };
+  const std::vector<Case> cases = {
+      {"missing_fx.yml", "%YAML:1.0\n---\nfy: 525\n" + rest, "missing key fx"},
+      {"missing_height.json", R"({"fx": 525, "fy": 525, "cx": 319.5, "cy": 239.5, "width": 640})", "missing key height"},
+      {"negative_fx.yml", "%YAML:1.0\n---\nfx: -525\nfy: 525\n" + rest, "fx must be positive"},
+      {"zero_fy.json", R"({"fx": 525, "fy": 0, "cx": 319.5, "cy": 239.5, "width": 640, "height": 480})", "fy must be positive"},
+      {"text_fx.json", R"({"fx": "525", "fy": 525, "cx": 319.5, "cy": 239.5, "width": 640, "height": 480})",
+       "key fx is not a number"},
+      {"zero_width.yml", "%YAML:1.0\n---\nfx: 525\nfy: 525\ncx: 319.5\ncy: 239.5\nwidth: 0\nheight: 480\n", "key width"},
+      {"half_width.yml", "%YAML:1.0\n---\nfx: 525\nfy: 525\ncx: 319.5\ncy: 239.5\nwidth: 640.5\nheight: 480\n",
+       "key width"},
+      {"nan_cx.yml", "%YAML:1.0\n---\nfx: 525\nfy: 525\ncx: .nan\ncy: 239.5\nwidth: 640\nheight: 480\n", "finite"},
+      {"malformed.yml", "%YAML:1.0\n---\nfx: [525, 1\nfy: {\n", "malformed camera file: line 4"},
+      {"malformed.json", "{\"fx\": 525, \"fy\": ", "malformed camera file"},
+      {"list.json", "[1, 2, 3]", "camera file"},
+      {"empty.yml", "", "empty camera file"},
+      {"matrix_2x2.yml",
+       "%YAML:1.0\n---\nimage_width: 640\nimage_height: 480\ncamera_matrix: !!opencv-matrix\n   rows: 2\n   cols: 2\n"
+       "   dt: d\n   data: [ 525., 0., 0., 525. ]\n",
+       "camera_matrix must be a 3x3"},
+      {"matrix_no_size.yml",
+       "%YAML:1.0\n---\ncamera_matrix: !!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n"
+       "   data: [ 525., 0., 319.5, 0., 525., 239.5, 0., 0., 1. ]\n",
+       "missing key image_width (or width)"},
+      {"matrix_scalar.yml", "%YAML:1.0\n---\ncamera_matrix: 5\nimage_width: 640\nimage_height: 480\n", "camera_matrix is not an OpenCV matrix"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    write_bytes(dir / c.name, c.text);
+    expect_camera_error(dir / c.name, c.part);
+  }
+  expect_camera_error(dir / "absent.yml", "no such file");
+}
+
+}  // namespace
+}  // namespace vkp
