@@ -27,7 +27,7 @@ struct GridPush {
   uint32_t base, count, width, height, bins;
 };
 struct CopyPush {
-  uint32_t base, count;
+  uint32_t base, count, vec4s;
 };
 
 template <class T>
@@ -169,9 +169,11 @@ void VulkanBackend::run_rect_histogram(const Buffer& integral, const IntegralHis
 }
 
 void VulkanBackend::run_copy_buffer(const Buffer& src, Buffer& dst, size_t bytes) {
-  const CopyPush push{0, static_cast<uint32_t>(bytes / 4)};
-  const vk::Binding b[] = {{&dev(src), vk::Access::Read}, {&dev(dst), vk::Access::Write}};
-  recorder_->dispatch(pipeline({"copy_buffer", 2, sizeof(CopyPush), {}}), b, bytes_of(push), push.count, "copy_buffer");
+  const auto vec4s = static_cast<uint32_t>(bytes / 16);
+  const CopyPush push{0, vec4s + static_cast<uint32_t>(bytes % 16) / 4, vec4s};
+  const vk::Binding b[] = {{&dev(src), vk::Access::Read}, {&dev(dst), vk::Access::Write},
+                           {&dev(src), vk::Access::Read}, {&dev(dst), vk::Access::Write}};
+  recorder_->dispatch(pipeline({"copy_buffer", 4, sizeof(CopyPush), {}}), b, bytes_of(push), push.count, "copy_buffer");
 }
 
 }  // namespace vkp
