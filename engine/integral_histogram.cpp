@@ -13,10 +13,12 @@ IntegralHistogramView::IntegralHistogramView(IntegralHistogramShape shape, std::
 }
 
 void IntegralHistogramView::rect_counts(const PixelRect& r, std::span<uint32_t> out) const {
-  require(shape_.contains(r), "rectangle [" + std::to_string(r.x0) + "," + std::to_string(r.x1) + ")x[" +
+  // Hot path: build the message only on failure.
+  if (!shape_.contains(r))
+    throw Error("rectangle [" + std::to_string(r.x0) + "," + std::to_string(r.x1) + ")x[" +
                                   std::to_string(r.y0) + "," + std::to_string(r.y1) + ") is outside the " +
                                   std::to_string(shape_.width) + "x" + std::to_string(shape_.height) + " image");
-  require(out.size() == static_cast<size_t>(shape_.bins), "rect_counts: output must hold one count per bin");
+  if (out.size() != static_cast<size_t>(shape_.bins)) throw Error("rect_counts: output must hold one count per bin");
   const uint32_t* a = &words_[shape_.cell_offset(r.x0, r.y0)];
   const uint32_t* b = &words_[shape_.cell_offset(r.x1, r.y0)];
   const uint32_t* c = &words_[shape_.cell_offset(r.x0, r.y1)];
