@@ -11,7 +11,7 @@ function(vkp_embed_shaders target)
     set(dep ${CMAKE_CURRENT_BINARY_DIR}/spirv/${name}.d)
     add_custom_command(
       OUTPUT ${out}
-      COMMAND ${GLSLANG_VALIDATOR} --target-env vulkan1.1 --spirv-val -Os
+      COMMAND ${GLSLANG_VALIDATOR} --target-env vulkan1.1 --spirv-val --quiet -Os
               --vn ${name}_spv --depfile ${dep} -o ${out} ${CMAKE_CURRENT_SOURCE_DIR}/${src}
       DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${src}
       DEPFILE ${dep}

@@ -24,15 +24,7 @@ void expect_camera(const Intrinsics& k, double fx, double fy, double cx, double 
 }
 
 void expect_camera_error(const fs::path& path, const std::string& part) {
-  try {
-    read_camera_file(path.string());
-    ADD_FAILURE() << path << " was accepted";
-  } catch (const Error& e) {
-    const std::string msg = e.what();
-    EXPECT_NE(msg.find(path.filename().string()), std::string::npos) << msg;
-    EXPECT_NE(msg.find(part), std::string::npos) << "expected '" << part << "' in: " << msg;
-    EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
-  }
+  test::expect_file_error([&] { read_camera_file(path.string()); }, path, part);
 }
 
 TEST(CameraFile, ReadsPlainKeysYaml) {

@@ -20,15 +20,7 @@ namespace fs = std::filesystem;
 const Intrinsics kCamera{52.5, 52.5, 3.5, 1.5, 8, 4};
 
 void expect_png_error(const fs::path& path, const Intrinsics& k, const std::string& part) {
-  try {
-    read_depth_png(path.string(), k);
-    ADD_FAILURE() << path << " was accepted";
-  } catch (const Error& e) {
-    const std::string msg = e.what();
-    EXPECT_NE(msg.find(path.filename().string()), std::string::npos) << msg;
-    EXPECT_NE(msg.find(part), std::string::npos) << "expected '" << part << "' in: " << msg;
-    EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
-  }
+  test::expect_file_error([&] { read_depth_png(path.string(), k); }, path, part);
 }
 
 DepthFrame frame_of(std::vector<float> depth) {

@@ -40,15 +40,7 @@ void expect_same_cloud(const OrganizedCloud& a, const OrganizedCloud& b) {
 
 // Reading path must throw a one-line vkp::Error that names the file (and contains `part`).
 void expect_read_error(const fs::path& path, const std::string& part = "") {
-  try {
-    read_pcd(path.string());
-    ADD_FAILURE() << path << " was accepted";
-  } catch (const Error& e) {
-    const std::string msg = e.what();
-    EXPECT_NE(msg.find(path.filename().string()), std::string::npos) << msg;
-    EXPECT_NE(msg.find(part), std::string::npos) << "expected '" << part << "' in: " << msg;
-    EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
-  }
+  test::expect_file_error([&] { read_pcd(path.string()); }, path, part);
 }
 
 std::string header(const std::string& fields, const std::string& size, const std::string& type,

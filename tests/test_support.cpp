@@ -88,6 +88,19 @@ uint64_t g_expected_errors = 0;
 uint64_t expected_validation_errors() { return g_expected_errors; }
 void add_expected_validation_errors(uint64_t n) { g_expected_errors += n; }
 
+void expect_file_error(const std::function<void()>& read, const std::filesystem::path& path,
+                       const std::string& part) {
+  try {
+    read();
+    ADD_FAILURE() << path << " was accepted";
+  } catch (const Error& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find(path.filename().string()), std::string::npos) << msg;
+    EXPECT_NE(msg.find(part), std::string::npos) << "expected '" << part << "' in: " << msg;
+    EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+  }
+}
+
 void release_backends() {
   backends().vulkan.reset();
   backends().cpu.reset();

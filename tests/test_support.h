@@ -1,6 +1,7 @@
 // Helpers shared by the test suites: where the real data lives, temp dirs, the shared backends.
 #pragma once
 #include <filesystem>
+#include <functional>
 #include <cstdint>
 #include <cstdlib>
 #include <string>
@@ -32,6 +33,10 @@ void release_backends();
 // Validation errors a test provoked on purpose (on its own instance), not counted as failures.
 uint64_t expected_validation_errors();
 void add_expected_validation_errors(uint64_t n);               // before exit, so validation sees an orderly teardown
+
+// Runs `read` and expects a one-line vkp::Error naming path's file name and containing `part`.
+void expect_file_error(const std::function<void()>& read, const std::filesystem::path& path,
+                       const std::string& part);
 
 }  // namespace vkp::test
 
