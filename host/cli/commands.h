@@ -1,13 +1,28 @@
-// The vkpeople subcommands: each registers its options on the CLI11 app and runs when chosen.
+// The vkpeople subcommands register themselves: each host/cli/<name>_command.cpp defines
+//   const vkp::cli::CommandRegistration kRegistration("name", add_name_command);
+// where add_name_command puts the subcommand and its options on the CLI11 app and returns the
+// function that runs it once options are parsed (returning the exit status).
 #pragma once
 #include <functional>
+#include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
 namespace vkp::cli {
 
-// Each returns the function that runs the subcommand once options are parsed (exit status).
-std::function<int()> add_info_command(CLI::App& app);
-std::function<int()> add_histogram_command(CLI::App& app);
+using CommandRunner = std::function<int()>;
+using CommandFactory = std::function<CommandRunner(CLI::App&)>;
+
+struct CommandRegistration {
+  CommandRegistration(std::string name, CommandFactory factory);
+};
+
+struct RegisteredCommand {
+  std::string name;
+  CommandFactory factory;
+};
+// Sorted by name, so --help lists them in a stable order.
+std::vector<RegisteredCommand> registered_commands();
 
 }  // namespace vkp::cli

@@ -85,9 +85,7 @@ int run_histogram(const HistogramOptions& o) {
   return 0;
 }
 
-}  // namespace
-
-std::function<int()> add_histogram_command(CLI::App& app) {
+CommandRunner add_histogram_command(CLI::App& app) {
   auto o = std::make_shared<HistogramOptions>();
   CLI::App* cmd = app.add_subcommand("histogram", "integral depth histograms of one frame, timed");
   cmd->add_option("--input", o->input, "depth frame: organized .pcd, or 16-bit depth .png with --camera");
@@ -103,4 +101,7 @@ std::function<int()> add_histogram_command(CLI::App& app) {
   return [o] { return run_histogram(*o); };
 }
 
+const CommandRegistration kRegistration("histogram", add_histogram_command);
+
+}  // namespace
 }  // namespace vkp::cli

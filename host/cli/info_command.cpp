@@ -96,9 +96,7 @@ int run_info(const InfoOptions& o) {
   return 0;
 }
 
-}  // namespace
-
-std::function<int()> add_info_command(CLI::App& app) {
+CommandRunner add_info_command(CLI::App& app) {
   auto o = std::make_shared<InfoOptions>();
   CLI::App* cmd = app.add_subcommand("info", "Vulkan devices found, the one chosen, its limits and subgroup size");
   cmd->add_flag("--json", o->json, "print JSON");
@@ -107,4 +105,7 @@ std::function<int()> add_info_command(CLI::App& app) {
   return [o] { return run_info(*o); };
 }
 
+const CommandRegistration kRegistration("info", add_info_command);
+
+}  // namespace
 }  // namespace vkp::cli

@@ -1,6 +1,7 @@
 // vkpeople: finds people in depth, stereo and thermal images (see README.md and DESIGN.md).
 #include <exception>
 #include <iostream>
+#include <map>
 
 #include "engine/error.h"
 #include "host/cli/commands.h"
@@ -8,14 +9,10 @@
 int main(int argc, char** argv) {
   CLI::App app{"vkpeople: people detection in depth, stereo and thermal images on Vulkan or the CPU"};
   app.require_subcommand(1);
-  auto info = vkp::cli::add_info_command(app);
-  auto histogram = vkp::cli::add_histogram_command(app);
-  const auto known = [&](const char* name) {
-    for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
-      if (sub->get_name() == name) return true;
-    return false;
-  };
-  if (argc > 1 && argv[1][0] != '-' && !known(argv[1])) {
+  std::map<std::string, vkp::cli::CommandRunner> runners;
+  for (const auto& c : vkp::cli::registered_commands()) runners[c.name] = c.factory(app);
+
+  if (argc > 1 && argv[1][0] != '-' && runners.count(argv[1]) == 0) {
     std::cerr << "vkpeople: unknown command '" << argv[1] << "' (see vkpeople --help)\n";
     return 2;
   }
@@ -30,8 +27,8 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    if (app.got_subcommand("info")) return info();
-    if (app.got_subcommand("histogram")) return histogram();
+    for (auto& [name, run] : runners)
+      if (app.got_subcommand(name)) return run();
     return 2;
   } catch (const vkp::Error& e) {
     std::cerr << "vkpeople: " << e.what() << "\n";

@@ -1,0 +1,24 @@
+#include "host/cli/commands.h"
+
+#include <algorithm>
+
+namespace vkp::cli {
+
+namespace {
+std::vector<RegisteredCommand>& registry() {
+  static std::vector<RegisteredCommand> r;  // function-local: safe across static initialisers
+  return r;
+}
+}  // namespace
+
+CommandRegistration::CommandRegistration(std::string name, CommandFactory factory) {
+  registry().push_back({std::move(name), std::move(factory)});
+}
+
+std::vector<RegisteredCommand> registered_commands() {
+  auto r = registry();
+  std::sort(r.begin(), r.end(), [](const auto& a, const auto& b) { return a.name < b.name; });
+  return r;
+}
+
+}  // namespace vkp::cli
