@@ -134,5 +134,61 @@ TEST(CameraFile, RefusesBadFiles) {
   expect_camera_error(dir / "absent.yml", "no such file");
 }
 
+CameraSetup full_setup() {
+  CameraSetup s;
+  s.depth = PinholeCamera(Intrinsics{500, 501, 320.5, 240.5, 640, 480}, Distortion{0.1, -0.02, 0.001, -0.002, 0.003});
+  s.stereo = StereoRig{s.depth, 0.12};
+  Pose to_thermal;
+  to_thermal.rotation = Eigen::AngleAxisd(0.05, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  to_thermal.translation = {0.05, -0.02, 0.0};
+  s.thermal = ThermalCamera{PinholeCamera(Intrinsics{300, 300, 159.5, 119.5, 320, 240}), to_thermal};
+  Pose world;
+  world.rotation = Eigen::AngleAxisd(-0.3, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  world.translation = {0, 0, 1.2};
+  s.camera_to_world = world;
+  return s;
+}
+
+TEST(CameraFile, SetupWithEverySectionRoundTrips) {
+  const auto dir = test::temp_dir("camera_setup");
+  for (const char* name : {"rig.yml", "rig.json"}) {
+    SCOPED_TRACE(name);
+    const CameraSetup want = full_setup();
+    write_camera_setup((dir / name).string(), want);
+    const CameraSetup got = read_camera_setup((dir / name).string());
+    ASSERT_TRUE(got.depth.distortion() && got.stereo && got.thermal && got.camera_to_world);
+    EXPECT_DOUBLE_EQ(got.depth.intrinsics().fy, 501);
+    EXPECT_DOUBLE_EQ(got.depth.distortion()->k3, 0.003);
+    EXPECT_DOUBLE_EQ(got.stereo->baseline_m, 0.12);
+    EXPECT_EQ(got.thermal->camera.width(), 320);
+    EXPECT_TRUE(got.thermal->to_thermal.rotation.isApprox(want.thermal->to_thermal.rotation, 1e-12));
+    EXPECT_TRUE(got.camera_to_world->translation.isApprox(want.camera_to_world->translation, 1e-12));
+    // The plain reader still sees the intrinsics of such a file.
+    EXPECT_DOUBLE_EQ(read_camera_file((dir / name).string()).fx, 500);
+  }
+}
+
+TEST(CameraFile, SetupRefusesBadSections) {
+  const auto dir = test::temp_dir("camera_setup_bad");
+  const std::string base = "%YAML:1.0\n---\nfx: 525\nfy: 525\ncx: 319.5\ncy: 239.5\nwidth: 640\nheight: 480\n";
+  const struct {
+    const char *name, *extra, *part;
+  } cases[] = {
+      {"short_distortion.yml", "distortion: [0.1, 0.2]\n", "distortion must be a list of 5"},
+      {"no_baseline.yml", "stereo: { other: 1 }\n", "missing key baseline"},
+      {"negative_baseline.yml", "stereo: { baseline: -0.1 }\n", "baseline must be positive"},
+      {"thermal_no_pose.yml", "thermal: { fx: 300, fy: 300, cx: 160, cy: 120, width: 320, height: 240 }\n",
+       "thermal: rotation must be a list of 9"},
+      {"bad_rotation.yml",
+       "camera_to_world: { rotation: [1, 0, 0, 0, 2, 0, 0, 0, 1], translation: [0, 0, 1] }\n",
+       "camera_to_world: rotation is not a rotation matrix"},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.name);
+    write_bytes(dir / c.name, base + c.extra);
+    test::expect_file_error([&] { read_camera_setup((dir / c.name).string()); }, dir / c.name, c.part);
+  }
+}
+
 }  // namespace
 }  // namespace vkp

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <sstream>
+#include <vector>
 
 #include <opencv2/core.hpp>
 
@@ -92,11 +93,106 @@ std::string one_line(const cv::Exception& e) {
   return msg;
 }
 
-void write_storage(const std::filesystem::path& temp, const Intrinsics& k, const std::string& path) {
+std::vector<double> reals(const cv::FileNode& node, const char* key, size_t n, const std::string& path,
+                          const std::string& section) {
+  const cv::FileNode v = node[key];
+  if (!v.isSeq() || v.size() != n)
+    fail(path, section + key + " must be a list of " + std::to_string(n) + " numbers");
+  std::vector<double> out;
+  for (const auto& e : v) {
+    if (!e.isReal() && !e.isInt()) fail(path, section + key + " must hold numbers");
+    out.push_back(static_cast<double>(e));
+  }
+  return out;
+}
+
+Pose read_pose(const cv::FileNode& node, const std::string& path, const std::string& section) {
+  if (!node.isMap()) fail(path, section + "must be a map with rotation and translation");
+  const auto r = reals(node, "rotation", 9, path, section), t = reals(node, "translation", 3, path, section);
+  Pose p;
+  for (int i = 0; i < 9; ++i) p.rotation(i / 3, i % 3) = r[i];
+  p.translation = {t[0], t[1], t[2]};
+  // A rotation's rows are orthonormal; a typo in one entry must not pass silently.
+  if (!(p.rotation * p.rotation.transpose()).isApprox(Eigen::Matrix3d::Identity(), 1e-4) ||
+      p.rotation.determinant() < 0)
+    fail(path, section + "rotation is not a rotation matrix");
+  return p;
+}
+
+std::optional<Distortion> read_distortion(const cv::FileNode& root, const std::string& path) {
+  std::vector<double> d;
+  if (!root["distortion"].isNone()) {
+    d = reals(root, "distortion", 5, path, "");
+  } else if (root["distortion_coefficients"].isMap()) {
+    cv::Mat m;
+    root["distortion_coefficients"] >> m;
+    m.convertTo(m, CV_64F);
+    if (m.total() < 4) fail(path, "distortion_coefficients must hold at least 4 values");
+    for (size_t i = 0; i < 5; ++i) d.push_back(i < m.total() ? m.at<double>(static_cast<int>(i)) : 0.0);
+  } else {
+    return std::nullopt;
+  }
+  return Distortion{d[0], d[1], d[2], d[3], d[4]};
+}
+
+Intrinsics read_intrinsics(const cv::FileNode& root, const std::string& path) {
+  Intrinsics k = root["camera_matrix"].isNone() ? from_keys(root, path) : from_matrix(root, path);
+  validate(k, path);
+  return k;
+}
+
+CameraSetup read_setup_node(const cv::FileNode& root, const std::string& path) {
+  CameraSetup s;
+  s.depth = PinholeCamera(read_intrinsics(root, path), read_distortion(root, path));
+  if (const cv::FileNode st = root["stereo"]; !st.isNone()) {
+    if (!st.isMap()) fail(path, "stereo must be a map with baseline");
+    const double b = real(st, "baseline", path);
+    if (!(b > 0 && std::isfinite(b))) fail(path, "stereo: baseline must be positive (metres)");
+    s.stereo = StereoRig{s.depth, b};
+  }
+  if (const cv::FileNode th = root["thermal"]; !th.isNone()) {
+    if (!th.isMap()) fail(path, "thermal must be a map");
+    const Intrinsics k = from_keys(th, path);
+    validate(k, path + " (thermal)");
+    s.thermal = ThermalCamera{PinholeCamera(k), read_pose(th, path, "thermal: ")};
+  }
+  if (const cv::FileNode w = root["camera_to_world"]; !w.isNone()) s.camera_to_world = read_pose(w, path, "camera_to_world: ");
+  return s;
+}
+
+void write_intrinsics(cv::FileStorage& fs, const Intrinsics& k) {
+  fs << "fx" << k.fx << "fy" << k.fy << "cx" << k.cx << "cy" << k.cy << "width" << k.width << "height" << k.height;
+}
+
+void write_pose(cv::FileStorage& fs, const Pose& p) {
+  fs << "rotation" << "[";
+  for (int i = 0; i < 9; ++i) fs << p.rotation(i / 3, i % 3);
+  fs << "]" << "translation" << "[" << p.translation.x() << p.translation.y() << p.translation.z() << "]";
+}
+
+void write_setup_node(cv::FileStorage& fs, const CameraSetup& s) {
+  write_intrinsics(fs, s.depth.intrinsics());
+  if (const auto& d = s.depth.distortion(); d && d->any())
+    fs << "distortion" << "[" << d->k1 << d->k2 << d->p1 << d->p2 << d->k3 << "]";
+  if (s.stereo) fs << "stereo" << "{" << "baseline" << s.stereo->baseline_m << "}";
+  if (s.thermal) {
+    fs << "thermal" << "{";
+    write_intrinsics(fs, s.thermal->camera.intrinsics());
+    write_pose(fs, s.thermal->to_thermal);
+    fs << "}";
+  }
+  if (s.camera_to_world) {
+    fs << "camera_to_world" << "{";
+    write_pose(fs, *s.camera_to_world);
+    fs << "}";
+  }
+}
+
+void write_storage(const std::filesystem::path& temp, const CameraSetup& setup, const std::string& path) {
   try {
     cv::FileStorage fs(temp.string(), cv::FileStorage::WRITE);
     if (!fs.isOpened()) fail(path, "cannot open for writing");
-    fs << "fx" << k.fx << "fy" << k.fy << "cx" << k.cx << "cy" << k.cy << "width" << k.width << "height" << k.height;
+    write_setup_node(fs, setup);
     fs.release();
   } catch (const cv::Exception& e) {
     fail(path, "cannot write camera file: " + one_line(e));
@@ -106,32 +202,34 @@ void write_storage(const std::filesystem::path& temp, const Intrinsics& k, const
 
 }  // namespace
 
-Intrinsics read_camera_file(const std::string& path) {
+CameraSetup read_camera_setup(const std::string& path) {
   if (!file_exists(path)) fail(path, "no such file");
   std::error_code ec;
   if (std::filesystem::is_regular_file(path, ec) && std::filesystem::file_size(path, ec) == 0)
     fail(path, "empty camera file");
-  Intrinsics k;
   try {
     cv::FileStorage fs(path, cv::FileStorage::READ);
     if (!fs.isOpened()) fail(path, "cannot read as a camera file (YAML or JSON)");
     const cv::FileNode root = fs.root();
     if (!root.isMap()) fail(path, "not a camera file: top level is not a map of keys");
-    k = root["camera_matrix"].isNone() ? from_keys(root, path) : from_matrix(root, path);
+    return read_setup_node(root, path);
   } catch (const cv::Exception& e) {
     fail(path, "malformed camera file: " + one_line(e));
   }
-  validate(k, path);
-  return k;
 }
 
-void write_camera_file(const std::string& path, const Intrinsics& k) {
+Intrinsics read_camera_file(const std::string& path) { return read_camera_setup(path).depth.intrinsics(); }
+
+void write_camera_setup(const std::string& path, const CameraSetup& setup) {
   const std::string ext = lower_extension(path);
   if (ext != ".yml" && ext != ".yaml" && ext != ".json")
     fail(path, "camera file must end in .yml, .yaml or .json, not '" + ext + "'");
-  validate(k, path);
+  validate(setup.depth.intrinsics(), path);
+  if (setup.thermal) validate(setup.thermal->camera.intrinsics(), path + " (thermal)");
   replace_file_atomically(path, temp_path_keeping_extension(path),
-                          [&](const std::filesystem::path& temp) { write_storage(temp, k, path); });
+                          [&](const std::filesystem::path& temp) { write_storage(temp, setup, path); });
 }
+
+void write_camera_file(const std::string& path, const Intrinsics& k) { write_camera_setup(path, {PinholeCamera(k)}); }
 
 }  // namespace vkp

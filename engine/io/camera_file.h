@@ -2,6 +2,7 @@
 #pragma once
 #include <string>
 
+#include "engine/camera.h"
 #include "engine/intrinsics.h"
 
 namespace vkp {
@@ -12,5 +13,15 @@ Intrinsics read_camera_file(const std::string& path);
 
 // Writes fx fy cx cy width height (YAML or JSON by extension), atomically.
 void write_camera_file(const std::string& path, const Intrinsics& k);
+
+// The whole sensor head: the intrinsics above plus optional sections
+//   distortion: [k1, k2, p1, p2, k3]            (or OpenCV's distortion_coefficients matrix)
+//   stereo: { baseline: metres }                (a rectified pair; left = the top-level camera)
+//   thermal: { fx, fy, cx, cy, width, height, rotation: [9, row-major], translation: [3] }
+//            (p_thermal = rotation * p_depth + translation)
+//   camera_to_world: { rotation: [9], translation: [3] }
+// Throws Error naming the file and the section/key at fault.
+CameraSetup read_camera_setup(const std::string& path);
+void write_camera_setup(const std::string& path, const CameraSetup& setup);
 
 }  // namespace vkp
