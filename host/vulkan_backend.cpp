@@ -67,6 +67,13 @@ VulkanBackend::VulkanBackend(const VulkanOptions& options) {
       *device_, options.pipeline_cache ? *options.pipeline_cache : vk::PipelineCache::default_path(device_->info()));
   recorder_ = std::make_unique<vk::CommandRecorder>(*device_);
   local_size_ = options.local_size ? options.local_size : default_local_size(*device_);
+  if (const char* env = std::getenv("VKPEOPLE_LOCAL_SIZE"); env && *env && !options.local_size) {
+    const long v = std::strtol(env, nullptr, 10);
+    require(v >= 1 && v <= static_cast<long>(device_->limits().maxComputeWorkGroupSize[0]),
+            std::string("VKPEOPLE_LOCAL_SIZE: expected 1..") +
+                std::to_string(device_->limits().maxComputeWorkGroupSize[0]) + ", got '" + env + "'");
+    local_size_ = static_cast<uint32_t>(v);
+  }
 }
 
 VulkanBackend::~VulkanBackend() {
