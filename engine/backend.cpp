@@ -21,8 +21,10 @@ void check_invocations(size_t n, const std::string& kernel) {
 }
 
 void check_shape(const IntegralHistogramShape& s, const std::string& kernel) {
-  require(s.width > 0 && s.height > 0, kernel + ": image size must be positive, got " + std::to_string(s.width) +
-                                           "x" + std::to_string(s.height));
+  // 65536 per side keeps every size product below 2^38 words: no size_t overflow anywhere.
+  require(s.width > 0 && s.height > 0 && s.width <= 65536 && s.height <= 65536,
+          kernel + ": image size must be 1..65536 per side, got " + std::to_string(s.width) + "x" +
+              std::to_string(s.height));
   require(s.bins >= 1 && s.bins <= DepthBinning::kMaxBins,
           kernel + ": bins must be in [1, " + std::to_string(DepthBinning::kMaxBins) + "]");
   check_invocations(s.words(), kernel);

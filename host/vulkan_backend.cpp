@@ -35,7 +35,11 @@ std::span<const std::byte> bytes_of(const T& v) {
   return std::as_bytes(std::span<const T, 1>(&v, 1));
 }
 
-const vk::DeviceBuffer& dev(const Buffer& b) { return dynamic_cast<const vk::DeviceBuffer&>(b); }
+const vk::DeviceBuffer& dev(const Buffer& b) {
+  const auto* d = dynamic_cast<const vk::DeviceBuffer*>(&b);
+  require(d != nullptr, "Vulkan backend: given a buffer made by another backend");
+  return *d;
+}
 
 // 256 fills a GPU's schedulers (warps of 32, wavefronts of 64); lavapipe does as well with 64.
 uint32_t default_local_size(const vk::Device& d) {
@@ -67,13 +71,13 @@ VulkanBackend::VulkanBackend(const VulkanOptions& options) {
       *device_, options.pipeline_cache ? *options.pipeline_cache : vk::PipelineCache::default_path(device_->info()));
   recorder_ = std::make_unique<vk::CommandRecorder>(*device_);
   local_size_ = options.local_size ? options.local_size : default_local_size(*device_);
-  if (const char* env = std::getenv("VKPEOPLE_LOCAL_SIZE"); env && *env && !options.local_size) {
-    const long v = std::strtol(env, nullptr, 10);
-    require(v >= 1 && v <= static_cast<long>(device_->limits().maxComputeWorkGroupSize[0]),
-            std::string("VKPEOPLE_LOCAL_SIZE: expected 1..") +
-                std::to_string(device_->limits().maxComputeWorkGroupSize[0]) + ", got '" + env + "'");
-    local_size_ = static_cast<uint32_t>(v);
-  }
+  if (const char* env = std::getenv("VKPEOPLE_LOCAL_SIZE"); env && *env && !options.local_size)
+    local_size_ = static_cast<uint32_t>(std::clamp(std::strtol(env, nullptr, 10), 0l, 1l << 20));
+  const uint32_t max_local =
+      std::min(device_->limits().maxComputeWorkGroupSize[0], device_->limits().maxComputeWorkGroupInvocations);
+  require(local_size_ >= 1 && local_size_ <= max_local,
+          "Vulkan: work-group size " + std::to_string(local_size_) + " outside 1.." + std::to_string(max_local) +
+              " on " + device_->info().name() + " (VKPEOPLE_LOCAL_SIZE)");
 }
 
 VulkanBackend::~VulkanBackend() {
@@ -99,7 +103,9 @@ std::unique_ptr<Buffer> VulkanBackend::create_buffer(size_t bytes) {
 
 void VulkanBackend::run_upload(Buffer& dst, const void* src, size_t bytes, size_t offset) {
   const auto& d = dev(dst);
-  if (d.mapped() != nullptr) {
+  // Writing mapped memory directly would also change what commands recorded earlier in this
+  // submission see; once anything is recorded, the upload becomes a recorded copy instead.
+  if (d.mapped() != nullptr && !recorder_->has_work()) {
     std::memcpy(d.mapped() + offset, src, bytes);
     return;
   }
@@ -128,7 +134,10 @@ std::vector<KernelTime> VulkanBackend::run_submit() { return recorder_->submit_a
 
 const vk::ComputePipeline& VulkanBackend::pipeline(const vk::PipelineDesc& desc) {
   std::string key = desc.shader;
-  for (uint32_t v : desc.specialization) key += "/" + std::to_string(v);
+  for (uint32_t v : desc.specialization) {
+    key += '/';
+    key += std::to_string(v);
+  }
   auto& slot = pipelines_[key];
   if (!slot) slot = std::make_unique<vk::ComputePipeline>(*device_, cache_->handle(), desc, local_size_);
   return *slot;

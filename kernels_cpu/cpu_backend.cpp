@@ -4,6 +4,7 @@
 #include <cstring>
 #include <new>
 
+#include "engine/error.h"
 #include "kernels_cpu/depth_quantize.h"
 #include "kernels_cpu/integral_histogram.h"
 #include "kernels_cpu/rect_histogram.h"
@@ -32,7 +33,11 @@ class HostBuffer final : public Buffer {
   std::byte* data_;
 };
 
-const HostBuffer& host(const Buffer& b) { return dynamic_cast<const HostBuffer&>(b); }
+const HostBuffer& host(const Buffer& b) {
+  const auto* h = dynamic_cast<const HostBuffer*>(&b);
+  require(h != nullptr, "CPU backend: given a buffer made by another backend");
+  return *h;
+}
 
 }  // namespace
 
@@ -82,7 +87,7 @@ void CpuBackend::run_rect_histogram(const Buffer& integral, const IntegralHistog
 }
 
 void CpuBackend::run_copy_buffer(const Buffer& src, Buffer& dst, size_t bytes) {
-  timed("copy_buffer", [&] { std::memcpy(host(dst).data(), host(src).data(), bytes); });
+  timed("copy_buffer", [&] { std::memmove(host(dst).data(), host(src).data(), bytes); });
 }
 
 }  // namespace vkp

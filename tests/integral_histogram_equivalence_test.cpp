@@ -5,6 +5,7 @@
 
 #include "engine/io/frame_loader.h"
 #include "equivalence_support.h"
+#include "host/vulkan/buffer.h"
 #include "host/vulkan/command_recorder.h"
 #include "host/vulkan_backend.h"
 #include "kernels_cpu/depth_quantize.h"
@@ -103,6 +104,8 @@ TEST(IntegralHistogramEquivalenceStaging, StagedUploadsAndReadbacksMatch) {
   options.force_staging = true;
   VulkanBackend staged(options);
   ASSERT_TRUE(staged.staging());
+  auto probe = staged.create_buffer(16);
+  ASSERT_EQ(dynamic_cast<vk::DeviceBuffer&>(*probe).mapped(), nullptr) << "device buffers must not be mapped";
   const DepthBinning binning;
   const DepthFrame f = test::random_depth_frame(320, 240, 11, binning);
   expect_same(reference(f, binning), test::run_histograms(staged, f, binning), "staged vulkan backend");

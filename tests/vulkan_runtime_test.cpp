@@ -112,6 +112,8 @@ TEST(VulkanRuntime, BarriersOnlyBetweenDependentKernels) {
   std::vector<uint32_t> data(256);
   for (uint32_t i = 0; i < 256; ++i) data[i] = i * 7;
   vk.upload(*a, data.data(), 1024);
+  vk.begin_frame();  // flush the upload: on the staging path it is a recorded copy into `a`
+  vk.submit();
   const auto before = vk.recorder().barriers_recorded();
   vk.begin_frame();
   vk.copy_buffer(*a, *b, 1024);  // independent of the next one
@@ -164,6 +166,58 @@ TEST(BackendChecks, BadCallsAreRejectedAlikeOnBothBackends) {
     backend->submit();
     EXPECT_THROW(backend->submit(), Error);
   }
+}
+
+// backend.h promises an upload takes effect before kernels recorded after it, not before.
+TEST(BackendChecks, UploadInsideAFrameDoesNotReachEarlierKernels) {
+  VKP_REQUIRE_VULKAN(vulkan);
+  for (Backend* backend : {&test::cpu_backend(), vulkan}) {
+    auto src = backend->create_buffer(64), first = backend->create_buffer(64), second = backend->create_buffer(64);
+    const std::vector<uint32_t> a(16, 0xAAAAAAAAu), b(16, 0xBBBBBBBBu);
+    backend->upload(*src, a.data(), 64);
+    backend->begin_frame();
+    backend->copy_buffer(*src, *first, 64);
+    backend->upload(*src, b.data(), 64);
+    backend->copy_buffer(*src, *second, 64);
+    backend->submit();
+    std::vector<uint32_t> got(16);
+    backend->download(*first, got.data(), 64);
+    EXPECT_EQ(got, a) << backend->device().name;
+    backend->download(*second, got.data(), 64);
+    EXPECT_EQ(got, b) << backend->device().name;
+  }
+}
+
+TEST(BackendChecks, ShapesThatWouldOverflowAreRejected) {
+  VKP_REQUIRE_VULKAN(vulkan);
+  for (Backend* backend : {&test::cpu_backend(), vulkan}) {
+    auto buf = backend->create_buffer(1024);
+    backend->begin_frame();
+    EXPECT_THROW(backend->rect_histogram(*buf, {2147483647, 2147483647, 4}, *buf, 1, *buf), Error);
+    EXPECT_THROW(backend->integral_histogram(*buf, *buf, {70000, 2, 1}), Error);
+    backend->submit();
+  }
+  EXPECT_THROW((DepthBinning{64, 0.0f, 1e-39f}.validate()), Error) << "denormal width";
+  EXPECT_THROW((DepthBinning{64, 3e38f, 1e37f}.validate()), Error) << "edges overflow";
+}
+
+TEST(BackendChecks, BuffersOfAnotherBackendAreRefused) {
+  VKP_REQUIRE_VULKAN(vulkan);
+  auto cpu_buf = test::cpu_backend().create_buffer(64);
+  auto vk_buf = vulkan->create_buffer(64);
+  vulkan->begin_frame();
+  EXPECT_THROW(vulkan->copy_buffer(*cpu_buf, *vk_buf, 64), Error);
+  vulkan->submit();
+  test::cpu_backend().begin_frame();
+  EXPECT_THROW(test::cpu_backend().copy_buffer(*vk_buf, *cpu_buf, 64), Error);
+  test::cpu_backend().submit();
+}
+
+TEST(VulkanRuntime, BadWorkGroupSizeIsAnError) {
+  VKP_REQUIRE_VULKAN(shared);
+  VulkanOptions options;
+  options.local_size = 1u << 16;
+  EXPECT_THROW(VulkanBackend{options}, Error);
 }
 
 TEST(BackendFactory, NamesAndFallback) {

@@ -15,6 +15,16 @@ constexpr uint32_t kBuffersPerPool = kSetsPerPool * 8;
 }  // namespace
 
 CommandRecorder::CommandRecorder(const Device& device) : device_(device), timestamps_(device, kMaxKernelsTimed) {
+  try {
+    create();
+  } catch (...) {
+    destroy();
+    throw;
+  }
+}
+
+void CommandRecorder::create() {
+  const Device& device = device_;
   VkCommandPoolCreateInfo pool{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
   pool.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
   pool.queueFamilyIndex = device.queue_family();
@@ -28,7 +38,9 @@ CommandRecorder::CommandRecorder(const Device& device) : device_(device), timest
   check(vkCreateFence(device.handle(), &fence, nullptr, &fence_), "vkCreateFence");
 }
 
-CommandRecorder::~CommandRecorder() {
+CommandRecorder::~CommandRecorder() { destroy(); }
+
+void CommandRecorder::destroy() {
   const VkDevice dev = device_.handle();
   if (recording_) vkEndCommandBuffer(cmd_);
   vkDeviceWaitIdle(dev);
@@ -102,6 +114,11 @@ void CommandRecorder::dispatch(const ComputePipeline& pipeline, std::span<const 
                                                        std::to_string(bindings.size()));
   require(push.size() == desc.push_constant_bytes && push.size() >= 8,
           "dispatch " + label + ": push constants must be " + std::to_string(desc.push_constant_bytes) + " bytes");
+  for (const Binding& b : bindings)
+    require(b.buffer->size() <= device_.limits().maxStorageBufferRange,
+            "dispatch " + label + ": a " + std::to_string(b.buffer->size() >> 20) + " MiB buffer exceeds " +
+                device_.info().name() + "'s maxStorageBufferRange of " +
+                std::to_string(device_.limits().maxStorageBufferRange >> 20) + " MiB");
   open();
   track(bindings);
 
@@ -164,8 +181,9 @@ std::vector<KernelTime> CommandRecorder::submit_and_wait() {
   submit.commandBufferCount = 1;
   submit.pCommandBuffers = &cmd_;
   check(vkQueueSubmit(device_.queue(), 1, &submit, fence_), "vkQueueSubmit");
-  check(vkWaitForFences(device_.handle(), 1, &fence_, VK_TRUE, UINT64_MAX), "vkWaitForFences");
-  check(vkResetFences(device_.handle(), 1, &fence_), "vkResetFences");
+  const VkResult waited = vkWaitForFences(device_.handle(), 1, &fence_, VK_TRUE, UINT64_MAX);
+  vkResetFences(device_.handle(), 1, &fence_);  // even on failure: the next submit needs an unsignalled fence
+  check(waited, "vkWaitForFences");
   check(vkResetCommandBuffer(cmd_, 0), "vkResetCommandBuffer");
   for (VkDescriptorPool p : descriptor_pools_) check(vkResetDescriptorPool(device_.handle(), p, 0), "vkResetDescriptorPool");
   current_pool_ = 0;

@@ -51,6 +51,8 @@ class CommandRecorder {
   uint64_t dispatches_recorded() const { return dispatches_; }
 
  private:
+  void create();
+  void destroy();  // safe on a partly created recorder: vkDestroy* ignore null handles
   void open();
   void track(std::span<const Binding> bindings);
   VkDescriptorSet allocate_set(VkDescriptorSetLayout layout);

@@ -41,7 +41,11 @@ uint32_t MemoryAllocator::choose_type(uint32_t type_bits, MemoryUse use) const {
   throw Error("Vulkan: no memory type fits a buffer on " + device_.info().name());
 }
 
-uint32_t MemoryAllocator::new_block(uint32_t type, VkDeviceSize size, bool dedicated) {
+uint32_t MemoryAllocator::new_block(uint32_t type, VkDeviceSize size, bool dedicated, bool host_use) {
+  const auto& mem = device_.info().memory;
+  const VkDeviceSize heap = mem.memoryHeaps[mem.memoryTypes[type].heapIndex].size;
+  require(size <= heap, "Vulkan: " + std::to_string(size >> 20) + " MiB do not fit the device's " +
+                            std::to_string(heap >> 20) + " MiB memory heap on " + device_.info().name());
   auto b = std::make_unique<Block>();
   VkMemoryAllocateInfo info{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
   info.allocationSize = size;
@@ -51,8 +55,12 @@ uint32_t MemoryAllocator::new_block(uint32_t type, VkDeviceSize size, bool dedic
   b->size = size;
   b->type = type;
   b->dedicated = dedicated;
+  b->host_use = host_use;
   b->free[0] = size;
-  if ((device_.info().memory.memoryTypes[type].propertyFlags & kMappable) == kMappable) {
+  // Device buffers stay unmapped on a discrete GPU even where their type is host-visible
+  // (resizable BAR), so that the staging path is the one taken, and tested, there.
+  const bool mappable = (mem.memoryTypes[type].propertyFlags & kMappable) == kMappable;
+  if (mappable && (host_use || unified_)) {
     const VkResult r = vkMapMemory(device_.handle(), b->memory, 0, VK_WHOLE_SIZE, 0, &b->mapped);
     if (r != VK_SUCCESS) vkFreeMemory(device_.handle(), b->memory, nullptr);
     check(r, "vkMapMemory");
@@ -97,15 +105,17 @@ Allocation MemoryAllocator::allocate(const VkMemoryRequirements& req, MemoryUse 
     in_use_ += size;
     return a;
   };
+  const bool host_use = use == MemoryUse::Host;
   if (size > kBlockSize / 4) {
-    const uint32_t index = new_block(type, size, true);
+    const uint32_t index = new_block(type, size, true, host_use);
     blocks_[index]->free.clear();
     return finish(index);
   }
   for (uint32_t i = 0; i < blocks_.size(); ++i)
-    if (blocks_[i] && !blocks_[i]->dedicated && blocks_[i]->type == type && carve(*blocks_[i], size, alignment, a.offset))
+    if (blocks_[i] && !blocks_[i]->dedicated && blocks_[i]->type == type && blocks_[i]->host_use == host_use &&
+        carve(*blocks_[i], size, alignment, a.offset))
       return finish(i);
-  const uint32_t index = new_block(type, kBlockSize, false);
+  const uint32_t index = new_block(type, kBlockSize, false, host_use);
   carve(*blocks_[index], size, alignment, a.offset);
   return finish(index);
 }

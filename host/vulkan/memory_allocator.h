@@ -47,12 +47,13 @@ class MemoryAllocator {
     VkDeviceSize size = 0;
     uint32_t type = 0;
     bool dedicated = false;
+    bool host_use = false;  // staging blocks; device blocks are mapped only on unified memory
     void* mapped = nullptr;
     std::map<VkDeviceSize, VkDeviceSize> free;  // offset -> size, non-adjacent ranges
   };
 
   uint32_t choose_type(uint32_t type_bits, MemoryUse use) const;
-  uint32_t new_block(uint32_t type, VkDeviceSize size, bool dedicated);
+  uint32_t new_block(uint32_t type, VkDeviceSize size, bool dedicated, bool host_use);
   static bool carve(Block& b, VkDeviceSize size, VkDeviceSize alignment, VkDeviceSize& offset);
 
   const Device& device_;

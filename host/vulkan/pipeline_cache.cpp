@@ -26,7 +26,8 @@ bool matches_device(const std::vector<char>& data, const VkPhysicalDevicePropert
   if (data.size() < sizeof(VkPipelineCacheHeaderVersionOne)) return false;
   VkPipelineCacheHeaderVersionOne h;
   std::memcpy(&h, data.data(), sizeof h);
-  return h.headerVersion == VK_PIPELINE_CACHE_HEADER_VERSION_ONE && h.vendorID == p.vendorID &&
+  return h.headerSize == sizeof(VkPipelineCacheHeaderVersionOne) &&
+         h.headerVersion == VK_PIPELINE_CACHE_HEADER_VERSION_ONE && h.vendorID == p.vendorID &&
          h.deviceID == p.deviceID && std::memcmp(h.pipelineCacheUUID, p.pipelineCacheUUID, VK_UUID_SIZE) == 0;
 }
 
@@ -64,6 +65,7 @@ void PipelineCache::save() const {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) return;
     out.write(data.data(), static_cast<std::streamsize>(size));
+    out.close();  // a failed final flush must not rename a truncated cache into place
     if (!out) {
       std::filesystem::remove(tmp, ec);
       return;
