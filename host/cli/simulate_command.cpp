@@ -1,0 +1,92 @@
+// vkpeople simulate: a deterministic, labelled synthetic dataset (docs/simulator.md).
+#include <chrono>
+#include <cstdint>
+#include <iostream>
+#include <optional>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "engine/error.h"
+#include "engine/io/file_io.h"
+#include "engine/sim/dataset_writer.h"
+#include "engine/sim/preview.h"
+#include "engine/sim/scenarios.h"
+#include "engine/sim/simulator.h"
+#include "host/cli/commands.h"
+
+namespace vkp::cli {
+
+namespace {
+
+struct SimulateOptions {
+  std::string scenario;
+  int frames = 100;
+  uint64_t seed = 1;
+  std::string out;
+  bool list = false;
+  std::string preview;
+};
+
+// Progress on stderr about every 10%, once the run has taken a couple of seconds.
+class Progress {
+ public:
+  void operator()(int done, int total) {
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    const int tenth = done * 10 / total;
+    if (s < 2.0 || tenth <= last_tenth_) return;
+    last_tenth_ = tenth;
+    std::cerr << "simulate: " << done << "/" << total << " frames (" << tenth * 10 << "%), "
+              << static_cast<int>(done / s * 60.0) << " frames/min\n";
+  }
+
+ private:
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+  int last_tenth_ = 0;
+};
+
+void write_preview(const sim::Scenario& s, const std::string& path) {
+  require(lower_extension(path) == ".png", "--preview: " + path + ": must be a .png file");
+  const sim::RenderedFrame f = sim::render_frame(s, s.frames - 1);
+  const cv::Mat img = sim::preview_image(s, f);
+  replace_file_atomically(path, temp_path_keeping_extension(path), [&](const std::filesystem::path& tmp) {
+    require(cv::imwrite(tmp.string(), img), "--preview: " + path + ": cannot write PNG");
+  });
+}
+
+int run_simulate(const SimulateOptions& o) {
+  if (o.list) {
+    for (const auto& line : sim::scenario_descriptions()) std::cout << line << "\n";
+    return 0;
+  }
+  require(!o.scenario.empty(), "--scenario: required (see --list)");
+  require(o.frames >= 1, "--frames: must be at least 1, is " + std::to_string(o.frames));
+  const sim::Scenario s = sim::make_scenario(o.scenario, o.seed, o.frames);
+  if (!o.preview.empty()) {
+    write_preview(s, o.preview);
+    if (o.out.empty()) return 0;
+  }
+  require(!o.out.empty(), "--out: required (the dataset folder to write)");
+  Progress progress;
+  sim::WriteOptions w;
+  w.threads = 2;
+  w.progress = [&progress](int done, int total) { progress(done, total); };
+  sim::write_dataset(s, o.out, w);
+  return 0;
+}
+
+CommandRunner add_simulate_command(CLI::App& app) {
+  auto o = std::make_shared<SimulateOptions>();
+  CLI::App* cmd = app.add_subcommand("simulate", "Render a deterministic labelled dataset of people (depth, stereo, thermal)");
+  cmd->add_option("--scenario", o->scenario, "scenario name (see --list)");
+  cmd->add_option("--frames", o->frames, "number of frames (>= 1, default 100)");
+  cmd->add_option("--seed", o->seed, "random seed: the same seed gives identical files (default 1)");
+  cmd->add_option("--out", o->out, "dataset folder to write (new, empty, or an earlier simulate output)");
+  cmd->add_flag("--list", o->list, "print the scenarios and exit");
+  cmd->add_option("--preview", o->preview, "also write a picture of the last frame with its truth boxes (.png)");
+  return [o] { return run_simulate(*o); };
+}
+
+const CommandRegistration kRegistration("simulate", add_simulate_command);
+
+}  // namespace
+}  // namespace vkp::cli
