@@ -88,6 +88,20 @@ void Backend::rect_histogram(const Buffer& integral, const IntegralHistogramShap
   if (count > 0) run_rect_histogram(integral, shape, rects, count, counts);
 }
 
+void Backend::rdsf_score(const Buffer& integral, const IntegralHistogramShape& shape, const Buffer& windows,
+                         const Buffer& weak, const rdsf::ScoreParams& p, Buffer& scores) {
+  require_frame("rdsf_score");
+  check_shape(shape, "rdsf_score");
+  require(p.windows >= 0 && p.weak >= 0, "rdsf_score: negative window or weak-classifier count");
+  require(p.lut_bins >= 2 && p.lut_bins <= 1024, "rdsf_score: lut_bins must be in 2..1024");
+  check_invocations(static_cast<size_t>(p.windows) * 1024, "rdsf_score");
+  check_range(integral, shape.bytes(), 0, "rdsf_score integral");
+  check_range(windows, static_cast<size_t>(p.windows) * sizeof(rdsf::WindowCells), 0, "rdsf_score windows");
+  check_range(weak, static_cast<size_t>(p.weak) * rdsf::packed_stride(p.lut_bins) * 4, 0, "rdsf_score model");
+  check_range(scores, static_cast<size_t>(p.windows) * sizeof(rdsf::WindowScore), 0, "rdsf_score scores");
+  if (p.windows > 0) run_rdsf_score(integral, shape, windows, weak, p, scores);
+}
+
 void Backend::copy_buffer(const Buffer& src, Buffer& dst, size_t bytes) {
   require_frame("copy_buffer");
   require(bytes % 4 == 0, "copy_buffer: byte count must be a multiple of 4, got " + std::to_string(bytes));

@@ -14,6 +14,7 @@
 
 #include "engine/depth_binning.h"
 #include "engine/integral_histogram.h"
+#include "engine/rdsf/rdsf_window.h"
 
 namespace vkp {
 
@@ -73,6 +74,11 @@ class Backend {
   void rect_histogram(const Buffer& integral, const IntegralHistogramShape& shape, const Buffer& rects, int count,
                       Buffer& counts);
 
+  // Scores params.windows RDSF windows (rdsf::WindowCells) with a packed model
+  // (rdsf::pack_weak_classifiers) into rdsf::WindowScore each. kernels_cpu/rdsf_score.h
+  void rdsf_score(const Buffer& integral, const IntegralHistogramShape& shape, const Buffer& windows,
+                  const Buffer& weak, const rdsf::ScoreParams& params, Buffer& scores);
+
   // dst[0, bytes) = src[0, bytes), bytes a multiple of 4: the device's memory bandwidth
   // yardstick for benchmarks.
   void copy_buffer(const Buffer& src, Buffer& dst, size_t bytes);
@@ -86,6 +92,8 @@ class Backend {
   virtual void run_integral_histogram(const Buffer& bins, Buffer& integral, const IntegralHistogramShape& shape) = 0;
   virtual void run_rect_histogram(const Buffer& integral, const IntegralHistogramShape& shape, const Buffer& rects,
                                   int count, Buffer& counts) = 0;
+  virtual void run_rdsf_score(const Buffer& integral, const IntegralHistogramShape& shape, const Buffer& windows,
+                              const Buffer& weak, const rdsf::ScoreParams& params, Buffer& scores) = 0;
   virtual void run_copy_buffer(const Buffer& src, Buffer& dst, size_t bytes) = 0;
 
  private:

@@ -13,6 +13,7 @@
 #include "host/vulkan/instance.h"
 #include "host/vulkan/memory_allocator.h"
 #include "host/vulkan/pipeline_cache.h"
+#include "engine/rdsf/rdsf_rectangles.h"
 
 namespace vkp {
 
@@ -25,6 +26,9 @@ struct QuantizePush {
 };
 struct GridPush {
   uint32_t base, count, width, height, bins;
+};
+struct RdsfPush {
+  uint32_t base, count, width, height, bins, weak, lut_bins, occlusion;
 };
 struct CopyPush {
   uint32_t base, count, vec4s;
@@ -182,6 +186,28 @@ void VulkanBackend::run_rect_histogram(const Buffer& integral, const IntegralHis
                            {&dev(counts), vk::Access::Write}};
   recorder_->dispatch(pipeline({"rect_histogram", 3, sizeof(GridPush), {}}), b, bytes_of(push), push.count,
                       "rect_histogram");
+}
+
+void VulkanBackend::run_rdsf_score(const Buffer& integral, const IntegralHistogramShape& s, const Buffer& windows,
+                                   const Buffer& weak, const rdsf::ScoreParams& p, Buffer& scores) {
+  std::vector<uint32_t> rects;
+  for (const auto& r : rdsf::rectangles()) rects.push_back(r.cx | (r.cy << 8) | (r.s << 16));
+  const vk::DeviceBuffer& rect_buf = constants(rects.data(), rects.size() * sizeof(uint32_t));
+  // An empty model still needs a bound buffer: one word that the shader never reads.
+  const uint32_t none = 0;
+  const vk::DeviceBuffer& weak_buf = p.weak > 0 ? dev(weak) : constants(&none, sizeof none);
+  const RdsfPush push{0,
+                      static_cast<uint32_t>(p.windows) * local_size_,
+                      static_cast<uint32_t>(s.width),
+                      static_cast<uint32_t>(s.height),
+                      static_cast<uint32_t>(s.bins),
+                      static_cast<uint32_t>(p.weak),
+                      static_cast<uint32_t>(p.lut_bins),
+                      p.occlusion ? 1u : 0u};
+  const vk::Binding b[] = {{&dev(integral), vk::Access::Read}, {&dev(windows), vk::Access::Read},
+                           {&weak_buf, vk::Access::Read},      {&rect_buf, vk::Access::Read},
+                           {&dev(scores), vk::Access::Write}};
+  recorder_->dispatch(pipeline({"rdsf_score", 5, sizeof(RdsfPush), {}}), b, bytes_of(push), push.count, "rdsf_score");
 }
 
 void VulkanBackend::run_copy_buffer(const Buffer& src, Buffer& dst, size_t bytes) {

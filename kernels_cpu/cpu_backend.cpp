@@ -7,6 +7,7 @@
 #include "engine/error.h"
 #include "kernels_cpu/depth_quantize.h"
 #include "kernels_cpu/integral_histogram.h"
+#include "kernels_cpu/rdsf_score.h"
 #include "kernels_cpu/rect_histogram.h"
 
 namespace vkp {
@@ -83,6 +84,15 @@ void CpuBackend::run_rect_histogram(const Buffer& integral, const IntegralHistog
   timed("rect_histogram", [&] {
     cpu::rect_histogram(host(integral).as<uint32_t>().first(shape.words()), shape,
                         host(rects).as<PixelRect>().first(count), host(counts).as<uint32_t>());
+  });
+}
+
+void CpuBackend::run_rdsf_score(const Buffer& integral, const IntegralHistogramShape& shape, const Buffer& windows,
+                                const Buffer& weak, const rdsf::ScoreParams& p, Buffer& scores) {
+  timed("rdsf_score", [&] {
+    cpu::rdsf_score(host(integral).as<uint32_t>().first(shape.words()), shape,
+                    host(windows).as<rdsf::WindowCells>().first(p.windows), host(weak).as<uint32_t>(), p,
+                    host(scores).as<rdsf::WindowScore>().first(p.windows));
   });
 }
 

@@ -20,6 +20,8 @@ class CpuBackend final : public Backend {
   void run_integral_histogram(const Buffer& bins, Buffer& integral, const IntegralHistogramShape& shape) override;
   void run_rect_histogram(const Buffer& integral, const IntegralHistogramShape& shape, const Buffer& rects, int count,
                           Buffer& counts) override;
+  void run_rdsf_score(const Buffer& integral, const IntegralHistogramShape& shape, const Buffer& windows,
+                      const Buffer& weak, const rdsf::ScoreParams& params, Buffer& scores) override;
   void run_copy_buffer(const Buffer& src, Buffer& dst, size_t bytes) override;
 
  private:

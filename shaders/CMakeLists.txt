@@ -6,4 +6,5 @@ vkp_embed_shaders(vkp_shaders
   integral_histogram_rows.comp
   integral_histogram_cols.comp
   rect_histogram.comp
+  rdsf_score.comp
 )

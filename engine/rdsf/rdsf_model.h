@@ -1,0 +1,49 @@
+// An RDSF classifier: Real AdaBoost weak classifiers over rectangle-pair features with a soft
+// cascade, as trained by `vkpeople train rdsf` and scored by the rdsf_score kernel.
+//
+// Weak classifier t: feature S_t = Bhattacharyya coefficient of the normalised depth histograms
+// of its two rectangles (seed 001 eq. 1), mapped through a look-up table of `lut_bins` bins over
+// [0, 1] (seed 001 eq. 6: h = ½ ln((W+ + ε)/(W− + ε)) per bin). Scoring reads the table with
+// linear interpolation between bin centres, so that a tiny difference in S (CPU vs GPU square
+// roots) gives a tiny difference in score instead of a jump to the next bin.
+// Soft cascade: after weak classifier t, a window whose running sum is below reject_below[t] stops
+// with that sum (most non-people stop after a few weak classifiers).
+#pragma once
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "engine/depth_binning.h"
+
+namespace vkp::rdsf {
+
+struct WeakClassifier {
+  uint16_t rect_a = 0, rect_b = 1;  // indices into rectangles()
+  std::vector<float> lut;           // lut_bins values
+  float reject_below = -std::numeric_limits<float>::infinity();
+};
+
+struct Model {
+  DepthBinning binning;              // the histograms the model was trained on
+  int lut_bins = 32;
+  float window_width_m = 0.6f;       // seed 001: 60 x 180 cm windows
+  float window_height_m = 1.8f;
+  float window_top_fraction = 0.6f;  // seed 001 §4.1: the top 60% of the body is classified
+  float occlusion_margin_m = 0.3f;   // seed 001 eq. 9: occluding if d < z_w - 0.3 m
+  float threshold = 0.0f;            // a window is a person when its score exceeds this
+  std::vector<WeakClassifier> weak;
+
+  void validate(const std::string& name) const;  // throws Error naming `name`
+};
+
+// JSON, documented in docs/methods/rdsf.md. Both throw Error naming the file.
+Model read_model(const std::string& path);
+void write_model(const std::string& path, const Model& model);
+
+// The flat layout the kernels read: per weak classifier [rect_a, rect_b, reject_below bits,
+// lut[0..lut_bins)] as 32-bit words.
+std::vector<uint32_t> pack_weak_classifiers(const Model& model);
+inline int packed_stride(int lut_bins) { return 3 + lut_bins; }
+
+}  // namespace vkp::rdsf

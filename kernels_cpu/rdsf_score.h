@@ -1,0 +1,25 @@
+// RDSF scoring of windows (seed 001 eqs. 1, 2, 5, 6, 9-11): for each window, each weak
+// classifier's rectangle pair -> depth histograms from the integral histogram -> Bhattacharyya
+// coefficient S -> interpolated look-up table -> optionally weighted by (1 - occlusion rate) ->
+// running sum, stopped by the soft cascade.
+#pragma once
+#include <cstdint>
+#include <span>
+
+#include "engine/integral_histogram.h"
+#include "engine/rdsf/rdsf_window.h"
+
+namespace vkp::cpu {
+
+// Bhattacharyya coefficient of two count histograms, each normalised to sum 1 (eqs. 1-2),
+// in the exact operation order the shader uses: Σ sqrt(a_b·b_b) / sqrt(A·B); 0 if either is empty.
+float bhattacharyya(std::span<const uint32_t> a, std::span<const uint32_t> b);
+
+// The weak classifier's value at feature S: linear interpolation between bin centres.
+float lut_value(std::span<const float> lut, float s);
+
+void rdsf_score(std::span<const uint32_t> integral, const IntegralHistogramShape& shape,
+                std::span<const rdsf::WindowCells> windows, std::span<const uint32_t> packed_weak,
+                const rdsf::ScoreParams& params, std::span<rdsf::WindowScore> scores);
+
+}  // namespace vkp::cpu

@@ -1,0 +1,116 @@
+#version 450
+// RDSF scoring, one work group per window (kernels_cpu/rdsf_score.cpp is the reference).
+// The work group evaluates its window's weak classifiers a block of gl_WorkGroupSize.x at a
+// time, one per invocation; invocation 0 then adds the block's values in order and applies the
+// soft cascade, so the result is the sequential early-exit sum whatever the block size (values
+// past the rejection point are computed and dropped).
+#extension GL_GOOGLE_include_directive : require
+#include "common.glsl"
+layout(local_size_x_id = 0) in;
+layout(push_constant) uniform Push {
+  VKP_PUSH_HEADER         // count = windows x work-group size
+  uint width;
+  uint height;
+  uint bins;
+  uint weak;
+  uint lut_bins;
+  uint occlusion;
+} pc;
+layout(std430, set = 0, binding = 0) readonly buffer Integral { uint cells[]; };
+layout(std430, set = 0, binding = 1) readonly buffer Windows { int win[]; };   // 28 words each
+layout(std430, set = 0, binding = 2) readonly buffer Weak { uint weak[]; };    // 3 + lut_bins words each
+layout(std430, set = 0, binding = 3) readonly buffer Rects { uint rects[]; };  // cx | cy << 8 | s << 16
+layout(std430, set = 0, binding = 4) writeonly buffer Scores { uint scores[]; };  // 4 words each
+
+const uint WINDOW_WORDS = 28u;
+const uint COL = 0u, ROW = 9u, OCCLUDING = 26u;
+
+shared float partial[gl_WorkGroupSize.x];
+shared bool done;
+
+uint cell(int x, int y, uint b) { return (uint(y) * (pc.width + 1u) + uint(x)) * pc.bins + b; }
+
+// Clipped pixel rectangle of a cell rectangle in the window, as kernels_cpu/rect_histogram.cpp clips.
+ivec4 pixel_rect(uint w, uint r) {
+  uint cx = r & 0xffu, cy = (r >> 8) & 0xffu, s = (r >> 16) & 0xffu;
+  int x0 = clamp(win[w + COL + cx], 0, int(pc.width));
+  int y0 = clamp(win[w + ROW + cy], 0, int(pc.height));
+  int x1 = clamp(win[w + COL + cx + s], x0, int(pc.width));
+  int y1 = clamp(win[w + ROW + cy + s], y0, int(pc.height));
+  return ivec4(x0, y0, x1, y1);
+}
+
+uint rect_count(ivec4 q, uint b) {
+  return cells[cell(q.z, q.w, b)] - cells[cell(q.z, q.y, b)] - cells[cell(q.x, q.w, b)] + cells[cell(q.x, q.y, b)];
+}
+
+float lut_value(uint base, float s) {
+  int k = int(pc.lut_bins);
+  precise float x = s * float(k) - 0.5;
+  if (!(x > 0.0)) return uintBitsToFloat(weak[base]);
+  int i = int(x);
+  if (i >= k - 1) return uintBitsToFloat(weak[base + uint(k - 1)]);
+  precise float f = x - float(i);
+  precise float v = uintBitsToFloat(weak[base + uint(i)]) * (1.0 - f) + uintBitsToFloat(weak[base + uint(i + 1)]) * f;
+  return v;
+}
+
+float weak_value(uint w, uint t) {
+  uint base = t * (3u + pc.lut_bins);
+  ivec4 a = pixel_rect(w, rects[min(weak[base], 491u)]);
+  ivec4 b = pixel_rect(w, rects[min(weak[base + 1u], 491u)]);
+  uint na = 0u, nb = 0u, occluded = 0u;
+  uint occluding = uint(win[w + OCCLUDING]);
+  precise float sum = 0.0;
+  for (uint i = 0u; i < pc.bins; ++i) {
+    uint ca = rect_count(a, i), cb = rect_count(b, i);
+    na += ca;
+    nb += cb;
+    if (i < occluding) occluded += ca + cb;
+    sum += sqrt(float(ca) * float(cb));
+  }
+  float s = (na == 0u || nb == 0u) ? 0.0 : sum / sqrt(float(na) * float(nb));
+  float h = lut_value(base + 3u, s);
+  if (pc.occlusion != 0u) {
+    uint area = uint((a.z - a.x) * (a.w - a.y) + (b.z - b.x) * (b.w - b.y));
+    float rate = area > 0u ? float(occluded) / float(area) : 0.0;
+    h *= 1.0 - rate;  // seed 001 eq. 11
+  }
+  return h;
+}
+
+void main() {
+  uint window = VKP_INVOCATION / gl_WorkGroupSize.x;  // uniform across the work group
+  if (window * gl_WorkGroupSize.x >= pc.count) return;
+  uint lane = gl_LocalInvocationID.x;
+  uint w = window * WINDOW_WORDS;
+  float running = 0.0;
+  uint evaluated = 0u, rejected = 0u;
+  if (lane == 0u) done = false;
+  barrier();
+  for (uint first = 0u; first < pc.weak; first += gl_WorkGroupSize.x) {
+    uint t = first + lane;
+    partial[lane] = t < pc.weak ? weak_value(w, t) : 0.0;
+    barrier();
+    if (lane == 0u) {
+      uint n = min(gl_WorkGroupSize.x, pc.weak - first);
+      for (uint i = 0u; i < n; ++i) {
+        running += partial[i];
+        evaluated = first + i + 1u;
+        if (running < uintBitsToFloat(weak[(first + i) * (3u + pc.lut_bins) + 2u])) {
+          rejected = 1u;
+          break;
+        }
+      }
+      done = rejected != 0u;
+    }
+    barrier();
+    if (done) break;
+  }
+  if (lane == 0u) {
+    scores[window * 4u] = floatBitsToUint(running);
+    scores[window * 4u + 1u] = evaluated;
+    scores[window * 4u + 2u] = rejected;
+    scores[window * 4u + 3u] = 0u;
+  }
+}

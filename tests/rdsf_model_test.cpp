@@ -1,0 +1,61 @@
+// RDSF model files: round trip, packing, and refusal of bad models with a one-line error.
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <cmath>
+#include <fstream>
+
+#include "engine/error.h"
+#include "engine/rdsf/rdsf_model.h"
+#include "test_support.h"
+
+namespace vkp {
+namespace {
+
+rdsf::Model small_model() {
+  rdsf::Model m;
+  m.lut_bins = 4;
+  m.threshold = 0.25f;
+  m.weak = {{3, 17, {0.1f, -0.2f, 0.3f, -0.4f}, -1.5f}, {491, 0, {1, 2, 3, 4}, -std::numeric_limits<float>::infinity()}};
+  return m;
+}
+
+TEST(RdsfModel, RoundTripsAndPacks) {
+  const auto path = (test::temp_dir("rdsf_model") / "m.json").string();
+  write_model(path, small_model());
+  const rdsf::Model m = rdsf::read_model(path);
+  ASSERT_EQ(m.weak.size(), 2u);
+  EXPECT_EQ(m.weak[1].rect_a, 491);
+  EXPECT_EQ(m.weak[0].lut, (std::vector<float>{0.1f, -0.2f, 0.3f, -0.4f}));
+  EXPECT_FLOAT_EQ(m.weak[0].reject_below, -1.5f);
+  EXPECT_TRUE(std::isinf(m.weak[1].reject_below));
+  EXPECT_FLOAT_EQ(m.threshold, 0.25f);
+  const auto packed = rdsf::pack_weak_classifiers(m);
+  ASSERT_EQ(packed.size(), 2u * rdsf::packed_stride(4));
+  EXPECT_EQ(packed[0], 3u);
+  EXPECT_EQ(packed[1], 17u);
+  EXPECT_FLOAT_EQ(std::bit_cast<float>(packed[2]), -1.5f);
+  EXPECT_FLOAT_EQ(std::bit_cast<float>(packed[3 + 2]), 0.3f);
+}
+
+TEST(RdsfModel, RefusesBadModels) {
+  const auto dir = test::temp_dir("rdsf_model_bad");
+  auto write = [&](const std::string& name, const std::string& text) {
+    std::ofstream(dir / name) << text;
+    return dir / name;
+  };
+  const auto not_json = write("garbage.json", "{ not json");
+  test::expect_file_error([&] { rdsf::read_model(not_json.string()); }, not_json, "not valid JSON");
+  const auto other = write("other.json", R"({"format": "something-else"})");
+  test::expect_file_error([&] { rdsf::read_model(other.string()); }, other, "not a vkpeople-rdsf model");
+  rdsf::Model bad = small_model();
+  bad.weak[0].rect_b = 3;  // same rectangle twice
+  EXPECT_THROW(rdsf::write_model((dir / "same.json").string(), bad), Error);
+  bad = small_model();
+  bad.weak[1].lut.pop_back();
+  EXPECT_THROW(rdsf::write_model((dir / "short.json").string(), bad), Error);
+  EXPECT_FALSE(std::filesystem::exists(dir / "short.json")) << "nothing half-written";
+}
+
+}  // namespace
+}  // namespace vkp

@@ -1,0 +1,169 @@
+// rdsf_score: the rectangle set, the Bhattacharyya feature and the look-up table by hand, then the
+// CPU kernel against the shader on random models and windows (scores within 1e-4, cascade
+// decisions identical), on a generated frame and the real five_people frame.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include "engine/depth_histograms.h"
+#include "engine/io/frame_loader.h"
+#include "engine/rdsf/rdsf_model.h"
+#include "engine/rdsf/rdsf_rectangles.h"
+#include "engine/rdsf/rdsf_window.h"
+#include "engine/synthetic_depth.h"
+#include "equivalence_support.h"
+#include "kernels_cpu/rdsf_score.h"
+#include "test_support.h"
+
+namespace vkp {
+namespace {
+
+TEST(RdsfRectangles, CountsAndPairsMatchSeed001) {
+  EXPECT_EQ(rdsf::rectangles().size(), 492u);  // seed 001: Σ(9-s)(17-s) = 492
+  EXPECT_EQ(rdsf::kPairs, 120786);             // C(492, 2)
+  for (int p : {0, 1, 490, 491, 5000, 120785}) {
+    const auto [a, b] = rdsf::pair_of(p);
+    EXPECT_LT(a, b);
+    EXPECT_EQ(rdsf::pair_index(a, b), p);
+  }
+  for (const auto& r : rdsf::rectangles()) {
+    EXPECT_LE(r.cx + r.s, rdsf::kCellsX);
+    EXPECT_LE(r.cy + r.s, rdsf::kCellsY);
+  }
+}
+
+TEST(RdsfFeature, BhattacharyyaAndLookUpByHand) {
+  const std::vector<uint32_t> a = {4, 0, 0}, b = {1, 0, 0}, c = {0, 9, 0}, d = {1, 1, 2};
+  EXPECT_FLOAT_EQ(cpu::bhattacharyya(a, b), 1.0f);  // same shape, different mass
+  EXPECT_FLOAT_EQ(cpu::bhattacharyya(a, c), 0.0f);  // disjoint
+  // p = (1, 0, 0), q = (1/4, 1/4, 1/2): S = sqrt(1/4) = 0.5
+  EXPECT_FLOAT_EQ(cpu::bhattacharyya(a, d), 0.5f);
+  EXPECT_FLOAT_EQ(cpu::bhattacharyya(std::vector<uint32_t>{0, 0, 0}, d), 0.0f);  // an empty histogram
+  const std::vector<float> lut = {0.0f, 1.0f, 2.0f, 3.0f};  // bin centres at 1/8, 3/8, 5/8, 7/8
+  EXPECT_FLOAT_EQ(cpu::lut_value(lut, 0.0f), 0.0f);
+  EXPECT_FLOAT_EQ(cpu::lut_value(lut, 0.25f), 0.5f);
+  EXPECT_FLOAT_EQ(cpu::lut_value(lut, 0.5f), 1.5f);
+  EXPECT_FLOAT_EQ(cpu::lut_value(lut, 1.0f), 3.0f);
+}
+
+rdsf::Model random_model(int weak, uint64_t seed, bool cascade) {
+  std::mt19937_64 rng(seed);
+  std::uniform_int_distribution<int> rect(0, rdsf::kRectangles - 1);
+  std::uniform_real_distribution<float> value(-1.0f, 1.0f);
+  rdsf::Model m;
+  for (int t = 0; t < weak; ++t) {
+    rdsf::WeakClassifier w;
+    w.rect_a = static_cast<uint16_t>(rect(rng));
+    do w.rect_b = static_cast<uint16_t>(rect(rng));
+    while (w.rect_b == w.rect_a);
+    w.lut.resize(m.lut_bins);
+    for (float& v : w.lut) v = value(rng);
+    if (cascade && t % 7 == 6) w.reject_below = -0.2f * static_cast<float>(t) / 7.0f - 0.5f;
+    m.weak.push_back(std::move(w));
+  }
+  return m;
+}
+
+std::vector<rdsf::WindowCells> random_windows(int n, int width, int height, const rdsf::Model& m, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-40, width), v(-40, height), w(4, width * 0.6), z(0.8, 7.0);
+  std::vector<rdsf::WindowCells> out;
+  for (int i = 0; i < n; ++i) {
+    const double ww = w(rng);
+    out.push_back(rdsf::window_cells({u(rng), v(rng), ww, ww * 3.0}, static_cast<float>(z(rng)), m));
+  }
+  return out;
+}
+
+std::vector<rdsf::WindowScore> score(Backend& be, const DepthFrame& f, const std::vector<rdsf::WindowCells>& windows,
+                                     const rdsf::Model& m, bool occlusion) {
+  DepthHistograms hist(be, f.width, f.height, m.binning);
+  const auto packed = rdsf::pack_weak_classifiers(m);
+  auto win_buf = be.create_buffer(windows.size() * sizeof(rdsf::WindowCells));
+  auto weak_buf = be.create_buffer(std::max<size_t>(packed.size() * 4, 4));
+  test::GuardedBuffer out(be, windows.size() * sizeof(rdsf::WindowScore));
+  be.upload(*win_buf, windows.data(), windows.size() * sizeof(rdsf::WindowCells));
+  if (!packed.empty()) be.upload(*weak_buf, packed.data(), packed.size() * 4);
+  be.begin_frame();
+  hist.record(f);
+  be.rdsf_score(hist.integral(), hist.shape(), *win_buf, *weak_buf,
+                {static_cast<int>(windows.size()), static_cast<int>(m.weak.size()), m.lut_bins, occlusion},
+                out.buffer());
+  be.submit();
+  EXPECT_TRUE(out.guard_intact()) << be.device().name;
+  return out.download<rdsf::WindowScore>();
+}
+
+void expect_equivalent(const std::vector<rdsf::WindowScore>& cpu, const std::vector<rdsf::WindowScore>& gpu) {
+  ASSERT_EQ(cpu.size(), gpu.size());
+  for (size_t i = 0; i < cpu.size(); ++i) {
+    EXPECT_NEAR(cpu[i].score, gpu[i].score, 1e-4) << "window " << i;
+    EXPECT_EQ(cpu[i].evaluated, gpu[i].evaluated) << "window " << i;
+    EXPECT_EQ(cpu[i].rejected, gpu[i].rejected) << "window " << i;
+  }
+}
+
+class RdsfScoreEquivalence : public testing::TestWithParam<bool> {};  // occlusion on/off
+
+TEST_P(RdsfScoreEquivalence, RandomModelsAndWindowsOnAGeneratedFrame) {
+  VKP_REQUIRE_VULKAN(vulkan);
+  const DepthFrame f = synthetic_depth_frame(320, 240, 3);
+  for (const bool cascade : {false, true}) {
+    SCOPED_TRACE(cascade ? "soft cascade" : "no cascade");
+    // 150 weak classifiers: more than one block of any work-group size up to 128.
+    const rdsf::Model m = random_model(150, 5, cascade);
+    const auto windows = random_windows(300, f.width, f.height, m, 9);
+    const auto cpu = score(test::cpu_backend(), f, windows, m, GetParam());
+    expect_equivalent(cpu, score(*vulkan, f, windows, m, GetParam()));
+    if (cascade) {
+      int rejected = 0;
+      for (const auto& s : cpu) rejected += s.rejected;
+      EXPECT_GT(rejected, 0) << "the test model must make the cascade reject some windows";
+      EXPECT_LT(rejected, 300);
+    }
+  }
+}
+
+TEST_P(RdsfScoreEquivalence, FivePeopleFrame) {
+  VKP_REQUIRE_DATA(pcd, "five_people/five_people.pcd");
+  VKP_REQUIRE_VULKAN(vulkan);
+  const DepthFrame f = load_depth_frame(pcd.string(), std::nullopt);
+  const rdsf::Model m = random_model(64, 7, true);
+  const auto windows = random_windows(200, f.width, f.height, m, 11);
+  expect_equivalent(score(test::cpu_backend(), f, windows, m, GetParam()), score(*vulkan, f, windows, m, GetParam()));
+}
+
+INSTANTIATE_TEST_SUITE_P(Occlusion, RdsfScoreEquivalence, testing::Bool(),
+                         [](const testing::TestParamInfo<bool>& p) { return p.param ? "Weighted" : "Plain"; });
+
+// A flat wall 4 m away with a box 1 m in front of the window's lower half: occlusion rate by hand.
+TEST(RdsfScore, OcclusionRateWeightsTheWeakClassifier) {
+  DepthFrame f;
+  f.width = 80;
+  f.height = 160;
+  f.depth_m.assign(80 * 160, 4.0f);
+  for (int y = 80; y < 160; ++y)
+    for (int x = 0; x < 80; ++x) f.depth_m[y * 80 + x] = 3.0f;  // occluder: 1 m in front
+  rdsf::Model m;
+  m.window_top_fraction = 1.0f;
+  rdsf::WeakClassifier w;
+  w.rect_a = static_cast<uint16_t>(rdsf::rectangles().size() - 1);  // the 8x8-cell square at the bottom
+  w.rect_b = 0;                                                       // top-left cell
+  w.lut.assign(m.lut_bins, 1.0f);
+  m.weak = {w};
+  const auto cell = rdsf::rectangles()[w.rect_a];
+  ASSERT_EQ(cell.s, 8);
+  ASSERT_EQ(cell.cy, 8);  // rows 8..15 of 16: exactly the occluded half
+  const std::vector<rdsf::WindowCells> windows = {rdsf::window_cells({0, 0, 80, 160}, 4.0f, m)};
+  EXPECT_EQ(windows[0].occluding_bins, 12u);  // bins wholly below 3.7 m: [0, 3.6)
+  const auto plain = score(test::cpu_backend(), f, windows, m, false);
+  const auto weighted = score(test::cpu_backend(), f, windows, m, true);
+  EXPECT_FLOAT_EQ(plain[0].score, 1.0f);
+  // Rect a: 80x80 px all occluded; rect b: 10x10 px none: OR = 6400 / 6500.
+  EXPECT_NEAR(weighted[0].score, 1.0f - 6400.0f / 6500.0f, 1e-6);
+}
+
+}  // namespace
+}  // namespace vkp
