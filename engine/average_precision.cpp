@@ -10,6 +10,7 @@ namespace vkp {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
 struct ScoredPred {
   double score;
@@ -35,7 +36,14 @@ class Sweep {
 
   void keep(const ScoredPred& p) {
     kept_[p.frame].push_back(p.pred);
-    touched_.insert(p.frame);
+    // A prediction that can match no one is false whatever else is kept: no re-matching needed
+    // (it keeps frames full of stray detections cheap).
+    if ((frames_.frames[p.frame].cost.col(p.pred).array() == kInf).all()) {
+      ++fp_[p.frame];
+      ++total_fp_;
+    } else {
+      touched_.insert(p.frame);
+    }
   }
 
   PrPoint rematch(double threshold) {

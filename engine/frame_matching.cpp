@@ -54,8 +54,15 @@ Eigen::MatrixXd cost_matrix(const MatchRule& rule, const GroundPlane& floor, con
   return cost;
 }
 
-std::vector<std::pair<int, int>> match_subset(const Eigen::MatrixXd& cost, const std::vector<int>& rows,
-                                              const std::vector<int>& cols) {
+std::vector<std::pair<int, int>> match_subset(const Eigen::MatrixXd& cost, const std::vector<int>& all_rows,
+                                              const std::vector<int>& all_cols) {
+  // A row or column that can match nothing in the other set only enlarges the assignment.
+  const auto can_match = [&](int r, int c) { return cost(r, c) != kInf; };
+  std::vector<int> rows, cols;
+  for (int r : all_rows)
+    if (std::any_of(all_cols.begin(), all_cols.end(), [&](int c) { return can_match(r, c); })) rows.push_back(r);
+  for (int c : all_cols)
+    if (std::any_of(rows.begin(), rows.end(), [&](int r) { return can_match(r, c); })) cols.push_back(c);
   Eigen::MatrixXd sub(rows.size(), cols.size());
   for (size_t r = 0; r < rows.size(); ++r)
     for (size_t c = 0; c < cols.size(); ++c) sub(r, c) = cost(rows[r], cols[c]);
