@@ -16,7 +16,7 @@ namespace vkp::sim {
 
 struct TofParams {
   double sigma_ref_m = 0.002;   // σ_r at A_ref: 4 mm at 2 m on a white wall, as the SR4000's data sheet
-  double amplitude_min = 0.015; // below: no reading (e.g. ρ = 0.5 beyond 5.8 m)
+  double amplitude_min = 0.005; // below: no reading (dark, far or grazing surfaces)
   double max_range_m = 5.0;     // non-ambiguity range at 30 MHz
   double min_range_m = 0.3;
   double edge_jump_m = 0.15;    // neighbours differing by more than this make a mixed pixel

@@ -1,0 +1,232 @@
+// Each sensor model measured against its documented specification (docs/simulator.md).
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "engine/sim/kinect_model.h"
+#include "engine/sim/random.h"
+#include "engine/sim/renderer.h"
+#include "engine/sim/scenarios.h"
+#include "engine/sim/simulator.h"
+#include "engine/sim/stereo_model.h"
+#include "engine/sim/thermal_model.h"
+#include "engine/sim/tof_model.h"
+
+namespace vkp::sim {
+namespace {
+
+// A level camera at the origin (1 m up) facing a flat wall at distance z.
+struct Wall {
+  Scene scene;
+  View view;
+  Wall(double z, const Intrinsics& k, float ir_reflectivity = 0.8f) : view{k, head_pose({0, 0, 1}, 0, 0)} {
+    Material m;
+    m.ir_reflectivity = ir_reflectivity;
+    scene.add(make_plane({-1, 0, 0}, z), scene.add_material(m));
+  }
+};
+
+const Intrinsics kKinect{525, 525, 319.5, 239.5, 640, 480};
+const Intrinsics kTof{220, 220, 87.5, 71.5, 176, 144};
+
+struct Stats {
+  double std = 0;
+  int readings = 0, pixels = 0;
+};
+
+// Spread of (reading - truth) over the central square of half-size r.
+Stats error_stats(const std::vector<float>& reading, const GBuffer& g, int r) {
+  std::vector<double> e;
+  Stats s;
+  for (int v = g.height / 2 - r; v < g.height / 2 + r; ++v)
+    for (int u = g.width / 2 - r; u < g.width / 2 + r; ++u) {
+      ++s.pixels;
+      const size_t i = g.index(u, v);
+      if (reading[i] > 0) e.push_back(reading[i] - g.depth[i]);
+    }
+  s.readings = static_cast<int>(e.size());
+  double mean = 0, sq = 0;
+  for (double x : e) mean += x;
+  mean /= e.size();
+  for (double x : e) sq += (x - mean) * (x - mean);
+  s.std = std::sqrt(sq / e.size());
+  return s;
+}
+
+TEST(SimKinect, DepthNoiseOnAFlatWallGrowsWithZSquared) {
+  const KinectParams p;
+  std::vector<double> measured;
+  for (double z : {2.0, 4.0}) {
+    Wall w(z, kKinect);
+    const GBuffer g = render(w.scene, w.view);
+    std::mt19937_64 rng = make_rng(1, static_cast<uint64_t>(z), Stream::kDepthNoise);
+    const Stats s = error_stats(kinect_depth(g, kKinect.fx, p, rng), g, 100);
+    EXPECT_EQ(s.readings, s.pixels) << "a frontal wall in range reads everywhere";
+    EXPECT_NEAR(s.std, kinect_depth_sigma(z, kKinect.fx, p), 0.3 * kinect_depth_sigma(z, kKinect.fx, p)) << "z = " << z;
+    measured.push_back(s.std);
+  }
+  EXPECT_NEAR(measured[1] / measured[0], 4.0, 4.0 * 0.3);  // (4/2)^2
+}
+
+TEST(SimKinect, DepthComesInDisparitySteps) {
+  const KinectParams p;
+  Wall w(3.0, kKinect);
+  const GBuffer g = render(w.scene, w.view);
+  std::mt19937_64 rng = make_rng(2, 0, Stream::kDepthNoise);
+  const auto z = kinect_depth(g, kKinect.fx, p, rng);
+  const double fb = kKinect.fx * p.baseline_m;
+  for (size_t i = 0; i < z.size(); i += 997) {
+    const double d = fb / z[i] / p.disparity_step_px;
+    EXPECT_NEAR(d, std::round(d), 1e-3);
+  }
+}
+
+TEST(SimKinect, ProjectorShadowLeavesAHoleLeftOfAForegroundBox) {
+  Wall w(3.0, kKinect);
+  w.scene.add(make_box({1.5, 0, 1}, {0.05, 0.2, 0.2}, 0), w.scene.add_material({}));
+  const GBuffer g = render(w.scene, w.view);
+  KinectParams p;
+  p.edge_dropout = 0;
+  std::mt19937_64 rng = make_rng(3, 0, Stream::kDepthNoise);
+  const auto z = kinect_depth(g, kKinect.fx, p, rng);
+  // The box spans columns 320 -/+ 70 at 1.5 m; the shadow on the wall is f·b·(1/1.5 - 1/3) = 13 px wide.
+  const int v = 240, left_edge = 320 - 70;
+  int holes_left = 0, holes_right = 0;
+  for (int u = left_edge - 20; u < left_edge - 2; ++u) holes_left += z[g.index(u, v)] == 0;
+  for (int u = 320 + 72; u < 320 + 90; ++u) holes_right += z[g.index(u, v)] == 0;
+  EXPECT_GE(holes_left, 10);
+  EXPECT_LE(holes_left, 16);
+  EXPECT_EQ(holes_right, 0);
+}
+
+TEST(SimTof, RangeNoiseFollowsTheReturnedAmplitude) {
+  const TofParams p;
+  for (double z : {1.5, 3.0}) {
+    Wall w(z, kTof, 0.8f);
+    const GBuffer g = render(w.scene, w.view);
+    std::mt19937_64 rng = make_rng(4, static_cast<uint64_t>(z * 10), Stream::kDepthNoise);
+    const TofFrame t = tof_measure(w.scene, g, w.view, p, rng);
+    const Stats s = error_stats(t.depth_m, g, 10);  // near the axis: r ≈ z, cos θ ≈ 1
+    const double expected = tof_range_sigma(0.8 / (z * z), p);
+    EXPECT_EQ(s.readings, s.pixels);
+    EXPECT_NEAR(s.std, expected, 0.3 * expected) << "z = " << z;
+  }
+}
+
+TEST(SimTof, NoReadingAtLowReturnOrBeyondTheAmbiguityRange) {
+  const TofParams p;
+  for (auto [z, rho] : {std::pair{4.5, 0.05f}, std::pair{6.0, 0.9f}}) {
+    Wall w(z, kTof, rho);
+    const GBuffer g = render(w.scene, w.view);
+    std::mt19937_64 rng = make_rng(5, 0, Stream::kDepthNoise);
+    const TofFrame t = tof_measure(w.scene, g, w.view, p, rng);
+    EXPECT_EQ(std::count_if(t.depth_m.begin(), t.depth_m.end(), [](float d) { return d > 0; }), 0) << "z = " << z;
+  }
+}
+
+TEST(SimStereo, TrueDisparityAgreesWithDepth) {
+  const Scenario s = make_scenario("robot-thermal", 3, 4);
+  const RenderedFrame f = render_frame(s, 2);
+  const double fb = s.setup.depth.intrinsics().fx * s.stereo.baseline_m;
+  int checked = 0;
+  for (int v = 0; v < f.disparity.rows; ++v)
+    for (int u = 0; u < f.disparity.cols; ++u) {
+      const double z = f.depth.at(u, v), d = f.disparity.at<uint16_t>(v, u) / 16.0;
+      ASSERT_EQ(z > 0, d > 0);
+      if (z <= 0) continue;
+      // Both images round: 1/32 px for the disparity, 0.5 mm for the depth.
+      EXPECT_NEAR(d, fb / z, 1.0 / 32 + fb * 0.0005 / (z * z) + 1e-6);
+      ++checked;
+    }
+  EXPECT_EQ(checked, f.disparity.rows * f.disparity.cols);  // a closed room: every pixel sees a surface
+}
+
+// Textured surfaces: a 9x9 window of the left image matches the right one best at the true
+// disparity, as a block matcher needs.
+TEST(SimStereo, RightImageMatchesLeftAtTheTrueDisparity) {
+  const Scenario s = make_scenario("overhead", 4, 2);
+  const RenderedFrame f = render_frame(s, 1);
+  std::mt19937_64 g(9);
+  int tried = 0, best_at_truth = 0;
+  while (tried < 300) {
+    const int u = 80 + static_cast<int>(g() % 480), v = 10 + static_cast<int>(g() % 460);
+    const int d = static_cast<int>(std::lround(f.disparity.at<uint16_t>(v, u) / 16.0));
+    if (d <= 0 || u - d - 10 < 4) continue;
+    ++tried;
+    auto sad = [&](int dd) {
+      int sum = 0;
+      for (int y = -4; y <= 4; ++y)
+        for (int x = -4; x <= 4; ++x)
+          sum += std::abs(f.left.at<uint8_t>(v + y, u + x) - f.right.at<uint8_t>(v + y, u + x - dd));
+      return sum;
+    };
+    const int truth = std::min({sad(d - 1), sad(d), sad(d + 1)});
+    int wrong = 1 << 30;
+    for (int dd = d - 8; dd <= d + 8; ++dd)
+      if (std::abs(dd - d) >= 3 && u - dd - 4 >= 0 && dd >= 0) wrong = std::min(wrong, sad(dd));
+    best_at_truth += truth < wrong;
+  }
+  EXPECT_GT(best_at_truth, 0.85 * tried);
+}
+
+TEST(SimThermal, PeopleAreWarmerThanTheRoomAndWarmDistractorsAreWarm) {
+  const Scenario s = make_scenario("robot-thermal", 5, 6);
+  const Scene scene = scene_at(s, 3);
+  ASSERT_FALSE(scene.people.empty());
+  const GBuffer g = render(scene, thermal_view(s));
+  std::mt19937_64 pattern = make_rng(s.seed, kWholeRun, Stream::kThermalPattern);
+  std::mt19937_64 noise = make_rng(s.seed, 3, Stream::kThermalNoise);
+  const cv::Mat t = thermal_image(scene, g, s.thermal, pattern, noise);
+  std::map<std::string, std::pair<double, int>> by_name;  // material name -> (sum K, pixels)
+  double person_sum = 0;
+  int person_pixels = 0;
+  for (int v = 1; v < g.height - 1; ++v)
+    for (int u = 1; u < g.width - 1; ++u) {
+      const int p = g.prim[g.index(u, v)];
+      const double kelvin = t.at<uint16_t>(v, u) / 100.0;
+      if (scene.prims[p].owner >= 0) person_sum += kelvin, ++person_pixels;
+      auto& e = by_name[scene.materials[scene.prims[p].material].name];
+      e.first += kelvin, ++e.second;
+    }
+  auto mean = [&](const std::string& n) { return by_name.at(n).first / by_name.at(n).second; };
+  ASSERT_GT(person_pixels, 100);
+  for (const auto& [n, e] : by_name) std::cerr << n << " " << e.second << " " << e.first / e.second << "\n";
+  for (const char* n : {"wall", "floor", "radiator", "lamp_shade", "monitor"}) ASSERT_TRUE(by_name.count(n)) << n << " not in the thermal view";
+  const double air = s.scene.ambient_k;
+  EXPECT_GT(person_sum / person_pixels, air + 4.0);
+  EXPECT_NEAR(mean("wall"), air, 1.0);
+  EXPECT_NEAR(mean("floor"), air, 2.0);
+  EXPECT_GT(mean("radiator"), air + 20.0);
+  EXPECT_GT(mean("lamp_shade"), air + 10.0);
+  EXPECT_GT(mean("monitor"), air + 8.0);
+  // The human-shaped distractors are at room temperature: only heat tells them from people.
+  for (const char* n : {"box", "coat", "column"})
+    if (by_name.count(n)) {
+      EXPECT_NEAR(mean(n), air, 1.5) << n;
+    }
+}
+
+TEST(SimThermal, NoiseIsTheNetdAndTheImageIsKelvinTimes100) {
+  Wall w(3.0, {340, 340, 159.5, 119.5, 320, 240});
+  w.scene.ambient_k = 295;
+  w.scene.materials[0].temperature_k = 300;
+  w.scene.materials[0].emissivity = 1.0f;
+  const GBuffer g = render(w.scene, w.view);
+  ThermalParams p;
+  p.column_sigma_k = 0;
+  std::mt19937_64 a(1), b(2);
+  const cv::Mat t = thermal_image(w.scene, g, p, a, b);
+  double sum = 0, sq = 0;
+  const int n = t.rows * t.cols;
+  for (int i = 0; i < n; ++i) sum += t.at<uint16_t>(i) / 100.0;
+  const double mean = sum / n;
+  for (int i = 0; i < n; ++i) sq += std::pow(t.at<uint16_t>(i) / 100.0 - mean, 2);
+  EXPECT_NEAR(mean, 300.0, 0.2);  // frontal view: the surface's own temperature
+  EXPECT_NEAR(std::sqrt(sq / n), p.netd_k, 0.3 * p.netd_k);
+}
+
+}  // namespace
+}  // namespace vkp::sim

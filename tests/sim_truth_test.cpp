@@ -1,0 +1,109 @@
+// The truth a scenario writes agrees with its images: labels inside boxes, depths at the
+// person's position, the floor on the written ground plane.
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "engine/sim/dataset_writer.h"
+#include "engine/sim/scenarios.h"
+#include "engine/sim/simulator.h"
+
+namespace vkp::sim {
+namespace {
+
+double median(std::vector<double> v) {
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
+double quantile(std::vector<double> v, double q) {
+  std::sort(v.begin(), v.end());
+  return v[static_cast<size_t>(q * (v.size() - 1))];
+}
+
+class SimTruth : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(SimTruth, VisiblePixelsLieInTheBoxAtTheBodysPosition) {
+  const Scenario s = make_scenario(GetParam(), 21, 30);
+  const GroundPlane floor = ground_plane_of(s);
+  const PinholeCamera& cam = s.setup.depth;
+  int people_checked = 0;
+  for (int frame : {0, 17, 29}) {
+    const RenderedFrame f = render_frame(s, frame);
+    std::map<int, const Detection*> by_label;
+    for (const auto& d : f.truth.detections) by_label[*d.id + 1] = &d;
+    std::map<int, std::vector<Eigen::Vector3d>> points;
+    std::map<int, int> label_pixels;
+    for (int v = 0; v < f.labels.rows; ++v)
+      for (int u = 0; u < f.labels.cols; ++u) {
+        const int label = f.labels.at<uint16_t>(v, u);
+        if (label == 0) continue;
+        ASSERT_TRUE(by_label.count(label)) << "a labelled pixel of a person missing from the truth";
+        const Detection& d = *by_label[label];
+        ASSERT_GE(u, d.box.u);
+        ASSERT_LT(u, d.box.u + d.box.w);
+        ASSERT_GE(v, d.box.v);
+        ASSERT_LT(v, d.box.v + d.box.h);
+        ++label_pixels[label];
+        if (f.depth.at(u, v) > 0) points[label].push_back(cam.back_project(u, v, f.depth.at(u, v)));
+      }
+    for (const auto& [label, d] : by_label) {
+      ASSERT_GE(*d->visible, 0.0);
+      ASSERT_LE(*d->visible, 1.0);
+      EXPECT_EQ(*d->visible > 0, label_pixels[label] > 0);
+      if (points[label].size() < 30) continue;
+      std::vector<double> dz, radial;
+      for (const auto& p : points[label]) {
+        dz.push_back(std::abs(p.z() - d->center.z()));
+        Eigen::Vector3d off = p - d->center;
+        off -= off.dot(floor.normal()) * floor.normal();  // distance from the body's vertical axis
+        radial.push_back(off.norm());
+      }
+      EXPECT_LT(median(dz), 0.4) << "id " << *d->id << " frame " << frame;
+      EXPECT_LT(median(radial), 0.35) << "id " << *d->id << " frame " << frame;
+      EXPECT_LT(quantile(radial, 0.9), 0.5 * d->height + 0.15) << "id " << *d->id << " frame " << frame;
+      // The centre is the middle of the body: about half the height above the floor unless seated.
+      if (d->pose != "sitting") {
+        EXPECT_NEAR(floor.height_of(d->center), d->height / 2, 0.12);
+      }
+      ++people_checked;
+    }
+  }
+  EXPECT_GT(people_checked, 2);
+}
+
+TEST_P(SimTruth, FloorPixelsLieOnTheWrittenGroundPlane) {
+  const Scenario s = make_scenario(GetParam(), 22, 5);
+  const GroundPlane floor = ground_plane_of(s);
+  EXPECT_NEAR(floor.camera_height(), s.setup.camera_to_world->translation.z(), 1e-12);
+  const RenderedFrame f = render_frame(s, 4);
+  std::vector<double> h;
+  for (int v = 0; v < f.depth.height; ++v)
+    for (int u = 0; u < f.depth.width; ++u) {
+      const double z = f.depth.at(u, v);
+      if (f.view.prim[f.view.index(u, v)] != f.scene.floor_prim || !(z > 0)) continue;
+      if (s.depth_sensor != DepthSensor::kStereo && z > 4.0) continue;  // beyond: noise of decimetres
+      h.push_back(floor.height_of(s.setup.depth.back_project(u, v, z)));
+    }
+  ASSERT_GT(h.size(), 200u);
+  if (s.depth_sensor == DepthSensor::kStereo) {
+    // True depth, rounded to millimetres only.
+    EXPECT_LT(std::max(std::abs(quantile(h, 0.0)), std::abs(quantile(h, 1.0))), 0.002);
+  } else {
+    EXPECT_LT(std::abs(median(h)), 0.02);
+    EXPECT_LT(quantile(h, 0.95) - quantile(h, 0.05), 0.15);  // noise within z < 4 m
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Sim, SimTruth, ::testing::ValuesIn(scenario_names()),
+                         [](const auto& info) {
+                           std::string n = info.param;
+                           std::replace(n.begin(), n.end(), '-', '_');
+                           return n;
+                         });
+
+}  // namespace
+}  // namespace vkp::sim
