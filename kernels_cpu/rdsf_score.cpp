@@ -1,5 +1,6 @@
 #include "kernels_cpu/rdsf_score.h"
 
+#include <array>
 #include <bit>
 #include <cmath>
 #include <vector>
@@ -37,19 +38,20 @@ float lut_value(std::span<const float> lut, float s) {
 
 namespace {
 
+// On the stack: scoring visits two rectangles per weak classifier per window.
 struct RectCounts {
-  std::vector<uint32_t> counts;
+  std::array<uint32_t, DepthBinning::kMaxBins> storage;
+  std::span<uint32_t> counts;
   uint32_t area = 0;
 };
 
-RectCounts counts_of(const IntegralHistogramView& view, const rdsf::WindowCells& w, const rdsf::CellRect& c) {
+void counts_of(const IntegralHistogramView& view, const rdsf::WindowCells& w, const rdsf::CellRect& c,
+               RectCounts& out) {
   PixelRect r{w.col[c.cx], w.row[c.cy], w.col[c.cx + c.s], w.row[c.cy + c.s]};
   r = clip_rect(r, view.shape());
-  RectCounts out;
-  out.counts.resize(view.shape().bins);
+  out.counts = std::span<uint32_t>(out.storage).first(view.shape().bins);
   view.rect_counts(r, out.counts);
   out.area = static_cast<uint32_t>(r.area());
-  return out;
 }
 
 float occluded_fraction(const RectCounts& a, const RectCounts& b, uint32_t occluding_bins) {
@@ -67,8 +69,9 @@ rdsf::WindowScore score_window(const IntegralHistogramView& view, const rdsf::Wi
   rdsf::WindowScore out{0.0f, 0, 0, 0};
   for (int t = 0; t < p.weak; ++t) {
     const uint32_t* wk = packed.data() + t * stride;
-    const RectCounts a = counts_of(view, w, rects[wk[0]]);
-    const RectCounts b = counts_of(view, w, rects[wk[1]]);
+    RectCounts a, b;
+    counts_of(view, w, rects[wk[0]], a);
+    counts_of(view, w, rects[wk[1]], b);
     for (int i = 0; i < p.lut_bins; ++i) lut[i] = std::bit_cast<float>(wk[3 + i]);
     float h = lut_value(lut, bhattacharyya(a.counts, b.counts));
     if (p.occlusion) h *= 1.0f - occluded_fraction(a, b, w.occluding_bins);  // eq. 11
