@@ -193,7 +193,6 @@ TEST(SimThermal, PeopleAreWarmerThanTheRoomAndWarmDistractorsAreWarm) {
     }
   auto mean = [&](const std::string& n) { return by_name.at(n).first / by_name.at(n).second; };
   ASSERT_GT(person_pixels, 100);
-  for (const auto& [n, e] : by_name) std::cerr << n << " " << e.second << " " << e.first / e.second << "\n";
   for (const char* n : {"wall", "floor", "radiator", "lamp_shade", "monitor"}) ASSERT_TRUE(by_name.count(n)) << n << " not in the thermal view";
   const double air = s.scene.ambient_k;
   EXPECT_GT(person_sum / person_pixels, air + 4.0);

@@ -166,12 +166,12 @@ void build_robot_thermal(Scenario& s) {
   add_table(s.scene, {8.4, table_y}, M_PI / 2, {1.2, 0.7}, g);
   add_monitor(s.scene, {8.55, table_y, 0.75}, M_PI, g);
   add_box_on_box(s.scene, {uniform(g, 4.5, 5.5), uniform(g, 1.6, 2.2)}, uniform(g, -0.5, 0.5), g);
-  add_coat_stand(s.scene, {uniform(g, 6.5, 7.5), uniform(g, 5.0, 5.6)}, g);
+  add_coat_stand(s.scene, {uniform(g, 7.2, 7.9), uniform(g, 4.8, 5.4)}, g);
   add_mannequin_column(s.scene, {uniform(g, 7.0, 8.0), uniform(g, 1.2, 1.8)}, g);
-  add_lamp(s.scene, {uniform(g, 5.5, 6.5), uniform(g, 4.8, 5.4)}, g);
+  add_lamp(s.scene, {uniform(g, 6.0, 7.0), uniform(g, 4.3, 4.8)}, g);
   add_plant(s.scene, {8.5, 6.5}, g);
   s.layout.walk_min = {2.0, 2.4};
-  s.layout.walk_max = {7.6, 4.6};
+  s.layout.walk_max = {7.6, 4.0};
   s.layout.entries = {{8.8, 2.0}, {5.0, 6.8}};
   Habits h;
   h.arms_out_probability = 0.2;
