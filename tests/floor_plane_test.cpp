@@ -1,0 +1,308 @@
+// The floor found automatically: on the real Kinect frame against PCL's plane, on that frame seen
+// through turned cameras, at other resolutions, noisier and cropped; on ray-cast rooms across
+// camera heights and tilts, with tables, boxes, walls and a ceiling that must not win; the
+// tracker's reuse; and `vkpeople ground`.
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "engine/error.h"
+#include "engine/floor_plane_estimator.h"
+#include "engine/floor_tracker.h"
+#include "engine/io/pcd_reader.h"
+#include "tests/floor_test_frames.h"
+#include "tests/test_support.h"
+
+namespace vkp {
+namespace {
+
+using test::FloorFrame;
+
+const Intrinsics kKinect{525, 525, 319.5, 239.5, 640, 480};
+
+// PCL's plane for five_people.pcd (its unit test; PCL's sign), turned to ours: normal up, d = height.
+GroundPlane pcl_floor() {
+  GroundPlane g;
+  g.coeffs << 0.0103586, -0.997011, -0.0765573, 1.26614;
+  return g;
+}
+
+struct PlaneError {
+  double angle_deg = 0;  // between the normals
+  double height_m = 0;   // |camera height difference|
+};
+
+PlaneError plane_error(const GroundPlane& est, const GroundPlane& truth) {
+  const double c = std::clamp(est.normal().normalized().dot(truth.normal().normalized()), -1.0, 1.0);
+  return {std::acos(c) * 180 / M_PI, std::abs(est.camera_height() - truth.camera_height())};
+}
+
+double median_ms(const std::function<void()>& f, int runs = 7) {
+  std::vector<double> ms;
+  for (int i = 0; i < runs; ++i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    f();
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+  }
+  std::nth_element(ms.begin(), ms.begin() + runs / 2, ms.end());
+  return ms[runs / 2];
+}
+
+// Estimates the floor of f, prints the errors (docs/methods/floor_plane.md quotes these lines)
+// and checks them.
+void expect_floor(const FloorFrame& f, double max_deg, double max_m) {
+  SCOPED_TRACE(f.name);
+  std::optional<FloorPlaneEstimate> e;
+  const double ms = median_ms([&] { e = estimate_floor_plane(f.frame); });
+  ASSERT_TRUE(e.has_value()) << "no floor found";
+  const PlaneError err = plane_error(e->plane, f.truth);
+  std::printf("[ floor    ] %-40s %dx%d: angle %.2f deg, height %.1f cm (found %.3f m, tilt %.1f; truth %.3f m, "
+              "tilt %.1f), %zu/%zu on it, %.2f ms\n",
+              f.name.c_str(), f.frame.width, f.frame.height, err.angle_deg, 100 * err.height_m, e->plane.camera_height(),
+              e->plane.tilt_deg(), f.truth.camera_height(), f.truth.tilt_deg(), e->inliers, e->samples, ms);
+  EXPECT_LT(err.angle_deg, max_deg);
+  EXPECT_LT(err.height_m, max_m);
+  EXPECT_NEAR(e->plane.normal().norm(), 1, 1e-9);
+}
+
+// five_people.pcd's points and frame, or nullopt (the test skips) without the shared data.
+struct FivePeople {
+  test::Points points;
+  DepthFrame frame;
+};
+
+const FivePeople& five_people(const std::string& path) {
+  static const FivePeople data = [&] {
+    const OrganizedCloud cloud = read_pcd(path);
+    FivePeople d{test::cloud_points(cloud), depth_from_cloud(cloud)};
+    d.frame.camera = kKinect;  // the cloud's own (vkpeople recovers exactly these from it)
+    return d;
+  }();
+  return data;
+}
+
+FloorFrame turned_five_people(const FivePeople& d, double tilt, double roll, const Intrinsics& k,
+                              uint64_t noise_seed = 0) {
+  const Eigen::Matrix3d r = test::camera_turn(tilt, roll);
+  const test::Points pts = noise_seed ? test::with_depth_noise(d.points, noise_seed) : d.points;
+  char name[96];
+  std::snprintf(name, sizeof name, "five_people tilt %+.0f roll %+.0f%s", tilt, roll, noise_seed ? " +noise" : "");
+  return {name, test::render(test::rotated(pts, r), k, name), test::turned(pcl_floor(), r)};
+}
+
+// PCL's reference is a plane through three picked floor points: over the floor this frame shows
+// (2.4-6.3 m away) it is 1 cm above the points near the camera and 1-2 cm below the far ones, so
+// its height at the camera's foot is itself uncertain by about 2 cm.
+constexpr double kPclDeg = 2.0, kPclM = 0.03;
+
+TEST(FloorPlane, FivePeopleMatchesPcl) {
+  VKP_REQUIRE_DATA(path, "five_people/five_people.pcd");
+  const FivePeople& d = five_people(path.string());
+  expect_floor({"five_people.pcd", d.frame, pcl_floor()}, kPclDeg, kPclM);
+}
+
+TEST(FloorPlane, FivePeopleThroughTurnedCameras) {
+  VKP_REQUIRE_DATA(path, "five_people/five_people.pcd");
+  const FivePeople& d = five_people(path.string());
+  const std::array<std::pair<double, double>, 10> turns = {
+      {{5, 0}, {-5, 0}, {10, 0}, {-10, 0}, {0, 5}, {0, -5}, {8, 5}, {-7, -5}, {10, -5}, {-10, 5}}};
+  for (const auto& [tilt, roll] : turns) expect_floor(turned_five_people(d, tilt, roll, kKinect), kPclDeg, kPclM);
+}
+
+TEST(FloorPlane, FivePeopleAtOtherResolutions) {
+  VKP_REQUIRE_DATA(path, "five_people/five_people.pcd");
+  const FivePeople& d = five_people(path.string());
+  for (const auto& [w, h] : {std::pair{320, 240}, std::pair{176, 144}}) {
+    expect_floor(turned_five_people(d, 0, 0, test::scaled(kKinect, w, h)), kPclDeg, kPclM);
+    expect_floor(turned_five_people(d, 7, -4, test::scaled(kKinect, w, h)), kPclDeg, kPclM);
+  }
+}
+
+TEST(FloorPlane, FivePeopleWithMoreDepthNoise) {
+  VKP_REQUIRE_DATA(path, "five_people/five_people.pcd");
+  const FivePeople& d = five_people(path.string());
+  expect_floor(turned_five_people(d, 0, 0, kKinect, 11), kPclDeg, kPclM);
+  expect_floor(turned_five_people(d, 0, 0, kKinect, 12), kPclDeg, kPclM);
+  expect_floor(turned_five_people(d, -6, 3, kKinect, 13), kPclDeg, kPclM);
+  expect_floor(turned_five_people(d, 9, 0, test::scaled(kKinect, 320, 240), 14), kPclDeg, kPclM);
+}
+
+TEST(FloorPlane, FivePeopleCropped) {
+  VKP_REQUIRE_DATA(path, "five_people/five_people.pcd");
+  const FivePeople& d = five_people(path.string());
+  expect_floor({"five_people left half", test::crop(d.frame, 0, 0, 320, 480), pcl_floor()}, kPclDeg, kPclM);
+  expect_floor({"five_people right half", test::crop(d.frame, 320, 0, 320, 480), pcl_floor()}, kPclDeg, kPclM);
+  expect_floor({"five_people bottom 60%", test::crop(d.frame, 0, 192, 640, 288), pcl_floor()}, kPclDeg, kPclM);
+  const FloorFrame turned = turned_five_people(d, -8, 0, kKinect);
+  expect_floor({turned.name + " bottom 60%", test::crop(turned.frame, 0, 192, 640, 288), turned.truth}, kPclDeg,
+               kPclM);
+}
+
+// A ray-cast room's plane is exact, so only sensor noise and sampling limit the fit.
+constexpr double kRoomDeg = 1.0, kRoomM = 0.02;
+
+TEST(FloorPlane, RoomsAcrossHeightsAndTilts) {
+  for (double height : {0.8, 1.2, 1.8, 2.5, 3.0})
+    for (double tilt : {0.0, 15.0, 30.0, 45.0}) {
+      if (tilt == 0 && height > 2) continue;  // sees no floor nearer than 5.5 m (NoFloorInViewGivesNone)
+      test::Room room;
+      room.camera_height = height;
+      room.tilt_deg = tilt;
+      room.noise_seed = static_cast<uint64_t>(100 * height + tilt);
+      char name[64];
+      std::snprintf(name, sizeof name, "room h %.1f tilt %.0f", height, tilt);
+      expect_floor(test::render_room(room, kKinect, name), kRoomDeg, kRoomM);
+    }
+}
+
+TEST(FloorPlane, RoomsRolledAndSmall) {
+  for (const auto& [tilt, roll] : {std::pair{20.0, 5.0}, std::pair{35.0, -5.0}, std::pair{5.0, 8.0}}) {
+    test::Room room;
+    room.camera_height = 2.0;
+    room.tilt_deg = tilt;
+    room.roll_deg = roll;
+    for (const auto& k : {kKinect, test::scaled(kKinect, 176, 144)}) {
+      char name[64];
+      std::snprintf(name, sizeof name, "room h 2.0 tilt %.0f roll %+.0f", tilt, roll);
+      expect_floor(test::render_room(room, k, name), kRoomDeg, kRoomM);
+    }
+  }
+}
+
+// Samples on a world plane z = height of the room (camera frame), to show which surface dominates.
+std::size_t samples_on(const FloorFrame& f, double height) {
+  const DepthSamples s = sample_depth_grid(f.frame, frame_camera(f.frame), grid_step_for(f.frame.width, f.frame.height, FloorPlaneOptions{}.target_samples));
+  GroundPlane level = f.truth;
+  level.coeffs[3] -= height;
+  return PlaneBand(s, InlierBand{}).count(level.coeffs);
+}
+
+TEST(FloorPlane, TableTopBiggerThanTheVisibleFloorLoses) {
+  test::Room room;
+  room.camera_height = 1.3;
+  room.tilt_deg = 40;
+  room.boxes = {{{-1.0, 0.4, 0.72}, {1.0, 2.2, 0.75}}};  // a 2 x 1.8 m table right in front
+  const FloorFrame f = test::render_room(room, kKinect, "room under a big table");
+  const std::size_t table = samples_on(f, 0.75), floor = samples_on(f, 0);
+  ASSERT_GT(table, floor) << "the table must dominate, or this test proves nothing";
+  std::printf("[ floor    ] big table: %zu samples on the table top, %zu on the floor\n", table, floor);
+  expect_floor(f, kRoomDeg, kRoomM);
+}
+
+TEST(FloorPlane, CeilingAndWallsAreNotTheFloor) {
+  test::Room room;
+  room.camera_height = 1.0;
+  room.tilt_deg = -5;  // looking up a little: much ceiling, some floor
+  room.ceiling_z = 2.4;
+  const FloorFrame f = test::render_room(room, kKinect, "room with ceiling, tilt -5");
+  ASSERT_GT(samples_on(f, 2.4), samples_on(f, 0));
+  expect_floor(f, kRoomDeg, kRoomM);
+}
+
+TEST(FloorPlane, NoFloorInViewGivesNone) {
+  test::Room wall;
+  wall.back_wall_y = 1.0;  // a wall filling the view, floor and side wall out of it
+  const FloorFrame f = test::render_room(wall, kKinect, "wall only");
+  EXPECT_FALSE(estimate_floor_plane(f.frame).has_value());
+
+  test::Room ceiling;
+  ceiling.camera_height = 1.0;
+  ceiling.tilt_deg = -60;  // looking up at the ceiling only
+  ceiling.ceiling_z = 2.4;
+  EXPECT_FALSE(estimate_floor_plane(test::render_room(ceiling, kKinect, "ceiling only").frame).has_value());
+
+  test::Room level;
+  level.camera_height = 3.0;  // level: the nearest floor in view is 3 * 525 / 240 = 6.6 m away, behind the wall
+  EXPECT_FALSE(estimate_floor_plane(test::render_room(level, kKinect, "level 3 m up").frame).has_value());
+
+  DepthFrame empty = f.frame;
+  std::fill(empty.depth_m.begin(), empty.depth_m.end(), 0.0f);
+  EXPECT_FALSE(estimate_floor_plane(empty).has_value());
+}
+
+TEST(FloorPlane, FrameWithoutCameraIsAnErrorNamingIt) {
+  DepthFrame f;
+  f.width = 4;
+  f.height = 4;
+  f.depth_m.assign(16, 1.0f);
+  f.source = "nocam.pcd";
+  try {
+    estimate_floor_plane(f);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("nocam.pcd"), std::string::npos) << e.what();
+  }
+}
+
+TEST(FloorPlane, SameFrameSamePlane) {
+  test::Room room;
+  const FloorFrame f = test::render_room(room, kKinect, "room");
+  const auto a = estimate_floor_plane(f.frame), b = estimate_floor_plane(f.frame);
+  ASSERT_TRUE(a && b);
+  EXPECT_EQ(a->plane.coeffs, b->plane.coeffs);
+  EXPECT_EQ(a->inliers, b->inliers);
+}
+
+TEST(FloorTracker, KeepsThePlaneUntilTheCameraMoves) {
+  VKP_REQUIRE_DATA(path, "five_people/five_people.pcd");
+  const FivePeople& d = five_people(path.string());
+  FloorTracker tracker;
+  ASSERT_TRUE(tracker.update(d.frame));
+  EXPECT_FALSE(tracker.reused());
+  const GroundPlane first = tracker.current()->plane;
+
+  // The same view with fresh sensor noise: the plane holds and is kept as it was.
+  const auto again = tracker.update(turned_five_people(d, 0, 0, kKinect, 21).frame);
+  ASSERT_TRUE(again);
+  EXPECT_TRUE(tracker.reused());
+  EXPECT_EQ(again->plane.coeffs, first.coeffs);
+
+  // The camera tilts by 3 deg: the old plane misses the floor, a new one is found.
+  const FloorFrame moved = turned_five_people(d, 3, 0, kKinect, 22);
+  const auto after = tracker.update(moved.frame);
+  ASSERT_TRUE(after);
+  EXPECT_FALSE(tracker.reused());
+  const PlaneError err = plane_error(after->plane, moved.truth);
+  EXPECT_LT(err.angle_deg, kPclDeg);
+  EXPECT_LT(err.height_m, kPclM);
+  tracker.update(turned_five_people(d, 3, 0, kKinect, 23).frame);
+  EXPECT_TRUE(tracker.reused());
+}
+
+TEST(FloorTracker, ReestimatesWhenTheCameraRisesOrTilts) {
+  test::Room room;
+  room.camera_height = 1.5;
+  room.tilt_deg = 20;
+  FloorTracker tracker;
+  ASSERT_TRUE(tracker.update(test::render_room(room, kKinect, "start").frame));
+  room.noise_seed = 2;
+  ASSERT_TRUE(tracker.update(test::render_room(room, kKinect, "same").frame));
+  EXPECT_TRUE(tracker.reused());
+  room.camera_height = 1.6;  // 10 cm up
+  const FloorFrame up = test::render_room(room, kKinect, "up");
+  ASSERT_TRUE(tracker.update(up.frame));
+  EXPECT_FALSE(tracker.reused());
+  EXPECT_NEAR(tracker.current()->plane.camera_height(), 1.6, kRoomM);
+  room.tilt_deg = 22;
+  const FloorFrame tilted = test::render_room(room, kKinect, "tilted");
+  ASSERT_TRUE(tracker.update(tilted.frame));
+  EXPECT_FALSE(tracker.reused());
+  EXPECT_LT(plane_error(tracker.current()->plane, tilted.truth).angle_deg, kRoomDeg);
+
+  // Timing of the two paths on this frame (quoted in docs/methods/floor_plane.md).
+  FloorTracker timed;
+  timed.update(tilted.frame);
+  const double keep_ms = median_ms([&] { timed.update(tilted.frame); });
+  const double estimate_ms = median_ms([&] { estimate_floor_plane(tilted.frame); });
+  std::printf("[ floor    ] tracker 640x480: check and keep %.2f ms, estimate %.2f ms\n", keep_ms, estimate_ms);
+}
+
+}  // namespace
+}  // namespace vkp
