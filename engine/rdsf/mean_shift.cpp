@@ -1,0 +1,86 @@
+#include <cmath>
+#include <unordered_map>
+
+#include "engine/rdsf/rdsf_detector.h"
+
+namespace vkp::rdsf {
+
+namespace {
+
+// The Gaussian kernel is cut at 3 bandwidths (weight e^-4.5 ≈ 1%): points are bucketed in cubes
+// of that size, so an ascent only visits the 27 cubes around it instead of every point.
+constexpr double kCutoff = 3.0;
+
+struct Grid {
+  double cell;
+  std::unordered_map<int64_t, std::vector<int>> cells;
+
+  static int64_t key(int64_t x, int64_t y, int64_t z) { return (x * 73856093) ^ (y * 19349663) ^ (z * 83492791); }
+  Eigen::Array3i coords(const Eigen::Vector3d& p) const { return (p.array() / cell).floor().cast<int>(); }
+
+  Grid(const std::vector<Eigen::Vector3d>& pts, double c) : cell(c) {
+    for (size_t i = 0; i < pts.size(); ++i) {
+      const auto k = coords(pts[i]);
+      cells[key(k.x(), k.y(), k.z())].push_back(static_cast<int>(i));
+    }
+  }
+  template <class F>
+  void around(const Eigen::Vector3d& p, F&& visit) const {
+    const auto k = coords(p);
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dz = -1; dz <= 1; ++dz) {
+          const auto it = cells.find(key(k.x() + dx, k.y() + dy, k.z() + dz));
+          if (it == cells.end()) continue;
+          for (int i : it->second) visit(i);
+        }
+  }
+};
+
+// One mean-shift ascent from `start`: x <- Σ w_i k(|x - x_i|²/h²) x_i / Σ w_i k(...), k the
+// Gaussian profile exp(-r/2) (seed 001 eq. 12 with a Gaussian kernel).
+Eigen::Vector3d ascend(Eigen::Vector3d x, const std::vector<Eigen::Vector3d>& pts, const std::vector<double>& w,
+                       const Grid& grid, double h) {
+  const double inv_h2 = 1.0 / (h * h), cut2 = kCutoff * kCutoff * h * h;
+  for (int iter = 0; iter < 100; ++iter) {
+    Eigen::Vector3d num = Eigen::Vector3d::Zero();
+    double den = 0;
+    grid.around(x, [&](int i) {
+      const double d2 = (x - pts[i]).squaredNorm();
+      if (d2 > cut2) return;
+      const double k = w[i] * std::exp(-0.5 * d2 * inv_h2);
+      num += k * pts[i];
+      den += k;
+    });
+    if (!(den > 0)) return x;
+    const Eigen::Vector3d next = num / den;
+    const double moved = (next - x).norm();
+    x = next;
+    if (moved < 1e-4) break;  // 0.1 mm: far below any position the detector reports
+  }
+  return x;
+}
+
+}  // namespace
+
+std::vector<Mode> mean_shift(const std::vector<Eigen::Vector3d>& points, const std::vector<double>& weights,
+                             double bandwidth_m) {
+  std::vector<Mode> modes;
+  if (points.empty()) return modes;
+  const Grid grid(points, kCutoff * bandwidth_m);
+  for (size_t i = 0; i < points.size(); ++i) {
+    const Eigen::Vector3d m = ascend(points[i], points, weights, grid, bandwidth_m);
+    // Ascents that end within half a bandwidth of each other found the same mode.
+    Mode* same = nullptr;
+    for (Mode& existing : modes)
+      if ((existing.position - m).norm() < 0.5 * bandwidth_m) same = &existing;
+    if (same == nullptr) {
+      modes.push_back({m, {}});
+      same = &modes.back();
+    }
+    same->members.push_back(static_cast<int>(i));
+  }
+  return modes;
+}
+
+}  // namespace vkp::rdsf

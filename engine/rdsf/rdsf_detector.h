@@ -1,0 +1,87 @@
+// The RDSF people detector (seed 001) as a composition of kernels: a 3D raster scan of 60 x 180
+// cm windows standing on the floor, their depth histograms from the integral histogram, the
+// boosted classifier with occlusion weighting on the backend in the same submission, and a 3D
+// mean-shift merge of the positive windows on the host.
+#pragma once
+#include <memory>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "engine/backend.h"
+#include "engine/camera.h"
+#include "engine/depth_frame.h"
+#include "engine/depth_histograms.h"
+#include "engine/detections.h"
+#include "engine/ground_plane.h"
+#include "engine/rdsf/rdsf_model.h"
+#include "engine/rdsf/rdsf_window.h"
+
+namespace vkp::rdsf {
+
+struct DetectorOptions {
+  double grid_step_m = 0.1;         // floor grid of the raster scan (issue: at most 10 cm)
+  double min_range_m = 0.5;         // along the floor from the camera's foot
+  double max_range_m = 7.5;         // seed 001: the ToF camera's range
+  double min_box_px = 16;           // windows narrower than this in the image are dropped
+  double min_inside = 0.6;          // fraction of the classified box that must be in the image
+  double min_valid = 0.25;          // fraction of the classified box's pixels with a reading
+  bool occlusion = true;            // seed 001 eq. 11
+  double bandwidth_m = 0.3;         // seed 001 eq. 12: mean-shift bandwidth
+};
+
+// One window of the scan: where it stands and what the classifier reads.
+struct Window {
+  Eigen::Vector3d floor_point;  // camera frame, on the floor plane
+  Eigen::Vector3d center;       // camera frame: floor point + normal * window height / 2
+  ImageBox box;                 // the whole window's image box (unclipped)
+  WindowCells cells;            // the classified part, cut into cells
+};
+
+struct FrameResult {
+  std::vector<Window> windows;
+  std::vector<WindowScore> scores;  // one per window
+  std::vector<Detection> detections;
+  std::vector<KernelTime> kernel_times;
+};
+
+class Detector {
+ public:
+  Detector(Backend& backend, Model model, DetectorOptions options = {});
+
+  // The 3D raster scan for this frame's camera and floor (host; no kernels).
+  std::vector<Window> scan(const DepthFrame& frame, const PinholeCamera& camera, const GroundPlane& ground) const;
+  // Histograms + scores of `windows` in one submission; returns one score per window.
+  std::vector<WindowScore> score(const DepthFrame& frame, const std::vector<Window>& windows,
+                                 std::vector<KernelTime>* times = nullptr);
+  // scan + score + threshold + mean-shift: the people in the frame.
+  FrameResult detect(const DepthFrame& frame, const PinholeCamera& camera, const GroundPlane& ground);
+
+  const Model& model() const { return model_; }
+  const DetectorOptions& options() const { return options_; }
+
+  // The window of a person standing at floor_point (used for training positives too); nullopt
+  // when it fails the scan's image tests.
+  std::optional<Window> window_at(const DepthFrame& frame, const PinholeCamera& camera, const GroundPlane& ground,
+                                  const Eigen::Vector3d& floor_point) const;
+
+ private:
+  Backend& backend_;
+  Model model_;
+  DetectorOptions options_;
+  std::unique_ptr<DepthHistograms> histograms_;  // sized on the first frame, reused
+  std::unique_ptr<Buffer> weak_;                 // the packed model, uploaded once
+  std::unique_ptr<Buffer> windows_, scores_;
+  size_t window_capacity_ = 0;
+};
+
+// 3D mean-shift (seed 001 eq. 12) over weighted points with a Gaussian kernel of bandwidth h:
+// the modes, each with the indices of the points that converged to it.
+struct Mode {
+  Eigen::Vector3d position;
+  std::vector<int> members;
+};
+std::vector<Mode> mean_shift(const std::vector<Eigen::Vector3d>& points, const std::vector<double>& weights,
+                             double bandwidth_m);
+
+}  // namespace vkp::rdsf

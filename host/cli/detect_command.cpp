@@ -1,0 +1,164 @@
+// vkpeople detect: people in depth frames (RDSF, seed 001), written as a detections file.
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <optional>
+#include <regex>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "engine/detections.h"
+#include "engine/error.h"
+#include "engine/floor_tracker.h"
+#include "engine/io/file_io.h"
+#include "engine/io/frame_source.h"
+#include "engine/rdsf/rdsf_detector.h"
+#include "engine/timing_stats.h"
+#include "host/backend_factory.h"
+#include "host/cli/commands.h"
+#include "host/model_paths.h"
+
+namespace vkp::cli {
+
+namespace {
+
+struct DetectOptions {
+  std::string input;
+  std::optional<std::string> camera;
+  std::string method = "rdsf";
+  BackendChoice backend;
+  std::string ground = "auto";
+  std::string model;
+  std::string out = "-";
+  int repeat = 1;
+  std::string draw;
+  bool no_occlusion = false;
+  double grid_step = 0.1;
+};
+
+std::optional<GroundPlane> parse_ground(const std::string& text) {
+  if (text == "auto") return std::nullopt;
+  static const std::regex number(R"(\s*([-+0-9.eE]+)\s*)");
+  std::vector<double> v;
+  size_t start = 0;
+  while (start <= text.size()) {
+    const size_t comma = text.find(',', start);
+    const std::string part = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    std::smatch m;
+    require(std::regex_match(part, m, number), "--ground: expected auto or a,b,c,d, got '" + text + "'");
+    v.push_back(std::stod(m[1]));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  require(v.size() == 4, "--ground: expected 4 numbers a,b,c,d, got " + std::to_string(v.size()));
+  Eigen::Vector4d g(v[0], v[1], v[2], v[3]);
+  const double n = g.head<3>().norm();
+  require(n > 1e-6 && std::isfinite(n), "--ground: the normal (a, b, c) must not be zero");
+  g /= n;
+  require(g[3] > 0, "--ground: d must be positive (the camera's height above the floor; DESIGN.md sign)");
+  return GroundPlane{g};
+}
+
+std::string numbered(const std::string& path, int frame, bool many) {
+  if (!many) return path;
+  const std::filesystem::path p(path);
+  char suffix[32];
+  std::snprintf(suffix, sizeof suffix, "_%06d", frame);
+  return (p.parent_path() / (p.stem().string() + suffix + p.extension().string())).string();
+}
+
+// The depth image colour-mapped (near = warm), with each detection's box and distance.
+void draw(const std::string& path, const DepthFrame& f, const std::vector<Detection>& dets) {
+  cv::Mat grey(f.height, f.width, CV_8U);
+  for (int y = 0; y < f.height; ++y)
+    for (int x = 0; x < f.width; ++x) {
+      const float z = f.at(x, y);
+      grey.at<uint8_t>(y, x) = (z > 0 && std::isfinite(z)) ? static_cast<uint8_t>(std::clamp(255.0f - z * 32.0f, 1.0f, 255.0f)) : 0;
+    }
+  cv::Mat img;
+  cv::applyColorMap(grey, img, cv::COLORMAP_JET);
+  img.setTo(cv::Scalar(0, 0, 0), grey == 0);
+  for (const auto& d : dets) {
+    const cv::Rect r(static_cast<int>(d.box.u), static_cast<int>(d.box.v), static_cast<int>(d.box.w), static_cast<int>(d.box.h));
+    cv::rectangle(img, r, cv::Scalar(255, 255, 255), 2);
+    char label[64];
+    std::snprintf(label, sizeof label, "%.2f m", d.center.norm());
+    cv::putText(img, label, {r.x + 2, std::max(r.y - 4, 12)}, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(255, 255, 255), 1);
+  }
+  replace_file_atomically(path, temp_path_keeping_extension(path), [&](const std::filesystem::path& tmp) {
+    require(cv::imwrite(tmp.string(), img), path + ": cannot write the picture");
+  });
+}
+
+int run_detect(const DetectOptions& o) {
+  require(o.method == "rdsf", "--method: only rdsf is built so far, got '" + o.method + "'");
+  const std::optional<GroundPlane> fixed_ground = parse_ground(o.ground);
+  const std::string model_path = o.model.empty() ? default_model_path("rdsf.json") : o.model;
+  rdsf::Model model = rdsf::read_model(model_path);
+  const FrameSource source(o.input, o.camera);
+  auto backend = make_backend(o.backend);
+  rdsf::DetectorOptions dopt;
+  dopt.occlusion = !o.no_occlusion;
+  dopt.grid_step_m = o.grid_step;
+  rdsf::Detector detector(*backend, model, dopt);
+  FloorTracker tracker;
+
+  DetectionsFile out;
+  out.backend = backend->device().description;
+  std::vector<double> ms;
+  for (size_t i = 0; i < source.size(); ++i) {
+    const DepthFrame frame = source.load(i);
+    require(frame.camera.has_value(), source.path(i) + ": no camera (give --camera)");
+    const PinholeCamera camera(*frame.camera);
+    std::optional<GroundPlane> ground = fixed_ground;
+    if (!ground) {
+      const auto est = tracker.update(frame);
+      require(est.has_value(), source.path(i) + ": no floor plane found; give --ground a,b,c,d");
+      ground = est->plane;
+    }
+    rdsf::FrameResult r;
+    for (int k = 0; k < o.repeat; ++k) {
+      const auto t0 = std::chrono::steady_clock::now();
+      r = detector.detect(frame, camera, *ground);
+      ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    }
+    if (i == 0) {
+      out.camera = *frame.camera;
+      out.ground_plane = *ground;
+    }
+    out.frames.push_back({source.frame_number(i), std::filesystem::path(source.path(i)).filename().string(), r.detections});
+    if (!o.draw.empty()) draw(numbered(o.draw, source.frame_number(i), source.size() > 1), frame, r.detections);
+    double kernel_ms = 0;
+    for (const auto& k : r.kernel_times) kernel_ms += k.ms;
+    std::cerr << "vkpeople: " << source.path(i) << ": " << r.windows.size() << " windows, " << r.detections.size()
+              << " people, kernels " << kernel_ms << " ms\n";
+  }
+  out.timing_ms = timing_stats(ms);
+  write_detections(o.out, out);
+  return 0;
+}
+
+CommandRunner add_detect_command(CLI::App& app) {
+  auto o = std::make_shared<DetectOptions>();
+  CLI::App* cmd = app.add_subcommand("detect", "people in depth frames, as a detections file");
+  cmd->add_option("--input", o->input, "a .pcd, a depth .png (with --camera), a folder, a pattern, or a simulate dataset")
+      ->required();
+  cmd->add_option("--camera", o->camera, "camera file (OpenCV YAML/JSON)");
+  cmd->add_option("--method", o->method, "detector: rdsf (default for depth input)");
+  cmd->add_option("--backend", o->backend.name, "auto | cpu | vulkan")->check(CLI::IsMember({"auto", "cpu", "vulkan"}));
+  cmd->add_option("--device", o->backend.device, "Vulkan device index (see vkpeople info)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--ground", o->ground, "auto, or the floor plane a,b,c,d (normal up, d = camera height)");
+  cmd->add_option("--model", o->model, "model file (default: models/rdsf.json)");
+  cmd->add_option("--out", o->out, "detections file (default: stdout)");
+  cmd->add_option("--repeat", o->repeat, "detect N times per frame and report the timing")->check(CLI::Range(1, 100000));
+  cmd->add_option("--draw", o->draw, "write the depth image with boxes and distances (FILE.png; numbered per frame)");
+  cmd->add_option("--grid-step", o->grid_step, "raster-scan step on the floor, metres")->check(CLI::Range(0.02, 0.5));
+  cmd->add_flag("--no-occlusion", o->no_occlusion, "score without occlusion weighting (seed 001 eq. 6)");
+  return [o] { return run_detect(*o); };
+}
+
+const CommandRegistration kRegistration("detect", add_detect_command);
+
+}  // namespace
+}  // namespace vkp::cli

@@ -1,0 +1,100 @@
+// The RDSF detector's host parts (raster scan geometry, mean-shift) and the whole detector on
+// both backends: same windows, scores within 1e-4, same detections within 1 mm.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "engine/io/frame_loader.h"
+#include "engine/rdsf/rdsf_detector.h"
+#include "engine/synthetic_depth.h"
+#include "test_support.h"
+
+namespace vkp {
+namespace {
+
+// PCL's floor for five_people.pcd (its sign flipped to ours: normal up, d = camera height).
+const GroundPlane kFivePeopleFloor{{0.0103586, -0.997011, -0.0765573, 1.26614}};
+
+TEST(RdsfMeanShift, SeparatesClustersABandwidthApartAndMergesCloseOnes) {
+  std::vector<Eigen::Vector3d> pts;
+  std::vector<double> w;
+  std::mt19937 rng(1);
+  std::normal_distribution<double> jitter(0.0, 0.03);
+  for (const double x : {0.0, 0.9}) {  // two people 0.9 m apart, shoulder to shoulder
+    for (int i = 0; i < 20; ++i) {
+      pts.emplace_back(x + jitter(rng), 1.0, 3.0 + jitter(rng));
+      w.push_back(1.0);
+    }
+  }
+  const auto modes = rdsf::mean_shift(pts, w, 0.3);
+  ASSERT_EQ(modes.size(), 2u);
+  for (const auto& m : modes) {
+    EXPECT_EQ(m.members.size(), 20u);
+    EXPECT_NEAR(std::min(std::abs(m.position.x()), std::abs(m.position.x() - 0.9)), 0.0, 0.05);
+  }
+  EXPECT_EQ(rdsf::mean_shift({{0, 0, 1}, {0.05, 0, 1}}, {1, 1}, 0.3).size(), 1u);
+  EXPECT_TRUE(rdsf::mean_shift({}, {}, 0.3).empty());
+}
+
+TEST(RdsfDetector, RasterScanWindowsStandOnTheFloorAndScaleWithDistance) {
+  const DepthFrame f = synthetic_depth_frame(640, 480, 2);
+  const PinholeCamera camera(*f.camera);
+  const GroundPlane level{{0, -1, 0, 1.2}};  // level camera 1.2 m up
+  rdsf::Model m;
+  const rdsf::Detector det(test::cpu_backend(), m);
+  const auto windows = det.scan(f, camera, level);
+  ASSERT_GT(windows.size(), 300u);
+  for (const auto& w : windows) {
+    EXPECT_NEAR(level.height_of(w.floor_point), 0.0, 1e-9);
+    EXPECT_NEAR(level.height_of(w.center), 0.9, 1e-6);  // the model stores 1.8 m as a float
+    EXPECT_GE(w.box.w, 16.0);
+  }
+  // A window 3 m ahead: 0.6 x 1.8 m at z = 3 m is 105 x 315 px, its foot on the floor's image row.
+  const auto w3 = det.window_at(f, camera, level, {0, 1.2, 3.0});
+  ASSERT_TRUE(w3.has_value());
+  EXPECT_NEAR(w3->box.w, 0.6 * 525 / 3.0, 0.5);
+  EXPECT_NEAR(w3->box.h, 1.8 * 525 / 3.0, 0.5);
+  EXPECT_NEAR(w3->box.v + w3->box.h, 239.5 + 1.2 * 525 / 3.0, 0.5);
+  EXPECT_FALSE(det.window_at(f, camera, level, {0, 1.2, -1.0}).has_value()) << "behind the camera";
+}
+
+rdsf::Model random_model(uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_int_distribution<int> rect(0, rdsf::kRectangles - 1);
+  std::uniform_real_distribution<float> v(-0.5f, 1.0f);
+  rdsf::Model m;
+  m.threshold = 2.0f;
+  for (int t = 0; t < 40; ++t) {
+    rdsf::WeakClassifier w;
+    w.rect_a = static_cast<uint16_t>(rect(rng));
+    do w.rect_b = static_cast<uint16_t>(rect(rng));
+    while (w.rect_b == w.rect_a);
+    w.lut.resize(m.lut_bins);
+    for (float& x : w.lut) x = v(rng);
+    m.weak.push_back(w);
+  }
+  return m;
+}
+
+TEST(RdsfDetectorEquivalence, FivePeopleSameWindowsScoresAndDetections) {
+  VKP_REQUIRE_DATA(pcd, "five_people/five_people.pcd");
+  VKP_REQUIRE_VULKAN(vulkan);
+  const DepthFrame f = load_depth_frame(pcd.string(), std::nullopt);
+  const PinholeCamera camera(*f.camera);
+  const rdsf::Model m = random_model(3);
+  rdsf::Detector cpu(test::cpu_backend(), m), gpu(*vulkan, m);
+  const auto a = cpu.detect(f, camera, kFivePeopleFloor);
+  const auto b = gpu.detect(f, camera, kFivePeopleFloor);
+  ASSERT_EQ(a.windows.size(), b.windows.size());
+  ASSERT_GT(a.windows.size(), 500u);
+  for (size_t i = 0; i < a.scores.size(); ++i) {
+    ASSERT_NEAR(a.scores[i].score, b.scores[i].score, 1e-4) << "window " << i;
+    ASSERT_EQ(a.scores[i].evaluated, b.scores[i].evaluated) << "window " << i;
+  }
+  ASSERT_EQ(a.detections.size(), b.detections.size());
+  for (size_t i = 0; i < a.detections.size(); ++i)
+    EXPECT_LT((a.detections[i].center - b.detections[i].center).norm(), 1e-3) << "detection " << i;
+}
+
+}  // namespace
+}  // namespace vkp
