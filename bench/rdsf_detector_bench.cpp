@@ -1,0 +1,82 @@
+// The RDSF detector per frame on each backend, with the shipped model (models/rdsf.json):
+// frames and windows per second, windows per frame and the mean number of weak classifiers the
+// soft cascade lets each window evaluate. Frames: five_people.pcd (640x480 Kinect, PCL's floor
+// given, as PCL's own benchmark figure is measured) and a simulated corridor ToF frame (176x144).
+#include <chrono>
+#include <filesystem>
+
+#include <benchmark/benchmark.h>
+
+#include "bench_support.h"
+#include "engine/error.h"
+#include "engine/io/frame_loader.h"
+#include "engine/rdsf/rdsf_detector.h"
+#include "engine/sim/dataset_writer.h"
+#include "engine/sim/simulator.h"
+#include "host/model_paths.h"
+
+namespace vkp::bench {
+namespace {
+
+struct BenchFrame {
+  DepthFrame frame;
+  GroundPlane ground;
+};
+
+std::optional<BenchFrame> five_people() {
+  const std::filesystem::path p = std::filesystem::path(VKP_SOURCE_DIR) / "../shared/data/five_people/five_people.pcd";
+  if (!std::filesystem::exists(p)) return std::nullopt;
+  // PCL's plane for this frame (README of shared/data), in DESIGN.md's sign.
+  return BenchFrame{load_depth_frame(p.string(), std::nullopt), GroundPlane{{0.0103586, -0.997011, -0.0765573, 1.26614}}};
+}
+
+BenchFrame corridor() {
+  const sim::Scenario s = sim::make_scenario("corridor", 3, 10);
+  sim::RenderedFrame r = sim::render_frame(s, 5);
+  r.depth.camera = s.setup.depth.intrinsics();
+  return {r.depth, sim::ground_plane_of(s)};
+}
+
+void BM_RdsfDetect(benchmark::State& state, const std::string& label, const std::string& which) {
+  BenchBackend* b = find_backend(label);
+  const std::string model_path = default_model_path("rdsf.json");
+  if (b == nullptr || !std::filesystem::exists(model_path)) {
+    state.SkipWithError(b == nullptr ? "backend not available" : "models/rdsf.json not found");
+    return;
+  }
+  std::optional<BenchFrame> f = which == "five_people" ? five_people() : std::optional<BenchFrame>(corridor());
+  if (!f) {
+    state.SkipWithError("../shared/data/five_people absent");
+    return;
+  }
+  rdsf::Detector det(*b->backend, rdsf::read_model(model_path));
+  const PinholeCamera camera(*f->frame.camera);
+  rdsf::FrameResult r = det.detect(f->frame, camera, f->ground);  // warm-up
+  double windows = 0, evaluated = 0, people = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (auto _ : state) {
+    r = det.detect(f->frame, camera, f->ground);
+    windows += static_cast<double>(r.windows.size());
+    for (const auto& s : r.scores) evaluated += s.evaluated;
+    people += static_cast<double>(r.detections.size());
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double frames = static_cast<double>(state.iterations());
+  state.counters["fps"] = frames / seconds;
+  state.counters["windows"] = windows / frames;
+  state.counters["windows_per_s"] = windows / seconds;
+  state.counters["weak_per_window"] = windows > 0 ? evaluated / windows : 0;
+  state.counters["people"] = people / frames;
+}
+
+const bool registered = [] {
+  for (const char* label : {"cpu", "vulkan"})
+    for (const char* which : {"five_people", "corridor"})
+      benchmark::RegisterBenchmark(("RdsfDetect/" + std::string(label) + "/" + which).c_str(), BM_RdsfDetect,
+                                   std::string(label), std::string(which))
+          ->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true)->MinTime(0.05)->UseRealTime();
+  return true;
+}();
+
+}  // namespace
+}  // namespace vkp::bench
