@@ -1,0 +1,259 @@
+#include "engine/rdsf/rdsf_trainer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "engine/error.h"
+#include "engine/rdsf/rdsf_detector.h"
+#include "engine/rdsf/rdsf_rectangles.h"
+#include "engine/rdsf/rdsf_training_set.h"
+
+namespace vkp::rdsf {
+
+namespace {
+
+using nlohmann::json;
+using Clock = std::chrono::steady_clock;
+constexpr float kRejected = -std::numeric_limits<float>::infinity();
+
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+void say(std::ostream* log, const std::string& line) {
+  if (log) *log << "train: " << line << std::endl;
+}
+
+// The boosted samples and the calibration ones (whole frames, every calibration_every-th).
+struct Sets {
+  TrainingSet fit, calibration;
+  explicit Sets(int bins) : fit(bins), calibration(bins) {}
+  TrainingSet& of(const LoadedFrame& f, const TrainOptions& o) {
+    return (f.frame / o.frame_step) % o.calibration_every == o.calibration_every - 1 ? calibration : fit;
+  }
+};
+
+Sets collect(Backend& backend, const Detector& det, const std::vector<sim::SimDataset>& data, const TrainOptions& o) {
+  Sets sets(det.model().binning.bins);
+  for_each_frame(backend, data, det.model().binning, o.samples, o.frame_step, [&](const LoadedFrame& f) {
+    std::mt19937_64 rng = frame_rng(o.seed, f.dataset, f.frame);
+    TrainingSet& set = sets.of(f, o);
+    for (const Sample& s : frame_samples(det, f.depth, *f.camera, f.ground, f.people, o.samples, rng))
+      set.add(f.view(), s.window, s.label, s.kind);
+  });
+  return sets;
+}
+
+Model to_model(const Model& base, const BoostResult& boost) {
+  Model m = base;
+  m.weak.clear();
+  for (const WeakLut& w : boost.weak) {
+    const auto [a, b] = pair_of(w.feature);
+    m.weak.push_back({static_cast<uint16_t>(a), static_cast<uint16_t>(b), w.lut});
+  }
+  return m;
+}
+
+// Reject thresholds from the calibration positives that the full classifier detects (final score
+// above `threshold`): rejecting the others early loses nothing. Each positive's running sum is
+// the lower of the plain and the occlusion-weighted one, so the cascade holds whichever way the
+// detector scores.
+void set_cascade(Model& m, const TrainingSet& set, float threshold, const CascadeOptions& o) {
+  const int weak = static_cast<int>(m.weak.size());
+  std::vector<float> sums, plain(weak), weighted(weak);
+  int positives = 0;
+  for (int i = 0; i < set.size(); ++i) {
+    if (set.labels()[i] < 0) continue;
+    set.table().running_sums(m, i, false, plain);
+    set.table().running_sums(m, i, true, weighted);
+    if (!(std::min(plain.back(), weighted.back()) > threshold)) continue;
+    for (int t = 0; t < weak; ++t) sums.push_back(std::min(plain[t], weighted[t]));
+    ++positives;
+  }
+  require(positives > 0, "soft cascade: no calibration positive scores above the threshold (too little data?)");
+  const std::vector<float> r = rejection_thresholds(sums, positives, weak, o);
+  for (int t = 0; t < weak; ++t) m.weak[t].reject_below = r[t];
+}
+
+// A training sample's score as the kernel computes it, soft cascade included (−inf if rejected).
+float cascade_score(const Model& m, const FeatureTable& table, int i, bool occlusion) {
+  std::vector<float> sums(m.weak.size());
+  table.running_sums(m, i, occlusion, sums);
+  for (size_t t = 0; t < sums.size(); ++t)
+    if (sums[t] < m.weak[t].reject_below) return kRejected;
+  return sums.back();
+}
+
+OperatingPoint training_point(const Model& m, const TrainingSet& set, double fp) {
+  std::vector<float> pos, neg;
+  for (int i = 0; i < set.size(); ++i) (set.labels()[i] > 0 ? pos : neg).push_back(cascade_score(m, set.table(), i, true));
+  return at_false_positive_rate(pos, neg, fp);
+}
+
+Model boost_model(const Model& base, const Sets& sets, const TrainOptions& o, std::ostream* log, json& phase) {
+  const TrainingSet& set = sets.fit;
+  const auto t0 = Clock::now();
+  BoostOptions b = o.boost;
+  b.seed = o.seed;
+  const BoostResult r = real_adaboost(PairFeatures(set.table()), set.labels(), b, [&](int round, const BoostResult& res) {
+    if ((round + 1) % 25 == 0 || round + 1 == b.rounds)
+      say(log, "round " + std::to_string(round + 1) + "/" + std::to_string(b.rounds) + ": Z " +
+                   std::to_string(res.weak.back().z) + ", training error " + std::to_string(res.training_error.back()) +
+                   " (" + std::to_string(static_cast<int>(seconds_since(t0))) + " s)");
+  });
+  Model m = to_model(base, r);
+  m.threshold = training_point(m, sets.calibration, o.target_fp).threshold;  // no cascade yet
+  set_cascade(m, sets.calibration, m.threshold, o.cascade);
+  phase = {{"seconds", seconds_since(t0)}, {"samples", set.size()}, {"calibration_threshold", m.threshold}, {"final_training_error", r.training_error.back()},
+           {"first_z", r.weak.front().z}, {"last_z", r.weak.back().z}};
+  return m;
+}
+
+// Hard negatives: full-frame scan windows the current model calls people, farther than the
+// clearance from every person; a random few per frame, since neighbouring grid windows are alike.
+json mine(Backend& backend, const Model& m, const std::vector<sim::SimDataset>& data, const TrainOptions& o, int round,
+          Sets& sets) {
+  Detector det(backend, m);
+  size_t windows = 0, evaluated = 0, false_pos = 0, added = 0, frames = 0;
+  for_each_frame(backend, data, m.binning, o.samples, o.frame_step, [&](const LoadedFrame& f) {
+    const std::vector<Window> scan = det.scan(f.depth, *f.camera, f.ground);
+    const std::vector<WindowScore> scores = det.score(f.depth, scan);
+    std::vector<int> hard;
+    for (size_t i = 0; i < scan.size(); ++i) {
+      evaluated += scores[i].evaluated;
+      if (!scores[i].rejected && scores[i].score > m.threshold &&
+          floor_distance_to_people(scan[i].floor_point, f.people) >= o.samples.clearance_m)
+        hard.push_back(static_cast<int>(i));
+    }
+    windows += scan.size();
+    false_pos += hard.size();
+    ++frames;
+    std::mt19937_64 rng = frame_rng(o.seed + 7919 * (round + 1), f.dataset, f.frame);
+    std::shuffle(hard.begin(), hard.end(), rng);
+    for (int k = 0; k < o.mined_per_frame && k < static_cast<int>(hard.size()); ++k, ++added)
+      sets.of(f, o).add(f.view(), scan[hard[k]], -1, SampleKind::kMined);
+  });
+  return {{"frames", frames}, {"windows", windows}, {"false_positive_windows", false_pos}, {"added", added},
+          {"mean_weak_evaluated", windows ? static_cast<double>(evaluated) / windows : 0.0}};
+}
+
+// Held-out windows (sampled as for training, another stream) and full-frame scans, scored by
+// the detector with and without occlusion weighting.
+struct HeldOut {
+  std::vector<float> pos[2], neg[2];  // [occlusion]
+  size_t neg_evaluated = 0, pos_rejected = 0, scan_windows = 0, scan_evaluated = 0;
+};
+
+HeldOut score_held_out(Backend& backend, const Model& m, const std::vector<sim::SimDataset>& data, const TrainOptions& o) {
+  DetectorOptions plain_options;
+  plain_options.occlusion = false;
+  Detector with(backend, m), plain(backend, m, plain_options);
+  HeldOut h;
+  for_each_frame(backend, data, m.binning, o.samples, 1, [&](const LoadedFrame& f) {
+    std::mt19937_64 rng = frame_rng(o.seed ^ 0x5EEDull, 1000 + f.dataset, f.frame);
+    std::vector<Window> windows;
+    std::vector<int8_t> labels;
+    for (Sample& s : frame_samples(with, f.depth, *f.camera, f.ground, f.people, o.samples, rng)) {
+      windows.push_back(std::move(s.window));
+      labels.push_back(s.label);
+    }
+    for (int occ = 0; occ < 2; ++occ) {
+      const auto scores = (occ ? with : plain).score(f.depth, windows);
+      for (size_t i = 0; i < windows.size(); ++i) {
+        const float s = scores[i].rejected ? kRejected : scores[i].score;
+        (labels[i] > 0 ? h.pos : h.neg)[occ].push_back(s);
+        if (occ && labels[i] < 0) h.neg_evaluated += scores[i].evaluated;
+        if (occ && labels[i] > 0) h.pos_rejected += scores[i].rejected;
+      }
+    }
+    const auto scan = with.scan(f.depth, *f.camera, f.ground);
+    for (const auto& s : with.score(f.depth, scan)) h.scan_evaluated += s.evaluated;
+    h.scan_windows += scan.size();
+  });
+  return h;
+}
+
+json point_json(const OperatingPoint& p) {
+  return {{"threshold", p.threshold}, {"detection_rate", p.detection_rate}, {"false_positive_rate", p.false_positive_rate}};
+}
+
+json evaluate(Backend& backend, Model& m, const std::vector<sim::SimDataset>& held, const TrainOptions& o) {
+  const HeldOut h = score_held_out(backend, m, held, o);
+  require(!h.pos[1].empty() && !h.neg[1].empty(), "--held-out: the datasets gave no positive or no negative windows");
+  const OperatingPoint with = at_false_positive_rate(h.pos[1], h.neg[1], o.target_fp);
+  const OperatingPoint plain = at_false_positive_rate(h.pos[0], h.neg[0], o.target_fp);
+  m.threshold = with.threshold;  // the detector scores with occlusion weighting by default
+  return {{"positives", h.pos[1].size()},
+          {"negatives", h.neg[1].size()},
+          {"target_false_positive_rate", o.target_fp},
+          {"with_occlusion", point_json(with)},
+          {"without_occlusion", point_json(plain)},
+          {"positives_rejected_by_cascade", static_cast<double>(h.pos_rejected) / h.pos[1].size()},
+          {"mean_weak_evaluated_negatives", static_cast<double>(h.neg_evaluated) / h.neg[1].size()},
+          {"scan_windows", h.scan_windows},
+          {"mean_weak_evaluated_scan", h.scan_windows ? static_cast<double>(h.scan_evaluated) / h.scan_windows : 0.0}};
+}
+
+json counts_json(const TrainingSet& s) {
+  json j;
+  for (SampleKind k : {SampleKind::kPositive, SampleKind::kScan, SampleKind::kNearMiss, SampleKind::kObject,
+                       SampleKind::kMined})
+    j[kind_name(k)] = s.count(k);
+  j["total"] = s.size();
+  j["table_mib"] = static_cast<double>(s.table().bytes()) / (1 << 20);
+  return j;
+}
+
+json samples_json(const Sets& s) { return {{"boosted", counts_json(s.fit)}, {"calibration", counts_json(s.calibration)}}; }
+
+}  // namespace
+
+TrainResult train_rdsf(Backend& backend, const TrainOptions& o, std::ostream* log) {
+  require(!o.data.empty(), "--data: at least one dataset folder is required");
+  require(o.target_fp > 0 && o.target_fp < 1, "target false-positive rate must be in (0, 1)");
+  require(o.mining_rounds >= 0 && o.mined_per_frame >= 1, "mining rounds must be >= 0 and mined per frame >= 1");
+  require(o.calibration_every >= 2, "calibration frame interval must be at least 2");
+  const auto start = Clock::now();
+  const auto data = open_datasets(o.data, "--data");
+  const auto held = open_datasets(o.held_out, "--held-out");
+  Model model;
+  model.lut_bins = o.boost.lut_bins;
+  json report = {{"seed", o.seed}, {"rounds", o.boost.rounds}, {"pool", o.boost.pool}, {"lut_bins", o.boost.lut_bins},
+                 {"data", o.data}, {"held_out", o.held_out}, {"phases", json::array()}};
+
+  auto t = Clock::now();
+  Sets sets = collect(backend, Detector(backend, model), data, o);
+  require(sets.calibration.size() > 0 && sets.fit.size() > 0,
+          "--data: too few frames to keep every " + std::to_string(o.calibration_every) + "th for calibration");
+  report["phases"].push_back({{"phase", "samples"}, {"seconds", seconds_since(t)}, {"samples", samples_json(sets)}});
+  say(log, "samples: " + samples_json(sets).dump());
+
+  json phase;
+  model = boost_model(model, sets, o, log, phase);
+  phase["phase"] = "boost";
+  report["phases"].push_back(phase);
+  for (int r = 0; r < o.mining_rounds; ++r) {
+    t = Clock::now();
+    json mined = mine(backend, model, data, o, r, sets);
+    mined["phase"] = "mining";
+    mined["seconds"] = seconds_since(t);
+    report["phases"].push_back(mined);
+    say(log, "mining round " + std::to_string(r + 1) + ": " + mined.dump());
+    model = boost_model(model, sets, o, log, phase);
+    phase["phase"] = "boost";
+    report["phases"].push_back(phase);
+  }
+  report["samples"] = samples_json(sets);
+  if (!held.empty()) {
+    t = Clock::now();
+    report["held_out_evaluation"] = evaluate(backend, model, held, o);
+    report["phases"].push_back({{"phase", "evaluation"}, {"seconds", seconds_since(t)}});
+    say(log, "held-out: " + report["held_out_evaluation"].dump());
+  }
+  report["threshold"] = model.threshold;
+  report["weak_classifiers"] = model.weak.size();
+  report["total_seconds"] = seconds_since(start);
+  return {std::move(model), std::move(report)};
+}
+
+}  // namespace vkp::rdsf

@@ -1,0 +1,76 @@
+// Real AdaBoost (Schapire & Singer 1999) with look-up-table weak classifiers over a feature value
+// in [0, 1], as seed 001 trains its RDSF classifier (eq. 6).
+//
+// Round t, for each candidate feature f: bin its value into K bins over [0, 1], W±_k = the
+// weight of the positives / negatives in bin k, Z_f = 2 Σ_k sqrt(W+_k W−_k); the feature with the
+// smallest Z wins and its table is h_k = ½ ln((W+_k + ε) / (W−_k + ε)). Then
+// w_i ← w_i exp(−y_i h(x_i)) / norm, where h(x) is read from the table with the same linear
+// interpolation between bin centres that the scoring kernel uses, so that the weights follow
+// the classifier the detector actually runs.
+//
+// The candidates of a round are a random subset (`pool`) of all features, drawn afresh each
+// round from the seed, which keeps a round's cost independent of the 120,786 RDSF pairs.
+#pragma once
+#include <cstdint>
+#include <functional>
+#include <span>
+#include <vector>
+
+namespace vkp::rdsf {
+
+// Feature values for every sample, in [0, 1]. values() must be safe to call from several threads.
+class FeatureSource {
+ public:
+  virtual ~FeatureSource() = default;
+  virtual int samples() const = 0;
+  virtual int features() const = 0;
+  virtual void values(int feature, std::span<float> out) const = 0;
+};
+
+struct BoostOptions {
+  int rounds = 200;
+  int pool = 4000;        // candidate features per round (all of them when >= features())
+  int lut_bins = 32;
+  double epsilon = 0.0;   // ε of h = ½ ln((W+ + ε)/(W− + ε)); 0 means 1 / (2 · samples)
+  int threads = 2;
+  uint64_t seed = 1;
+};
+
+struct WeakLut {
+  int feature = 0;
+  std::vector<float> lut;
+  double z = 0;  // Z of the round that chose it
+};
+
+struct BoostResult {
+  std::vector<WeakLut> weak;
+  std::vector<double> training_error;  // after each round: fraction of samples with sign(F) != y
+};
+
+// Which of `bins` equal bins over [0, 1] the value s falls in (1 goes in the last).
+int lut_bin(float s, int bins);
+
+// W+ and W− per bin of one feature's values.
+struct BinWeights {
+  std::vector<double> pos, neg;
+};
+BinWeights bin_weights(std::span<const float> values, std::span<const int8_t> labels,
+                       std::span<const double> weights, int bins);
+double z_value(const BinWeights& w);                                 // 2 Σ sqrt(W+ W−)
+std::vector<float> lut_from(const BinWeights& w, double epsilon);   // ½ ln((W+ + ε)/(W− + ε))
+
+// The table read at s with linear interpolation between bin centres: the rule of
+// kernels_cpu/rdsf_score.h lut_value (and the shader), restated here because the engine does not
+// link the CPU kernels; tests hold the two equal bit for bit.
+float lut_interpolated(std::span<const float> lut, float s);
+
+// labels are +1 / −1. Initial weights give each class half the total, so that the first rounds
+// learn the classes' difference rather than their proportion. progress(round, result) is called
+// after every round.
+BoostResult real_adaboost(const FeatureSource& source, std::span<const int8_t> labels, const BoostOptions& options,
+                          const std::function<void(int, const BoostResult&)>& progress = {});
+
+// The pool of round `round`: `pool` distinct feature indices in [0, features), increasing.
+std::vector<int> candidate_pool(int features, int pool, uint64_t seed, int round);
+
+}  // namespace vkp::rdsf

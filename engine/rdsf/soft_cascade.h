@@ -1,0 +1,35 @@
+// The soft cascade of a boosted classifier and its operating point.
+//
+// Rejection thresholds (direct backward pruning, Zhang & Viola 2007, in its simplest form): keep
+// the `keep_positives` fraction of training positives with the highest final score; after weak
+// classifier t, reject_below[t] = the smallest running sum among those kept positives at t, less a
+// margin for positives the training set did not see. A window below it cannot be one of the kept
+// positives, so stopping it changes nothing for them, while most negatives fall below early.
+#pragma once
+#include <span>
+#include <vector>
+
+namespace vkp::rdsf {
+
+struct CascadeOptions {
+  double keep_positives = 0.995;  // of the training positives, ranked by final score
+  double margin = 0.25;           // subtracted from every threshold (score units)
+};
+
+// running_sums: positive-major, positives x weak (row i = positive i's sums after each weak
+// classifier). Returns one threshold per weak classifier.
+std::vector<float> rejection_thresholds(std::span<const float> running_sums, int positives, int weak,
+                                        const CascadeOptions& options);
+
+// A classifier's operating point at a per-window false-positive rate: the threshold (a window is
+// positive when its score is strictly above it) at which at most fp_rate of the negatives pass,
+// and the fraction of positives that pass. Scores of rejected windows should be −inf.
+struct OperatingPoint {
+  float threshold = 0;
+  double detection_rate = 0;
+  double false_positive_rate = 0;
+};
+OperatingPoint at_false_positive_rate(std::span<const float> positive_scores, std::span<const float> negative_scores,
+                                      double fp_rate);
+
+}  // namespace vkp::rdsf

@@ -1,0 +1,91 @@
+// vkpeople train rdsf: trains an RDSF model on simulated datasets (docs/methods/rdsf_training.md)
+// and writes it with MODEL.report.json beside it.
+#include <iostream>
+#include <memory>
+
+#include "engine/error.h"
+#include "engine/io/file_io.h"
+#include "engine/rdsf/rdsf_trainer.h"
+#include "host/backend_factory.h"
+#include "host/cli/commands.h"
+
+namespace vkp::cli {
+
+namespace {
+
+struct TrainCliOptions {
+  rdsf::TrainOptions train;
+  std::string out;
+  BackendChoice backend{"cpu"};
+};
+
+std::string report_path(const std::string& model_path) {
+  const std::string ext = lower_extension(model_path);
+  const std::string stem = ext == ".json" ? model_path.substr(0, model_path.size() - ext.size()) : model_path;
+  return stem + ".report.json";
+}
+
+void print_summary(const nlohmann::json& r) {
+  std::cout << "samples: " << r["samples"].dump() << "\n";
+  for (const auto& p : r["phases"]) std::cout << "phase " << p["phase"].get<std::string>() << ": " << p["seconds"] << " s\n";
+  if (r.contains("held_out_evaluation")) {
+    const auto& e = r["held_out_evaluation"];
+    std::cout << "held-out detection rate at " << e["target_false_positive_rate"] << " false positives per window: "
+              << e["with_occlusion"]["detection_rate"] << " with occlusion weighting, "
+              << e["without_occlusion"]["detection_rate"] << " without\n"
+              << "mean weak classifiers evaluated: " << e["mean_weak_evaluated_negatives"] << " on held-out negatives, "
+              << e["mean_weak_evaluated_scan"] << " on full-frame scans\n";
+  }
+  std::cout << "threshold " << r["threshold"] << ", " << r["weak_classifiers"] << " weak classifiers, "
+            << r["total_seconds"] << " s in all\n";
+}
+
+int run_train(const TrainCliOptions& o) {
+  require(!o.out.empty(), "--out: required (the model file to write)");
+  require(o.train.boost.rounds >= 1, "--rounds: must be at least 1");
+  require(o.train.boost.pool >= 1, "--pool: must be at least 1");
+  const auto backend = make_backend(o.backend);
+  const rdsf::TrainResult r = rdsf::train_rdsf(*backend, o.train, &std::cerr);
+  rdsf::write_model(o.out, r.model);
+  const std::string report = report_path(o.out);
+  replace_file_atomically(report, report + ".tmp",
+                          [&](const std::filesystem::path& tmp) { write_file_bytes(tmp, r.report.dump(1) + "\n"); });
+  print_summary(r.report);
+  std::cout << "wrote " << o.out << " and " << report << "\n";
+  return 0;
+}
+
+CommandRunner add_train_command(CLI::App& app) {
+  auto o = std::make_shared<TrainCliOptions>();
+  CLI::App* train = app.add_subcommand("train", "Train a detector's model on simulated datasets");
+  train->require_subcommand(1);
+  CLI::App* cmd = train->add_subcommand("rdsf", "Real AdaBoost RDSF classifier with a soft cascade and mining");
+  auto& t = o->train;
+  cmd->add_option("--data", t.data, "training dataset folders (vkpeople simulate --out)")->required()->expected(1, -1);
+  cmd->add_option("--out", o->out, "model file to write (JSON); the report goes to MODEL.report.json")->required();
+  cmd->add_option("--held-out", t.held_out, "evaluation dataset folders (other seeds)")->expected(1, -1);
+  cmd->add_option("--rounds", t.boost.rounds, "boosting rounds = weak classifiers")->capture_default_str();
+  cmd->add_option("--pool", t.boost.pool, "rectangle pairs tried per round, drawn afresh each round")->capture_default_str();
+  cmd->add_option("--seed", t.seed, "seed of sampling and pools")->capture_default_str();
+  cmd->add_option("--mining-rounds", t.mining_rounds, "hard-negative mining rounds")->capture_default_str();
+  cmd->add_option("--mined-per-frame", t.mined_per_frame, "false positives kept per frame per mining round")
+      ->capture_default_str();
+  cmd->add_option("--frame-step", t.frame_step, "use every n-th training frame")->capture_default_str();
+  cmd->add_option("--cascade-keep", t.cascade.keep_positives,
+                  "fraction of detected calibration positives every cascade stage keeps")->capture_default_str();
+  cmd->add_option("--cascade-margin", t.cascade.margin, "subtracted from every rejection threshold")
+      ->capture_default_str();
+  cmd->add_option("--calibration-every", t.calibration_every,
+                  "every n-th training frame calibrates cascade and threshold instead of being boosted")
+      ->capture_default_str();
+  cmd->add_option("--threads", t.boost.threads, "threads of the feature search")->capture_default_str();
+  cmd->add_option("--backend", o->backend.name, "backend of histograms and scoring: cpu|vulkan|auto")
+      ->check(CLI::IsMember({"cpu", "vulkan", "auto"}))
+      ->capture_default_str();
+  return [o] { return run_train(*o); };
+}
+
+const CommandRegistration kRegistration("train", add_train_command);
+
+}  // namespace
+}  // namespace vkp::cli

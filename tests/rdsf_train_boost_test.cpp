@@ -1,0 +1,161 @@
+// Real AdaBoost as built for RDSF training: the per-bin formula on a hand-worked example, the
+// interpolated read identical to the scoring kernel's, the feature pools, and boosting on a
+// synthetic problem where one feature is informative.
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "engine/error.h"
+#include "engine/rdsf/real_adaboost.h"
+#include "kernels_cpu/rdsf_score.h"
+
+namespace vkp::rdsf {
+namespace {
+
+// Features as columns of a matrix, samples x features.
+class MatrixSource final : public FeatureSource {
+ public:
+  MatrixSource(int samples, int features) : n_(samples), f_(features), v_(static_cast<size_t>(samples) * features) {}
+  int samples() const override { return n_; }
+  int features() const override { return f_; }
+  void values(int feature, std::span<float> out) const override {
+    for (int i = 0; i < n_; ++i) out[i] = at(i, feature);
+  }
+  float& at(int i, int f) { return v_[static_cast<size_t>(i) * f_ + f]; }
+  float at(int i, int f) const { return v_[static_cast<size_t>(i) * f_ + f]; }
+
+ private:
+  int n_, f_;
+  std::vector<float> v_;
+};
+
+TEST(RdsfTrainBoost, BinWeightsZAndLutFollowTheFormulaOnAHandWorkedExample) {
+  // 4 bins over [0, 1]: 0.1, 0.1 -> bin 0; 0.3 -> bin 1; 0.6 -> bin 2; 0.9, 1.0 -> bin 3.
+  const std::vector<float> v = {0.1f, 0.1f, 0.3f, 0.6f, 0.9f, 1.0f};
+  const std::vector<int8_t> y = {1, -1, 1, -1, -1, 1};
+  const std::vector<double> w(6, 1.0 / 6);
+  const BinWeights b = bin_weights(v, y, w, 4);
+  EXPECT_EQ(b.pos, (std::vector<double>{1.0 / 6, 1.0 / 6, 0, 1.0 / 6}));
+  EXPECT_EQ(b.neg, (std::vector<double>{1.0 / 6, 0, 1.0 / 6, 1.0 / 6}));
+  // Z = 2 (sqrt(1/36) + 0 + 0 + sqrt(1/36)) = 2/3.
+  EXPECT_NEAR(z_value(b), 2.0 / 3, 1e-12);
+  // h = ½ ln((W+ + ε)/(W− + ε)), ε = 0.01: 0, ½ ln(17.6667) = 1.435840, −1.435840, 0.
+  const std::vector<float> lut = lut_from(b, 0.01);
+  ASSERT_EQ(lut.size(), 4u);
+  EXPECT_FLOAT_EQ(lut[0], 0.0f);
+  EXPECT_NEAR(lut[1], 1.435840f, 1e-5);
+  EXPECT_NEAR(lut[2], -1.435840f, 1e-5);
+  EXPECT_FLOAT_EQ(lut[3], 0.0f);
+}
+
+TEST(RdsfTrainBoost, InterpolatedReadIsTheScoringKernelsBitForBit) {
+  std::mt19937 g(5);
+  std::uniform_real_distribution<float> u(-3, 3);
+  for (int bins : {2, 7, 32}) {
+    std::vector<float> lut(bins);
+    for (float& x : lut) x = u(g);
+    std::vector<float> s = {0.0f, 1.0f, -0.1f, 1.5f, 0.5f / bins, 1.0f - 0.5f / bins, std::nextafter(1.0f, 0.0f)};
+    for (int k = 0; k <= bins; ++k) s.push_back(static_cast<float>(k) / bins);
+    for (int i = 0; i < 1000; ++i) s.push_back(std::uniform_real_distribution<float>(0, 1)(g));
+    for (float x : s) EXPECT_EQ(lut_interpolated(lut, x), cpu::lut_value(lut, x)) << "bins " << bins << " s " << x;
+  }
+}
+
+TEST(RdsfTrainBoost, LutBinPutsOneInTheLastBin) {
+  EXPECT_EQ(lut_bin(0.0f, 32), 0);
+  EXPECT_EQ(lut_bin(0.03124f, 32), 0);
+  EXPECT_EQ(lut_bin(0.03126f, 32), 1);
+  EXPECT_EQ(lut_bin(1.0f, 32), 31);
+  EXPECT_EQ(lut_bin(-0.5f, 32), 0);
+}
+
+TEST(RdsfTrainBoost, CandidatePoolsAreDistinctDeterministicAndDifferByRound) {
+  const auto a = candidate_pool(120786, 3000, 7, 4);
+  ASSERT_EQ(a.size(), 3000u);
+  for (size_t i = 1; i < a.size(); ++i) ASSERT_LT(a[i - 1], a[i]);
+  EXPECT_GE(a.front(), 0);
+  EXPECT_LT(a.back(), 120786);
+  EXPECT_EQ(a, candidate_pool(120786, 3000, 7, 4));
+  EXPECT_NE(a, candidate_pool(120786, 3000, 7, 5));
+  EXPECT_NE(a, candidate_pool(120786, 3000, 8, 4));
+  EXPECT_EQ(candidate_pool(10, 50, 1, 0).size(), 10u);  // a pool larger than the features is all of them
+}
+
+MatrixSource one_informative(int samples, int features, int informative, std::vector<int8_t>& labels) {
+  std::mt19937 g(11);
+  std::uniform_real_distribution<float> u(0, 1);
+  MatrixSource m(samples, features);
+  labels.resize(samples);
+  for (int i = 0; i < samples; ++i) {
+    labels[i] = i % 3 == 0 ? 1 : -1;
+    for (int f = 0; f < features; ++f) m.at(i, f) = u(g);
+    // Positives high, negatives low: separable by this feature alone.
+    m.at(i, informative) = labels[i] > 0 ? 0.55f + 0.45f * u(g) : 0.45f * u(g);
+  }
+  return m;
+}
+
+TEST(RdsfTrainBoost, PicksTheInformativeFeatureAndDrivesTrainingErrorDown) {
+  std::vector<int8_t> labels;
+  const MatrixSource m = one_informative(600, 40, 23, labels);
+  BoostOptions o;
+  o.rounds = 15;
+  o.pool = 40;
+  o.lut_bins = 16;
+  const BoostResult r = real_adaboost(m, labels, o);
+  ASSERT_EQ(r.weak.size(), 15u);
+  EXPECT_EQ(r.weak[0].feature, 23);
+  EXPECT_LT(r.weak[0].z, 0.2);  // nearly pure bins
+  EXPECT_EQ(r.training_error.back(), 0.0);
+  // Its table says "person" above the gap and "not" below it.
+  EXPECT_GT(lut_interpolated(r.weak[0].lut, 0.8f), 1.0f);
+  EXPECT_LT(lut_interpolated(r.weak[0].lut, 0.2f), -1.0f);
+}
+
+TEST(RdsfTrainBoost, CombinesWeakFeaturesWhenNoneSeparatesAlone) {
+  // Label = whether the mean of 3 features exceeds 0.5: each alone is a weak cue.
+  std::mt19937 g(3);
+  std::uniform_real_distribution<float> u(0, 1);
+  const int n = 1000;
+  MatrixSource m(n, 10);
+  std::vector<int8_t> labels(n);
+  for (int i = 0; i < n; ++i) {
+    for (int f = 0; f < 10; ++f) m.at(i, f) = u(g);
+    labels[i] = m.at(i, 1) + m.at(i, 4) + m.at(i, 7) > 1.5f ? 1 : -1;
+  }
+  BoostOptions o;
+  o.rounds = 60;
+  o.pool = 10;
+  o.lut_bins = 16;
+  const BoostResult r = real_adaboost(m, labels, o);
+  for (int t = 0; t < 3; ++t) EXPECT_TRUE(r.weak[t].feature == 1 || r.weak[t].feature == 4 || r.weak[t].feature == 7);
+  EXPECT_GT(r.training_error.front(), 0.15);
+  EXPECT_LT(r.training_error.back(), 0.08);
+}
+
+TEST(RdsfTrainBoost, ThreadCountDoesNotChangeTheModel) {
+  std::vector<int8_t> labels;
+  const MatrixSource m = one_informative(300, 64, 5, labels);
+  BoostOptions o;
+  o.rounds = 8;
+  o.pool = 20;
+  o.threads = 1;
+  const BoostResult a = real_adaboost(m, labels, o);
+  o.threads = 2;
+  const BoostResult b = real_adaboost(m, labels, o);
+  for (size_t t = 0; t < a.weak.size(); ++t) {
+    EXPECT_EQ(a.weak[t].feature, b.weak[t].feature);
+    EXPECT_EQ(a.weak[t].lut, b.weak[t].lut);
+  }
+}
+
+TEST(RdsfTrainBoost, RefusesASingleClass) {
+  MatrixSource m(4, 2);
+  const std::vector<int8_t> labels(4, 1);
+  EXPECT_THROW(real_adaboost(m, labels, BoostOptions{}), Error);
+}
+
+}  // namespace
+}  // namespace vkp::rdsf

@@ -1,0 +1,99 @@
+// A tiny end-to-end training on a few simulated frames: a valid model file, a report with the
+// phases, and held-out positives scored above held-out negatives; and the command's errors.
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <limits>
+#include <numeric>
+
+#include <gtest/gtest.h>
+
+#include "engine/rdsf/rdsf_trainer.h"
+#include "engine/rdsf/rdsf_training_set.h"
+#include "engine/sim/dataset_writer.h"
+#include "engine/sim/scenarios.h"
+#include "test_support.h"
+
+namespace vkp::rdsf {
+namespace {
+
+std::string dataset(const std::string& scenario, uint64_t seed, int frames) {
+  const auto d = test::temp_dir("rdsf-train-e2e-" + scenario + std::to_string(seed)) / "data";
+  sim::write_dataset(sim::make_scenario(scenario, seed, frames), d.string(), {});
+  return d.string();
+}
+
+// Probability that a random held-out positive outscores a random held-out negative, for the
+// boosted sum without the soft cascade (a few frames are too few to calibrate its thresholds).
+double auc(Model m, const std::vector<std::string>& dirs) {
+  for (auto& w : m.weak) w.reject_below = -std::numeric_limits<float>::infinity();
+  Detector det(test::cpu_backend(), m);
+  std::vector<float> pos, neg;
+  const SampleOptions o;
+  for_each_frame(test::cpu_backend(), open_datasets(dirs, "--held-out"), m.binning, o, 1, [&](const LoadedFrame& f) {
+    std::mt19937_64 rng = frame_rng(99, f.dataset, f.frame);
+    std::vector<Window> ws;
+    std::vector<int8_t> labels;
+    for (auto& s : frame_samples(det, f.depth, *f.camera, f.ground, f.people, o, rng)) {
+      ws.push_back(s.window);
+      labels.push_back(s.label);
+    }
+    const auto scores = det.score(f.depth, ws);
+    for (size_t i = 0; i < ws.size(); ++i)
+      (labels[i] > 0 ? pos : neg).push_back(scores[i].rejected ? -1e9f : scores[i].score);
+  });
+  double wins = 0;
+  for (float p : pos)
+    for (float n : neg) wins += p > n ? 1.0 : p == n ? 0.5 : 0.0;
+  return wins / (static_cast<double>(pos.size()) * neg.size());
+}
+
+TEST(RdsfTrainEndToEnd, TinyTrainingSeparatesHeldOutWindows) {
+  TrainOptions o;
+  o.data = {dataset("corridor", 31, 10)};
+  o.calibration_every = 3;
+  o.held_out = {dataset("corridor", 32, 5)};
+  o.boost.rounds = 20;
+  o.boost.pool = 400;
+  o.seed = 3;
+  const TrainResult r = train_rdsf(test::cpu_backend(), o, nullptr);
+  EXPECT_EQ(r.model.weak.size(), 20u);
+  const auto path = test::temp_dir("rdsf-train-e2e-model") / "m.json";
+  write_model(path.string(), r.model);
+  const Model back = read_model(path.string());
+  EXPECT_EQ(back.weak.size(), 20u);
+  EXPECT_FLOAT_EQ(back.threshold, r.model.threshold);
+  // The cascade is on: later stages never demand less than -inf, and some demand more.
+  EXPECT_TRUE(std::any_of(back.weak.begin(), back.weak.end(), [](const WeakClassifier& w) { return std::isfinite(w.reject_below); }));
+  const auto& e = r.report.at("held_out_evaluation");
+  EXPECT_GT(e.at("positives").get<int>(), 10);
+  EXPECT_GT(e.at("with_occlusion").at("detection_rate").get<double>(), 0.05);  // chance at 1% FP is 1%
+  const auto& n = r.report.at("samples");
+  EXPECT_GT(n.at("boosted").at("mined").get<int>() + n.at("calibration").at("mined").get<int>(), 0);
+  EXPECT_GT(auc(r.model, o.held_out), 0.8);
+}
+
+TEST(RdsfTrainEndToEnd, CommandErrorsAreOneLineNamingTheArgument) {
+  const auto run = [](const std::string& args) {
+    const std::string cmd = std::string(VKP_BINARY_DIR) + "/bin/vkpeople " + args + " 2>&1";
+    std::string out;
+    FILE* p = popen(cmd.c_str(), "r");
+    std::array<char, 4096> buf;
+    while (size_t n = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
+    const int st = pclose(p);
+    return std::make_pair(WIFEXITED(st) ? WEXITSTATUS(st) : -1, out);
+  };
+  const auto missing = test::temp_dir("rdsf-train-cli") / "nowhere";
+  auto [status, out] = run("train rdsf --data " + missing.string() + " --out " + (missing.parent_path() / "m.json").string());
+  EXPECT_EQ(status, 1) << out;
+  EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << out;
+  EXPECT_NE(out.find("--data"), std::string::npos) << out;
+  EXPECT_NE(out.find(missing.string()), std::string::npos) << out;
+  std::tie(status, out) = run("train rdsf --out m.json");
+  EXPECT_EQ(status, 2) << out;
+  EXPECT_NE(out.find("--data"), std::string::npos) << out;
+}
+
+}  // namespace
+}  // namespace vkp::rdsf
