@@ -166,17 +166,26 @@ TEST(Geometry, FartherWindowIsSmallerAndStandsOnItsFloorPoint) {
         EXPECT_LT(box->w, previous->w);
       }
       previous = box;
-      // The floor point images on the window's bottom edge, between its two bottom corners.
+      // The floor point images on the window's bottom edge, between its two bottom corners, and
+      // that edge is the box's bottom. A distorted lens bows the edge, so there the box's bottom
+      // is the lowest point of the densely sampled edge image (the foot, its midpoint, on it).
       const auto c = window_corners(g, p, 0.6, 1.8);
       const Eigen::Vector2d foot = *cam.project(p), l = *cam.project(c[0]), r = *cam.project(c[1]);
       const Eigen::Vector2d along = (r - l).normalized();
-      const double off_line = std::abs(along.x() * (foot - l).y() - along.y() * (foot - l).x());
-      EXPECT_LT(off_line, lens ? 0.2 : 1e-9);  // a distorted edge bows by a fraction of a pixel
       EXPECT_GT((foot - l).dot(along), 0);
       EXPECT_LT((foot - l).dot(along), (r - l).norm());
       EXPECT_GE(foot.y(), box->v);
       EXPECT_LE(foot.y(), box->v + box->h + 1e-9);
-      EXPECT_NEAR(std::max(l.y(), r.y()), box->v + box->h, lens ? 0.2 : 1e-9);  // bottom edge = box bottom
+      if (!lens) {
+        EXPECT_LT(std::abs(along.x() * (foot - l).y() - along.y() * (foot - l).x()), 1e-9);
+        EXPECT_NEAR(std::max(l.y(), r.y()), box->v + box->h, 1e-9);
+        continue;
+      }
+      double lowest = 0;
+      for (int i = 0; i <= 1000; ++i) lowest = std::max(lowest, cam.project(c[0] + (c[1] - c[0]) * (i / 1000.0))->y());
+      EXPECT_NEAR(lowest, box->v + box->h, 0.02);
+      // Near the picture's bottom the bow is real (0.3 px), so sampling the edge matters there.
+      if (ahead == 2.5) EXPECT_GT(lowest, std::max(l.y(), r.y()) + 0.1);
     }
   }
 }
