@@ -13,24 +13,10 @@
 namespace vkp {
 namespace {
 
-struct CliRun {
-  int status = -1;
-  std::string out;  // stdout and stderr together
-};
+using test::CliRun;
 
-CliRun run(const std::string& args) {
-  const std::string cmd = std::string(VKP_BINARY_DIR) + "/bin/vkpeople " + args + " 2>&1";
-  CliRun r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (p == nullptr) return r;
-  std::array<char, 4096> buf;
-  while (size_t n = fread(buf.data(), 1, buf.size(), p)) r.out.append(buf.data(), n);
-  const int st = pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
-}
-
-CliRun run_stdout(const std::string& args) { return run(args + " 2>/dev/null"); }
+CliRun run(const std::string& args) { return test::run_vkpeople(args); }
+CliRun run_stdout(const std::string& args) { return test::run_vkpeople(args, "2>/dev/null"); }
 
 int lines(const std::string& s) {
   int n = 0;

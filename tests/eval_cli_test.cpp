@@ -16,22 +16,10 @@
 namespace vkp {
 namespace {
 
-struct Outcome {
-  int status = -1;
-  std::string out;
-};
+using Outcome = test::CliRun;
 
-// Runs the built binary; `streams` picks what is captured ("2>&1": both, "2>/dev/null": stdout).
 Outcome vkpeople(const std::string& args, const std::string& streams = "2>&1") {
-  const std::string command = std::string(VKP_BINARY_DIR) + "/bin/vkpeople " + args + " " + streams;
-  Outcome r;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return r;
-  std::array<char, 4096> chunk;
-  for (size_t n; (n = fread(chunk.data(), 1, chunk.size(), pipe)) > 0;) r.out.append(chunk.data(), n);
-  const int status = pclose(pipe);
-  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
+  return test::run_vkpeople(args, streams);
 }
 
 // 6 frames of 3 persons walking, 3 m apart (so that a 1 m shift reaches no one else), with

@@ -2,6 +2,10 @@
 
 #include <unistd.h>
 
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
 #include <cstdlib>
 #include <memory>
 
@@ -99,6 +103,18 @@ void expect_file_error(const std::function<void()>& read, const std::filesystem:
     EXPECT_NE(msg.find(part), std::string::npos) << "expected '" << part << "' in: " << msg;
     EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
   }
+}
+
+CliRun run_vkpeople(const std::string& args, const std::string& streams) {
+  const std::string command = std::string(VKP_BINARY_DIR) + "/bin/vkpeople " + args + " " + streams;
+  CliRun r;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return r;
+  std::array<char, 4096> chunk;
+  for (size_t n; (n = fread(chunk.data(), 1, chunk.size(), pipe)) > 0;) r.out.append(chunk.data(), n);
+  const int status = pclose(pipe);
+  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
 }
 
 void release_backends() {

@@ -34,6 +34,14 @@ void release_backends();
 uint64_t expected_validation_errors();
 void add_expected_validation_errors(uint64_t n);               // before exit, so validation sees an orderly teardown
 
+// The built vkpeople binary run with `args`; `streams` says what is captured ("2>&1": stdout and
+// stderr, "2>/dev/null": stdout only).
+struct CliRun {
+  int status = -1;  // exit status, -1 when it did not exit normally
+  std::string out;
+};
+CliRun run_vkpeople(const std::string& args, const std::string& streams = "2>&1");
+
 // Runs `read` and expects a one-line vkp::Error naming path's file name and containing `part`.
 void expect_file_error(const std::function<void()>& read, const std::filesystem::path& path,
                        const std::string& part);
