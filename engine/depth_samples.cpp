@@ -13,7 +13,7 @@ namespace {
 
 constexpr int kNormalReach = 2;  // cells to the neighbours a normal is taken from
 // Sensor noise bends the two halves of a far floor's chord by 20-30 deg (4 cm of noise over
-// 15 cm at 5 m); a floor meeting a wall bends them by 60-90.
+// 15 cm at 5 m); a floor meeting a wall or a leg bends them by 60-90.
 constexpr float kCreaseDeg = 45;
 
 int sample_at(const DepthSamples& s, int gx, int gy) {
@@ -24,9 +24,10 @@ int sample_at(const DepthSamples& s, int gx, int gy) {
 Eigen::Vector3f point(const DepthSamples& s, int i) { return {s.x[i], s.y[i], s.z[i]}; }
 
 // The tangent through sample i along grid direction (dx, dy): between its neighbours on either
-// side, or from i to the one neighbour present; nullopt when neither is, or when the two halves
-// bend by more than kCreaseDeg: a point where the floor meets a wall or a person stands in front
-// of one lies on no single surface, and its chord would pass for a floor-like normal.
+// side, or from i to the one neighbour present; nullopt when neither is. Where the two halves
+// bend by more than kCreaseDeg, i sits on a crease (floor meeting a wall, the floor seen between
+// two legs): the shorter half is kept, since a depth jump makes the half across it long, and the
+// chord over the crease would pass for a floor-like normal.
 std::optional<Eigen::Vector3f> tangent(const DepthSamples& s, int i, int dx, int dy) {
   const int gx = s.cell_x(i), gy = s.cell_y(i);
   const int a = sample_at(s, gx - kNormalReach * dx, gy - kNormalReach * dy);
@@ -34,8 +35,8 @@ std::optional<Eigen::Vector3f> tangent(const DepthSamples& s, int i, int dx, int
   if (a < 0 && b < 0) return std::nullopt;
   if (a < 0 || b < 0) return point(s, b < 0 ? i : b) - point(s, a < 0 ? i : a);
   const Eigen::Vector3f in = point(s, i) - point(s, a), out = point(s, b) - point(s, i);
-  if (in.dot(out) < std::cos(kCreaseDeg * static_cast<float>(M_PI) / 180) * in.norm() * out.norm()) return std::nullopt;
-  return in + out;
+  if (in.dot(out) >= std::cos(kCreaseDeg * static_cast<float>(M_PI) / 180) * in.norm() * out.norm()) return in + out;
+  return in.squaredNorm() < out.squaredNorm() ? in : out;
 }
 
 void add_normals(DepthSamples& s) {

@@ -32,7 +32,8 @@ int grid_step_for(int width, int height, int target_samples);
 // and takes each one's normal from the samples two cells away on either side (one side where
 // the other is missing): a baseline of about 2.5% of the image, long enough that noise tilts a
 // floor normal by a few degrees at 3 m, short enough to stay on one surface. Where the two
-// halves bend sharply (a crease: floor meeting wall, an object's outline) the normal is NaN.
+// halves bend sharply (a crease: floor meeting wall, an object's outline) only the shorter half
+// is used.
 DepthSamples sample_depth_grid(const DepthFrame& frame, const PinholeCamera& camera, int step);
 
 }  // namespace vkp

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include "engine/error.h"
@@ -17,7 +18,7 @@ using Plane = Eigen::Vector4d;  // unit normal (a, b, c), d
 // (15 cm) stay apart, two fits of the same floor (a few degrees and centimetres) do not.
 constexpr double kSameSurfaceDeg = 10;
 constexpr double kSameSurfaceM = 0.10;
-// "Below" means 90% of a plane's inliers at least 5 cm under the other plane: beyond the band
+// "Below" means 90% of a plane's supporters at least 5 cm under the other plane: beyond the band
 // of either, so noise cannot make a floor look below itself.
 constexpr double kBelowMarginM = 0.05;
 constexpr double kBelowFraction = 0.9;
@@ -135,18 +136,18 @@ std::vector<Candidate> refine(const std::vector<Candidate>& raw, const PlaneBand
   return distinct(out, static_cast<int>(out.size()));
 }
 
-// Plane `lower` lies below plane `upper` when nearly all of its inliers are clearly under
-// `upper`: true of the floor under a table top, false of a plane cut at random through the floor
-// and the things on it, which shares floor points with it and has others above it.
+// Plane `lower` lies below plane `upper` when nearly all of its supporters are clearly under
+// `upper`: true of the floor under a table top, false of a plane tilted through the floor and
+// the things on it, which shares floor points with it and has others above it.
 bool lies_below(const Candidate& lower, const Candidate& upper, const DepthSamples& s, const PlaneBand& band) {
   const std::vector<uint32_t> on = band.supporters(lower.plane);
   std::size_t under = 0;
   for (uint32_t i : on) under += upper.plane.head<3>().dot(point(s, i)) + upper.plane[3] < -kBelowMarginM;
-  return under >= kBelowFraction * on.size();
+  return !on.empty() && under >= kBelowFraction * on.size();
 }
 
 // From the best-supported plane, step down to the best-supported plane with at least
-// rival_support of its inliers that lies below it, until none does: a table top or box top is
+// rival_support of its support that lies below it, until none does: a table top or box top is
 // parallel to the floor but above it, and walls were excluded by the cone already.
 const Candidate* lowest_supported(const std::vector<Candidate>& c, const DepthSamples& s, const PlaneBand& band,
                                   double rival_support) {

@@ -1,8 +1,8 @@
 // Finds the floor in one depth frame, with no help from the user: RANSAC over a grid of
-// back-projected pixels for planes below the camera whose normal is near the image's up
-// direction, then, among those with real support, the lowest one (a table top or a large box
-// top is parallel to the floor but higher), refined by weighted least squares. See
-// docs/methods/floor_plane.md.
+// back-projected pixels with local normals, for planes below the camera whose normal is near the
+// image's up direction, each refined by weighted least squares; then, from the best-supported,
+// down to any well-supported plane lying below it (a table top or a box top is parallel to the
+// floor but higher). See docs/methods/floor_plane.md.
 #pragma once
 #include <cstddef>
 #include <cstdint>
@@ -17,9 +17,10 @@
 namespace vkp {
 
 struct FloorPlaneOptions {
-  // About this many pixels are sampled on a grid (step 8 at 640x480): enough for a floor seen
-  // in a tenth of the image to hold hundreds of points.
-  int target_samples = 4800;
+  // About this many pixels are sampled on a grid (step 6 at 640x480, 2 at 176x144): a floor
+  // seen in a twentieth of the image still holds hundreds of points, and over 20 noise draws of
+  // a ray-cast room the camera height spreads by 0.2-0.5 cm; 4x more halves that at 4x the time.
+  int target_samples = 9600;
   // Random triples tried. They are drawn among samples whose own normal is in the cone below,
   // the second and third within a quarter of the image of the first, so a floor that covers a
   // third of those samples is hit by about one triple in 10.
@@ -28,11 +29,13 @@ struct FloorPlaneOptions {
   // camera sees it at 0, one looking down by t at t, and a wall facing a camera tilted up by u at
   // 90 - u. 50 deg keeps floors for tilts up to 50 deg and rejects walls for tilts up to 40 deg up.
   double max_angle_from_up_deg = 50;
-  // A plane needs this fraction of the samples as support to count as a surface at all.
-  double min_support = 0.03;
-  // A plane lower than the best-supported one wins when it has at least this fraction of the
-  // best one's support: a floor half hidden by a big table still beats the table, while a plane
-  // cut at random through a few surfaces (a few percent of the samples) never reaches it.
+  // A plane needs this fraction of the samples as support to count as a surface at all. A
+  // camera tilted up 5 deg over five_people sees the floor only between legs, in 4% of its
+  // samples; a plane through no real surface gathers next to no support (normals disagree).
+  double min_support = 0.015;
+  // A plane lying below the best-supported one (90% of its supporters 5 cm or more under it) wins
+  // when it has at least this fraction of the best one's support: a floor seen in a quarter of
+  // the area of a big table in front of it still beats the table.
   double rival_support = 0.2;
   // Distinct planes (apart by more than 10 deg or 10 cm) carried from RANSAC into refinement.
   int candidates = 8;
@@ -46,7 +49,7 @@ struct FloorPlaneEstimate {
   std::size_t support = 0;  // of those, the ones whose local normal agrees with it
   std::size_t samples = 0;  // sampled points with a reading
   int grid_step = 1;        // pixels between samples
-  double rms_m = 0;         // rms distance of the inliers from the plane
+  double rms_m = 0;         // rms distance of the supporters from the plane
 
   double inlier_fraction() const { return samples ? static_cast<double>(inliers) / samples : 0.0; }
 };

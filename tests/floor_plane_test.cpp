@@ -36,13 +36,33 @@ GroundPlane pcl_floor() {
 
 struct PlaneError {
   double angle_deg = 0;  // between the normals
-  double height_m = 0;   // |camera height difference|
+  double height_m = 0;   // |camera height difference|: the planes' distance at the camera's foot
+  double gap_m = 0;      // rms distance between the planes over the floor the frame shows
 };
 
-PlaneError plane_error(const GroundPlane& est, const GroundPlane& truth) {
-  const double c = std::clamp(est.normal().normalized().dot(truth.normal().normalized()), -1.0, 1.0);
-  return {std::acos(c) * 180 / M_PI, std::abs(est.camera_height() - truth.camera_height())};
+DepthSamples frame_samples(const DepthFrame& f) {
+  return sample_depth_grid(f, frame_camera(f), grid_step_for(f.width, f.height, FloorPlaneOptions{}.target_samples));
 }
+
+// The camera height is the plane extrapolated back to the camera's foot, metres from the nearest
+// floor in view; where people stand is the floor in view, so both are reported.
+PlaneError plane_error(const GroundPlane& est, const GroundPlane& truth, const DepthFrame& frame) {
+  const double c = std::clamp(est.normal().normalized().dot(truth.normal().normalized()), -1.0, 1.0);
+  PlaneError e{std::acos(c) * 180 / M_PI, std::abs(est.camera_height() - truth.camera_height()), 0};
+  const DepthSamples s = frame_samples(frame);
+  const std::vector<uint32_t> floor = PlaneBand(s, InlierBand{}).supporters(truth.coeffs);
+  double sq = 0;
+  for (uint32_t i : floor) {
+    const Eigen::Vector3d p(s.x[i], s.y[i], s.z[i]);
+    sq += std::pow(est.height_of(p) - truth.height_of(p), 2);
+  }
+  e.gap_m = floor.empty() ? 0.0 : std::sqrt(sq / floor.size());
+  return e;
+}
+
+struct Limits {
+  double deg, height_m, gap_m;
+};
 
 double median_ms(const std::function<void()>& f, int runs = 7) {
   std::vector<double> ms;
@@ -57,18 +77,20 @@ double median_ms(const std::function<void()>& f, int runs = 7) {
 
 // Estimates the floor of f, prints the errors (docs/methods/floor_plane.md quotes these lines)
 // and checks them.
-void expect_floor(const FloorFrame& f, double max_deg, double max_m) {
+void expect_floor(const FloorFrame& f, const Limits& limits) {
   SCOPED_TRACE(f.name);
   std::optional<FloorPlaneEstimate> e;
   const double ms = median_ms([&] { e = estimate_floor_plane(f.frame); });
   ASSERT_TRUE(e.has_value()) << "no floor found";
-  const PlaneError err = plane_error(e->plane, f.truth);
-  std::printf("[ floor    ] %-40s %dx%d: angle %.2f deg, height %.1f cm (found %.3f m, tilt %.1f; truth %.3f m, "
-              "tilt %.1f), %zu/%zu on it, %.2f ms\n",
-              f.name.c_str(), f.frame.width, f.frame.height, err.angle_deg, 100 * err.height_m, e->plane.camera_height(),
-              e->plane.tilt_deg(), f.truth.camera_height(), f.truth.tilt_deg(), e->inliers, e->samples, ms);
-  EXPECT_LT(err.angle_deg, max_deg);
-  EXPECT_LT(err.height_m, max_m);
+  const PlaneError err = plane_error(e->plane, f.truth, f.frame);
+  std::printf("[ floor    ] %-40s %dx%d: angle %.2f deg, height %.1f cm, gap %.1f cm (found %.3f m, tilt %.1f; "
+              "truth %.3f m, tilt %.1f), %zu/%zu on it, %.2f ms\n",
+              f.name.c_str(), f.frame.width, f.frame.height, err.angle_deg, 100 * err.height_m, 100 * err.gap_m,
+              e->plane.camera_height(), e->plane.tilt_deg(), f.truth.camera_height(), f.truth.tilt_deg(), e->inliers,
+              e->samples, ms);
+  EXPECT_LT(err.angle_deg, limits.deg);
+  EXPECT_LT(err.height_m, limits.height_m);
+  EXPECT_LT(err.gap_m, limits.gap_m);
   EXPECT_NEAR(e->plane.normal().norm(), 1, 1e-9);
 }
 
@@ -97,15 +119,19 @@ FloorFrame turned_five_people(const FivePeople& d, double tilt, double roll, con
   return {name, test::render(test::rotated(pts, r), k, name), test::turned(pcl_floor(), r)};
 }
 
-// PCL's reference is a plane through three picked floor points: over the floor this frame shows
-// (2.4-6.3 m away) it is 1 cm above the points near the camera and 1-2 cm below the far ones, so
-// its height at the camera's foot is itself uncertain by about 2 cm.
-constexpr double kPclDeg = 2.0, kPclM = 0.03;
+// PCL's plane for five_people.pcd, the reference: within 2 deg and 3 cm of it.
+constexpr Limits kPcl{2.0, 0.03, 0.03};
+// The same reference carried into re-rendered, noisier and cropped frames. PCL's plane lies 1 cm
+// above the floor points nearest the camera and 1-2 cm below the farthest (it is tilted 0.4 deg
+// from them), so at the camera's foot, 2.4 m short of the nearest floor in view, it sits 2.4 cm
+// below the plane that fits the points best; frames that keep only part of that floor move the
+// extrapolated height by up to 2 cm more. Over the floor in view both planes still agree to 3 cm.
+constexpr Limits kPclDerived{2.0, 0.05, 0.03};
 
 TEST(FloorPlane, FivePeopleMatchesPcl) {
   VKP_REQUIRE_DATA(path, "five_people/five_people.pcd");
   const FivePeople& d = five_people(path.string());
-  expect_floor({"five_people.pcd", d.frame, pcl_floor()}, kPclDeg, kPclM);
+  expect_floor({"five_people.pcd", d.frame, pcl_floor()}, kPcl);
 }
 
 TEST(FloorPlane, FivePeopleThroughTurnedCameras) {
@@ -113,40 +139,39 @@ TEST(FloorPlane, FivePeopleThroughTurnedCameras) {
   const FivePeople& d = five_people(path.string());
   const std::array<std::pair<double, double>, 10> turns = {
       {{5, 0}, {-5, 0}, {10, 0}, {-10, 0}, {0, 5}, {0, -5}, {8, 5}, {-7, -5}, {10, -5}, {-10, 5}}};
-  for (const auto& [tilt, roll] : turns) expect_floor(turned_five_people(d, tilt, roll, kKinect), kPclDeg, kPclM);
+  for (const auto& [tilt, roll] : turns) expect_floor(turned_five_people(d, tilt, roll, kKinect), kPclDerived);
 }
 
 TEST(FloorPlane, FivePeopleAtOtherResolutions) {
   VKP_REQUIRE_DATA(path, "five_people/five_people.pcd");
   const FivePeople& d = five_people(path.string());
   for (const auto& [w, h] : {std::pair{320, 240}, std::pair{176, 144}}) {
-    expect_floor(turned_five_people(d, 0, 0, test::scaled(kKinect, w, h)), kPclDeg, kPclM);
-    expect_floor(turned_five_people(d, 7, -4, test::scaled(kKinect, w, h)), kPclDeg, kPclM);
+    expect_floor(turned_five_people(d, 0, 0, test::scaled(kKinect, w, h)), kPclDerived);
+    expect_floor(turned_five_people(d, 7, -4, test::scaled(kKinect, w, h)), kPclDerived);
   }
 }
 
 TEST(FloorPlane, FivePeopleWithMoreDepthNoise) {
   VKP_REQUIRE_DATA(path, "five_people/five_people.pcd");
   const FivePeople& d = five_people(path.string());
-  expect_floor(turned_five_people(d, 0, 0, kKinect, 11), kPclDeg, kPclM);
-  expect_floor(turned_five_people(d, 0, 0, kKinect, 12), kPclDeg, kPclM);
-  expect_floor(turned_five_people(d, -6, 3, kKinect, 13), kPclDeg, kPclM);
-  expect_floor(turned_five_people(d, 9, 0, test::scaled(kKinect, 320, 240), 14), kPclDeg, kPclM);
+  expect_floor(turned_five_people(d, 0, 0, kKinect, 11), kPclDerived);
+  expect_floor(turned_five_people(d, 0, 0, kKinect, 12), kPclDerived);
+  expect_floor(turned_five_people(d, -6, 3, kKinect, 13), kPclDerived);
+  expect_floor(turned_five_people(d, 9, 0, test::scaled(kKinect, 320, 240), 14), kPclDerived);
 }
 
 TEST(FloorPlane, FivePeopleCropped) {
   VKP_REQUIRE_DATA(path, "five_people/five_people.pcd");
   const FivePeople& d = five_people(path.string());
-  expect_floor({"five_people left half", test::crop(d.frame, 0, 0, 320, 480), pcl_floor()}, kPclDeg, kPclM);
-  expect_floor({"five_people right half", test::crop(d.frame, 320, 0, 320, 480), pcl_floor()}, kPclDeg, kPclM);
-  expect_floor({"five_people bottom 60%", test::crop(d.frame, 0, 192, 640, 288), pcl_floor()}, kPclDeg, kPclM);
+  expect_floor({"five_people left half", test::crop(d.frame, 0, 0, 320, 480), pcl_floor()}, kPclDerived);
+  expect_floor({"five_people right half", test::crop(d.frame, 320, 0, 320, 480), pcl_floor()}, kPclDerived);
+  expect_floor({"five_people bottom 60%", test::crop(d.frame, 0, 192, 640, 288), pcl_floor()}, kPclDerived);
   const FloorFrame turned = turned_five_people(d, -8, 0, kKinect);
-  expect_floor({turned.name + " bottom 60%", test::crop(turned.frame, 0, 192, 640, 288), turned.truth}, kPclDeg,
-               kPclM);
+  expect_floor({turned.name + " bottom 60%", test::crop(turned.frame, 0, 192, 640, 288), turned.truth}, kPclDerived);
 }
 
 // A ray-cast room's plane is exact, so only sensor noise and sampling limit the fit.
-constexpr double kRoomDeg = 1.0, kRoomM = 0.02;
+constexpr Limits kRoom{1.0, 0.02, 0.01};
 
 TEST(FloorPlane, RoomsAcrossHeightsAndTilts) {
   for (double height : {0.8, 1.2, 1.8, 2.5, 3.0})
@@ -158,7 +183,7 @@ TEST(FloorPlane, RoomsAcrossHeightsAndTilts) {
       room.noise_seed = static_cast<uint64_t>(100 * height + tilt);
       char name[64];
       std::snprintf(name, sizeof name, "room h %.1f tilt %.0f", height, tilt);
-      expect_floor(test::render_room(room, kKinect, name), kRoomDeg, kRoomM);
+      expect_floor(test::render_room(room, kKinect, name), kRoom);
     }
 }
 
@@ -171,14 +196,14 @@ TEST(FloorPlane, RoomsRolledAndSmall) {
     for (const auto& k : {kKinect, test::scaled(kKinect, 176, 144)}) {
       char name[64];
       std::snprintf(name, sizeof name, "room h 2.0 tilt %.0f roll %+.0f", tilt, roll);
-      expect_floor(test::render_room(room, k, name), kRoomDeg, kRoomM);
+      expect_floor(test::render_room(room, k, name), kRoom);
     }
   }
 }
 
 // Samples on a world plane z = height of the room (camera frame), to show which surface dominates.
 std::size_t samples_on(const FloorFrame& f, double height) {
-  const DepthSamples s = sample_depth_grid(f.frame, frame_camera(f.frame), grid_step_for(f.frame.width, f.frame.height, FloorPlaneOptions{}.target_samples));
+  const DepthSamples s = frame_samples(f.frame);
   GroundPlane level = f.truth;
   level.coeffs[3] -= height;
   return PlaneBand(s, InlierBand{}).count(level.coeffs);
@@ -193,7 +218,7 @@ TEST(FloorPlane, TableTopBiggerThanTheVisibleFloorLoses) {
   const std::size_t table = samples_on(f, 0.75), floor = samples_on(f, 0);
   ASSERT_GT(table, floor) << "the table must dominate, or this test proves nothing";
   std::printf("[ floor    ] big table: %zu samples on the table top, %zu on the floor\n", table, floor);
-  expect_floor(f, kRoomDeg, kRoomM);
+  expect_floor(f, kRoom);
 }
 
 TEST(FloorPlane, CeilingAndWallsAreNotTheFloor) {
@@ -203,7 +228,7 @@ TEST(FloorPlane, CeilingAndWallsAreNotTheFloor) {
   room.ceiling_z = 2.4;
   const FloorFrame f = test::render_room(room, kKinect, "room with ceiling, tilt -5");
   ASSERT_GT(samples_on(f, 2.4), samples_on(f, 0));
-  expect_floor(f, kRoomDeg, kRoomM);
+  expect_floor(f, kRoom);
 }
 
 TEST(FloorPlane, NoFloorInViewGivesNone) {
@@ -269,9 +294,10 @@ TEST(FloorTracker, KeepsThePlaneUntilTheCameraMoves) {
   const auto after = tracker.update(moved.frame);
   ASSERT_TRUE(after);
   EXPECT_FALSE(tracker.reused());
-  const PlaneError err = plane_error(after->plane, moved.truth);
-  EXPECT_LT(err.angle_deg, kPclDeg);
-  EXPECT_LT(err.height_m, kPclM);
+  const PlaneError err = plane_error(after->plane, moved.truth, moved.frame);
+  EXPECT_LT(err.angle_deg, kPclDerived.deg);
+  EXPECT_LT(err.height_m, kPclDerived.height_m);
+  EXPECT_LT(err.gap_m, kPclDerived.gap_m);
   tracker.update(turned_five_people(d, 3, 0, kKinect, 23).frame);
   EXPECT_TRUE(tracker.reused());
 }
@@ -289,12 +315,12 @@ TEST(FloorTracker, ReestimatesWhenTheCameraRisesOrTilts) {
   const FloorFrame up = test::render_room(room, kKinect, "up");
   ASSERT_TRUE(tracker.update(up.frame));
   EXPECT_FALSE(tracker.reused());
-  EXPECT_NEAR(tracker.current()->plane.camera_height(), 1.6, kRoomM);
+  EXPECT_NEAR(tracker.current()->plane.camera_height(), 1.6, kRoom.height_m);
   room.tilt_deg = 22;
   const FloorFrame tilted = test::render_room(room, kKinect, "tilted");
   ASSERT_TRUE(tracker.update(tilted.frame));
   EXPECT_FALSE(tracker.reused());
-  EXPECT_LT(plane_error(tracker.current()->plane, tilted.truth).angle_deg, kRoomDeg);
+  EXPECT_LT(plane_error(tracker.current()->plane, tilted.truth, tilted.frame).angle_deg, kRoom.deg);
 
   // Timing of the two paths on this frame (quoted in docs/methods/floor_plane.md).
   FloorTracker timed;

@@ -30,9 +30,12 @@ void print_text(const DepthFrame& frame, const FloorPlaneEstimate& e) {
 
 int run_ground(const GroundOptions& o) {
   const DepthFrame frame = load_depth_frame(o.input, o.camera);
-  const auto floor = estimate_floor_plane(frame);
-  require(floor.has_value(), o.input + ": no floor plane found (no plane below the camera, within 50 deg of the "
-                                       "image's up direction, holds 3% of the sampled points)");
+  const FloorPlaneOptions options;
+  const auto floor = estimate_floor_plane(frame, options);
+  char why[160];
+  std::snprintf(why, sizeof why, "no plane below the camera within %.0f deg of the image's up direction is supported "
+                "by %.1f%% of the sampled points", options.max_angle_from_up_deg, 100 * options.min_support);
+  require(floor.has_value(), o.input + ": no floor plane found (" + why + ")");
   if (!o.json) {
     print_text(frame, *floor);
     return 0;
@@ -43,6 +46,7 @@ int run_ground(const GroundOptions& o) {
                             {"camera_height", floor->plane.camera_height()},
                             {"tilt_deg", floor->plane.tilt_deg()},
                             {"inliers", floor->inliers},
+                            {"support", floor->support},
                             {"samples", floor->samples},
                             {"rms_m", floor->rms_m}};
   std::cout << j.dump(2) << "\n";
