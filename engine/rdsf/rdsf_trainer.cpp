@@ -24,17 +24,21 @@ void say(std::ostream* log, const std::string& line) {
   if (log) *log << "train: " << line << std::endl;
 }
 
-// The boosted samples and the calibration ones (whole frames, every calibration_every-th).
+// The boosted samples and the calibration ones: every calibration_every-th dataset when there
+// are that many (frames of one sequence are alike, so calibrating on frames of the boosted
+// sequences is as optimistic as the training set), otherwise every calibration_every-th frame.
 struct Sets {
   TrainingSet fit, calibration;
-  explicit Sets(int bins) : fit(bins), calibration(bins) {}
+  bool by_dataset = false;
+  Sets(int bins, bool by_dataset) : fit(bins), calibration(bins), by_dataset(by_dataset) {}
   TrainingSet& of(const LoadedFrame& f, const TrainOptions& o) {
-    return (f.frame / o.frame_step) % o.calibration_every == o.calibration_every - 1 ? calibration : fit;
+    const int unit = by_dataset ? f.dataset : f.frame / o.frame_step;
+    return unit % o.calibration_every == o.calibration_every - 1 ? calibration : fit;
   }
 };
 
 Sets collect(Backend& backend, const Detector& det, const std::vector<sim::SimDataset>& data, const TrainOptions& o) {
-  Sets sets(det.model().binning.bins);
+  Sets sets(det.model().binning.bins, static_cast<int>(data.size()) >= o.calibration_every);
   for_each_frame(backend, data, det.model().binning, o.samples, o.frame_step, [&](const LoadedFrame& f) {
     std::mt19937_64 rng = frame_rng(o.seed, f.dataset, f.frame);
     TrainingSet& set = sets.of(f, o);
@@ -141,6 +145,7 @@ json mine(Backend& backend, const Model& m, const std::vector<sim::SimDataset>& 
 // the detector with and without occlusion weighting.
 struct HeldOut {
   std::vector<float> pos[2], neg[2];  // [occlusion]
+  std::vector<SampleKind> neg_kind;   // per negative
   size_t neg_evaluated = 0, pos_rejected = 0, scan_windows = 0, scan_evaluated = 0;
 };
 
@@ -156,6 +161,7 @@ HeldOut score_held_out(Backend& backend, const Model& m, const std::vector<sim::
     for (Sample& s : frame_samples(with, f.depth, *f.camera, f.ground, f.people, o.samples, rng)) {
       windows.push_back(std::move(s.window));
       labels.push_back(s.label);
+      if (s.label < 0) h.neg_kind.push_back(s.kind);
     }
     for (int occ = 0; occ < 2; ++occ) {
       const auto scores = (occ ? with : plain).score(f.depth, windows);
@@ -177,13 +183,32 @@ json point_json(const OperatingPoint& p) {
   return {{"threshold", p.threshold}, {"detection_rate", p.detection_rate}, {"false_positive_rate", p.false_positive_rate}};
 }
 
+// Per negative kind: the share above the threshold, and the detection rate at the target rate
+// against that kind alone (scan windows alone are closest to seed 001's random negatives).
+json by_kind(const HeldOut& h, int occ, float threshold, double fp) {
+  json j;
+  for (SampleKind k : {SampleKind::kScan, SampleKind::kNearMiss, SampleKind::kObject}) {
+    std::vector<float> neg;
+    for (size_t i = 0; i < h.neg_kind.size(); ++i)
+      if (h.neg_kind[i] == k) neg.push_back(h.neg[occ][i]);
+    if (neg.empty()) continue;
+    const auto above = std::count_if(neg.begin(), neg.end(), [&](float s) { return s > threshold; });
+    j[kind_name(k)] = {{"negatives", neg.size()},
+                       {"false_positive_rate_at_threshold", static_cast<double>(above) / neg.size()},
+                       {"detection_rate_at_target_against_this_kind", at_false_positive_rate(h.pos[occ], neg, fp).detection_rate}};
+  }
+  return j;
+}
+
 json evaluate(Backend& backend, Model& m, const std::vector<sim::SimDataset>& held, const TrainOptions& o) {
   const HeldOut h = score_held_out(backend, m, held, o);
   require(!h.pos[1].empty() && !h.neg[1].empty(), "--held-out: the datasets gave no positive or no negative windows");
   const OperatingPoint with = at_false_positive_rate(h.pos[1], h.neg[1], o.target_fp);
   const OperatingPoint plain = at_false_positive_rate(h.pos[0], h.neg[0], o.target_fp);
   m.threshold = with.threshold;  // the detector scores with occlusion weighting by default
-  return {{"positives", h.pos[1].size()},
+  return {{"by_negative_kind_with_occlusion", by_kind(h, 1, with.threshold, o.target_fp)},
+          {"by_negative_kind_without_occlusion", by_kind(h, 0, plain.threshold, o.target_fp)},
+          {"positives", h.pos[1].size()},
           {"negatives", h.neg[1].size()},
           {"target_false_positive_rate", o.target_fp},
           {"with_occlusion", point_json(with)},
@@ -204,7 +229,11 @@ json counts_json(const TrainingSet& s) {
   return j;
 }
 
-json samples_json(const Sets& s) { return {{"boosted", counts_json(s.fit)}, {"calibration", counts_json(s.calibration)}}; }
+json samples_json(const Sets& s) {
+  return {{"boosted", counts_json(s.fit)},
+          {"calibration", counts_json(s.calibration)},
+          {"calibration_unit", s.by_dataset ? "dataset" : "frame"}};
+}
 
 }  // namespace
 

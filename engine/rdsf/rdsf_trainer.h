@@ -28,9 +28,10 @@ struct TrainOptions {
   int mining_rounds = 1;
   int mined_per_frame = 8;            // false positives kept per frame and mining round
   int frame_step = 1;                 // use every n-th frame of the training datasets
-  // Every n-th used frame of the training datasets is kept out of boosting and calibrates the
-  // soft cascade and the mining threshold: on the boosted samples themselves the tables are
-  // overconfident (pure bins), so thresholds set there reject unseen positives.
+  // Every n-th training dataset (every n-th frame when there are fewer than n datasets) is kept
+  // out of boosting and calibrates the soft cascade and the mining threshold: on the boosted
+  // samples themselves the tables are overconfident, so thresholds set there reject unseen
+  // positives.
   int calibration_every = 5;
 };
 
