@@ -30,7 +30,7 @@ int grid_step_for(int width, int height, int target_samples);
 
 // Back-projects the centre pixel of every step x step cell that holds a reading (finite, > 0),
 // and takes each one's normal from the samples two cells away on either side (one side where
-// the other is missing): a baseline of about 2.5% of the image, long enough that noise tilts a
+// the other is missing): about 2% of the image width each side, long enough that noise tilts a
 // floor normal by a few degrees at 3 m, short enough to stay on one surface. Where the two
 // halves bend sharply (a crease: floor meeting wall, an object's outline) only the shorter half
 // is used.

@@ -54,9 +54,9 @@ class PlaneBand {
   // supporters until their number stops changing or max_rounds pass; nullopt with fewer than 3.
   // Weights are 1 / each point's variance off the plane (the maximum-likelihood plane for that
   // noise), so a near floor point counts up to 5x a far one. Only supporters are fitted: the
-  // foot of a wall lies within the band but is not floor. Over 20 noise draws of the ray-cast
-  // rooms this fit's mean height error is under 0.5 cm; subtracting the expected scatter of
-  // along-the-ray noise (Kanatani-style bias correction) made it worse (+0.2..0.9 cm), so it is not done.
+  // foot of a wall lies within the band but is not floor. Over 20 noise draws of three ray-cast
+  // rooms this fit's mean height error was -0.5..0.0 cm; subtracting the expected scatter of
+  // along-the-ray noise (a Kanatani-style bias correction) made it +0.1..+0.8 cm, so it is not done.
   std::optional<PlaneFit> refine(const Eigen::Vector4d& plane, int max_rounds = 6) const;
   // Inliers, support and rms (over the supporters) of a plane as it is.
   PlaneFit describe(const Eigen::Vector4d& plane) const;
