@@ -1,8 +1,8 @@
 // `vkpeople ground` as scripts call it: the JSON on the real frame, the text line, the errors.
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstdio>
+#include <vector>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -16,26 +16,9 @@
 namespace vkp {
 namespace {
 
-struct CommandRun {
-  int status = -1;
-  std::string out;
-};
-
-CommandRun vkpeople(const std::string& args) {
-  const std::string cmd = std::string(VKP_BINARY_DIR) + "/bin/vkpeople " + args;
-  CommandRun r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (p == nullptr) return r;
-  std::array<char, 4096> buf;
-  while (size_t n = fread(buf.data(), 1, buf.size(), p)) r.out.append(buf.data(), n);
-  const int st = pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
-}
-
 TEST(GroundCli, JsonOnFivePeopleMatchesPcl) {
   VKP_REQUIRE_DATA(path, "five_people/five_people.pcd");
-  const CommandRun r = vkpeople("ground --input " + path.string() + " --json 2>/dev/null");
+  const test::CliRun r = test::run_vkpeople("ground --input " + path.string() + " --json", "2>/dev/null");
   ASSERT_EQ(r.status, 0) << r.out;
   const auto j = nlohmann::json::parse(r.out);
   const auto p = j.at("ground_plane").get<std::vector<double>>();
@@ -53,7 +36,7 @@ TEST(GroundCli, JsonOnFivePeopleMatchesPcl) {
 
 TEST(GroundCli, TextIsOneLine) {
   VKP_REQUIRE_DATA(path, "five_people/five_people.pcd");
-  const CommandRun r = vkpeople("ground --input " + path.string() + " 2>/dev/null");
+  const test::CliRun r = test::run_vkpeople("ground --input " + path.string(), "2>/dev/null");
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
   EXPECT_NE(r.out.find("m above it"), std::string::npos) << r.out;
@@ -75,7 +58,7 @@ TEST(GroundCli, BadInputGivesOneLineNamingIt) {
       {"ground --input x.pcd --frobnicate", "--frobnicate", 2},
   };
   for (const auto& c : cases) {
-    const CommandRun r = vkpeople(c.args + " 2>&1");
+    const test::CliRun r = test::run_vkpeople(c.args);
     EXPECT_EQ(r.status, c.status) << c.args << " printed:\n" << r.out;
     EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << c.args << " printed:\n" << r.out;
     EXPECT_NE(r.out.find(c.names), std::string::npos) << c.args << " printed:\n" << r.out;
@@ -91,14 +74,14 @@ TEST(GroundCli, WallOnlyHasNoFloor) {
   wall.depth_m.assign(160 * 120, 1.5f);  // a wall facing the camera fills the view
   write_depth_png(png, wall);
   write_camera_file(cam, Intrinsics{131.25, 131.25, 79.5, 59.5, 160, 120});
-  const CommandRun r = vkpeople("ground --input " + png + " --camera " + cam + " --json 2>&1");
+  const test::CliRun r = test::run_vkpeople("ground --input " + png + " --camera " + cam + " --json");
   EXPECT_EQ(r.status, 1) << r.out;
   EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
   EXPECT_NE(r.out.find("wall.png: no floor plane found"), std::string::npos) << r.out;
 }
 
 TEST(GroundCli, HelpExitsZero) {
-  const CommandRun r = vkpeople("ground --help 2>&1");
+  const test::CliRun r = test::run_vkpeople("ground --help");
   EXPECT_EQ(r.status, 0);
   EXPECT_NE(r.out.find("--camera"), std::string::npos) << r.out;
 }
