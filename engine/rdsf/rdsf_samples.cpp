@@ -44,7 +44,8 @@ std::mt19937_64 frame_rng(uint64_t seed, int dataset, int frame) {
   return std::mt19937_64(x ^ (x >> 31));
 }
 
-double valid_fraction(const DepthFrame& f, const Window& w, const Model& m) {
+double valid_fraction(const DepthFrame& f, const Window& w, const Model& m, bool binned_only) {
+  const std::vector<float> edges = m.binning.edges();
   const ImageBox& b = w.box;
   const int x0 = std::clamp(static_cast<int>(std::round(b.u)), 0, f.width);
   const int y0 = std::clamp(static_cast<int>(std::round(b.v)), 0, f.height);
@@ -56,7 +57,7 @@ double valid_fraction(const DepthFrame& f, const Window& w, const Model& m) {
   for (int y = y0; y < y1; ++y)
     for (int x = x0; x < x1; ++x) {
       const float z = f.at(x, y);
-      valid += z > 0 && std::isfinite(z);
+      valid += z > 0 && std::isfinite(z) && (!binned_only || (z >= edges.front() && z < edges.back()));
     }
   return valid / area;
 }
@@ -76,9 +77,13 @@ struct Context {
   double uniform(double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); }
 
   // The window at p if it passes the scan's tests.
+  // Positives must also have that share of pixels inside the histograms' depth range: a person
+  // beyond it (7.5 m for 25 x 0.3 m bins; most of the overhead camera's view) has empty
+  // histograms, nothing to learn from. Negatives keep the scan's own test, so that such empty
+  // windows are learnt as what they are at detection time.
   bool add(const Eigen::Vector3d& p, int8_t label, SampleKind kind) {
     auto w = det.window_at(frame, camera, ground, p);
-    if (!w || valid_fraction(frame, *w, det.model()) < det.options().min_valid) return false;
+    if (!w || valid_fraction(frame, *w, det.model(), label > 0) < det.options().min_valid) return false;
     out.push_back({std::move(*w), label, kind});
     return true;
   }

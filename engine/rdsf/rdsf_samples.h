@@ -8,7 +8,8 @@
 // near_min_m..near_max_m from a positive person (and no closer than near_min_m to any person);
 // and object windows standing under depth pixels 0.3-2.0 m above the floor (furniture, poles,
 // plants, mannequins, walls), `clearance_m` from every person. Windows are made by
-// Detector::window_at and must pass the scan's image tests, the valid-reading one included.
+// Detector::window_at and must pass the scan's image tests, the valid-reading one included;
+// positives must pass it counting only pixels inside the depth bins.
 #pragma once
 #include <cstdint>
 #include <random>
@@ -59,7 +60,8 @@ std::vector<Sample> frame_samples(const Detector& detector, const DepthFrame& fr
                                   const GroundPlane& ground, const std::vector<TruthOnFloor>& people,
                                   const SampleOptions& options, std::mt19937_64& rng);
 
-// Fraction of the classified part of the window's pixels with a reading (the scan's min_valid test).
-double valid_fraction(const DepthFrame& frame, const Window& window, const Model& model);
+// Fraction of the classified part of the window's pixels with a reading (the scan's min_valid
+// test), or with a reading inside the model's depth bins when binned_only.
+double valid_fraction(const DepthFrame& frame, const Window& window, const Model& model, bool binned_only = false);
 
 }  // namespace vkp::rdsf

@@ -146,8 +146,28 @@ json mine(Backend& backend, const Model& m, const std::vector<sim::SimDataset>& 
 struct HeldOut {
   std::vector<float> pos[2], neg[2];  // [occlusion]
   std::vector<SampleKind> neg_kind;   // per negative
+  std::vector<char> neg_clear;        // per negative: overlaps no person's window in the image
   size_t neg_evaluated = 0, pos_rejected = 0, scan_windows = 0, scan_evaluated = 0;
 };
+
+// The image boxes of windows at every truth person (visible or not).
+std::vector<ImageBox> person_boxes(const Detector& det, const LoadedFrame& f) {
+  std::vector<ImageBox> out;
+  for (const auto& t : f.people)
+    if (auto w = det.window_at(f.depth, *f.camera, f.ground, t.floor_point)) out.push_back(w->box);
+  return out;
+}
+
+// Whether b shares more than 20% of the smaller box with any of `boxes`: a negative that shows
+// part of a person (a window in front of or behind them along the line of sight, or beside them).
+bool overlaps_any(const ImageBox& b, const std::vector<ImageBox>& boxes) {
+  for (const auto& q : boxes) {
+    const double iw = std::min(b.u + b.w, q.u + q.w) - std::max(b.u, q.u);
+    const double ih = std::min(b.v + b.h, q.v + q.h) - std::max(b.v, q.v);
+    if (iw > 0 && ih > 0 && iw * ih > 0.2 * std::min(b.w * b.h, q.w * q.h)) return true;
+  }
+  return false;
+}
 
 HeldOut score_held_out(Backend& backend, const Model& m, const std::vector<sim::SimDataset>& data, const TrainOptions& o) {
   DetectorOptions plain_options;
@@ -158,10 +178,14 @@ HeldOut score_held_out(Backend& backend, const Model& m, const std::vector<sim::
     std::mt19937_64 rng = frame_rng(o.seed ^ 0x5EEDull, 1000 + f.dataset, f.frame);
     std::vector<Window> windows;
     std::vector<int8_t> labels;
+    const std::vector<ImageBox> people = person_boxes(with, f);
     for (Sample& s : frame_samples(with, f.depth, *f.camera, f.ground, f.people, o.samples, rng)) {
+      if (s.label < 0) {
+        h.neg_kind.push_back(s.kind);
+        h.neg_clear.push_back(!overlaps_any(s.window.box, people));
+      }
       windows.push_back(std::move(s.window));
       labels.push_back(s.label);
-      if (s.label < 0) h.neg_kind.push_back(s.kind);
     }
     for (int occ = 0; occ < 2; ++occ) {
       const auto scores = (occ ? with : plain).score(f.depth, windows);
@@ -200,13 +224,27 @@ json by_kind(const HeldOut& h, int occ, float threshold, double fp) {
   return j;
 }
 
+// The detection rate at the target rate against negatives that show no person at all, the
+// protocol closest to seed 001's (its negatives are windows without people).
+json clear_point(const HeldOut& h, int occ, double fp) {
+  std::vector<float> neg;
+  for (size_t i = 0; i < h.neg_clear.size(); ++i)
+    if (h.neg_clear[i]) neg.push_back(h.neg[occ][i]);
+  if (neg.empty()) return nullptr;
+  json j = point_json(at_false_positive_rate(h.pos[occ], neg, fp));
+  j["negatives"] = neg.size();
+  return j;
+}
+
 json evaluate(Backend& backend, Model& m, const std::vector<sim::SimDataset>& held, const TrainOptions& o) {
   const HeldOut h = score_held_out(backend, m, held, o);
   require(!h.pos[1].empty() && !h.neg[1].empty(), "--held-out: the datasets gave no positive or no negative windows");
   const OperatingPoint with = at_false_positive_rate(h.pos[1], h.neg[1], o.target_fp);
   const OperatingPoint plain = at_false_positive_rate(h.pos[0], h.neg[0], o.target_fp);
   m.threshold = with.threshold;  // the detector scores with occlusion weighting by default
-  return {{"by_negative_kind_with_occlusion", by_kind(h, 1, with.threshold, o.target_fp)},
+  return {{"against_person_free_negatives_with_occlusion", clear_point(h, 1, o.target_fp)},
+          {"against_person_free_negatives_without_occlusion", clear_point(h, 0, o.target_fp)},
+          {"by_negative_kind_with_occlusion", by_kind(h, 1, with.threshold, o.target_fp)},
           {"by_negative_kind_without_occlusion", by_kind(h, 0, plain.threshold, o.target_fp)},
           {"positives", h.pos[1].size()},
           {"negatives", h.neg[1].size()},
