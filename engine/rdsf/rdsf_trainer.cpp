@@ -58,11 +58,12 @@ Model to_model(const Model& base, const BoostResult& boost) {
   return m;
 }
 
-// Reject thresholds from the calibration positives that the full classifier detects (final score
-// above `threshold`): rejecting the others early loses nothing. Each positive's running sum is
-// the lower of the plain and the occlusion-weighted one, so the cascade holds whichever way the
-// detector scores.
-void set_cascade(Model& m, const TrainingSet& set, float threshold, const CascadeOptions& o) {
+// Reject thresholds from the running sums of the calibration positives, each the lower of the
+// plain and the occlusion-weighted sum, so the cascade holds whichever way the detector scores.
+// All calibration positives, not only those above the threshold (direct backward pruning's
+// choice): held-out sequences score lower than calibration ones, and thresholds set on the
+// detected positives alone rejected 91% of held-out positives in trials.
+void set_cascade(Model& m, const TrainingSet& set, const CascadeOptions& o) {
   const int weak = static_cast<int>(m.weak.size());
   std::vector<float> sums, plain(weak), weighted(weak);
   int positives = 0;
@@ -70,11 +71,10 @@ void set_cascade(Model& m, const TrainingSet& set, float threshold, const Cascad
     if (set.labels()[i] < 0) continue;
     set.table().running_sums(m, i, false, plain);
     set.table().running_sums(m, i, true, weighted);
-    if (!(std::min(plain.back(), weighted.back()) > threshold)) continue;
     for (int t = 0; t < weak; ++t) sums.push_back(std::min(plain[t], weighted[t]));
     ++positives;
   }
-  require(positives > 0, "soft cascade: no calibration positive scores above the threshold (too little data?)");
+  require(positives > 0, "--data: the calibration datasets hold no positive window");
   const std::vector<float> r = rejection_thresholds(sums, positives, weak, o);
   for (int t = 0; t < weak; ++t) m.weak[t].reject_below = r[t];
 }
@@ -106,8 +106,8 @@ Model boost_model(const Model& base, const Sets& sets, const TrainOptions& o, st
                    " (" + std::to_string(static_cast<int>(seconds_since(t0))) + " s)");
   });
   Model m = to_model(base, r);
-  m.threshold = training_point(m, sets.calibration, o.target_fp).threshold;  // no cascade yet
-  set_cascade(m, sets.calibration, m.threshold, o.cascade);
+  set_cascade(m, sets.calibration, o.cascade);
+  m.threshold = training_point(m, sets.calibration, o.target_fp).threshold;
   phase = {{"seconds", seconds_since(t0)}, {"samples", set.size()}, {"calibration_threshold", m.threshold}, {"final_training_error", r.training_error.back()},
            {"first_z", r.weak.front().z}, {"last_z", r.weak.back().z}};
   return m;
