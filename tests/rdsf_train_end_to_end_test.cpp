@@ -74,6 +74,30 @@ TEST(RdsfTrainEndToEnd, TinyTrainingSeparatesHeldOutWindows) {
   EXPECT_GT(auc(r.model, o.held_out), 0.7);  // chance is 0.5; 10 frames of one corridor give ~0.8
 }
 
+TEST(RdsfTrainEndToEnd, SameSeedTrainsTheSameModel) {
+  TrainOptions o;
+  o.data = {dataset("corridor", 33, 6)};
+  o.calibration_every = 3;
+  o.boost.rounds = 8;
+  o.boost.pool = 200;
+  o.seed = 5;
+  const Model a = train_rdsf(test::cpu_backend(), o, nullptr).model;
+  const Model b = train_rdsf(test::cpu_backend(), o, nullptr).model;
+  ASSERT_EQ(a.weak.size(), b.weak.size());
+  for (size_t t = 0; t < a.weak.size(); ++t) {
+    EXPECT_EQ(a.weak[t].rect_a, b.weak[t].rect_a);
+    EXPECT_EQ(a.weak[t].rect_b, b.weak[t].rect_b);
+    EXPECT_EQ(a.weak[t].lut, b.weak[t].lut);
+    EXPECT_EQ(a.weak[t].reject_below, b.weak[t].reject_below);
+  }
+  EXPECT_EQ(a.threshold, b.threshold);
+  o.seed = 6;
+  const Model c = train_rdsf(test::cpu_backend(), o, nullptr).model;
+  bool differs = false;
+  for (size_t t = 0; t < a.weak.size(); ++t) differs |= a.weak[t].rect_a != c.weak[t].rect_a || a.weak[t].rect_b != c.weak[t].rect_b;
+  EXPECT_TRUE(differs);
+}
+
 TEST(RdsfTrainEndToEnd, CommandErrorsAreOneLineNamingTheArgument) {
   const auto run = [](const std::string& args) {
     const std::string cmd = std::string(VKP_BINARY_DIR) + "/bin/vkpeople " + args + " 2>&1";
