@@ -26,16 +26,6 @@ float bhattacharyya(std::span<const uint32_t> a, std::span<const uint32_t> b) {
   return sum / std::sqrt(ta * tb);
 }
 
-float lut_value(std::span<const float> lut, float s) {
-  const int k = static_cast<int>(lut.size());
-  const float x = s * static_cast<float>(k) - 0.5f;
-  if (!(x > 0.0f)) return lut[0];
-  const int i = static_cast<int>(x);
-  if (i >= k - 1) return lut[k - 1];
-  const float f = x - static_cast<float>(i);
-  return lut[i] * (1.0f - f) + lut[i + 1] * f;
-}
-
 namespace {
 
 // On the stack: scoring visits two rectangles per weak classifier per window.
@@ -73,7 +63,7 @@ rdsf::WindowScore score_window(const IntegralHistogramView& view, const rdsf::Wi
     counts_of(view, w, rects[wk[0]], a);
     counts_of(view, w, rects[wk[1]], b);
     for (int i = 0; i < p.lut_bins; ++i) lut[i] = std::bit_cast<float>(wk[3 + i]);
-    float h = lut_value(lut, bhattacharyya(a.counts, b.counts));
+    float h = rdsf::lut_value(lut, bhattacharyya(a.counts, b.counts));
     if (p.occlusion) h *= 1.0f - occluded_fraction(a, b, w.occluding_bins);  // eq. 11
     out.score += h;
     out.evaluated = static_cast<uint32_t>(t + 1);

@@ -15,9 +15,6 @@ namespace vkp::cpu {
 // in the exact operation order the shader uses: Σ sqrt(a_b·b_b) / sqrt(A·B); 0 if either is empty.
 float bhattacharyya(std::span<const uint32_t> a, std::span<const uint32_t> b);
 
-// The weak classifier's value at feature S: linear interpolation between bin centres.
-float lut_value(std::span<const float> lut, float s);
-
 void rdsf_score(std::span<const uint32_t> integral, const IntegralHistogramShape& shape,
                 std::span<const rdsf::WindowCells> windows, std::span<const uint32_t> packed_weak,
                 const rdsf::ScoreParams& params, std::span<rdsf::WindowScore> scores);

@@ -42,10 +42,10 @@ TEST(RdsfFeature, BhattacharyyaAndLookUpByHand) {
   EXPECT_FLOAT_EQ(cpu::bhattacharyya(a, d), 0.5f);
   EXPECT_FLOAT_EQ(cpu::bhattacharyya(std::vector<uint32_t>{0, 0, 0}, d), 0.0f);  // an empty histogram
   const std::vector<float> lut = {0.0f, 1.0f, 2.0f, 3.0f};  // bin centres at 1/8, 3/8, 5/8, 7/8
-  EXPECT_FLOAT_EQ(cpu::lut_value(lut, 0.0f), 0.0f);
-  EXPECT_FLOAT_EQ(cpu::lut_value(lut, 0.25f), 0.5f);
-  EXPECT_FLOAT_EQ(cpu::lut_value(lut, 0.5f), 1.5f);
-  EXPECT_FLOAT_EQ(cpu::lut_value(lut, 1.0f), 3.0f);
+  EXPECT_FLOAT_EQ(rdsf::lut_value(lut, 0.0f), 0.0f);
+  EXPECT_FLOAT_EQ(rdsf::lut_value(lut, 0.25f), 0.5f);
+  EXPECT_FLOAT_EQ(rdsf::lut_value(lut, 0.5f), 1.5f);
+  EXPECT_FLOAT_EQ(rdsf::lut_value(lut, 1.0f), 3.0f);
 }
 
 rdsf::Model random_model(int weak, uint64_t seed, bool cascade) {

@@ -50,16 +50,25 @@ TEST(RdsfTrainBoost, BinWeightsZAndLutFollowTheFormulaOnAHandWorkedExample) {
   EXPECT_FLOAT_EQ(lut[3], 0.0f);
 }
 
-TEST(RdsfTrainBoost, InterpolatedReadIsTheScoringKernelsBitForBit) {
+// Trainer and kernels read tables through rdsf::lut_value; at a bin centre it is that bin's
+// value, between centres it stays between the two neighbours, past the ends it is clamped.
+TEST(RdsfTrainBoost, InterpolatedReadHitsBinCentresAndStaysBetweenNeighbours) {
   std::mt19937 g(5);
   std::uniform_real_distribution<float> u(-3, 3);
   for (int bins : {2, 7, 32}) {
     std::vector<float> lut(bins);
     for (float& x : lut) x = u(g);
-    std::vector<float> s = {0.0f, 1.0f, -0.1f, 1.5f, 0.5f / bins, 1.0f - 0.5f / bins, std::nextafter(1.0f, 0.0f)};
-    for (int k = 0; k <= bins; ++k) s.push_back(static_cast<float>(k) / bins);
-    for (int i = 0; i < 1000; ++i) s.push_back(std::uniform_real_distribution<float>(0, 1)(g));
-    for (float x : s) EXPECT_EQ(lut_interpolated(lut, x), cpu::lut_value(lut, x)) << "bins " << bins << " s " << x;
+    for (int k = 0; k < bins; ++k)
+      EXPECT_NEAR(lut_value(lut, (k + 0.5f) / bins), lut[k], 1e-5f) << "bins " << bins << " centre " << k;
+    EXPECT_EQ(lut_value(lut, -0.1f), lut[0]);
+    EXPECT_EQ(lut_value(lut, 1.5f), lut[bins - 1]);
+    for (int i = 0; i < 1000; ++i) {
+      const float s = std::uniform_real_distribution<float>(0.5f / bins, 1.0f - 0.5f / bins)(g);
+      const int k = std::min(static_cast<int>(s * bins - 0.5f), bins - 2);
+      const float v = lut_value(lut, s);
+      EXPECT_GE(v, std::min(lut[k], lut[k + 1]) - 1e-5f) << "bins " << bins << " s " << s;
+      EXPECT_LE(v, std::max(lut[k], lut[k + 1]) + 1e-5f) << "bins " << bins << " s " << s;
+    }
   }
 }
 
@@ -110,8 +119,8 @@ TEST(RdsfTrainBoost, PicksTheInformativeFeatureAndDrivesTrainingErrorDown) {
   EXPECT_LT(r.weak[0].z, 0.2);  // nearly pure bins
   EXPECT_EQ(r.training_error.back(), 0.0);
   // Its table says "person" above the gap and "not" below it.
-  EXPECT_GT(lut_interpolated(r.weak[0].lut, 0.8f), 1.0f);
-  EXPECT_LT(lut_interpolated(r.weak[0].lut, 0.2f), -1.0f);
+  EXPECT_GT(lut_value(r.weak[0].lut, 0.8f), 1.0f);
+  EXPECT_LT(lut_value(r.weak[0].lut, 0.2f), -1.0f);
 }
 
 TEST(RdsfTrainBoost, CombinesWeakFeaturesWhenNoneSeparatesAlone) {

@@ -86,7 +86,7 @@ void FeatureTable::running_sums(const Model& model, int sample, bool occlusion, 
   float sum = 0.0f;
   for (size_t t = 0; t < model.weak.size(); ++t) {
     const WeakClassifier& w = model.weak[t];
-    float h = lut_interpolated(w.lut, pair_value(sample, w.rect_a, w.rect_b));
+    float h = lut_value(w.lut, pair_value(sample, w.rect_a, w.rect_b));
     if (occlusion) h *= 1.0f - occlusion_rate(sample, w.rect_a, w.rect_b);
     sum += h;
     out[t] = sum;

@@ -11,6 +11,7 @@
 #pragma once
 #include <cstdint>
 #include <limits>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,11 @@ struct Model {
 
   void validate(const std::string& name) const;  // throws Error naming `name`
 };
+
+// A weak classifier's value at feature s: linear interpolation between bin centres, clamped at
+// the ends. The scoring kernels and the trainer read tables through this one function (the shader
+// mirrors it line for line).
+float lut_value(std::span<const float> lut, float s);
 
 // JSON, documented in docs/methods/rdsf.md. Both throw Error naming the file.
 Model read_model(const std::string& path);

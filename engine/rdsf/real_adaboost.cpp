@@ -1,5 +1,7 @@
 #include "engine/rdsf/real_adaboost.h"
 
+#include "engine/rdsf/rdsf_model.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -36,16 +38,6 @@ std::vector<float> lut_from(const BinWeights& w, double epsilon) {
   for (size_t k = 0; k < lut.size(); ++k)
     lut[k] = static_cast<float>(0.5 * std::log((w.pos[k] + epsilon) / (w.neg[k] + epsilon)));
   return lut;
-}
-
-float lut_interpolated(std::span<const float> lut, float s) {
-  const int k = static_cast<int>(lut.size());
-  const float x = s * static_cast<float>(k) - 0.5f;
-  if (!(x > 0.0f)) return lut[0];
-  const int i = static_cast<int>(x);
-  if (i >= k - 1) return lut[k - 1];
-  const float f = x - static_cast<float>(i);
-  return lut[i] * (1.0f - f) + lut[i + 1] * f;
 }
 
 std::vector<int> candidate_pool(int features, int pool, uint64_t seed, int round) {
@@ -138,7 +130,7 @@ BoostResult real_adaboost(const FeatureSource& src, std::span<const int8_t> labe
     double norm = 0.0;
     size_t wrong = 0;
     for (int i = 0; i < n; ++i) {
-      const double h = lut_interpolated(weak.lut, values[i]);
+      const double h = lut_value(weak.lut, values[i]);
       w[i] *= std::exp(-labels[i] * h);
       norm += w[i];
       sum[i] += h;

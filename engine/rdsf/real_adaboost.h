@@ -59,11 +59,6 @@ BinWeights bin_weights(std::span<const float> values, std::span<const int8_t> la
 double z_value(const BinWeights& w);                                 // 2 Σ sqrt(W+ W−)
 std::vector<float> lut_from(const BinWeights& w, double epsilon);   // ½ ln((W+ + ε)/(W− + ε))
 
-// The table read at s with linear interpolation between bin centres: the rule of
-// kernels_cpu/rdsf_score.h lut_value (and the shader), restated here because the engine does not
-// link the CPU kernels; tests hold the two equal bit for bit.
-float lut_interpolated(std::span<const float> lut, float s);
-
 // labels are +1 / −1. Initial weights give each class half the total, so that the first rounds
 // learn the classes' difference rather than their proportion. progress(round, result) is called
 // after every round.
