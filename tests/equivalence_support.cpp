@@ -2,6 +2,8 @@
 
 #include <limits>
 
+#include "engine/rdsf/rdsf_rectangles.h"
+
 namespace vkp::test {
 
 DepthFrame random_depth_frame(int width, int height, uint64_t seed, const DepthBinning& binning) {
@@ -26,6 +28,24 @@ DepthFrame random_depth_frame(int width, int height, uint64_t seed, const DepthB
     else z = depth(rng);
   }
   return f;
+}
+
+rdsf::Model random_rdsf_model(int weak, uint64_t seed, float lo, float hi, bool cascade) {
+  std::mt19937_64 rng(seed);
+  std::uniform_int_distribution<int> rect(0, rdsf::kRectangles - 1);
+  std::uniform_real_distribution<float> value(lo, hi);
+  rdsf::Model m;
+  for (int t = 0; t < weak; ++t) {
+    rdsf::WeakClassifier w;
+    w.rect_a = static_cast<uint16_t>(rect(rng));
+    do w.rect_b = static_cast<uint16_t>(rect(rng));
+    while (w.rect_b == w.rect_a);
+    w.lut.resize(m.lut_bins);
+    for (float& v : w.lut) v = value(rng);
+    if (cascade && t % 7 == 6) w.reject_below = -0.2f * static_cast<float>(t) / 7.0f - 0.5f;
+    m.weak.push_back(std::move(w));
+  }
+  return m;
 }
 
 GuardedBuffer::GuardedBuffer(Backend& backend, size_t bytes)

@@ -8,11 +8,16 @@
 
 #include "engine/backend.h"
 #include "engine/depth_frame.h"
+#include "engine/rdsf/rdsf_model.h"
 
 namespace vkp::test {
 
 // Depths uniform over [-1, 9] m with holes (NaN, 0, +-inf, denormals) and exact bin edges.
 DepthFrame random_depth_frame(int width, int height, uint64_t seed, const DepthBinning& binning = {});
+
+// An RDSF model of `weak` weak classifiers on random rectangle pairs with LUT values uniform in
+// [lo, hi]; with `cascade`, every 7th has a rejection threshold that some windows fall below.
+rdsf::Model random_rdsf_model(int weak, uint64_t seed, float lo, float hi, bool cascade);
 
 // A device buffer of `bytes` followed by a guard of sentinel words; check_guard() fails the
 // test if a kernel wrote past `bytes`.

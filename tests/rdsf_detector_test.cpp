@@ -7,6 +7,7 @@
 #include "engine/io/frame_loader.h"
 #include "engine/rdsf/rdsf_detector.h"
 #include "engine/synthetic_depth.h"
+#include "equivalence_support.h"
 #include "test_support.h"
 
 namespace vkp {
@@ -58,21 +59,10 @@ TEST(RdsfDetector, RasterScanWindowsStandOnTheFloorAndScaleWithDistance) {
   EXPECT_FALSE(det.window_at(f, camera, level, {0, 1.2, -1.0}).has_value()) << "behind the camera";
 }
 
+// Mostly positive values, so that many windows pass the threshold and the merge has work.
 rdsf::Model random_model(uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  std::uniform_int_distribution<int> rect(0, rdsf::kRectangles - 1);
-  std::uniform_real_distribution<float> v(-0.5f, 1.0f);
-  rdsf::Model m;
+  rdsf::Model m = test::random_rdsf_model(40, seed, -0.5f, 1.0f, false);
   m.threshold = 2.0f;
-  for (int t = 0; t < 40; ++t) {
-    rdsf::WeakClassifier w;
-    w.rect_a = static_cast<uint16_t>(rect(rng));
-    do w.rect_b = static_cast<uint16_t>(rect(rng));
-    while (w.rect_b == w.rect_a);
-    w.lut.resize(m.lut_bins);
-    for (float& x : w.lut) x = v(rng);
-    m.weak.push_back(w);
-  }
   return m;
 }
 

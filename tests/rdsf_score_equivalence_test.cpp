@@ -49,21 +49,7 @@ TEST(RdsfFeature, BhattacharyyaAndLookUpByHand) {
 }
 
 rdsf::Model random_model(int weak, uint64_t seed, bool cascade) {
-  std::mt19937_64 rng(seed);
-  std::uniform_int_distribution<int> rect(0, rdsf::kRectangles - 1);
-  std::uniform_real_distribution<float> value(-1.0f, 1.0f);
-  rdsf::Model m;
-  for (int t = 0; t < weak; ++t) {
-    rdsf::WeakClassifier w;
-    w.rect_a = static_cast<uint16_t>(rect(rng));
-    do w.rect_b = static_cast<uint16_t>(rect(rng));
-    while (w.rect_b == w.rect_a);
-    w.lut.resize(m.lut_bins);
-    for (float& v : w.lut) v = value(rng);
-    if (cascade && t % 7 == 6) w.reject_below = -0.2f * static_cast<float>(t) / 7.0f - 0.5f;
-    m.weak.push_back(std::move(w));
-  }
-  return m;
+  return test::random_rdsf_model(weak, seed, -1.0f, 1.0f, cascade);
 }
 
 std::vector<rdsf::WindowCells> random_windows(int n, int width, int height, const rdsf::Model& m, uint64_t seed) {
