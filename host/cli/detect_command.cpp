@@ -39,7 +39,7 @@ struct DetectOptions {
 
 std::optional<GroundPlane> parse_ground(const std::string& text) {
   if (text == "auto") return std::nullopt;
-  static const std::regex number(R"(\s*([-+0-9.eE]+)\s*)");
+  static const std::regex number(R"(\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*)");
   std::vector<double> v;
   size_t start = 0;
   while (start <= text.size()) {

@@ -1,0 +1,63 @@
+// vkpeople detect as scripts call it: a detections file on the real frame with the shipped model,
+// and one-line errors for bad arguments and files.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+
+#include "engine/detections.h"
+#include "test_support.h"
+
+namespace vkp {
+namespace {
+
+int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+
+TEST(DetectCli, FivePeopleWritesADetectionsFileOnBothBackends) {
+  VKP_REQUIRE_DATA(pcd, "five_people/five_people.pcd");
+  const auto dir = test::temp_dir("detect_cli");
+  for (const char* backend : {"cpu", "vulkan"}) {
+    const auto out = dir / (std::string(backend) + ".json");
+    const auto picture = dir / (std::string(backend) + ".png");
+    const auto r = test::run_vkpeople("detect --input " + pcd.string() + " --backend " + backend + " --out " +
+                                      out.string() + " --draw " + picture.string() + " --repeat 2");
+    ASSERT_EQ(r.status, 0) << r.out;
+    const DetectionsFile f = read_detections(out.string());
+    ASSERT_EQ(f.frames.size(), 1u);
+    ASSERT_TRUE(f.ground_plane.has_value()) << "the floor is found automatically";
+    EXPECT_NEAR(f.ground_plane->camera_height(), 1.27, 0.05);
+    EXPECT_EQ(f.timing_ms->runs, 2);
+    for (const auto& d : f.frames[0].detections) {
+      EXPECT_EQ(d.method, "rdsf");
+      EXPECT_GT(d.center.z(), 0.5);
+    }
+    EXPECT_TRUE(std::filesystem::exists(picture));
+  }
+}
+
+TEST(DetectCli, BadInputGivesOneLineNamingIt) {
+  VKP_REQUIRE_DATA(pcd, "five_people/five_people.pcd");
+  const struct {
+    std::string args, names;
+  } cases[] = {
+      {"--input /nonexistent/x.pcd", "x.pcd"},
+      {"--input " + pcd.string() + " --ground 1,2", "--ground"},
+      {"--input " + pcd.string() + " --ground 1.2.3,0,0,1", "--ground"},
+      {"--input " + pcd.string() + " --ground 0,1,0,-1", "--ground"},
+      {"--input " + pcd.string() + " --model /nonexistent/m.json", "m.json"},
+      {"--input " + pcd.string() + " --method hog", "--method"},
+      {"--input " + pcd.string() + " --repeat 0", "--repeat"},
+  };
+  const auto dir = test::temp_dir("detect_cli_bad");
+  for (const auto& c : cases) {
+    const auto out = dir / "never.json";
+    const auto r = test::run_vkpeople("detect --backend cpu " + c.args + " --out " + out.string());
+    EXPECT_NE(r.status, 0) << c.args;
+    EXPECT_EQ(lines(r.out), 1) << c.args << " printed:\n" << r.out;
+    EXPECT_NE(r.out.find(c.names), std::string::npos) << c.args << " printed:\n" << r.out;
+    EXPECT_FALSE(std::filesystem::exists(out)) << c.args << ": an output was written";
+  }
+}
+
+}  // namespace
+}  // namespace vkp
