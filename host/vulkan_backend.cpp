@@ -87,6 +87,7 @@ VulkanBackend::VulkanBackend(const VulkanOptions& options) {
 VulkanBackend::~VulkanBackend() {
   // Order matters: everything made from the device goes before it, the device before the instance.
   recorder_.reset();
+  rdsf_rects_.reset();
   pipelines_.clear();
   cache_.reset();
   allocator_.reset();
@@ -190,9 +191,13 @@ void VulkanBackend::run_rect_histogram(const Buffer& integral, const IntegralHis
 
 void VulkanBackend::run_rdsf_score(const Buffer& integral, const IntegralHistogramShape& s, const Buffer& windows,
                                    const Buffer& weak, const rdsf::ScoreParams& p, Buffer& scores) {
-  std::vector<uint32_t> rects;
-  for (const auto& r : rdsf::rectangles()) rects.push_back(r.cx | (r.cy << 8) | (r.s << 16));
-  const vk::DeviceBuffer& rect_buf = constants(rects.data(), rects.size() * sizeof(uint32_t));
+  if (!rdsf_rects_) {
+    std::vector<uint32_t> rects;
+    for (const auto& r : rdsf::rectangles()) rects.push_back(r.cx | (r.cy << 8) | (r.s << 16));
+    rdsf_rects_ = create_buffer(rects.size() * sizeof(uint32_t));
+    run_upload(*rdsf_rects_, rects.data(), rects.size() * sizeof(uint32_t), 0);
+  }
+  const vk::DeviceBuffer& rect_buf = dev(*rdsf_rects_);
   // An empty model still needs a bound buffer: one word that the shader never reads.
   const uint32_t none = 0;
   const vk::DeviceBuffer& weak_buf = p.weak > 0 ? dev(weak) : constants(&none, sizeof none);

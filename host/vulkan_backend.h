@@ -70,6 +70,7 @@ class VulkanBackend final : public Backend {
   std::unique_ptr<vk::PipelineCache> cache_;
   std::unique_ptr<vk::CommandRecorder> recorder_;
   std::map<std::string, std::unique_ptr<vk::ComputePipeline>> pipelines_;
+  std::unique_ptr<Buffer> rdsf_rects_;  // the 492 rectangles as rdsf_score reads them, made once
   bool staging_ = false;
   uint32_t local_size_ = 64;
 };
