@@ -21,4 +21,9 @@ std::vector<RegisteredCommand> registered_commands() {
   return r;
 }
 
+void add_backend_options(CLI::App* cmd, BackendChoice& choice) {
+  cmd->add_option("--backend", choice.name, "auto | cpu | vulkan")->check(CLI::IsMember({"auto", "cpu", "vulkan"}));
+  cmd->add_option("--device", choice.device, "Vulkan device index (see vkpeople info)")->check(CLI::NonNegativeNumber);
+}
+
 }  // namespace vkp::cli

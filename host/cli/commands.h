@@ -9,6 +9,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "host/backend_factory.h"
+
 namespace vkp::cli {
 
 using CommandRunner = std::function<int()>;
@@ -24,5 +26,8 @@ struct RegisteredCommand {
 };
 // Sorted by name, so --help lists them in a stable order.
 std::vector<RegisteredCommand> registered_commands();
+
+// --backend auto|cpu|vulkan and --device N, as every command that runs kernels takes them.
+void add_backend_options(CLI::App* cmd, BackendChoice& choice);
 
 }  // namespace vkp::cli

@@ -146,8 +146,7 @@ CommandRunner add_detect_command(CLI::App& app) {
       ->required();
   cmd->add_option("--camera", o->camera, "camera file (OpenCV YAML/JSON)");
   cmd->add_option("--method", o->method, "detector: rdsf (default for depth input)");
-  cmd->add_option("--backend", o->backend.name, "auto | cpu | vulkan")->check(CLI::IsMember({"auto", "cpu", "vulkan"}));
-  cmd->add_option("--device", o->backend.device, "Vulkan device index (see vkpeople info)")->check(CLI::NonNegativeNumber);
+  add_backend_options(cmd, o->backend);
   cmd->add_option("--ground", o->ground, "auto, or the floor plane a,b,c,d (normal up, d = camera height)");
   cmd->add_option("--model", o->model, "model file (default: models/rdsf.json)");
   cmd->add_option("--out", o->out, "detections file (default: stdout)");

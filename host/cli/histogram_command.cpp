@@ -91,8 +91,7 @@ CommandRunner add_histogram_command(CLI::App& app) {
   cmd->add_option("--input", o->input, "depth frame: organized .pcd, or 16-bit depth .png with --camera");
   cmd->add_option("--camera", o->camera, "camera file (OpenCV YAML/JSON) for a depth PNG, or to override a PCD's");
   cmd->add_option("--generate", o->generate, "use a generated frame of WxH[:SEED] pixels instead of --input");
-  cmd->add_option("--backend", o->backend.name, "auto | cpu | vulkan")->check(CLI::IsMember({"auto", "cpu", "vulkan"}));
-  cmd->add_option("--device", o->backend.device, "Vulkan device index (see vkpeople info)")->check(CLI::NonNegativeNumber);
+  add_backend_options(cmd, o->backend);
   cmd->add_option("--bins", o->binning.bins, "number of depth bins")->check(CLI::Range(1, DepthBinning::kMaxBins));
   cmd->add_option("--bin-width", o->binning.bin_m, "bin width in metres")->check(CLI::PositiveNumber);
   cmd->add_option("--min-depth", o->binning.min_m, "first bin edge in metres");
