@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "detections_builder.h"
 #include "engine/error.h"
 #include "engine/evaluation.h"
 
@@ -26,11 +27,7 @@ Detection visible(Detection d, double fraction) {
   return d;
 }
 
-DetectionsFile file(const std::vector<std::vector<Detection>>& frames) {
-  DetectionsFile f;
-  for (size_t i = 0; i < frames.size(); ++i) f.frames.push_back({static_cast<int>(i), "", frames[i]});
-  return f;
-}
+DetectionsFile file(const std::vector<std::vector<Detection>>& frames) { return test::detections_file(frames); }
 
 Evaluation eval(const DetectionsFile& truth, const DetectionsFile& pred, EvalOptions o = {}) {
   return evaluate(truth, pred, o, {"T.json", "P.json"});

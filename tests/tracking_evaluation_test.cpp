@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "detections_builder.h"
 #include "engine/error.h"
 #include "engine/evaluation.h"
 
@@ -24,11 +25,7 @@ Detection track(double x, int track_id, double z = 5) {
   return d;
 }
 
-DetectionsFile file(const std::vector<std::vector<Detection>>& frames) {
-  DetectionsFile f;
-  for (size_t i = 0; i < frames.size(); ++i) f.frames.push_back({static_cast<int>(i), "", frames[i]});
-  return f;
-}
+DetectionsFile file(const std::vector<std::vector<Detection>>& frames) { return test::detections_file(frames); }
 
 TrackingScores scores(const DetectionsFile& truth, const DetectionsFile& pred, EvalOptions o = {}) {
   const Evaluation e = evaluate(truth, pred, o, {"T.json", "P.json"});
