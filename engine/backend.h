@@ -15,6 +15,7 @@
 #include "engine/depth_binning.h"
 #include "engine/integral_histogram.h"
 #include "engine/rdsf/rdsf_window.h"
+#include "engine/stereo/stereo_buffers.h"
 
 namespace vkp {
 
@@ -83,6 +84,18 @@ class Backend {
   // yardstick for benchmarks.
   void copy_buffer(const Buffer& src, Buffer& dst, size_t bytes);
 
+  // --- stereo: census transform and semi-global matching ---
+  // --- end stereo: census transform and semi-global matching ---
+
+  // --- stereo: block matching, left-right check, disparity to depth ---
+  // --- end stereo: block matching, left-right check, disparity to depth ---
+
+  // --- background model and foreground masks ---
+  // --- end background model and foreground masks ---
+
+  // --- Y-D plane and scale-adaptive filter ---
+  // --- end Y-D plane and scale-adaptive filter ---
+
  protected:
   virtual void run_upload(Buffer& dst, const void* src, size_t bytes, size_t offset) = 0;
   virtual void run_download(const Buffer& src, void* dst, size_t bytes, size_t offset) = 0;
@@ -95,6 +108,18 @@ class Backend {
   virtual void run_rdsf_score(const Buffer& integral, const IntegralHistogramShape& shape, const Buffer& windows,
                               const Buffer& weak, const rdsf::ScoreParams& params, Buffer& scores) = 0;
   virtual void run_copy_buffer(const Buffer& src, Buffer& dst, size_t bytes) = 0;
+
+  // --- stereo: census transform and semi-global matching ---
+  // --- end stereo: census transform and semi-global matching ---
+
+  // --- stereo: block matching, left-right check, disparity to depth ---
+  // --- end stereo: block matching, left-right check, disparity to depth ---
+
+  // --- background model and foreground masks ---
+  // --- end background model and foreground masks ---
+
+  // --- Y-D plane and scale-adaptive filter ---
+  // --- end Y-D plane and scale-adaptive filter ---
 
  private:
   void require_frame(const char* kernel) const;

@@ -24,6 +24,18 @@ class CpuBackend final : public Backend {
                       const Buffer& weak, const rdsf::ScoreParams& params, Buffer& scores) override;
   void run_copy_buffer(const Buffer& src, Buffer& dst, size_t bytes) override;
 
+  // --- stereo: census transform and semi-global matching ---
+  // --- end stereo: census transform and semi-global matching ---
+
+  // --- stereo: block matching, left-right check, disparity to depth ---
+  // --- end stereo: block matching, left-right check, disparity to depth ---
+
+  // --- background model and foreground masks ---
+  // --- end background model and foreground masks ---
+
+  // --- Y-D plane and scale-adaptive filter ---
+  // --- end Y-D plane and scale-adaptive filter ---
+
  private:
   // Runs one kernel now and records its wall time under its name.
   template <class F>
