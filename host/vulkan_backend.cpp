@@ -13,9 +13,13 @@
 #include "host/vulkan/instance.h"
 #include "host/vulkan/memory_allocator.h"
 #include "host/vulkan/pipeline_cache.h"
+#include "host/vulkan_backend_support.h"
 #include "engine/rdsf/rdsf_rectangles.h"
 
 namespace vkp {
+
+using vk_internal::bytes_of;
+using vk_internal::dev;
 
 namespace {
 
@@ -33,17 +37,6 @@ struct RdsfPush {
 struct CopyPush {
   uint32_t base, count, vec4s;
 };
-
-template <class T>
-std::span<const std::byte> bytes_of(const T& v) {
-  return std::as_bytes(std::span<const T, 1>(&v, 1));
-}
-
-const vk::DeviceBuffer& dev(const Buffer& b) {
-  const auto* d = dynamic_cast<const vk::DeviceBuffer*>(&b);
-  require(d != nullptr, "Vulkan backend: given a buffer made by another backend");
-  return *d;
-}
 
 // 256 fills a GPU's schedulers (warps of 32, wavefronts of 64); lavapipe does as well with 64.
 uint32_t default_local_size(const vk::Device& d) {

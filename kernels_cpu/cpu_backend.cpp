@@ -5,6 +5,7 @@
 #include <new>
 
 #include "engine/error.h"
+#include "kernels_cpu/cpu_backend_internal.h"
 #include "kernels_cpu/depth_quantize.h"
 #include "kernels_cpu/integral_histogram.h"
 #include "kernels_cpu/rdsf_score.h"
@@ -12,35 +13,8 @@
 
 namespace vkp {
 
-namespace {
-
-// Host memory aligned for any element type a kernel reads through it.
-class HostBuffer final : public Buffer {
- public:
-  explicit HostBuffer(size_t bytes) : bytes_(bytes), data_(new (std::align_val_t(64)) std::byte[bytes ? bytes : 1]) {}
-  ~HostBuffer() override { operator delete[](data_, std::align_val_t(64)); }
-  HostBuffer(const HostBuffer&) = delete;
-  HostBuffer& operator=(const HostBuffer&) = delete;
-
-  size_t size() const override { return bytes_; }
-  std::byte* data() const { return data_; }
-  template <class T>
-  std::span<T> as() const {
-    return {reinterpret_cast<T*>(data_), bytes_ / sizeof(T)};
-  }
-
- private:
-  size_t bytes_;
-  std::byte* data_;
-};
-
-const HostBuffer& host(const Buffer& b) {
-  const auto* h = dynamic_cast<const HostBuffer*>(&b);
-  require(h != nullptr, "CPU backend: given a buffer made by another backend");
-  return *h;
-}
-
-}  // namespace
+using cpu_internal::host;
+using cpu_internal::HostBuffer;
 
 DeviceInfo CpuBackend::device() const { return {"cpu", "cpu: reference kernels, one thread"}; }
 
@@ -57,14 +31,6 @@ void CpuBackend::run_download(const Buffer& src, void* dst, size_t bytes, size_t
 void CpuBackend::run_begin_frame() { times_.clear(); }
 
 std::vector<KernelTime> CpuBackend::run_submit() { return std::move(times_); }
-
-template <class F>
-void CpuBackend::timed(const char* kernel, F&& run) {
-  const auto t0 = std::chrono::steady_clock::now();
-  run();
-  const std::chrono::duration<double, std::milli> dt = std::chrono::steady_clock::now() - t0;
-  times_.push_back({kernel, dt.count()});
-}
 
 void CpuBackend::run_depth_quantize(const Buffer& depth, Buffer& bins, const DepthQuantizeParams& p) {
   timed("depth_quantize", [&] {
