@@ -12,10 +12,14 @@
 #include <string>
 #include <vector>
 
+#include "engine/background/background_kernels.h"
 #include "engine/depth_binning.h"
 #include "engine/integral_histogram.h"
 #include "engine/rdsf/rdsf_window.h"
+#include "engine/stereo/sgm_volumes.h"
+#include "engine/stereo/block_matching.h"
 #include "engine/stereo/stereo_buffers.h"
+#include "engine/stereo/yd_plane_layout.h"
 
 namespace vkp {
 
@@ -85,15 +89,77 @@ class Backend {
   void copy_buffer(const Buffer& src, Buffer& dst, size_t bytes);
 
   // --- stereo: census transform and semi-global matching ---
+  // image (8-bit grey, shape.pixels() bytes padded to a word: gray_bytes) -> codes (census_bytes:
+  // two uint32 per pixel, pixel p = y*width + x at words 2p and 2p+1). Bit k of the 62-bit code
+  // (bits 0..31 in word 2p, 32..61 in word 2p+1, bits 62-63 zero) is 1 when the k-th neighbour of
+  // the 9x7 window (row-major from (x-4, y-3), centre skipped) is strictly darker than the centre;
+  // coordinates outside the image are clamped to its edge. engine/stereo/census.h,
+  // kernels_cpu/census_transform.h
+  void census_transform(const Buffer& image, Buffer& codes, const ImageShape& shape);
+
+  // Semi-global matching in three kernels over the volumes of engine/stereo/sgm_volumes.h
+  // (index (y*width + x)*disparities + d; disparities a multiple of 4):
+  // census codes of both views -> cost (uint8 Hamming distances, sgm_cost_bytes).
+  // kernels_cpu/sgm_cost.h
+  void sgm_cost(const Buffer& census_left, const Buffer& census_right, Buffer& cost, const SgmCostParams& params);
+  // cost -> sum (uint16, sgm_sum_bytes) of the path costs along params.paths directions.
+  // kernels_cpu/sgm_aggregate.h
+  void sgm_aggregate(const Buffer& cost, Buffer& sum, const SgmAggregateParams& params);
+  // sum -> left-view and right-view disparity maps (uint16, disparity_bytes each).
+  // kernels_cpu/sgm_select.h
+  void sgm_select(const Buffer& sum, Buffer& left, Buffer& right, const SgmSelectParams& params);
   // --- end stereo: census transform and semi-global matching ---
 
   // --- stereo: block matching, left-right check, disparity to depth ---
+  // image (8-bit grey, gray_bytes) -> filtered (gray_bytes): OpenCV StereoBM's x-Sobel prefilter,
+  // clamp(Sx, -cap, cap) + cap with Sx = I(x+1,y-1) + 2 I(x+1,y) + I(x+1,y+1) - (the same at
+  // x-1), coordinates clamped to the image; cap in 1..kMaxPrefilterCap. The SAD cost's input.
+  // kernels_cpu/stereo_prefilter.h
+  void stereo_prefilter(const Buffer& image, Buffer& filtered, const ImageShape& shape, int cap);
+
+  // Block matching of a rectified pair -> disparity (disparity_bytes: uint16 = 16 d, 0 = none).
+  // left/right are the prefiltered views (Sad, gray_bytes) or their census codes (Census,
+  // census_bytes). mask (gray_bytes, nonzero = compute) or nullptr for the whole frame; pixels
+  // outside it get 0. engine/stereo/block_matching.h, kernels_cpu/block_match.h
+  void block_match(const Buffer& left, const Buffer& right, const Buffer* mask, Buffer& disparity,
+                   const BlockMatchParams& params);
+
+  // left (disparity of the left view) + right (of the right view, same shape) -> out: left with
+  // every pixel set to 0 whose match does not come back: with v = left[y][x] != 0 and
+  // xr = x - (v + 8) / 16, out = v when 0 <= xr, r = right[y][xr] != 0 and |v - r| <= max_diff16
+  // (1/16 px), else 0. out may not alias an input. kernels_cpu/disparity_lr_check.h
+  void disparity_lr_check(const Buffer& left, const Buffer& right, Buffer& out, const ImageShape& shape,
+                          int max_diff16 = kDefaultLrMaxDiff16);
+
+  // disparity (uint16, 16 d) -> depth (float metres per pixel): z = fx_baseline * 16 / v, 0 where
+  // v = 0. kernels_cpu/disparity_to_depth.h
+  void disparity_to_depth(const Buffer& disparity, Buffer& depth, const DisparityToDepthParams& params);
   // --- end stereo: block matching, left-right check, disparity to depth ---
 
   // --- background model and foreground masks ---
+  // image (p.channels bytes per pixel, background_image_bytes) against the model state
+  // (background_state_bytes) -> labels (kLabelBackground/Shadow/Foreground, gray_bytes).
+  // kernels_cpu/background_classify.h
+  void background_classify(const Buffer& image, const Buffer& state, const BackgroundKernelParams& p, Buffer& labels);
+  // The state learns from image, at alpha_fg where labels is not background. In place.
+  // kernels_cpu/background_update.h
+  void background_update(const Buffer& image, const Buffer& labels, const BackgroundKernelParams& p, Buffer& state);
+  // Binary erosion/dilation of the kLabelForeground pixels of src into dst (gray_bytes each;
+  // src and dst must differ). kernels_cpu/mask_morphology.h
+  void mask_morphology(const Buffer& src, const MorphologyParams& p, Buffer& dst);
   // --- end background model and foreground masks ---
 
   // --- Y-D plane and scale-adaptive filter ---
+  // Seed 002's Y-D plane (engine/stereo/yd_plane_layout.h: one row of plane.columns cells per
+  // disparity bin). disparity (uint16, disparity_bytes) -> histogram (uint32 counts P(y, d),
+  // plane.bytes()) of the pixels at or below each bin's row limit (row_limits: plane.bins int32,
+  // yd_row_limits). plane.columns must equal image.width. kernels_cpu/yd_histogram.h
+  void yd_histogram(const Buffer& disparity, const ImageShape& image, const Buffer& row_limits,
+                    const YdPlaneShape& plane, Buffer& histogram);
+  // histogram -> psi (float, filtered in disparity, eq. 14) -> psi_hat (float, then in columns,
+  // eq. 16), with the taps table of scale_adaptive_taps (tap_words uint32). kernels_cpu/scale_adaptive_filter.h
+  void scale_adaptive_filter(const Buffer& histogram, const Buffer& taps, size_t tap_words, const YdPlaneShape& plane,
+                             Buffer& psi, Buffer& psi_hat);
   // --- end Y-D plane and scale-adaptive filter ---
 
  protected:
@@ -110,15 +176,36 @@ class Backend {
   virtual void run_copy_buffer(const Buffer& src, Buffer& dst, size_t bytes) = 0;
 
   // --- stereo: census transform and semi-global matching ---
+  virtual void run_census_transform(const Buffer& image, Buffer& codes, const ImageShape& shape) = 0;
+  virtual void run_sgm_cost(const Buffer& census_left, const Buffer& census_right, Buffer& cost,
+                            const SgmCostParams& params) = 0;
+  virtual void run_sgm_aggregate(const Buffer& cost, Buffer& sum, const SgmAggregateParams& params) = 0;
+  virtual void run_sgm_select(const Buffer& sum, Buffer& left, Buffer& right, const SgmSelectParams& params) = 0;
   // --- end stereo: census transform and semi-global matching ---
 
   // --- stereo: block matching, left-right check, disparity to depth ---
+  virtual void run_stereo_prefilter(const Buffer& image, Buffer& filtered, const ImageShape& shape, int cap) = 0;
+  virtual void run_block_match(const Buffer& left, const Buffer& right, const Buffer* mask, Buffer& disparity,
+                               const BlockMatchParams& params) = 0;
+  virtual void run_disparity_lr_check(const Buffer& left, const Buffer& right, Buffer& out, const ImageShape& shape,
+                                      int max_diff16) = 0;
+  virtual void run_disparity_to_depth(const Buffer& disparity, Buffer& depth,
+                                      const DisparityToDepthParams& params) = 0;
   // --- end stereo: block matching, left-right check, disparity to depth ---
 
   // --- background model and foreground masks ---
+  virtual void run_background_classify(const Buffer& image, const Buffer& state, const BackgroundKernelParams& p,
+                                       Buffer& labels) = 0;
+  virtual void run_background_update(const Buffer& image, const Buffer& labels, const BackgroundKernelParams& p,
+                                     Buffer& state) = 0;
+  virtual void run_mask_morphology(const Buffer& src, const MorphologyParams& p, Buffer& dst) = 0;
   // --- end background model and foreground masks ---
 
   // --- Y-D plane and scale-adaptive filter ---
+  virtual void run_yd_histogram(const Buffer& disparity, const ImageShape& image, const Buffer& row_limits,
+                                const YdPlaneShape& plane, Buffer& histogram) = 0;
+  virtual void run_scale_adaptive_filter(const Buffer& histogram, const Buffer& taps, size_t tap_words,
+                                         const YdPlaneShape& plane, Buffer& psi, Buffer& psi_hat) = 0;
   // --- end Y-D plane and scale-adaptive filter ---
 
  private:

@@ -7,4 +7,18 @@ vkp_embed_shaders(vkp_shaders
   integral_histogram_cols.comp
   rect_histogram.comp
   rdsf_score.comp
+  background_classify.comp
+  background_update.comp
+  mask_morphology.comp
+  census_transform.comp
+  sgm_cost.comp
+  sgm_aggregate.comp
+  sgm_select.comp
+  yd_histogram.comp
+  scale_adaptive_filter_depth.comp
+  scale_adaptive_filter_columns.comp
+  stereo_prefilter.comp
+  block_match.comp
+  disparity_lr_check.comp
+  disparity_to_depth.comp
 )

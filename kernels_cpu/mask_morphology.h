@@ -1,0 +1,16 @@
+// Binary erosion or dilation of a mask with a square (2r+1)^2 window clipped to the image
+// (pixels outside the image neither erode nor dilate: border objects keep their edge).
+// A pixel is set where its byte is kLabelForeground (shadow and background are unset);
+// dst = kLabelForeground where erode: every window pixel is set / dilate: any is, else 0.
+// Opening (erode, dilate) removes specks; closing (dilate, erode) fills pinholes.
+#pragma once
+#include <cstdint>
+#include <span>
+
+#include "engine/background/background_kernels.h"
+
+namespace vkp::cpu {
+
+void mask_morphology(std::span<const uint8_t> src, const MorphologyParams& p, std::span<uint8_t> dst);
+
+}  // namespace vkp::cpu

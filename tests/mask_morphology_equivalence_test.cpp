@@ -1,0 +1,127 @@
+// mask_morphology: the CPU reference against brute force and against the shader, bit for bit.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "engine/backend.h"
+#include "engine/error.h"
+#include "equivalence_support.h"
+#include "kernels_cpu/mask_morphology.h"
+#include "test_support.h"
+
+namespace vkp {
+namespace {
+
+// Blocky random masks (so that opening and closing have structure to work on) with isolated
+// specks, and shadow bytes that must count as unset.
+std::vector<uint8_t> random_mask(int w, int h, double density, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<uint8_t> m(gray_bytes(static_cast<size_t>(w) * h), 0);
+  std::vector<double> block((w / 5 + 1) * (h / 5 + 1));
+  for (auto& b : block) b = u(rng);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const bool on = (block[(y / 5) * (w / 5 + 1) + x / 5] < density) != (u(rng) < 0.05);
+      m[static_cast<size_t>(y) * w + x] = on ? kLabelForeground : (u(rng) < 0.2 ? kLabelShadow : 0);
+    }
+  return m;
+}
+
+std::vector<uint8_t> brute_force(const std::vector<uint8_t>& src, const MorphologyParams& p) {
+  const int w = p.shape.width, h = p.shape.height;
+  std::vector<uint8_t> out(gray_bytes(p.shape.pixels()), 0);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      int set = 0, total = 0;
+      for (int dy = -p.radius; dy <= p.radius; ++dy)
+        for (int dx = -p.radius; dx <= p.radius; ++dx) {
+          const int nx = x + dx, ny = y + dy;
+          if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
+          ++total;
+          set += src[static_cast<size_t>(ny) * w + nx] == kLabelForeground;
+        }
+      const bool on = p.op == MorphologyOp::kErode ? set == total : set > 0;
+      out[static_cast<size_t>(y) * w + x] = on ? kLabelForeground : 0;
+    }
+  return out;
+}
+
+struct MorphologyRun {
+  std::vector<uint8_t> out;
+  bool guard_intact = false;
+};
+
+MorphologyRun run(Backend& backend, const std::vector<uint8_t>& mask, const MorphologyParams& p) {
+  auto src = backend.create_buffer(mask.size());
+  backend.upload(*src, mask.data(), mask.size());
+  test::GuardedBuffer dst(backend, mask.size());
+  dst.fill_payload(0x5A5A5A5Au);
+  backend.begin_frame();
+  backend.mask_morphology(*src, p, dst.buffer());
+  backend.submit();
+  return {dst.download<uint8_t>(), dst.guard_intact()};
+}
+
+TEST(MaskMorphology, ReferenceMatchesBruteForce) {
+  for (auto [w, h] : {std::pair{1, 1}, {9, 4}, {37, 23}})
+    for (int r : {1, 2, 4})
+      for (auto op : {MorphologyOp::kErode, MorphologyOp::kDilate}) {
+        const auto mask = random_mask(w, h, 0.5, w * 31 + r);
+        const MorphologyParams p{{w, h}, op, r};
+        std::vector<uint8_t> got(mask.size());
+        cpu::mask_morphology(mask, p, got);
+        EXPECT_EQ(got, brute_force(mask, p)) << w << "x" << h << " r" << r << " op" << int(op);
+      }
+}
+
+TEST(MaskMorphologyEquivalence, RandomMasks) {
+  VKP_REQUIRE_VULKAN(vk);
+  for (auto [w, h] : {std::pair{1, 1}, {2, 3}, {5, 1}, {37, 23}, {80, 61}})
+    for (int r : {1, 2, 7})
+      for (auto op : {MorphologyOp::kErode, MorphologyOp::kDilate})
+        for (double density : {0.1, 0.6}) {
+          SCOPED_TRACE(std::to_string(w) + "x" + std::to_string(h) + " r" + std::to_string(r));
+          const auto mask = random_mask(w, h, density, w * 7 + h + r);
+          const MorphologyParams p{{w, h}, op, r};
+          const MorphologyRun cpu = run(test::cpu_backend(), mask, p);
+          const MorphologyRun gpu = run(*vk, mask, p);
+          EXPECT_TRUE(cpu.guard_intact);
+          EXPECT_TRUE(gpu.guard_intact);
+          EXPECT_EQ(cpu.out, gpu.out);
+        }
+}
+
+TEST(MaskMorphologyEquivalence, RealImageThresholded) {
+  // Teddy's bright pixels as a mask: real shapes, 450x375.
+  VKP_REQUIRE_DATA(path, "middlebury/teddy/im2.png");
+  VKP_REQUIRE_VULKAN(vk);
+  const cv::Mat grey = cv::imread(path.string(), cv::IMREAD_GRAYSCALE);
+  ASSERT_FALSE(grey.empty());
+  std::vector<uint8_t> mask(gray_bytes(grey.total()), 0);
+  for (size_t i = 0; i < grey.total(); ++i) mask[i] = grey.data[i] > 120 ? kLabelForeground : 0;
+  for (auto op : {MorphologyOp::kErode, MorphologyOp::kDilate}) {
+    const MorphologyParams p{{grey.cols, grey.rows}, op, 2};
+    const MorphologyRun cpu = run(test::cpu_backend(), mask, p);
+    EXPECT_EQ(cpu.out, run(*vk, mask, p).out);
+    EXPECT_NE(cpu.out, mask);  // the operation changed something
+  }
+}
+
+TEST(MaskMorphology, RejectsBadArguments) {
+  Backend& b = test::cpu_backend();
+  auto a = b.create_buffer(64), c = b.create_buffer(64), small = b.create_buffer(60);
+  b.begin_frame();
+  EXPECT_THROW(b.mask_morphology(*a, {{8, 8}, MorphologyOp::kErode, 0}, *c), Error);
+  EXPECT_THROW(b.mask_morphology(*a, {{8, 8}, MorphologyOp::kErode, 8}, *c), Error);
+  EXPECT_THROW(b.mask_morphology(*a, {{8, 8}, MorphologyOp::kErode, 1}, *a), Error);
+  EXPECT_THROW(b.mask_morphology(*small, {{8, 8}, MorphologyOp::kDilate, 1}, *c), Error);
+  EXPECT_THROW(b.mask_morphology(*a, {{8, 8}, static_cast<MorphologyOp>(2), 1}, *c), Error);
+  b.submit();
+}
+
+}  // namespace
+}  // namespace vkp
