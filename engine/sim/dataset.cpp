@@ -82,6 +82,14 @@ SimDataset open_dataset(const std::string& dir) {
     }
     d.frames.push_back(std::move(f));
   }
+  if (j.contains("background_files")) {
+    require(j["background_files"].is_object(), (root / "scenario.json").string() + ": \"background_files\" must be an object");
+    for (const auto& [kind, name] : j["background_files"].items()) {
+      const fs::path p = root / name.get<std::string>();
+      require(fs::is_regular_file(p, ec), p.string() + ": missing from dataset " + dir);
+      d.background[kind] = p.string();
+    }
+  }
   return d;
 }
 

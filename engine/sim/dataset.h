@@ -28,6 +28,8 @@ struct SimDataset {
   CameraSetup camera;
   DetectionsFile truth;
   std::vector<SimFrameFiles> frames;
+  // Person-free views (stereo scenarios): kind ("background_left", "background_right") -> path.
+  std::map<std::string, std::string> background;
 };
 
 // Throws Error naming the folder, or the file that is missing or malformed.

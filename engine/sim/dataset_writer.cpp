@@ -14,6 +14,7 @@
 #include "engine/io/camera_file.h"
 #include "engine/io/depth_png.h"
 #include "engine/io/file_io.h"
+#include "engine/sim/background_views.h"
 #include "engine/sim/simulator.h"
 
 namespace vkp::sim {
@@ -132,6 +133,13 @@ std::vector<FrameDetections> write_frames(const Scenario& s, const fs::path& dir
   return truth;
 }
 
+// The person-free views (stereo scenarios), for background subtraction.
+void write_background(const Scenario& s, const fs::path& dir) {
+  if (background_files(s).empty()) return;
+  const BackgroundViews v = render_background_views(s);
+  for (const auto& [kind, name] : background_files(s)) write_png(dir / name, kind == "background_left" ? v.left : v.right);
+}
+
 void write_metadata(const Scenario& s, const fs::path& dir, std::vector<FrameDetections> frames) {
   write_camera_setup((dir / "camera.yml").string(), s.setup);
   DetectionsFile truth;
@@ -185,6 +193,11 @@ std::string scenario_json(const Scenario& s) {
   for (const auto& [kind, name] : frame_files(s, 0)) files.push_back(kind);
   j["frame_files"] = files;
   j["frame_file_pattern"] = "NNNNNN_<kind>.png";
+  if (!background_files(s).empty()) {
+    json bg;
+    for (const auto& [kind, name] : background_files(s)) bg[kind] = name;
+    j["background_files"] = bg;
+  }
   j["people"] = s.people.size();
   return j.dump(1) + "\n";
 }
@@ -201,6 +214,7 @@ void write_dataset(const Scenario& s, const std::string& out_dir, const WriteOpt
   fs::create_directory(tmp, ec);
   require(!ec, "--out: cannot create " + tmp.string() + ": " + ec.message());
   try {
+    write_background(s, tmp);
     write_metadata(s, tmp, write_frames(s, tmp, o));
     move_into_place(tmp, out);
   } catch (...) {

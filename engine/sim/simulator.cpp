@@ -68,6 +68,7 @@ void render_depth_sensor(const Scenario& s, RenderedFrame& out) {
       out.left = grey_image(out.scene, out.view, s.shading, ln);
       const GBuffer right = render(out.scene, right_view(depth_view(s), s.stereo.baseline_m));
       out.right = grey_image(out.scene, right, s.shading, rn);
+      out.right_labels = person_labels(out.scene, right);
       out.disparity = true_disparity16(out.view, k.fx, s.stereo.baseline_m);
       break;
     }
