@@ -144,8 +144,8 @@ class Backend {
   // The state learns from image, at alpha_fg where labels is not background. In place.
   // kernels_cpu/background_update.h
   void background_update(const Buffer& image, const Buffer& labels, const BackgroundKernelParams& p, Buffer& state);
-  // Binary erosion/dilation of the kLabelForeground pixels of src into dst (gray_bytes each;
-  // src and dst must differ). kernels_cpu/mask_morphology.h
+  // One pass (rows or columns) of binary erosion/dilation of the kLabelForeground pixels of src
+  // into dst (gray_bytes each; src and dst must differ). kernels_cpu/mask_morphology.h
   void mask_morphology(const Buffer& src, const MorphologyParams& p, Buffer& dst);
   // --- end background model and foreground masks ---
 

@@ -64,6 +64,7 @@ void Backend::mask_morphology(const Buffer& src, const MorphologyParams& p, Buff
   require_frame("mask_morphology");
   check_image_shape(p.shape, "mask_morphology");
   require(p.op == MorphologyOp::kErode || p.op == MorphologyOp::kDilate, "mask_morphology: unknown operation");
+  require(p.axis == MorphologyAxis::kRows || p.axis == MorphologyAxis::kColumns, "mask_morphology: unknown axis");
   require(p.radius >= 1 && p.radius <= 7, "mask_morphology: radius must be 1..7, got " + std::to_string(p.radius));
   require(&src != &dst, "mask_morphology: source and destination must be different buffers");
   const size_t bytes = gray_bytes(p.shape.pixels());

@@ -20,7 +20,7 @@ struct BackgroundPush {
       alpha_bg, alpha_fg, var_min, var_max;
 };
 struct MorphologyPush {
-  uint32_t base, count, width, height, dilate, radius;
+  uint32_t base, count, width, height, dilate, radius, columns;
 };
 
 BackgroundPush background_push(const BackgroundKernelParams& p, uint32_t count) {
@@ -67,7 +67,8 @@ void VulkanBackend::run_mask_morphology(const Buffer& src, const MorphologyParam
                             static_cast<uint32_t>(p.shape.width),
                             static_cast<uint32_t>(p.shape.height),
                             p.op == MorphologyOp::kDilate ? 1u : 0u,
-                            static_cast<uint32_t>(p.radius)};
+                            static_cast<uint32_t>(p.radius),
+                            p.axis == MorphologyAxis::kColumns ? 1u : 0u};
   const vk::Binding b[] = {{&dev(src), vk::Access::Read}, {&dev(dst), vk::Access::Write}};
   recorder_->dispatch(pipeline({"mask_morphology", 2, sizeof(MorphologyPush), {}}), b, bytes_of(push), push.count,
                       "mask_morphology");

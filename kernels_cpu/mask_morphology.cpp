@@ -11,18 +11,17 @@ void mask_morphology(std::span<const uint8_t> src, const MorphologyParams& p, st
   const size_t pixels = p.shape.pixels();
   require(src.size() >= pixels && dst.size() >= gray_bytes(pixels), "mask_morphology: buffers smaller than the image");
   const bool erode = p.op == MorphologyOp::kErode;
+  const int rx = p.axis == MorphologyAxis::kRows ? r : 0, ry = p.axis == MorphologyAxis::kColumns ? r : 0;
+  // Erode: set unless some window pixel is unset. Dilate: unset unless some pixel is set.
+  // Either way the first window pixel that differs from `erode` decides.
+  auto window = [&](int x, int y) {
+    for (int ny = std::max(y - ry, 0); ny <= std::min(y + ry, h - 1); ++ny)
+      for (int nx = std::max(x - rx, 0); nx <= std::min(x + rx, w - 1); ++nx)
+        if ((src[static_cast<size_t>(ny) * w + nx] == kLabelForeground) != erode) return !erode;
+    return erode;
+  };
   for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      // Erode: set unless some window pixel is unset. Dilate: unset unless some pixel is set.
-      bool out = erode;
-      for (int ny = std::max(y - r, 0); ny <= std::min(y + r, h - 1) && out == erode; ++ny)
-        for (int nx = std::max(x - r, 0); nx <= std::min(x + r, w - 1); ++nx)
-          if ((src[static_cast<size_t>(ny) * w + nx] == kLabelForeground) != erode) {
-            out = !erode;
-            break;
-          }
-      dst[static_cast<size_t>(y) * w + x] = out ? kLabelForeground : 0;
-    }
+    for (int x = 0; x < w; ++x) dst[static_cast<size_t>(y) * w + x] = window(x, y) ? kLabelForeground : 0;
   std::fill(dst.begin() + static_cast<std::ptrdiff_t>(pixels), dst.begin() + static_cast<std::ptrdiff_t>(gray_bytes(pixels)),
             uint8_t{0});
 }

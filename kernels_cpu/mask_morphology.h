@@ -1,7 +1,8 @@
-// Binary erosion or dilation of a mask with a square (2r+1)^2 window clipped to the image
-// (pixels outside the image neither erode nor dilate: border objects keep their edge).
-// A pixel is set where its byte is kLabelForeground (shadow and background are unset);
+// One pass of binary erosion or dilation: a window of 2r+1 pixels along the rows or the columns,
+// clipped to the image (pixels outside neither erode nor dilate: border objects keep their
+// edge). A pixel is set where its byte is kLabelForeground (shadow and background are unset);
 // dst = kLabelForeground where erode: every window pixel is set / dilate: any is, else 0.
+// Rows then columns = the square (2r+1)^2 operation (engine/background/background_kernels.h).
 // Opening (erode, dilate) removes specks; closing (dilate, erode) fills pinholes.
 #pragma once
 #include <cstdint>

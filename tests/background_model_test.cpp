@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <random>
 
@@ -85,6 +86,11 @@ TEST(BackgroundModel, SyntheticShadowsAreSuppressedGreyAndColour) {
       SCOPED_TRACE("channels " + std::to_string(channels) + " ratio " + std::to_string(ratio));
       const ShadowScene s = shadow_scene(channels, ratio);
       const BackgroundMasks m = run_once(test::cpu_backend(), s);
+      std::printf("[ shadow ] channels %d ratio %.2f: labelled shadow %.3f, foreground %.3f raw / %.3f cleaned; "
+                  "person %.3f\n",
+                  channels, ratio, fraction(m.labels, s.shadow, kLabelShadow),
+                  fraction(m.labels, s.shadow, kLabelForeground), fraction(m.foreground, s.shadow, kLabelForeground),
+                  fraction(m.foreground, s.person, kLabelForeground));
       // A light shadow (0.85) is partly within the threshold (background), the rest shadow.
       if (ratio < 0.8) {
         EXPECT_GT(fraction(m.labels, s.shadow, kLabelShadow), 0.8);
@@ -121,9 +127,12 @@ TEST(BackgroundModel, ADarkUntexturedPersonOverTextureIsNotAShadow) {
   const cv::Rect dark(60, 70, 30, 30);
   s.frame(dark).setTo(0.55 * cv::mean(s.bg(dark))[0]);  // on average as dark as a 0.55 shadow
   const BackgroundMasks m = run_once(test::cpu_backend(), s);
-  // Measured 0.73: where the fine texture's 3x3 contrast is low the patch still passes for a
-  // shadow; the method page says so.
+  std::printf("[ shadow ] dark untextured patch: foreground %.3f cleaned, labelled shadow %.3f\n",
+              fraction(m.foreground, dark, kLabelForeground), fraction(m.labels, dark, kLabelShadow));
+  // Measured: 0.73 foreground, under 2% labelled shadow; the rest is where the flat patch
+  // happens to match the background's own brightness within the threshold.
   EXPECT_GT(fraction(m.foreground, dark, kLabelForeground), 0.65);
+  EXPECT_LT(fraction(m.labels, dark, kLabelShadow), 0.05);
 }
 
 TEST(BackgroundModel, BothBackendsGiveIdenticalMasksAndState) {

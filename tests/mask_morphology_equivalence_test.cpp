@@ -1,4 +1,5 @@
-// mask_morphology: the CPU reference against brute force and against the shader, bit for bit.
+// mask_morphology: the CPU reference (rows then columns) against a brute-force square window,
+// and against the shader bit for bit, one pass at a time.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -66,15 +67,16 @@ MorphologyRun run(Backend& backend, const std::vector<uint8_t>& mask, const Morp
   return {dst.download<uint8_t>(), dst.guard_intact()};
 }
 
-TEST(MaskMorphology, ReferenceMatchesBruteForce) {
-  for (auto [w, h] : {std::pair{1, 1}, {9, 4}, {37, 23}})
+TEST(MaskMorphology, RowsThenColumnsIsTheSquareOperation) {
+  // The separable passes against the square window counted directly, clipping included.
+  for (auto [w, h] : {std::pair{1, 1}, {9, 4}, {4, 9}, {37, 23}})
     for (int r : {1, 2, 4})
       for (auto op : {MorphologyOp::kErode, MorphologyOp::kDilate}) {
         const auto mask = random_mask(w, h, 0.5, w * 31 + r);
-        const MorphologyParams p{{w, h}, op, r};
-        std::vector<uint8_t> got(mask.size());
-        cpu::mask_morphology(mask, p, got);
-        EXPECT_EQ(got, brute_force(mask, p)) << w << "x" << h << " r" << r << " op" << int(op);
+        std::vector<uint8_t> rows(mask.size()), got(mask.size());
+        cpu::mask_morphology(mask, {{w, h}, op, r, MorphologyAxis::kRows}, rows);
+        cpu::mask_morphology(rows, {{w, h}, op, r, MorphologyAxis::kColumns}, got);
+        EXPECT_EQ(got, brute_force(mask, {{w, h}, op, r})) << w << "x" << h << " r" << r << " op" << int(op);
       }
 }
 
@@ -83,10 +85,11 @@ TEST(MaskMorphologyEquivalence, RandomMasks) {
   for (auto [w, h] : {std::pair{1, 1}, {2, 3}, {5, 1}, {37, 23}, {80, 61}})
     for (int r : {1, 2, 7})
       for (auto op : {MorphologyOp::kErode, MorphologyOp::kDilate})
-        for (double density : {0.1, 0.6}) {
-          SCOPED_TRACE(std::to_string(w) + "x" + std::to_string(h) + " r" + std::to_string(r));
-          const auto mask = random_mask(w, h, density, w * 7 + h + r);
-          const MorphologyParams p{{w, h}, op, r};
+        for (auto axis : {MorphologyAxis::kRows, MorphologyAxis::kColumns}) {
+          SCOPED_TRACE(std::to_string(w) + "x" + std::to_string(h) + " r" + std::to_string(r) + " axis " +
+                       std::to_string(int(axis)));
+          const auto mask = random_mask(w, h, axis == MorphologyAxis::kRows ? 0.1 : 0.6, w * 7 + h + r);
+          const MorphologyParams p{{w, h}, op, r, axis};
           const MorphologyRun cpu = run(test::cpu_backend(), mask, p);
           const MorphologyRun gpu = run(*vk, mask, p);
           EXPECT_TRUE(cpu.guard_intact);
@@ -103,12 +106,13 @@ TEST(MaskMorphologyEquivalence, RealImageThresholded) {
   ASSERT_FALSE(grey.empty());
   std::vector<uint8_t> mask(gray_bytes(grey.total()), 0);
   for (size_t i = 0; i < grey.total(); ++i) mask[i] = grey.data[i] > 120 ? kLabelForeground : 0;
-  for (auto op : {MorphologyOp::kErode, MorphologyOp::kDilate}) {
-    const MorphologyParams p{{grey.cols, grey.rows}, op, 2};
-    const MorphologyRun cpu = run(test::cpu_backend(), mask, p);
-    EXPECT_EQ(cpu.out, run(*vk, mask, p).out);
-    EXPECT_NE(cpu.out, mask);  // the operation changed something
-  }
+  for (auto op : {MorphologyOp::kErode, MorphologyOp::kDilate})
+    for (auto axis : {MorphologyAxis::kRows, MorphologyAxis::kColumns}) {
+      const MorphologyParams p{{grey.cols, grey.rows}, op, 2, axis};
+      const MorphologyRun cpu = run(test::cpu_backend(), mask, p);
+      EXPECT_EQ(cpu.out, run(*vk, mask, p).out);
+      EXPECT_NE(cpu.out, mask);  // the operation changed something
+    }
 }
 
 TEST(MaskMorphology, RejectsBadArguments) {
@@ -120,6 +124,7 @@ TEST(MaskMorphology, RejectsBadArguments) {
   EXPECT_THROW(b.mask_morphology(*a, {{8, 8}, MorphologyOp::kErode, 1}, *a), Error);
   EXPECT_THROW(b.mask_morphology(*small, {{8, 8}, MorphologyOp::kDilate, 1}, *c), Error);
   EXPECT_THROW(b.mask_morphology(*a, {{8, 8}, static_cast<MorphologyOp>(2), 1}, *c), Error);
+  EXPECT_THROW(b.mask_morphology(*a, {{8, 8}, MorphologyOp::kErode, 1, static_cast<MorphologyAxis>(2)}, *c), Error);
   b.submit();
 }
 

@@ -52,13 +52,18 @@ struct BackgroundKernelParams {
 };
 
 enum class MorphologyOp : uint32_t { kErode = 0, kDilate = 1 };
+enum class MorphologyAxis : uint32_t { kRows = 0, kColumns = 1 };
 
-// A binary mask operation: a pixel is set where its byte is kLabelForeground; the output is
-// kLabelForeground or 0. The square (2 radius + 1)^2 window is clipped to the image.
+// One pass of a binary mask operation: a pixel is set where its byte is kLabelForeground; the
+// output is kLabelForeground or 0. The window is 2 radius + 1 pixels along `axis` (kRows: along
+// each row, x +- radius), clipped to the image. A pass along the rows followed by one along the
+// columns is the square (2 radius + 1)^2 operation exactly, clipping included (the clipped square
+// is the product of the two clipped intervals), at 2(2r+1) reads per pixel instead of (2r+1)^2.
 struct MorphologyParams {
   ImageShape shape;
   MorphologyOp op = MorphologyOp::kErode;
   int radius = 1;                 // 1..7
+  MorphologyAxis axis = MorphologyAxis::kRows;
 };
 
 }  // namespace vkp

@@ -82,12 +82,15 @@ void BackgroundModel::learn(const cv::Mat& image) {
 }
 
 void BackgroundModel::record_cleaning() {
-  // Opening then closing, ping-ponging between scratch_ and mask_; the result ends in mask_.
+  // Opening then closing, each square step as a pass along the rows and one along the columns,
+  // ping-ponging between scratch_ and mask_; an even number of passes ends in mask_.
   const Buffer* src = labels_.get();
   auto step = [&](MorphologyOp op, int radius) {
-    Buffer& dst = src == scratch_.get() ? *mask_ : *scratch_;
-    backend_.mask_morphology(*src, {params_.shape, op, radius}, dst);
-    src = &dst;
+    for (MorphologyAxis axis : {MorphologyAxis::kRows, MorphologyAxis::kColumns}) {
+      Buffer& dst = src == scratch_.get() ? *mask_ : *scratch_;
+      backend_.mask_morphology(*src, {params_.shape, op, radius, axis}, dst);
+      src = &dst;
+    }
   };
   if (settings_.open_radius > 0) {
     step(MorphologyOp::kErode, settings_.open_radius);
@@ -97,7 +100,7 @@ void BackgroundModel::record_cleaning() {
     step(MorphologyOp::kDilate, settings_.close_radius);
     step(MorphologyOp::kErode, settings_.close_radius);
   }
-  // An even number of steps ends in mask_ already; with none, finish() thresholds the labels.
+  // With no step at all, finish() thresholds the labels instead.
 }
 
 void BackgroundModel::record(const cv::Mat& image) {
