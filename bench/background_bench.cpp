@@ -1,0 +1,117 @@
+// Background subtraction per 640x480 grey view: classify + clean (open, close, small blobs) +
+// update, on each backend (BackgroundModel::apply), against OpenCV's BackgroundSubtractorMOG2
+// (apply, shadow detection on) in the same run, alone and with the same opening and closing.
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <string>
+#include <random>
+
+#include <benchmark/benchmark.h>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/video/background_segm.hpp>
+
+#include "bench_support.h"
+#include "engine/background/background_model.h"
+
+namespace vkp::bench {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr int kW = 640, kH = 480, kFrames = 8;
+
+// A textured background and frames with three bright "people" moving over it, with noise
+// sigma 2: the model does the work of a real sequence (some foreground, mostly background).
+struct Sequence {
+  cv::Mat background;
+  std::vector<cv::Mat> frames;
+};
+
+const Sequence& sequence() {
+  static const Sequence s = [] {
+    Sequence q;
+    q.background.create(kH, kW, CV_8UC1);
+    for (int y = 0; y < kH; ++y)
+      for (int x = 0; x < kW; ++x)
+        q.background.at<uint8_t>(y, x) =
+            cv::saturate_cast<uint8_t>(120 + 40 * std::sin(0.21 * x + 0.07 * y) + 30 * std::sin(0.13 * y - 0.05 * x));
+    std::mt19937_64 rng(1);
+    std::normal_distribution<double> noise(0, 2);
+    for (int k = 0; k < kFrames; ++k) {
+      cv::Mat f = q.background.clone();
+      for (int p = 0; p < 3; ++p) f(cv::Rect(60 + 150 * p + 8 * k, 100 + 40 * p, 50, 140)).setTo(210 - 30 * p);
+      for (int i = 0; i < kW * kH; ++i)
+        f.data[i] = cv::saturate_cast<uint8_t>(f.data[i] + noise(rng));
+      q.frames.push_back(f);
+    }
+    return q;
+  }();
+  return s;
+}
+
+void BM_Background(benchmark::State& state, const std::string& label) {
+  BenchBackend* b = find_backend(label);
+  if (b == nullptr) {
+    state.SkipWithError("backend not available");
+    return;
+  }
+  const Sequence& s = sequence();
+  BackgroundModel model(*b->backend, {kW, kH}, 1);
+  model.learn(s.background);
+  model.apply(s.frames[0]);  // warm-up: pipelines, page faults
+  double device_ms = 0;
+  std::map<std::string, double> per_kernel;  // device ms per kernel name, summed over the run
+  size_t k = 0;
+  for (auto _ : state) {
+    const cv::Mat& f = s.frames[k++ % kFrames];
+    model.check_image(f);
+    b->backend->begin_frame();
+    model.record(f);
+    for (const auto& t : b->backend->submit()) {
+      device_ms += t.ms;
+      per_kernel[t.kernel] += t.ms;
+    }
+    benchmark::DoNotOptimize(model.finish().foreground.data);
+  }
+  const auto n = static_cast<double>(state.iterations());
+  state.counters["device_ms"] = device_ms / n;
+  for (const auto& [kernel, ms] : per_kernel) state.counters[kernel + "_ms"] = ms / n;
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) * kW * kH);
+}
+
+void BM_OpenCvMog2(benchmark::State& state, bool clean) {
+  const Sequence& s = sequence();
+  auto mog = cv::createBackgroundSubtractorMOG2(500, 16, true);
+  cv::Mat mask;
+  mog->apply(s.background, mask);
+  const cv::Mat open = cv::getStructuringElement(cv::MORPH_RECT, {3, 3});
+  const cv::Mat close = cv::getStructuringElement(cv::MORPH_RECT, {5, 5});
+  size_t k = 0;
+  for (auto _ : state) {
+    mog->apply(s.frames[k++ % kFrames], mask);
+    if (clean) {
+      cv::threshold(mask, mask, 200, 255, cv::THRESH_BINARY);  // drop MOG2's shadow value 127
+      cv::morphologyEx(mask, mask, cv::MORPH_OPEN, open);
+      cv::morphologyEx(mask, mask, cv::MORPH_CLOSE, close);
+    }
+    benchmark::DoNotOptimize(mask.data);
+  }
+  state.counters["threads"] = cv::getNumThreads();
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) * kW * kH);
+}
+
+const bool registered = [] {
+  for (const char* label : {"cpu", "vulkan"})
+    benchmark::RegisterBenchmark(("Background/" + std::string(label) + "/640x480").c_str(), BM_Background,
+                                 std::string(label))
+        ->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true)->MinTime(0.1)->UseRealTime();
+  benchmark::RegisterBenchmark("Background/opencv_mog2/640x480", BM_OpenCvMog2, false)
+      ->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true)->MinTime(0.1)->UseRealTime();
+  benchmark::RegisterBenchmark("Background/opencv_mog2_open_close/640x480", BM_OpenCvMog2, true)
+      ->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true)->MinTime(0.1)->UseRealTime();
+  return true;
+}();
+
+}  // namespace
+}  // namespace vkp::bench
