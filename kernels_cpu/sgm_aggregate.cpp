@@ -1,0 +1,116 @@
+#include "kernels_cpu/sgm_aggregate.h"
+
+#include <algorithm>
+#include <vector>
+
+#include "engine/error.h"
+
+namespace vkp::cpu {
+
+int sgm_line_count(const SgmDirection& r, const ImageShape& s) {
+  if (r.dy == 0) return s.height;
+  if (r.dx == 0) return s.width;
+  return s.width + s.height - 1;
+}
+
+SgmPoint sgm_line_start(const SgmDirection& r, const ImageShape& s, int line) {
+  const int first_x = r.dx >= 0 ? 0 : s.width - 1;
+  const int first_y = r.dy >= 0 ? 0 : s.height - 1;
+  if (r.dy == 0) return {first_x, line};
+  if (r.dx == 0) return {line, first_y};
+  if (line < s.width) return {line, first_y};
+  const int j = line - s.width;  // 0 .. H-2: the first column, first row excluded
+  return {first_x, r.dy > 0 ? j + 1 : j};
+}
+
+namespace {
+
+// Above any path cost (<= 62 + kSgmMaxP2) and still clear of int16 overflow after + P1.
+constexpr int16_t kNoPath = 0x3fff;
+
+// One pixel's path costs from its predecessor's. `prev` has a kNoPath pad before d = 0 and after
+// d = D-1, so the d-1 and d+1 terms need no branches and the loop vectorises over int16 lanes.
+int16_t path_step(const uint8_t* cost, const int16_t* prev, int16_t prev_min, int p1, int p2, int D, int16_t* next) {
+  const int16_t jump = static_cast<int16_t>(prev_min + p2);
+  const int16_t step = static_cast<int16_t>(p1);
+  int16_t best = kNoPath;
+  for (int d = 0; d < D; ++d) {
+    const int16_t near = std::min<int16_t>(prev[d], static_cast<int16_t>(std::min(prev[d - 1], prev[d + 1]) + step));
+    const auto l = static_cast<int16_t>(cost[d] + std::min(near, jump) - prev_min);
+    next[d] = l;
+    best = std::min(best, l);
+  }
+  return best;
+}
+
+// One direction's path costs on the previous row and on the current one, each pixel's D
+// values between kNoPath pads (stride D + 2), with each pixel's least value.
+struct PathRows {
+  std::vector<int16_t> prev, cur, prev_min, cur_min;
+  PathRows(int W, int D) : prev(static_cast<size_t>(W) * (D + 2), kNoPath), cur(prev), prev_min(W, 0), cur_min(W, 0) {}
+  void next_row() {
+    prev.swap(cur);
+    prev_min.swap(cur_min);
+  }
+};
+
+// All the paths that come from above (dy = 1) or from below (dy = -1) in one pass over the rows,
+// with the horizontal path that runs the same way along each row: every row's costs are read
+// and its sums written once per pass instead of once per path. The same recurrence as walking
+// each scanline (the shader's order), so the same integers.
+void sweep(std::span<const uint8_t> cost, const SgmAggregateParams& p, int dy, bool first, std::span<uint16_t> sum) {
+  const int D = p.disparities, W = p.shape.width, H = p.shape.height, stride = D + 2;
+  std::vector<SgmDirection> from_row;  // directions whose predecessor is in the previous row
+  bool horizontal = false;             // (dy, 0): along the row, in the order this pass visits x
+  for (int i = 0; i < p.paths; ++i) {
+    if (kSgmDirections[i].dy == dy) from_row.push_back(kSgmDirections[i]);
+    if (kSgmDirections[i].dy == 0 && kSgmDirections[i].dx == dy) horizontal = true;
+  }
+  std::vector<PathRows> rows(from_row.size(), PathRows(W, D));
+  std::vector<int16_t> start(stride, kNoPath), along(2 * stride, kNoPath), total(D);
+  std::fill(start.begin() + 1, start.end() - 1, int16_t{0});  // no predecessor: L = C
+  for (int yi = 0; yi < H; ++yi) {
+    const int y = dy > 0 ? yi : H - 1 - yi;
+    int16_t* along_prev = along.data() + 1;
+    int16_t* along_next = along.data() + stride + 1;
+    int16_t along_min = 0;
+    for (int xi = 0; xi < W; ++xi) {
+      const int x = dy > 0 ? xi : W - 1 - xi;
+      const size_t at = (static_cast<size_t>(y) * W + x) * D;
+      const uint8_t* c = cost.data() + at;
+      std::fill(total.begin(), total.end(), int16_t{0});
+      if (horizontal) {
+        along_min = path_step(c, xi == 0 ? start.data() + 1 : along_prev, xi == 0 ? 0 : along_min, p.p1, p.p2, D,
+                              along_next);
+        for (int d = 0; d < D; ++d) total[d] = static_cast<int16_t>(total[d] + along_next[d]);
+        std::swap(along_prev, along_next);
+      }
+      for (size_t k = 0; k < from_row.size(); ++k) {
+        const int px = x - from_row[k].dx;
+        const bool has_prev = yi > 0 && px >= 0 && px < W;
+        const int16_t* prev = has_prev ? rows[k].prev.data() + static_cast<size_t>(px) * stride + 1 : start.data() + 1;
+        int16_t* next = rows[k].cur.data() + static_cast<size_t>(x) * stride + 1;
+        rows[k].cur_min[x] = path_step(c, prev, has_prev ? rows[k].prev_min[px] : 0, p.p1, p.p2, D, next);
+        for (int d = 0; d < D; ++d) total[d] = static_cast<int16_t>(total[d] + next[d]);
+      }
+      uint16_t* s = sum.data() + at;
+      if (first)
+        for (int d = 0; d < D; ++d) s[d] = static_cast<uint16_t>(total[d]);
+      else
+        for (int d = 0; d < D; ++d) s[d] = static_cast<uint16_t>(s[d] + total[d]);
+    }
+    for (auto& r : rows) r.next_row();
+  }
+}
+
+}  // namespace
+
+void sgm_aggregate(std::span<const uint8_t> cost, const SgmAggregateParams& p, std::span<uint16_t> sum) {
+  const size_t entries = p.shape.pixels() * static_cast<size_t>(p.disparities);
+  require(cost.size() >= entries && sum.size() >= entries, "sgm_aggregate: volume smaller than the image");
+  require(p.paths == 4 || p.paths == 8, "sgm_aggregate: paths must be 4 or 8");
+  sweep(cost, p, 1, true, sum);    // from above and from the left
+  sweep(cost, p, -1, false, sum);  // from below and from the right
+}
+
+}  // namespace vkp::cpu
