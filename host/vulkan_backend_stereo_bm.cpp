@@ -1,0 +1,85 @@
+// VulkanBackend's block-matching family: shaders/stereo_prefilter.comp, block_match.comp,
+// disparity_lr_check.comp, disparity_to_depth.comp.
+#include "host/vulkan/command_recorder.h"
+#include "host/vulkan_backend.h"
+#include "host/vulkan_backend_support.h"
+
+namespace vkp {
+
+using vk_internal::bytes_of;
+using vk_internal::dev;
+
+namespace {
+
+// Push-constant blocks, mirrored from the shaders; each starts with {base, count}.
+struct PrefilterPush {
+  uint32_t base, count, width, height;
+  int32_t cap;
+};
+struct BlockMatchPush {
+  uint32_t base, count, width, height, max_disparity, block, census, uniqueness, texture_threshold, cap, subpixel,
+      right_view, use_mask;
+};
+struct LrCheckPush {
+  uint32_t base, count, width, height;
+  int32_t max_diff16;
+};
+struct ToDepthPush {
+  uint32_t base, count;
+  float fx_baseline_16;
+};
+
+uint32_t u32(int v) { return static_cast<uint32_t>(v); }
+
+}  // namespace
+
+void VulkanBackend::run_stereo_prefilter(const Buffer& image, Buffer& filtered, const ImageShape& s, int cap) {
+  const PrefilterPush push{0, static_cast<uint32_t>(gray_bytes(s.pixels()) / 4), u32(s.width), u32(s.height), cap};
+  const vk::Binding b[] = {{&dev(image), vk::Access::Read}, {&dev(filtered), vk::Access::Write}};
+  recorder_->dispatch(pipeline({"stereo_prefilter", 2, sizeof(PrefilterPush), {}}), b, bytes_of(push), push.count,
+                      "stereo_prefilter");
+}
+
+void VulkanBackend::run_block_match(const Buffer& left, const Buffer& right, const Buffer* mask, Buffer& disparity,
+                                    const BlockMatchParams& p) {
+  const BlockMatchPush push{0,
+                            static_cast<uint32_t>(disparity_bytes(p.shape.pixels()) / 4),
+                            u32(p.shape.width),
+                            u32(p.shape.height),
+                            u32(p.max_disparity),
+                            u32(p.block),
+                            p.cost == MatchCost::Census ? 1u : 0u,
+                            u32(p.uniqueness_percent),
+                            u32(p.texture_threshold),
+                            u32(p.prefilter_cap),
+                            p.subpixel ? 1u : 0u,
+                            p.right_view ? 1u : 0u,
+                            mask != nullptr ? 1u : 0u};
+  // Without a mask the shader never reads binding 2; the left view stands in for it.
+  const vk::Binding b[] = {{&dev(left), vk::Access::Read},
+                           {&dev(right), vk::Access::Read},
+                           {&dev(mask != nullptr ? *mask : left), vk::Access::Read},
+                           {&dev(disparity), vk::Access::Write}};
+  recorder_->dispatch(pipeline({"block_match", 4, sizeof(BlockMatchPush), {}}), b, bytes_of(push), push.count,
+                      "block_match");
+}
+
+void VulkanBackend::run_disparity_lr_check(const Buffer& left, const Buffer& right, Buffer& out, const ImageShape& s,
+                                           int max_diff16) {
+  const LrCheckPush push{0, static_cast<uint32_t>(disparity_bytes(s.pixels()) / 4), u32(s.width), u32(s.height),
+                         max_diff16};
+  const vk::Binding b[] = {{&dev(left), vk::Access::Read}, {&dev(right), vk::Access::Read},
+                           {&dev(out), vk::Access::Write}};
+  recorder_->dispatch(pipeline({"disparity_lr_check", 3, sizeof(LrCheckPush), {}}), b, bytes_of(push), push.count,
+                      "disparity_lr_check");
+}
+
+void VulkanBackend::run_disparity_to_depth(const Buffer& disparity, Buffer& depth, const DisparityToDepthParams& p) {
+  const ToDepthPush push{0, static_cast<uint32_t>(p.shape.pixels()),
+                         static_cast<float>(p.fx_baseline) * static_cast<float>(kDisparityScale)};
+  const vk::Binding b[] = {{&dev(disparity), vk::Access::Read}, {&dev(depth), vk::Access::Write}};
+  recorder_->dispatch(pipeline({"disparity_to_depth", 2, sizeof(ToDepthPush), {}}), b, bytes_of(push), push.count,
+                      "disparity_to_depth");
+}
+
+}  // namespace vkp
