@@ -1,0 +1,129 @@
+// vkpeople disparity: a rectified stereo pair to a 16-bit disparity PNG (value = round(16 d),
+// 0 = no match), as DESIGN.md fixes it, with a JSON summary on request.
+#include <chrono>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "engine/error.h"
+#include "engine/io/file_io.h"
+#include "engine/stereo/block_matcher.h"
+#include "engine/stereo/stereo_image.h"
+#include "engine/timing_stats.h"
+#include "host/backend_factory.h"
+#include "host/cli/commands.h"
+
+namespace vkp::cli {
+
+namespace {
+
+struct DisparityOptions {
+  std::string left, right, out;
+  int max_disparity = 0;
+  std::optional<int> block;
+  std::string method = "bm";
+  std::string cost = "sad";
+  std::string foreground;
+  std::string background;
+  bool lr_check = false;
+  BackendChoice backend;
+  int repeat = 1;
+  bool json = false;
+};
+
+BlockMatchParams bm_params(const DisparityOptions& o, const ImageShape& shape) {
+  BlockMatchParams p = default_block_match_params(shape, o.max_disparity);
+  p.cost = match_cost_from_string(o.cost, "--cost");
+  if (o.block) {
+    require(*o.block >= 3 && *o.block <= kMaxBlock && *o.block % 2 == 1,
+            "--block: must be odd and in 3.." + std::to_string(kMaxBlock) + ", got " + std::to_string(*o.block));
+    p.block = *o.block;
+  }
+  return p;
+}
+
+// The left view's foreground mask, checked against the views' size.
+std::optional<GrayImage> read_mask(const std::string& path, const ImageShape& shape) {
+  if (path.empty()) return std::nullopt;
+  GrayImage m = read_gray_image(path);
+  require(m.shape == shape, path + ": foreground mask is " + std::to_string(m.shape.width) + "x" +
+                                std::to_string(m.shape.height) + " but the views are " + std::to_string(shape.width) +
+                                "x" + std::to_string(shape.height));
+  return m;
+}
+
+double valid_fraction(const DisparityMap& d) {
+  size_t valid = 0;
+  for (uint16_t v : d.values) valid += v != 0;
+  return d.values.empty() ? 0.0 : static_cast<double>(valid) / static_cast<double>(d.values.size());
+}
+
+int run_disparity(const DisparityOptions& o) {
+  // Methods and inputs another part of vkpeople will provide; each is one branch here.
+  require(o.method == "bm" || o.method == "sgm", "--method: expected bm or sgm, got '" + o.method + "'");
+  require(o.method != "sgm", "--method: sgm is not available in vkpeople disparity yet (use bm)");
+  require(o.background.empty(), "--background: the background model is not available in vkpeople disparity yet");
+  const StereoPair pair = read_stereo_pair(o.left, o.right);
+  const std::optional<GrayImage> mask = read_mask(o.foreground, pair.left.shape);
+  const BlockMatchParams params = bm_params(o, pair.left.shape);
+  require(lower_extension(o.out) == ".png", o.out + ": disparity map must be written as .png");
+
+  auto backend = make_backend(o.backend);
+  BlockMatcher matcher(*backend, params, o.lr_check);
+  DisparityMap map;
+  std::vector<double> ms;
+  for (int k = 0; k < o.repeat; ++k) {
+    const auto t0 = std::chrono::steady_clock::now();
+    map = matcher.compute(pair.left, pair.right, mask ? &*mask : nullptr);
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+  }
+  write_disparity_png(o.out, map);
+  if (!o.json) return 0;
+  const TimingStats t = timing_stats(ms);
+  const nlohmann::json j = {{"left", o.left},
+                            {"right", o.right},
+                            {"out", o.out},
+                            {"width", map.shape.width},
+                            {"height", map.shape.height},
+                            {"method", o.method},
+                            {"cost", to_string(params.cost)},
+                            {"block", params.block},
+                            {"max_disparity", params.max_disparity},
+                            {"lr_check", o.lr_check},
+                            {"foreground", !o.foreground.empty()},
+                            {"valid_fraction", valid_fraction(map)},
+                            {"backend", backend->device().description},
+                            {"kernel_ms", matcher.last_device_ms()},
+                            {"timing_ms", {{"median", t.median}, {"p90", t.p90}, {"runs", t.runs}}}};
+  std::cout << j.dump(2) << "\n";
+  return 0;
+}
+
+CommandRunner add_disparity_command(CLI::App& app) {
+  auto o = std::make_shared<DisparityOptions>();
+  CLI::App* cmd = app.add_subcommand("disparity", "disparity map of a rectified stereo pair, as a 16-bit PNG");
+  cmd->add_option("--left", o->left, "left view (PNG/PPM/PGM; colour is converted to grey)")->required();
+  cmd->add_option("--right", o->right, "right view, the same size")->required();
+  cmd->add_option("--max-disparity", o->max_disparity, "disparities searched: 0 .. N-1 pixels")
+      ->required()
+      ->check(CLI::Range(1, kMaxDisparities));
+  cmd->add_option("--block", o->block, "window side, odd (default 11)");
+  cmd->add_option("--method", o->method, "bm (block matching) or sgm (default bm)");
+  cmd->add_option("--cost", o->cost, "bm window cost: sad (x-Sobel prefiltered) or census (default sad)");
+  cmd->add_option("--foreground", o->foreground, "8-bit mask of the left view: match only its nonzero pixels");
+  cmd->add_option("--background", o->background, "background model (not available yet)");
+  cmd->add_flag("--lr-check", o->lr_check, "drop disparities that the right view's map does not confirm");
+  add_backend_options(cmd, o->backend);
+  cmd->add_option("--out", o->out, "disparity PNG: 16-bit, value = round(16 d), 0 = no match")->required();
+  cmd->add_option("--repeat", o->repeat, "compute N times and report the median time")->check(CLI::Range(1, 100000));
+  cmd->add_flag("--json", o->json, "print a JSON summary (size, method, valid fraction, timing, device)");
+  return [o] { return run_disparity(*o); };
+}
+
+const CommandRegistration kRegistration("disparity", add_disparity_command);
+
+}  // namespace
+}  // namespace vkp::cli
