@@ -1,0 +1,51 @@
+// VulkanBackend's Y-D plane kernels (seed 002): shaders/yd_histogram.comp and
+// shaders/scale_adaptive_filter_{depth,columns}.comp.
+#include "host/vulkan/command_recorder.h"
+#include "host/vulkan_backend.h"
+#include "host/vulkan_backend_support.h"
+
+namespace vkp {
+
+using vk_internal::bytes_of;
+using vk_internal::dev;
+
+namespace {
+
+// Push-constant blocks, mirrored from the shaders; each starts with {base, count}.
+struct YdHistogramPush {
+  uint32_t base, count, height, bins, shift;
+};
+struct YdFilterPush {
+  uint32_t base, count, columns, bins, tap_words;
+};
+
+}  // namespace
+
+void VulkanBackend::run_yd_histogram(const Buffer& disparity, const ImageShape& image, const Buffer& row_limits,
+                                     const YdPlaneShape& plane, Buffer& histogram) {
+  // One invocation per column: it clears and then fills its own column of the plane.
+  const YdHistogramPush push{0, static_cast<uint32_t>(image.width), static_cast<uint32_t>(image.height),
+                             static_cast<uint32_t>(plane.bins), static_cast<uint32_t>(plane.shift())};
+  const vk::Binding b[] = {{&dev(disparity), vk::Access::Read},
+                           {&dev(row_limits), vk::Access::Read},
+                           {&dev(histogram), vk::Access::ReadWrite}};
+  recorder_->dispatch(pipeline({"yd_histogram", 3, sizeof(YdHistogramPush), {}}), b, bytes_of(push), push.count,
+                      "yd_histogram");
+}
+
+void VulkanBackend::run_scale_adaptive_filter(const Buffer& histogram, const Buffer& taps, size_t tap_words,
+                                              const YdPlaneShape& plane, Buffer& psi, Buffer& psi_hat) {
+  const YdFilterPush push{0, static_cast<uint32_t>(plane.cells()), static_cast<uint32_t>(plane.columns),
+                          static_cast<uint32_t>(plane.bins), static_cast<uint32_t>(tap_words)};
+  const vk::Binding depth[] = {{&dev(histogram), vk::Access::Read}, {&dev(taps), vk::Access::Read},
+                               {&dev(psi), vk::Access::Write}};
+  recorder_->dispatch(pipeline({"scale_adaptive_filter_depth", 3, sizeof(YdFilterPush), {}}), depth, bytes_of(push),
+                      push.count, "scale_adaptive_filter_depth");
+  // The recorder puts the barrier between the passes: this one reads what the first wrote.
+  const vk::Binding columns[] = {{&dev(psi), vk::Access::Read}, {&dev(taps), vk::Access::Read},
+                                 {&dev(psi_hat), vk::Access::Write}};
+  recorder_->dispatch(pipeline({"scale_adaptive_filter_columns", 3, sizeof(YdFilterPush), {}}), columns,
+                      bytes_of(push), push.count, "scale_adaptive_filter_columns");
+}
+
+}  // namespace vkp

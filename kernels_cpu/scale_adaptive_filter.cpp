@@ -1,0 +1,72 @@
+#include "kernels_cpu/scale_adaptive_filter.h"
+
+#include <algorithm>
+#include <bit>
+#include <string>
+
+#include "engine/error.h"
+
+namespace vkp::cpu {
+
+namespace {
+
+// Index arithmetic is uint32, wrapping as in the shader, so that even a corrupt table reads the
+// same words on both backends.
+struct BinTaps {
+  int d_lo, d_hi, y_half;
+  uint32_t start;
+};
+
+BinTaps bin_taps(std::span<const uint32_t> taps, int b) {
+  const uint32_t h = static_cast<uint32_t>(b) * ScaleAdaptiveTaps::kHeaderWords;
+  return {static_cast<int32_t>(tap_word(taps, h)), static_cast<int32_t>(tap_word(taps, h + 1)),
+          static_cast<int32_t>(tap_word(taps, h + 2)), tap_word(taps, h + 3)};
+}
+
+float weight(std::span<const uint32_t> taps, uint32_t index) { return std::bit_cast<float>(tap_word(taps, index)); }
+
+void check(size_t in, size_t out, const YdPlaneShape& plane, const char* kernel) {
+  require(in >= plane.cells() && out >= plane.cells(), std::string(kernel) + ": plane buffer too small");
+}
+
+}  // namespace
+
+void scale_adaptive_filter_depth(std::span<const uint32_t> histogram, std::span<const uint32_t> taps,
+                                 const YdPlaneShape& plane, std::span<float> psi) {
+  check(histogram.size(), psi.size(), plane, "scale_adaptive_filter_depth");
+  const size_t C = static_cast<size_t>(plane.columns);
+  for (int b = 0; b < plane.bins; ++b) {
+    const BinTaps t = bin_taps(taps, b);
+    for (size_t y = 0; y < C; ++y) {
+      float acc = 0.0f;
+      // Offsets clipped to the plane: taps outside it read zero.
+      const int first = std::max(t.d_lo, -b), last = std::min(t.d_hi, plane.bins - 1 - b);
+      for (int o = first; o <= last; ++o) {
+        const uint32_t w = t.start + static_cast<uint32_t>(o) - static_cast<uint32_t>(t.d_lo);
+        acc += static_cast<float>(histogram[static_cast<size_t>(b + o) * C + y]) * weight(taps, w);
+      }
+      psi[static_cast<size_t>(b) * C + y] = acc;
+    }
+  }
+}
+
+void scale_adaptive_filter_columns(std::span<const float> psi, std::span<const uint32_t> taps,
+                                   const YdPlaneShape& plane, std::span<float> psi_hat) {
+  check(psi.size(), psi_hat.size(), plane, "scale_adaptive_filter_columns");
+  const int C = plane.columns;
+  for (int b = 0; b < plane.bins; ++b) {
+    const BinTaps t = bin_taps(taps, b);
+    const uint32_t start = t.start + static_cast<uint32_t>(t.d_hi) - static_cast<uint32_t>(t.d_lo) + 1u;
+    const float* row = psi.data() + static_cast<size_t>(b) * C;
+    for (int y = 0; y < C; ++y) {
+      float acc = 0.0f;
+      const auto first = static_cast<int>(std::max<int64_t>(-int64_t{t.y_half}, -y));
+      const int last = std::min(t.y_half, C - 1 - y);
+      for (int u = first; u <= last; ++u)
+        acc += row[y + u] * weight(taps, start + static_cast<uint32_t>(u) + static_cast<uint32_t>(t.y_half));
+      psi_hat[static_cast<size_t>(b) * C + y] = acc;
+    }
+  }
+}
+
+}  // namespace vkp::cpu

@@ -1,0 +1,27 @@
+#include "kernels_cpu/yd_histogram.h"
+
+#include <algorithm>
+
+#include "engine/error.h"
+
+namespace vkp::cpu {
+
+void yd_histogram(std::span<const uint16_t> disparity, const ImageShape& image, std::span<const int32_t> row_limits,
+                  const YdPlaneShape& plane, std::span<uint32_t> histogram) {
+  require(plane.columns == image.width, "yd_histogram: plane columns must equal the image width");
+  require(disparity.size() >= image.pixels() && row_limits.size() >= static_cast<size_t>(plane.bins) &&
+              histogram.size() >= plane.cells(),
+          "yd_histogram: buffer too small");
+  std::fill_n(histogram.begin(), plane.cells(), 0u);
+  const size_t W = static_cast<size_t>(image.width);
+  for (int z = 0; z < image.height; ++z) {
+    for (size_t y = 0; y < W; ++y) {
+      const uint16_t v = disparity[static_cast<size_t>(z) * W + y];
+      if (v == 0) continue;
+      const int b = plane.bin_of_value(v);
+      if (b < plane.bins && z >= row_limits[b]) ++histogram[static_cast<size_t>(b) * W + y];
+    }
+  }
+}
+
+}  // namespace vkp::cpu

@@ -1,0 +1,131 @@
+// The Y-D histogram P(y, d) of seed 002 (eq. 8): the CPU kernel against counting by hand, and the
+// shader against the CPU bit for bit on random maps, a real Middlebury truth map and simulated frames.
+#include <gtest/gtest.h>
+
+#include <numeric>
+
+#include "engine/error.h"
+#include "engine/stereo/yd_plane_layout.h"
+#include "equivalence_support.h"
+#include "kernels_cpu/yd_histogram.h"
+#include "test_support.h"
+#include "yd_test_inputs.h"
+
+namespace vkp {
+namespace {
+
+// Random row limits, some above the image (every row counts) and some below it (none does).
+std::vector<int32_t> random_limits(int bins, int height, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_int_distribution<int32_t> z(-3, height + 3);
+  std::vector<int32_t> l(bins);
+  for (auto& v : l) v = z(rng);
+  return l;
+}
+
+std::vector<uint32_t> run_backend(Backend& backend, const std::vector<uint16_t>& disparity, const ImageShape& image,
+                                  const std::vector<int32_t>& limits, const YdPlaneShape& plane) {
+  auto disp = backend.create_buffer(disparity_bytes(image.pixels()));
+  auto lim = backend.create_buffer(limits.size() * sizeof(int32_t));
+  test::GuardedBuffer hist(backend, plane.bytes());
+  hist.fill_payload(0x12345678u);  // the kernel must clear what it does not count
+  backend.upload(*disp, disparity.data(), disparity.size() * sizeof(uint16_t));
+  backend.upload(*lim, limits.data(), limits.size() * sizeof(int32_t));
+  backend.begin_frame();
+  backend.yd_histogram(*disp, image, *lim, plane, hist.buffer());
+  backend.submit();
+  EXPECT_TRUE(hist.guard_intact()) << backend.device().name;
+  return hist.download<uint32_t>();
+}
+
+std::vector<uint32_t> run_cpu_kernel(const std::vector<uint16_t>& disparity, const ImageShape& image,
+                                     const std::vector<int32_t>& limits, const YdPlaneShape& plane) {
+  std::vector<uint32_t> h(plane.cells(), 7u);
+  cpu::yd_histogram(disparity, image, limits, plane, h);
+  return h;
+}
+
+TEST(YdHistogram, CountsEachPixelOnceByHand) {
+  // 3 columns x 4 rows, quarter-pixel bins up to 2 px (bins 0..8).
+  const ImageShape image{3, 4};
+  const YdPlaneShape plane = yd_plane_shape(3, 2, 4);
+  ASSERT_EQ(plane.bins, 9);
+  const std::vector<uint16_t> d = {
+      16, 0,  32,   // row 0: 1 px -> bin 4 (col 0); none; 2 px -> bin 8
+      17, 18, 33,   // row 1: 1.0625 -> bin 4; 1.125 -> bin 5 (tie up); 2.0625 -> bin 8
+      16, 60, 1,    // row 2: bin 4; 3.75 px -> bin 15, past the plane; 0.0625 -> bin 0
+      24, 16, 32};  // row 3: 1.5 -> bin 6; bin 4; bin 8
+  std::vector<int32_t> limits(9, 0);
+  limits[8] = 1;  // bin 8 counts rows 1.. only
+  limits[0] = 4;  // bin 0 never
+  const auto h = run_cpu_kernel(d, image, limits, plane);
+  std::vector<uint32_t> want(plane.cells(), 0);
+  want[4 * 3 + 0] = 3;  // column 0, bin 4: rows 0, 1, 2
+  want[6 * 3 + 0] = 1;
+  want[5 * 3 + 1] = 1;
+  want[4 * 3 + 1] = 1;
+  want[8 * 3 + 2] = 2;  // rows 1 and 3 (row 0 above the limit)
+  EXPECT_EQ(h, want);
+}
+
+TEST(YdHistogram, RejectsMismatchedShapes) {
+  Backend& cpu = test::cpu_backend();
+  auto disp = cpu.create_buffer(disparity_bytes(20));
+  auto lim = cpu.create_buffer(9 * 4);
+  auto hist = cpu.create_buffer(9 * 5 * 4);
+  const YdPlaneShape plane = yd_plane_shape(5, 2, 4);
+  EXPECT_THROW(cpu.yd_histogram(*disp, {5, 4}, *lim, plane, *hist), Error);  // outside a frame
+  cpu.begin_frame();
+  EXPECT_THROW(cpu.yd_histogram(*disp, {4, 5}, *lim, plane, *hist), Error);  // width != columns
+  EXPECT_THROW(cpu.yd_histogram(*disp, {5, 5}, *lim, plane, *hist), Error);  // disparity too small
+  auto small = cpu.create_buffer(9 * 4 * 4);
+  EXPECT_THROW(cpu.yd_histogram(*disp, {5, 4}, *lim, plane, *small), Error);
+  YdPlaneShape odd = plane;
+  odd.bins_per_pixel = 3;
+  EXPECT_THROW(cpu.yd_histogram(*disp, {5, 4}, *lim, odd, *hist), Error);
+  cpu.submit();
+}
+
+TEST(YdHistogramEquivalence, RandomMapsMatchCpuBitForBit) {
+  VKP_REQUIRE_VULKAN(vulkan);
+  const struct { int w, h, bpp; double max_d; } cases[] = {
+      {1, 1, 4, 8}, {7, 5, 1, 8}, {97, 61, 4, 40}, {160, 120, 16, 20}, {321, 240, 8, 64}};
+  uint64_t seed = 1;
+  for (const auto& c : cases) {
+    const ImageShape image{c.w, c.h};
+    const YdPlaneShape plane = yd_plane_shape(c.w, c.max_d, c.bpp);
+    const auto d = test::random_disparity(image, c.max_d, seed);
+    const auto limits = random_limits(plane.bins, c.h, seed++);
+    const auto want = run_cpu_kernel(d, image, limits, plane);
+    EXPECT_EQ(run_backend(test::cpu_backend(), d, image, limits, plane), want) << c.w << "x" << c.h;
+    EXPECT_EQ(run_backend(*vulkan, d, image, limits, plane), want) << c.w << "x" << c.h;
+  }
+}
+
+TEST(YdHistogramEquivalence, MiddleburyTeddyTruthMatchesCpu) {
+  VKP_REQUIRE_DATA(teddy_dir, "middlebury/teddy");
+  VKP_REQUIRE_VULKAN(vulkan);
+  ImageShape image;
+  const auto d = test::teddy_disparity(image);
+  const YdPlaneShape plane = yd_plane_shape(image.width, 64, 4);
+  const auto limits = yd_row_limits(test::yd_test_params(image), plane);
+  const auto want = run_cpu_kernel(d, image, limits, plane);
+  EXPECT_GT(std::accumulate(want.begin(), want.end(), uint64_t{0}), image.pixels() / 2);
+  EXPECT_EQ(run_backend(*vulkan, d, image, limits, plane), want);
+}
+
+TEST(YdHistogramEquivalence, SimulatedRobotFramesMatchCpu) {
+  VKP_REQUIRE_VULKAN(vulkan);
+  const sim::SimDataset& ds = test::robot_thermal_dataset();
+  const YdParams params = yd_params_from_rig(*ds.camera.stereo, ds.truth.ground_plane);
+  for (int f : {0, 3}) {
+    ImageShape image;
+    const auto d = test::read_disparity_png(ds.frames[f].path("disparity"), image);
+    const YdPlaneShape plane = yd_plane_shape(image.width, 96, 4);
+    const auto limits = yd_row_limits(params, plane);
+    EXPECT_EQ(run_backend(*vulkan, d, image, limits, plane), run_cpu_kernel(d, image, limits, plane)) << f;
+  }
+}
+
+}  // namespace
+}  // namespace vkp
