@@ -105,9 +105,9 @@ class Backend {
   // cost -> sum (uint16, sgm_sum_bytes) of the path costs along params.paths directions.
   // kernels_cpu/sgm_aggregate.h
   void sgm_aggregate(const Buffer& cost, Buffer& sum, const SgmAggregateParams& params);
-  // sum -> left-view and right-view disparity maps (uint16, disparity_bytes each).
-  // kernels_cpu/sgm_select.h
-  void sgm_select(const Buffer& sum, Buffer& left, Buffer& right, const SgmSelectParams& params);
+  // sum -> left-view and (unless right is nullptr) right-view disparity maps (uint16,
+  // disparity_bytes each). kernels_cpu/sgm_select.h
+  void sgm_select(const Buffer& sum, Buffer& left, Buffer* right, const SgmSelectParams& params);
   // --- end stereo: census transform and semi-global matching ---
 
   // --- stereo: block matching, left-right check, disparity to depth ---
@@ -180,7 +180,7 @@ class Backend {
   virtual void run_sgm_cost(const Buffer& census_left, const Buffer& census_right, Buffer& cost,
                             const SgmCostParams& params) = 0;
   virtual void run_sgm_aggregate(const Buffer& cost, Buffer& sum, const SgmAggregateParams& params) = 0;
-  virtual void run_sgm_select(const Buffer& sum, Buffer& left, Buffer& right, const SgmSelectParams& params) = 0;
+  virtual void run_sgm_select(const Buffer& sum, Buffer& left, Buffer* right, const SgmSelectParams& params) = 0;
   // --- end stereo: census transform and semi-global matching ---
 
   // --- stereo: block matching, left-right check, disparity to depth ---

@@ -70,15 +70,17 @@ void Backend::sgm_aggregate(const Buffer& cost, Buffer& sum, const SgmAggregateP
   run_sgm_aggregate(cost, sum, p);
 }
 
-void Backend::sgm_select(const Buffer& sum, Buffer& left, Buffer& right, const SgmSelectParams& p) {
+void Backend::sgm_select(const Buffer& sum, Buffer& left, Buffer* right, const SgmSelectParams& p) {
   require_frame("sgm_select");
   check_volume(p.shape, p.disparities, "sgm_select");
   require(p.uniqueness >= 0 && p.uniqueness <= 99,
           "sgm_select: uniqueness must be a percentage in [0, 99], got " + std::to_string(p.uniqueness));
   require_bytes(sum, sgm_sum_bytes(p.shape.pixels(), p.disparities), "sgm_select sum volume");
   require_bytes(left, disparity_bytes(p.shape.pixels()), "sgm_select left disparity");
-  require_bytes(right, disparity_bytes(p.shape.pixels()), "sgm_select right disparity");
-  require(&left != &right, "sgm_select: the left and right maps must be different buffers");
+  if (right != nullptr) {
+    require_bytes(*right, disparity_bytes(p.shape.pixels()), "sgm_select right disparity");
+    require(&left != right, "sgm_select: the left and right maps must be different buffers");
+  }
   run_sgm_select(sum, left, right, p);
 }
 

@@ -63,12 +63,14 @@ void VulkanBackend::run_sgm_aggregate(const Buffer& cost, Buffer& sum, const Sgm
   }
 }
 
-void VulkanBackend::run_sgm_select(const Buffer& sum, Buffer& left, Buffer& right, const SgmSelectParams& p) {
+// Without a right map the dispatch covers the left map's words only, and binding 2 (which the
+// shader then never touches) is the left map again.
+void VulkanBackend::run_sgm_select(const Buffer& sum, Buffer& left, Buffer* right, const SgmSelectParams& p) {
   const auto words = static_cast<uint32_t>(disparity_bytes(p.shape.pixels()) / 4);
-  const SelectPush push{0, 2 * words, u32(p.shape.width), u32(p.shape.height), u32(p.disparities),
+  const SelectPush push{0, right ? 2 * words : words, u32(p.shape.width), u32(p.shape.height), u32(p.disparities),
                         u32(p.uniqueness), words};
   const vk::Binding b[] = {{&dev(sum), vk::Access::Read}, {&dev(left), vk::Access::Write},
-                           {&dev(right), vk::Access::Write}};
+                           {&dev(right ? *right : left), vk::Access::Write}};
   recorder_->dispatch(pipeline({"sgm_select", 3, sizeof(SelectPush), {}}), b, bytes_of(push), push.count,
                       "sgm_select");
 }

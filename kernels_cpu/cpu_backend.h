@@ -29,7 +29,7 @@ class CpuBackend final : public Backend {
   void run_sgm_cost(const Buffer& census_left, const Buffer& census_right, Buffer& cost,
                     const SgmCostParams& params) override;
   void run_sgm_aggregate(const Buffer& cost, Buffer& sum, const SgmAggregateParams& params) override;
-  void run_sgm_select(const Buffer& sum, Buffer& left, Buffer& right, const SgmSelectParams& params) override;
+  void run_sgm_select(const Buffer& sum, Buffer& left, Buffer* right, const SgmSelectParams& params) override;
   // --- end stereo: census transform and semi-global matching ---
 
   // --- stereo: block matching, left-right check, disparity to depth ---

@@ -33,12 +33,12 @@ void CpuBackend::run_sgm_aggregate(const Buffer& cost, Buffer& sum, const SgmAgg
   });
 }
 
-void CpuBackend::run_sgm_select(const Buffer& sum, Buffer& left, Buffer& right, const SgmSelectParams& p) {
+void CpuBackend::run_sgm_select(const Buffer& sum, Buffer& left, Buffer* right, const SgmSelectParams& p) {
   timed("sgm_select", [&] {
     const size_t entries = p.shape.pixels() * static_cast<size_t>(p.disparities);
     const size_t halves = disparity_bytes(p.shape.pixels()) / 2;
     cpu::sgm_select(host(sum).as<uint16_t>().first(entries), p, host(left).as<uint16_t>().first(halves),
-                    host(right).as<uint16_t>().first(halves));
+                    right ? host(*right).as<uint16_t>().first(halves) : std::span<uint16_t>());
   });
 }
 

@@ -28,9 +28,11 @@ namespace {
 // Above any path cost (<= 62 + kSgmMaxP2) and still clear of int16 overflow after + P1.
 constexpr int16_t kNoPath = 0x3fff;
 
-// One pixel's path costs from its predecessor's. `prev` has a kNoPath pad before d = 0 and after
-// d = D-1, so the d-1 and d+1 terms need no branches and the loop vectorises over int16 lanes.
-int16_t path_step(const uint8_t* cost, const int16_t* prev, int16_t prev_min, int p1, int p2, int D, int16_t* next) {
+// One pixel's path costs from its predecessor's, also added into total. `prev` has a kNoPath pad
+// before d = 0 and after d = D-1, so the d-1 and d+1 terms need no branches and the loop
+// vectorises over int16 lanes.
+int16_t path_step(const uint8_t* __restrict cost, const int16_t* __restrict prev, int16_t prev_min, int p1, int p2,
+                  int D, int16_t* __restrict next, int16_t* __restrict total) {
   const int16_t jump = static_cast<int16_t>(prev_min + p2);
   const int16_t step = static_cast<int16_t>(p1);
   int16_t best = kNoPath;
@@ -38,6 +40,7 @@ int16_t path_step(const uint8_t* cost, const int16_t* prev, int16_t prev_min, in
     const int16_t near = std::min<int16_t>(prev[d], static_cast<int16_t>(std::min(prev[d - 1], prev[d + 1]) + step));
     const auto l = static_cast<int16_t>(cost[d] + std::min(near, jump) - prev_min);
     next[d] = l;
+    total[d] = static_cast<int16_t>(total[d] + l);
     best = std::min(best, l);
   }
   return best;
@@ -81,8 +84,7 @@ void sweep(std::span<const uint8_t> cost, const SgmAggregateParams& p, int dy, b
       std::fill(total.begin(), total.end(), int16_t{0});
       if (horizontal) {
         along_min = path_step(c, xi == 0 ? start.data() + 1 : along_prev, xi == 0 ? 0 : along_min, p.p1, p.p2, D,
-                              along_next);
-        for (int d = 0; d < D; ++d) total[d] = static_cast<int16_t>(total[d] + along_next[d]);
+                              along_next, total.data());
         std::swap(along_prev, along_next);
       }
       for (size_t k = 0; k < from_row.size(); ++k) {
@@ -90,8 +92,8 @@ void sweep(std::span<const uint8_t> cost, const SgmAggregateParams& p, int dy, b
         const bool has_prev = yi > 0 && px >= 0 && px < W;
         const int16_t* prev = has_prev ? rows[k].prev.data() + static_cast<size_t>(px) * stride + 1 : start.data() + 1;
         int16_t* next = rows[k].cur.data() + static_cast<size_t>(x) * stride + 1;
-        rows[k].cur_min[x] = path_step(c, prev, has_prev ? rows[k].prev_min[px] : 0, p.p1, p.p2, D, next);
-        for (int d = 0; d < D; ++d) total[d] = static_cast<int16_t>(total[d] + next[d]);
+        rows[k].cur_min[x] =
+            path_step(c, prev, has_prev ? rows[k].prev_min[px] : 0, p.p1, p.p2, D, next, total.data());
       }
       uint16_t* s = sum.data() + at;
       if (first)

@@ -11,11 +11,12 @@ namespace vkp::cpu {
 
 uint16_t sgm_left_disparity(std::span<const uint16_t> s, int uniqueness) {
   const int D = static_cast<int>(s.size());
-  // The least sum first (a plain min loop vectorises), then where it first occurs.
-  uint16_t least16 = s[0];
-  for (int d = 1; d < D; ++d) least16 = std::min(least16, s[d]);
+  // The least sum first, then where it first occurs. Sums stay below 2^15 (sgm_volumes.h), so
+  // the minimum can be taken on int16 lanes, which SSE2 has a vector instruction for.
+  int16_t least16 = static_cast<int16_t>(s[0]);
+  for (int d = 1; d < D; ++d) least16 = std::min(least16, static_cast<int16_t>(s[d]));
   int best = 0;
-  while (s[best] != least16) ++best;
+  while (static_cast<int16_t>(s[best]) != least16) ++best;
   const int64_t least = least16;
   if (uniqueness > 0)
     for (int d = 0; d < D; ++d)
@@ -60,10 +61,10 @@ void right_row(const uint16_t* sum_row, const SgmSelectParams& p, std::vector<ui
     const uint16_t* s = sum_row + static_cast<size_t>(x) * D;
     for (int d = 0, last = std::min(D - 1, x); d <= last; ++d) {
       // Sums stay below 2^15 (sgm_volumes.h), so the d = 0 candidate always replaces the start.
-      if (s[d] < least[x - d]) {
-        least[x - d] = s[d];
-        out[x - d] = static_cast<uint16_t>(d * kDisparityScale);
-      }
+      // Selects rather than a branch: which candidate wins is data, and unpredictable.
+      const bool better = s[d] < least[x - d];
+      least[x - d] = better ? s[d] : least[x - d];
+      out[x - d] = better ? static_cast<uint16_t>(d * kDisparityScale) : out[x - d];
     }
   }
 }
@@ -75,13 +76,14 @@ void sgm_select(std::span<const uint16_t> sum, const SgmSelectParams& p, std::sp
   const size_t pixels = p.shape.pixels();
   const auto D = static_cast<size_t>(p.disparities);
   require(sum.size() >= pixels * D, "sgm_select: sum volume smaller than the image");
-  require(left.size() >= pixels && right.size() >= pixels, "sgm_select: disparity map smaller than the image");
+  require(left.size() >= pixels && (right.empty() || right.size() >= pixels),
+          "sgm_select: disparity map smaller than the image");
   std::vector<uint16_t> least;
   for (int y = 0; y < p.shape.height; ++y) {
     const size_t row = static_cast<size_t>(y) * p.shape.width;
     for (int x = 0; x < p.shape.width; ++x)
       left[row + x] = sgm_left_disparity(sum.subspan((row + x) * D, D), p.uniqueness);
-    right_row(sum.data() + row * D, p, least, right.data() + row);
+    if (!right.empty()) right_row(sum.data() + row * D, p, least, right.data() + row);
   }
   // The half word that pads an odd pixel count is 0, as the shader writes whole words.
   if (left.size() > pixels) left[pixels] = 0;

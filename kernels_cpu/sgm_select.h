@@ -19,7 +19,7 @@ uint16_t sgm_left_disparity(std::span<const uint16_t> sums, int uniqueness);
 // in the image, as 16 d (integer: it only serves the left-right check).
 uint16_t sgm_right_disparity(std::span<const uint16_t> sum, const SgmSelectParams& params, int x, int y);
 
-// Both maps, uint16 per pixel (disparity_bytes each).
+// Both maps, uint16 per pixel (disparity_bytes each); the right one only when `right` is not empty.
 void sgm_select(std::span<const uint16_t> sum, const SgmSelectParams& params, std::span<uint16_t> left,
                 std::span<uint16_t> right);
 

@@ -180,8 +180,8 @@ TEST(SgmKernels, RejectBadArguments) {
   EXPECT_THROW(cpu.sgm_aggregate(*cost, *sum, {s, 16, 130, 120, 8}), Error);  // P1 > P2
   EXPECT_THROW(cpu.sgm_aggregate(*cost, *sum, {s, 16, 10, kSgmMaxP2 + 1, 8}), Error);
   EXPECT_THROW(cpu.sgm_aggregate(*sum, *cost, {s, 16, 10, 120, 8}), Error);  // sum buffer too small
-  EXPECT_THROW(cpu.sgm_select(*sum, *left, *right, {s, 16, 100}), Error);
-  EXPECT_THROW(cpu.sgm_select(*sum, *left, *left, {s, 16, 10}), Error);
+  EXPECT_THROW(cpu.sgm_select(*sum, *left, right.get(), {s, 16, 100}), Error);
+  EXPECT_THROW(cpu.sgm_select(*sum, *left, left.get(), {s, 16, 10}), Error);
   cpu.submit();
   SgmParams bad;
   bad.disparities = 30;
@@ -215,7 +215,7 @@ SgmRun run_kernels(Backend& b, const StereoPair& pair, const SgmAggregateParams&
   for (int v = 0; v < 2; ++v) b.census_transform(*image[v], *census[v], s);
   b.sgm_cost(*census[0], *census[1], cost.buffer(), {s, p.disparities});
   b.sgm_aggregate(cost.buffer(), sum.buffer(), p);
-  b.sgm_select(sum.buffer(), left.buffer(), right.buffer(), {s, p.disparities, uniqueness});
+  b.sgm_select(sum.buffer(), left.buffer(), &right.buffer(), {s, p.disparities, uniqueness});
   b.submit();
   SgmRun run{cost.download<uint8_t>(), sum.download<uint16_t>(), left.download<uint16_t>(), right.download<uint16_t>()};
   run.guards_intact = cost.guard_intact() && sum.guard_intact() && left.guard_intact() && right.guard_intact();
@@ -243,6 +243,25 @@ TEST(SgmEquivalence, RandomPairsBitForBit) {
       EXPECT_EQ(got.left, want.left) << what;
       EXPECT_EQ(got.right, want.right) << what;
     }
+  }
+}
+
+TEST(SgmEquivalence, LeftMapAloneIsTheSame) {
+  VKP_REQUIRE_VULKAN(vulkan);
+  const ImageShape s{33, 17};
+  const StereoPair pair = random_pair(s, 16, 90);
+  const SgmAggregateParams p{s, 16, 30, 100, 8};
+  const SgmRun both = run_kernels(test::cpu_backend(), pair, p, 10);
+  for (Backend* b : {&test::cpu_backend(), vulkan}) {
+    const SgmRun run = run_kernels(*b, pair, p, 10);  // for the sums
+    auto sum = b->create_buffer(sgm_sum_bytes(s.pixels(), 16));
+    test::GuardedBuffer left(*b, disparity_bytes(s.pixels()));
+    b->upload(*sum, run.sum.data(), sgm_sum_bytes(s.pixels(), 16));
+    b->begin_frame();
+    b->sgm_select(*sum, left.buffer(), nullptr, {s, 16, 10});
+    b->submit();
+    EXPECT_EQ(left.download<uint16_t>(), both.left) << b->device().name;
+    EXPECT_TRUE(left.guard_intact()) << b->device().name;
   }
 }
 

@@ -57,7 +57,9 @@ DisparityMap SgmMatcher::match(const GrayImage& left, const GrayImage& right) {
   for (int v = 0; v < 2; ++v) backend_.census_transform(*image_[v], *census_[v], shape_);
   backend_.sgm_cost(*census_[0], *census_[1], *cost_, {shape_, D});
   backend_.sgm_aggregate(*cost_, *sum_, {shape_, D, params_.p1, params_.p2, params_.paths});
-  backend_.sgm_select(*sum_, *disparity_[0], *disparity_[1], {shape_, D, params_.uniqueness});
+  // The right view's map only serves the left-right check.
+  backend_.sgm_select(*sum_, *disparity_[0], params_.lr_check ? disparity_[1].get() : nullptr,
+                      {shape_, D, params_.uniqueness});
   if (params_.lr_check)
     backend_.disparity_lr_check(*disparity_[0], *disparity_[1], *checked_, shape_, params_.lr_max_diff16);
   times_ = backend_.submit();
