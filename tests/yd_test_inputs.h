@@ -3,6 +3,7 @@
 // (written once per test process).
 #pragma once
 #include <cstdint>
+#include <map>
 #include <random>
 #include <string>
 #include <vector>
@@ -58,16 +59,16 @@ inline std::vector<uint16_t> teddy_disparity(ImageShape& shape) {
   return out;
 }
 
-// Four frames of robot-thermal (seed 7), written once into a temp folder and read back.
-inline const sim::SimDataset& robot_thermal_dataset() {
-  static const sim::SimDataset ds = [] {
-    const auto dir = temp_dir("yd-robot-thermal") / "data";
-    sim::WriteOptions o;
-    o.threads = 2;
-    sim::write_dataset(sim::make_scenario("robot-thermal", 7, 4), dir.string(), o);
-    return sim::open_dataset(dir.string());
-  }();
-  return ds;
+// Four frames of robot-thermal for a seed (7 unless given), written once per process into a
+// temp folder and read back.
+inline const sim::SimDataset& robot_thermal_dataset(uint64_t seed = 7) {
+  static std::map<uint64_t, sim::SimDataset> written;
+  if (auto it = written.find(seed); it != written.end()) return it->second;
+  const auto dir = temp_dir("yd-robot-thermal-" + std::to_string(seed)) / "data";
+  sim::WriteOptions o;
+  o.threads = 2;
+  sim::write_dataset(sim::make_scenario("robot-thermal", seed, 4), dir.string(), o);
+  return written[seed] = sim::open_dataset(dir.string());
 }
 
 // A frame's true disparity map (16-bit round(16 d)).
