@@ -82,7 +82,9 @@ TEST(MaskMorphology, RowsThenColumnsIsTheSquareOperation) {
 
 TEST(MaskMorphologyEquivalence, RandomMasks) {
   VKP_REQUIRE_VULKAN(vk);
-  for (auto [w, h] : {std::pair{1, 1}, {2, 3}, {5, 1}, {37, 23}, {80, 61}})
+  // Widths that are whole words (4, 8, 64, 80) take the shader's word-parallel path, the others
+  // its byte-by-byte one; both must agree with the reference.
+  for (auto [w, h] : {std::pair{1, 1}, {2, 3}, {5, 1}, {4, 1}, {8, 3}, {37, 23}, {64, 9}, {80, 61}})
     for (int r : {1, 2, 7})
       for (auto op : {MorphologyOp::kErode, MorphologyOp::kDilate})
         for (auto axis : {MorphologyAxis::kRows, MorphologyAxis::kColumns}) {
