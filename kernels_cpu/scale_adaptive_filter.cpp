@@ -31,21 +31,23 @@ void check(size_t in, size_t out, const YdPlaneShape& plane, const char* kernel)
 
 }  // namespace
 
+// Both passes loop tap-outer, cell-inner: each cell still adds its taps in increasing offset
+// (the order the shaders use, so the sums are the same), but neighbouring cells are independent
+// and the compiler vectorises across them.
 void scale_adaptive_filter_depth(std::span<const uint32_t> histogram, std::span<const uint32_t> taps,
                                  const YdPlaneShape& plane, std::span<float> psi) {
   check(histogram.size(), psi.size(), plane, "scale_adaptive_filter_depth");
   const size_t C = static_cast<size_t>(plane.columns);
   for (int b = 0; b < plane.bins; ++b) {
     const BinTaps t = bin_taps(taps, b);
-    for (size_t y = 0; y < C; ++y) {
-      float acc = 0.0f;
-      // Offsets clipped to the plane: taps outside it read zero.
-      const int first = std::max(t.d_lo, -b), last = std::min(t.d_hi, plane.bins - 1 - b);
-      for (int o = first; o <= last; ++o) {
-        const uint32_t w = t.start + static_cast<uint32_t>(o) - static_cast<uint32_t>(t.d_lo);
-        acc += static_cast<float>(histogram[static_cast<size_t>(b + o) * C + y]) * weight(taps, w);
-      }
-      psi[static_cast<size_t>(b) * C + y] = acc;
+    float* out = psi.data() + static_cast<size_t>(b) * C;
+    std::fill_n(out, C, 0.0f);
+    // Offsets clipped to the plane: taps outside it read zero.
+    const int first = std::max(t.d_lo, -b), last = std::min(t.d_hi, plane.bins - 1 - b);
+    for (int o = first; o <= last; ++o) {
+      const float w = weight(taps, t.start + static_cast<uint32_t>(o) - static_cast<uint32_t>(t.d_lo));
+      const uint32_t* in = histogram.data() + static_cast<size_t>(b + o) * C;
+      for (size_t y = 0; y < C; ++y) out[y] += static_cast<float>(in[y]) * w;
     }
   }
 }
@@ -58,13 +60,15 @@ void scale_adaptive_filter_columns(std::span<const float> psi, std::span<const u
     const BinTaps t = bin_taps(taps, b);
     const uint32_t start = t.start + static_cast<uint32_t>(t.d_hi) - static_cast<uint32_t>(t.d_lo) + 1u;
     const float* row = psi.data() + static_cast<size_t>(b) * C;
-    for (int y = 0; y < C; ++y) {
-      float acc = 0.0f;
-      const auto first = static_cast<int>(std::max<int64_t>(-int64_t{t.y_half}, -y));
-      const int last = std::min(t.y_half, C - 1 - y);
-      for (int u = first; u <= last; ++u)
-        acc += row[y + u] * weight(taps, start + static_cast<uint32_t>(u) + static_cast<uint32_t>(t.y_half));
-      psi_hat[static_cast<size_t>(b) * C + y] = acc;
+    float* out = psi_hat.data() + static_cast<size_t>(b) * C;
+    std::fill_n(out, C, 0.0f);
+    if (t.y_half < 0) continue;  // a corrupt table: no taps, as in the shader
+    // Tap u reaches the cells y with 0 <= y + u < C; offsets beyond the plane's width reach none.
+    const int half = std::min(t.y_half, C - 1);
+    for (int u = -half; u <= half; ++u) {
+      const float w = weight(taps, start + static_cast<uint32_t>(u) + static_cast<uint32_t>(t.y_half));
+      const int y0 = std::max(0, -u), y1 = std::min(C, C - u);
+      for (int y = y0; y < y1; ++y) out[y] += row[y + u] * w;
     }
   }
 }

@@ -12,6 +12,7 @@
 #include <array>
 #include <bit>
 #include <cmath>
+#include <cstdio>
 
 #include "engine/stereo/yd_params.h"
 #include "engine/stereo/yd_plane.h"
@@ -155,6 +156,8 @@ TEST(ScaleAdaptiveFilterEquivalence, RandomPlanesMatchCpu) {
     const Filtered want = run_cpu_kernels(h, taps, plane);
     for (Backend* backend : {&test::cpu_backend(), vulkan}) {
       const Filtered got = run_backend(*backend, h, taps, plane);
+      std::printf("%s %dx%d: worst relative difference psi %.3g, psi_hat %.3g\n", backend->device().name.c_str(), c.w,
+                  c.h, worst_relative(got.psi, want.psi), worst_relative(got.psi_hat, want.psi_hat));
       EXPECT_LE(worst_relative(got.psi, want.psi), kRelTolerance) << backend->device().name << " " << c.w;
       EXPECT_LE(worst_relative(got.psi_hat, want.psi_hat), kRelTolerance) << backend->device().name << " " << c.w;
     }
