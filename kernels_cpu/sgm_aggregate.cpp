@@ -30,9 +30,10 @@ constexpr int16_t kNoPath = 0x3fff;
 
 // One pixel's path costs from its predecessor's, also added into total. `prev` has a kNoPath pad
 // before d = 0 and after d = D-1, so the d-1 and d+1 terms need no branches and the loop
-// vectorises over int16 lanes.
-int16_t path_step(const uint8_t* __restrict cost, const int16_t* __restrict prev, int16_t prev_min, int p1, int p2,
-                  int D, int16_t* __restrict next, int16_t* __restrict total) {
+// vectorises over int16 lanes. Always inlined, so that it is compiled for each target of sweep.
+[[gnu::always_inline]] inline int16_t path_step(const uint8_t* __restrict cost, const int16_t* __restrict prev,
+                                                int16_t prev_min, int p1, int p2, int D, int16_t* __restrict next,
+                                                int16_t* __restrict total) {
   const int16_t jump = static_cast<int16_t>(prev_min + p2);
   const int16_t step = static_cast<int16_t>(p1);
   int16_t best = kNoPath;
@@ -61,7 +62,11 @@ struct PathRows {
 // with the horizontal path that runs the same way along each row: every row's costs are read
 // and its sums written once per pass instead of once per path. The same recurrence as walking
 // each scanline (the shader's order), so the same integers.
-void sweep(std::span<const uint8_t> cost, const SgmAggregateParams& p, int dy, bool first, std::span<uint16_t> sum) {
+// Compiled for AVX2 (16 int16 lanes) and for the baseline, picked at load time by the CPU's
+// features (GCC target_clones); the integers are the same.
+__attribute__((target_clones("avx2", "default"))) void sweep(std::span<const uint8_t> cost,
+                                                              const SgmAggregateParams& p, int dy, bool first,
+                                                              std::span<uint16_t> sum) {
   const int D = p.disparities, W = p.shape.width, H = p.shape.height, stride = D + 2;
   std::vector<SgmDirection> from_row;  // directions whose predecessor is in the previous row
   bool horizontal = false;             // (dy, 0): along the row, in the order this pass visits x
