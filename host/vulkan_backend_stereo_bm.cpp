@@ -18,7 +18,7 @@ struct PrefilterPush {
 };
 struct BlockMatchPush {
   uint32_t base, count, width, height, max_disparity, block, census, uniqueness, texture_threshold, cap, subpixel,
-      right_view, use_mask;
+      right_view, use_mask, segments;
 };
 struct LrCheckPush {
   uint32_t base, count, width, height;
@@ -42,8 +42,10 @@ void VulkanBackend::run_stereo_prefilter(const Buffer& image, Buffer& filtered, 
 
 void VulkanBackend::run_block_match(const Buffer& left, const Buffer& right, const Buffer* mask, Buffer& disparity,
                                     const BlockMatchParams& p) {
+  // One work group per segment of 2 x local_size pixels of a row (shaders/block_match.comp).
+  const uint32_t segments = (u32(p.shape.width) + 2 * local_size_ - 1) / (2 * local_size_);
   const BlockMatchPush push{0,
-                            static_cast<uint32_t>(disparity_bytes(p.shape.pixels()) / 4),
+                            u32(p.shape.height) * segments * local_size_,
                             u32(p.shape.width),
                             u32(p.shape.height),
                             u32(p.max_disparity),
@@ -54,12 +56,13 @@ void VulkanBackend::run_block_match(const Buffer& left, const Buffer& right, con
                             u32(p.prefilter_cap),
                             p.subpixel ? 1u : 0u,
                             p.right_view ? 1u : 0u,
-                            mask != nullptr ? 1u : 0u};
+                            mask != nullptr ? 1u : 0u,
+                            segments};
   // Without a mask the shader never reads binding 2; the left view stands in for it.
   const vk::Binding b[] = {{&dev(left), vk::Access::Read},
                            {&dev(right), vk::Access::Read},
                            {&dev(mask != nullptr ? *mask : left), vk::Access::Read},
-                           {&dev(disparity), vk::Access::Write}};
+                           {&dev(disparity), vk::Access::ReadWrite}};  // atomics on half words
   recorder_->dispatch(pipeline({"block_match", 4, sizeof(BlockMatchPush), {}}), b, bytes_of(push), push.count,
                       "block_match");
 }

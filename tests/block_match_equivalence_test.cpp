@@ -14,6 +14,7 @@
 #include "engine/stereo/block_matcher.h"
 #include "engine/stereo/census.h"
 #include "engine/stereo/disparity_metric.h"
+#include "engine/stereo/stereo_depth.h"
 #include "equivalence_support.h"
 #include "kernels_cpu/block_match.h"
 #include "kernels_cpu/census_transform.h"
@@ -373,6 +374,26 @@ TEST(BlockMatch, BadArgumentsAreOneLineErrors) {
   expect_error([&] { b.disparity_lr_check(*out, *out, *out, {10, 10}); }, "alias");
   expect_error([&] { b.disparity_to_depth(*out, *small, {{10, 10}, 1.0}); }, "disparity_to_depth depth");
   expect_error([&] { b.disparity_to_depth(*out, *img, {{10, 10}, 0.0}); }, "fx * baseline");
+}
+
+}  // namespace
+}  // namespace vkp
+
+namespace vkp {
+namespace {
+
+TEST(StereoDepth, DepthFrameFollowsTheRig) {
+  StereoRig rig{PinholeCamera(Intrinsics{700, 700, 3.5, 1.5, 8, 3}), 0.12};
+  DisparityMap d{{8, 3}, std::vector<uint16_t>(24, 0)};
+  d.values[5] = 16 * 42;  // 42 px -> 700 * 0.12 / 42 = 2 m
+  d.values[9] = 1;        // 1/16 px -> 1344 m
+  const DepthFrame f = stereo_depth_frame(test::cpu_backend(), d, rig);
+  EXPECT_FLOAT_EQ(f.depth_m[5], static_cast<float>(rig.depth_from_disparity(42.0)));
+  EXPECT_FLOAT_EQ(f.depth_m[9], 1344.0f);
+  EXPECT_EQ(f.depth_m[0], 0.0f);
+  ASSERT_TRUE(f.camera.has_value());
+  EXPECT_EQ(f.camera->width, 8);
+  EXPECT_THROW(stereo_depth_frame(test::cpu_backend(), DisparityMap{{4, 3}, std::vector<uint16_t>(12)}, rig), Error);
 }
 
 }  // namespace
