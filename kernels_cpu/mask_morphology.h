@@ -12,6 +12,10 @@
 
 namespace vkp::cpu {
 
+// Counts set pixels along each row or column with a prefix sum: O(1) per pixel for any radius.
 void mask_morphology(std::span<const uint8_t> src, const MorphologyParams& p, std::span<uint8_t> dst);
+
+// The same by visiting every window pixel: obviously right, the fast one is tested against it.
+void mask_morphology_reference(std::span<const uint8_t> src, const MorphologyParams& p, std::span<uint8_t> dst);
 
 }  // namespace vkp::cpu

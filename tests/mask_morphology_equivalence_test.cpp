@@ -80,6 +80,20 @@ TEST(MaskMorphology, RowsThenColumnsIsTheSquareOperation) {
       }
 }
 
+TEST(MaskMorphology, PrefixSumPassesMatchTheWindowVisitingReference) {
+  for (auto [w, h] : {std::pair{1, 1}, {1, 9}, {9, 1}, {37, 23}, {64, 48}})
+    for (int r : {1, 3, 7})
+      for (auto op : {MorphologyOp::kErode, MorphologyOp::kDilate})
+        for (auto axis : {MorphologyAxis::kRows, MorphologyAxis::kColumns}) {
+          const auto mask = random_mask(w, h, 0.4, w * 13 + h + r);
+          const MorphologyParams p{{w, h}, op, r, axis};
+          std::vector<uint8_t> fast(mask.size(), 1), ref(mask.size(), 2);
+          cpu::mask_morphology(mask, p, fast);
+          cpu::mask_morphology_reference(mask, p, ref);
+          EXPECT_EQ(fast, ref) << w << "x" << h << " r" << r << " op" << int(op) << " axis" << int(axis);
+        }
+}
+
 TEST(MaskMorphologyEquivalence, RandomMasks) {
   VKP_REQUIRE_VULKAN(vk);
   // Widths that are whole words (4, 8, 64, 80) take the shader's word-parallel path, the others
