@@ -7,6 +7,7 @@
 #include "engine/error.h"
 #include "engine/stereo/yd_params.h"
 #include "engine/stereo/yd_plane_layout.h"
+#include "yd_test_inputs.h"
 
 namespace vkp {
 namespace {
@@ -65,6 +66,17 @@ TEST(YdParams, PitchedRowLimitPutsThePointAtTheHeightLimit) {
     // One row lower is lower than HL: rows z >= z_h count.
     EXPECT_LT(floor.height_of({0, (z + 1 - 250) * x / 480, x}), 2.1);
   }
+}
+
+// The camera file's camera_to_world gives the floor that the simulator writes into truth.json.
+TEST(YdParams, FloorFromCameraToWorldMatchesTheSimulatorsTruth) {
+  const sim::SimDataset& ds = test::robot_thermal_dataset();
+  ASSERT_TRUE(ds.camera.camera_to_world.has_value() && ds.truth.ground_plane.has_value());
+  const GroundPlane floor = floor_from_camera_to_world(*ds.camera.camera_to_world);
+  EXPECT_LT((floor.coeffs - ds.truth.ground_plane->coeffs).cwiseAbs().maxCoeff(), 1e-6);
+  const YdParams p = yd_params_from_rig(*ds.camera.stereo, floor);
+  EXPECT_NEAR(p.rig_height_m(), 1.375, 0.1 + 1e-9);  // the scenario's 1.275-1.475 m
+  EXPECT_NEAR(p.k1(), 531.4 * 0.12, 1e-9);
 }
 
 TEST(YdParams, RejectsBadRigs) {
