@@ -13,10 +13,14 @@ uint16_t sgm_left_disparity(std::span<const uint16_t> s, int uniqueness) {
   const int D = static_cast<int>(s.size());
   // The least sum first, then where it first occurs. Sums stay below 2^15 (sgm_volumes.h), so
   // the minimum can be taken on int16 lanes, which SSE2 has a vector instruction for.
+  // The first occurrence is itself a minimum (of d over the d holding the least sum), so both
+  // loops vectorise.
   int16_t least16 = static_cast<int16_t>(s[0]);
   for (int d = 1; d < D; ++d) least16 = std::min(least16, static_cast<int16_t>(s[d]));
-  int best = 0;
-  while (static_cast<int16_t>(s[best]) != least16) ++best;
+  int16_t first = static_cast<int16_t>(D);
+  for (int d = 0; d < D; ++d)
+    first = std::min(first, static_cast<int16_t>(static_cast<int16_t>(s[d]) == least16 ? d : D));
+  const int best = first;
   const int64_t least = least16;
   if (uniqueness > 0)
     for (int d = 0; d < D; ++d)
