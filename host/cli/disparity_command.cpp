@@ -11,6 +11,7 @@
 #include "engine/error.h"
 #include "engine/io/file_io.h"
 #include "engine/stereo/block_matcher.h"
+#include "engine/stereo/sgm_matcher.h"
 #include "engine/stereo/stereo_image.h"
 #include "engine/timing_stats.h"
 #include "host/backend_factory.h"
@@ -64,7 +65,10 @@ double valid_fraction(const DisparityMap& d) {
 int run_disparity(const DisparityOptions& o) {
   // Methods and inputs another part of vkpeople will provide; each is one branch here.
   require(o.method == "bm" || o.method == "sgm", "--method: expected bm or sgm, got '" + o.method + "'");
-  require(o.method != "sgm", "--method: sgm is not available in vkpeople disparity yet (use bm)");
+  if (o.method == "sgm") {
+    require(!o.block && o.cost == "sad", "--block/--cost: block matching options, not used by --method sgm");
+    require(o.foreground.empty(), "--foreground: --method sgm matches the whole frame (use bm for masks)");
+  }
   require(o.background.empty(), "--background: the background model is not available in vkpeople disparity yet");
   const StereoPair pair = read_stereo_pair(o.left, o.right);
   const std::optional<GrayImage> mask = read_mask(o.foreground, pair.left.shape);
@@ -72,14 +76,28 @@ int run_disparity(const DisparityOptions& o) {
   require(lower_extension(o.out) == ".png", o.out + ": disparity map must be written as .png");
 
   auto backend = make_backend(o.backend);
-  BlockMatcher matcher(*backend, params, o.lr_check);
+  std::optional<BlockMatcher> bm;
+  std::optional<SgmMatcher> sgm;
+  if (o.method == "sgm") {
+    SgmParams sp;  // engine/stereo/sgm_matcher.h defaults
+    sp.disparities = o.max_disparity;
+    sp.lr_check = o.lr_check;
+    sgm.emplace(*backend, pair.left.shape, sp);
+  } else {
+    bm.emplace(*backend, params, o.lr_check);
+  }
   DisparityMap map;
   std::vector<double> ms;
   for (int k = 0; k < o.repeat; ++k) {
     const auto t0 = std::chrono::steady_clock::now();
-    map = matcher.compute(pair.left, pair.right, mask ? &*mask : nullptr);
+    map = sgm ? sgm->match(pair.left, pair.right) : bm->compute(pair.left, pair.right, mask ? &*mask : nullptr);
     ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
   }
+  double kernel_ms = 0;
+  if (sgm)
+    for (const auto& t : sgm->last_times()) kernel_ms += t.ms;
+  else
+    kernel_ms = bm->last_device_ms();
   write_disparity_png(o.out, map);
   if (!o.json) return 0;
   const TimingStats t = timing_stats(ms);
@@ -89,14 +107,14 @@ int run_disparity(const DisparityOptions& o) {
                             {"width", map.shape.width},
                             {"height", map.shape.height},
                             {"method", o.method},
-                            {"cost", to_string(params.cost)},
-                            {"block", params.block},
+                            {"cost", sgm ? std::string("census 9x7") : to_string(params.cost)},
+                            {"block", sgm ? nlohmann::json(nullptr) : nlohmann::json(params.block)},
                             {"max_disparity", params.max_disparity},
                             {"lr_check", o.lr_check},
                             {"foreground", !o.foreground.empty()},
                             {"valid_fraction", valid_fraction(map)},
                             {"backend", backend->device().description},
-                            {"kernel_ms", matcher.last_device_ms()},
+                            {"kernel_ms", kernel_ms},
                             {"timing_ms", {{"median", t.median}, {"p90", t.p90}, {"runs", t.runs}}}};
   std::cout << j.dump(2) << "\n";
   return 0;
