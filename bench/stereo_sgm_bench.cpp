@@ -1,6 +1,7 @@
 // Semi-global matching of a 640x480 pair on each backend (census, cost, 8-path aggregation,
 // selection, left-right check: SgmMatcher::match, uploads and download included) against
 // OpenCV's StereoSGBM with the README's settings (block 3, P1 = 24 b^2, P2 = 96 b^2) in the same run.
+#include <algorithm>
 #include <chrono>
 #include <map>
 #include <random>
@@ -68,7 +69,13 @@ void BM_Sgm(benchmark::State& state, const std::string& label, int disparities, 
   params.paths = paths;
   const StereoPair& pair = bench_pair();
   SgmMatcher matcher(*b->backend, pair.left.shape, params);
-  matcher.match(pair.left, pair.right);  // warm-up: pipelines, page faults
+  // Warm-up (pipelines, page faults), and a check that what is timed is a real map.
+  const DisparityMap first = matcher.match(pair.left, pair.right);
+  const auto matched = std::count_if(first.values.begin(), first.values.end(), [](uint16_t v) { return v != 0; });
+  if (matched < static_cast<long>(first.values.size() / 2)) {
+    state.SkipWithError("fewer than half the pixels matched: not a disparity map worth timing");
+    return;
+  }
   double device_ms = 0;
   std::map<std::string, double> kernel_ms;  // where the time goes, kernel by kernel
   const auto t0 = Clock::now();
