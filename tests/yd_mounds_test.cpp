@@ -12,9 +12,13 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 
 #include <opencv2/imgcodecs.hpp>
 
+#include "engine/stereo/block_matcher.h"
+#include "engine/stereo/block_matching.h"
+#include "engine/stereo/stereo_image.h"
 #include "engine/stereo/yd_mounds.h"
 #include "engine/stereo/yd_plane.h"
 #include "test_support.h"
@@ -105,8 +109,16 @@ struct Counts {
   int people = 0, found = 0, extra = 0, stronger = 0, unexplained = 0;
 };
 
+// A frame's disparity map: the simulator's truth, or a matcher's from the two views.
+using DisparitySource = std::function<std::vector<uint16_t>(const sim::SimFrameFiles&)>;
+
+std::vector<uint16_t> true_disparity(const sim::SimFrameFiles& frame) {
+  ImageShape shape;
+  return test::read_disparity_png(frame.path("disparity"), shape);
+}
+
 // Matches each visible person to its strongest mound; counts what is left over.
-void count_dataset(const sim::SimDataset& ds, Counts& c) {
+void count_dataset(const sim::SimDataset& ds, Counts& c, const DisparitySource& disparity = true_disparity) {
   const StereoRig& rig = *ds.camera.stereo;
   const YdParams params = yd_params_from_rig(rig, ds.truth.ground_plane);
   const ImageShape image{rig.left.width(), rig.left.height()};
@@ -114,8 +126,7 @@ void count_dataset(const sim::SimDataset& ds, Counts& c) {
   YdPlaneBuilder builder(test::cpu_backend(), image, params, plane);
   std::vector<std::vector<YdMound>> frames;
   for (size_t f = 0; f < ds.frames.size(); ++f) {
-    ImageShape shape;
-    const YdPlane psi_hat = builder.build(test::read_disparity_png(ds.frames[f].path("disparity"), shape));
+    const YdPlane psi_hat = builder.build(disparity(ds.frames[f]));
     frames.push_back(find_yd_mounds(psi_hat, params));
     if (const char* picture = std::getenv("VKP_YD_PICTURE"); picture != nullptr && f == 0 && ds.seed == 7)
       write_picture(picture, psi_hat, frames.back(), visible_people(ds.truth.frames[f], rig), 24, 80, 4);
@@ -170,6 +181,27 @@ TEST(YdMounds, OneMoundPerVisiblePersonOnSimulatedFrames) {
   EXPECT_GE(c.people, 8);
   EXPECT_EQ(c.found, c.people);
   EXPECT_EQ(c.unexplained, 0);
+}
+
+// The same frames through the project's block matcher (defaults, left-right check, 64 px) on the
+// CPU backend instead of the true disparity: what the plane gives with a real matcher's holes and
+// errors. Measured: 15 of 15 found (2026-12-12); the test allows two misses so that a change of
+// the matcher's defaults that costs a little does not read as a Y-D plane fault. Extra mounds are
+// printed, not held to the rule above: the matcher's noise moves the wall's pieces between frames.
+TEST(YdMounds, MostVisiblePeopleWithBlockMatchingDisparity) {
+  Counts c;
+  for (uint64_t seed : {7, 21}) {
+    const sim::SimDataset& ds = test::robot_thermal_dataset(seed);
+    const ImageShape shape{ds.camera.stereo->left.width(), ds.camera.stereo->left.height()};
+    BlockMatcher matcher(test::cpu_backend(), default_block_match_params(shape, 64), true);
+    count_dataset(ds, c, [&](const sim::SimFrameFiles& frame) {
+      return matcher.compute(read_gray_image(frame.path("left")), read_gray_image(frame.path("right"))).values;
+    });
+  }
+  std::printf("block matching: people %d, found %d; extra mounds %d, stronger than the weakest person %d, "
+              "unexplained %d\n", c.people, c.found, c.extra, c.stronger, c.unexplained);
+  EXPECT_GE(c.people, 15);
+  EXPECT_GE(c.found, c.people - 2);
 }
 
 }  // namespace
