@@ -117,7 +117,7 @@ void BM_OpenCvYdPlane(benchmark::State& state, int w, int h) {
     benchmark::DoNotOptimize(psi_hat.data);
   }
   // Checked after timing (the loop leaves the last result): the peer must compute the same plane.
-  const YdPlane want = YdPlaneBuilder(find_backend("cpu")->backend.operator*(), {w, h}, params, plane).build(disparity);
+  const YdPlane want = YdPlaneBuilder(*find_backend("cpu")->backend, {w, h}, params, plane).build(disparity);
   for (size_t i = 0; i < want.psi_hat.size(); ++i)
     if (std::abs(psi_hat.ptr<float>()[i] - want.psi_hat[i]) > 1e-3f * std::max(1.0f, want.psi_hat[i])) {
       state.SkipWithError("the OpenCV peer's plane differs from the kernels'");
