@@ -147,6 +147,9 @@ class Backend {
   // One pass (rows or columns) of binary erosion/dilation of the kLabelForeground pixels of src
   // into dst (gray_bytes each; src and dst must differ). kernels_cpu/mask_morphology.h
   void mask_morphology(const Buffer& src, const MorphologyParams& p, Buffer& dst);
+  // Foreground pixels with too few foreground neighbours cleared, src -> dst (gray_bytes each,
+  // different buffers). kernels_cpu/mask_despeckle.h
+  void mask_despeckle(const Buffer& src, const DespeckleParams& p, Buffer& dst);
   // --- end background model and foreground masks ---
 
   // --- Y-D plane and scale-adaptive filter ---
@@ -199,6 +202,7 @@ class Backend {
   virtual void run_background_update(const Buffer& image, const Buffer& labels, const BackgroundKernelParams& p,
                                      Buffer& state) = 0;
   virtual void run_mask_morphology(const Buffer& src, const MorphologyParams& p, Buffer& dst) = 0;
+  virtual void run_mask_despeckle(const Buffer& src, const DespeckleParams& p, Buffer& dst) = 0;
   // --- end background model and foreground masks ---
 
   // --- Y-D plane and scale-adaptive filter ---

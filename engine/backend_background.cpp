@@ -73,4 +73,16 @@ void Backend::mask_morphology(const Buffer& src, const MorphologyParams& p, Buff
   run_mask_morphology(src, p, dst);
 }
 
+void Backend::mask_despeckle(const Buffer& src, const DespeckleParams& p, Buffer& dst) {
+  require_frame("mask_despeckle");
+  check_image_shape(p.shape, "mask_despeckle");
+  require(p.min_neighbours >= 1 && p.min_neighbours <= 8,
+          "mask_despeckle: min_neighbours must be 1..8, got " + std::to_string(p.min_neighbours));
+  require(&src != &dst, "mask_despeckle: source and destination must be different buffers");
+  const size_t bytes = gray_bytes(p.shape.pixels());
+  require_bytes(src, bytes, "mask_despeckle source");
+  require_bytes(dst, bytes, "mask_despeckle destination");
+  run_mask_despeckle(src, p, dst);
+}
+
 }  // namespace vkp

@@ -83,6 +83,7 @@ class VulkanBackend final : public Backend {
   void run_background_update(const Buffer& image, const Buffer& labels, const BackgroundKernelParams& p,
                              Buffer& state) override;
   void run_mask_morphology(const Buffer& src, const MorphologyParams& p, Buffer& dst) override;
+  void run_mask_despeckle(const Buffer& src, const DespeckleParams& p, Buffer& dst) override;
   // --- end background model and foreground masks ---
 
   // --- Y-D plane and scale-adaptive filter ---

@@ -22,6 +22,9 @@ struct BackgroundPush {
 struct MorphologyPush {
   uint32_t base, count, width, height, dilate, radius, columns;
 };
+struct DespecklePush {
+  uint32_t base, count, width, height, min_neighbours;
+};
 
 BackgroundPush background_push(const BackgroundKernelParams& p, uint32_t count) {
   return {0,
@@ -72,6 +75,15 @@ void VulkanBackend::run_mask_morphology(const Buffer& src, const MorphologyParam
   const vk::Binding b[] = {{&dev(src), vk::Access::Read}, {&dev(dst), vk::Access::Write}};
   recorder_->dispatch(pipeline({"mask_morphology", 2, sizeof(MorphologyPush), {}}), b, bytes_of(push), push.count,
                       "mask_morphology");
+}
+
+void VulkanBackend::run_mask_despeckle(const Buffer& src, const DespeckleParams& p, Buffer& dst) {
+  const DespecklePush push{0, static_cast<uint32_t>(gray_bytes(p.shape.pixels()) / 4),
+                           static_cast<uint32_t>(p.shape.width), static_cast<uint32_t>(p.shape.height),
+                           static_cast<uint32_t>(p.min_neighbours)};
+  const vk::Binding b[] = {{&dev(src), vk::Access::Read}, {&dev(dst), vk::Access::Write}};
+  recorder_->dispatch(pipeline({"mask_despeckle", 2, sizeof(DespecklePush), {}}), b, bytes_of(push), push.count,
+                      "mask_despeckle");
 }
 
 }  // namespace vkp

@@ -4,6 +4,7 @@
 #include "kernels_cpu/background_update.h"
 #include "kernels_cpu/cpu_backend.h"
 #include "kernels_cpu/cpu_backend_internal.h"
+#include "kernels_cpu/mask_despeckle.h"
 #include "kernels_cpu/mask_morphology.h"
 
 namespace vkp {
@@ -30,6 +31,10 @@ void CpuBackend::run_mask_morphology(const Buffer& src, const MorphologyParams& 
   timed("mask_morphology", [&] {
     cpu::mask_morphology(host(src).as<const uint8_t>(), p, host(dst).as<uint8_t>());
   });
+}
+
+void CpuBackend::run_mask_despeckle(const Buffer& src, const DespeckleParams& p, Buffer& dst) {
+  timed("mask_despeckle", [&] { cpu::mask_despeckle(host(src).as<const uint8_t>(), p, host(dst).as<uint8_t>()); });
 }
 
 }  // namespace vkp

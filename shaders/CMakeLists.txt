@@ -10,6 +10,7 @@ vkp_embed_shaders(vkp_shaders
   background_classify.comp
   background_update.comp
   mask_morphology.comp
+  mask_despeckle.comp
   census_transform.comp
   sgm_cost.comp
   sgm_aggregate.comp

@@ -129,9 +129,9 @@ TEST(BackgroundModel, ADarkUntexturedPersonOverTextureIsNotAShadow) {
   const BackgroundMasks m = run_once(test::cpu_backend(), s);
   std::printf("[ shadow ] dark untextured patch: foreground %.3f cleaned, labelled shadow %.3f\n",
               fraction(m.foreground, dark, kLabelForeground), fraction(m.labels, dark, kLabelShadow));
-  // Measured: 0.73 foreground, under 2% labelled shadow; the rest is where the flat patch
+  // Measured: 0.88 foreground, under 2% labelled shadow; the rest is where the flat patch
   // happens to match the background's own brightness within the threshold.
-  EXPECT_GT(fraction(m.foreground, dark, kLabelForeground), 0.65);
+  EXPECT_GT(fraction(m.foreground, dark, kLabelForeground), 0.8);
   EXPECT_LT(fraction(m.labels, dark, kLabelShadow), 0.05);
 }
 

@@ -85,9 +85,9 @@ void check(const std::string& scenario, const Floors& floors) {
     EXPECT_EQ(cv::countNonZero(cpu.masks[i] != gpu.masks[i]), 0) << "mask " << i << " differs between backends";
 }
 
-TEST(BackgroundSimEval, OverheadMasks) { check("overhead", {0.85, 0.80}); }
+TEST(BackgroundSimEval, OverheadMasks) { check("overhead", {0.93, 0.92}); }
 
-TEST(BackgroundSimEval, RobotThermalMasks) { check("robot-thermal", {0.85, 0.80}); }
+TEST(BackgroundSimEval, RobotThermalMasks) { check("robot-thermal", {0.95, 0.95}); }
 
 TEST(BackgroundSimEval, BackgroundViewsAreTheFramesWithoutPeople) {
   // Off the people the views agree with a frame to the noise (sigma 2 per image, no cast

@@ -10,6 +10,7 @@
 #include "engine/backend.h"
 #include "engine/error.h"
 #include "equivalence_support.h"
+#include "kernels_cpu/mask_despeckle.h"
 #include "kernels_cpu/mask_morphology.h"
 #include "test_support.h"
 
@@ -131,6 +132,45 @@ TEST(MaskMorphologyEquivalence, RealImageThresholded) {
     }
 }
 
+TEST(MaskDespeckle, KeepsLinesAndRemovesSpecks) {
+  // A 1-px diagonal line (2 neighbours inside, 1 at its ends), an isolated pixel, a 2-px pair.
+  std::vector<uint8_t> m(gray_bytes(12 * 8), 0);
+  for (int i = 1; i < 7; ++i) m[i * 12 + i] = kLabelForeground;
+  m[2 * 12 + 10] = kLabelForeground;
+  m[6 * 12 + 9] = m[6 * 12 + 10] = kLabelForeground;
+  std::vector<uint8_t> out(m.size());
+  cpu::mask_despeckle(m, {{12, 8}, 2}, out);
+  for (int i = 2; i < 6; ++i) EXPECT_EQ(out[i * 12 + i], kLabelForeground) << i;
+  EXPECT_EQ(out[1 * 12 + 1], 0);  // line ends have one neighbour
+  EXPECT_EQ(out[2 * 12 + 10], 0);
+  EXPECT_EQ(out[6 * 12 + 9], 0);
+  cpu::mask_despeckle(m, {{12, 8}, 1}, out);
+  EXPECT_EQ(out[1 * 12 + 1], kLabelForeground);
+  EXPECT_EQ(out[6 * 12 + 9], kLabelForeground);
+  EXPECT_EQ(out[2 * 12 + 10], 0);
+}
+
+TEST(MaskDespeckleEquivalence, RandomMasks) {
+  VKP_REQUIRE_VULKAN(vk);
+  for (auto [w, h] : {std::pair{1, 1}, {2, 3}, {5, 1}, {37, 23}, {64, 9}})
+    for (int n : {1, 2, 5, 8}) {
+      SCOPED_TRACE(std::to_string(w) + "x" + std::to_string(h) + " n" + std::to_string(n));
+      const auto mask = random_mask(w, h, 0.4, w * 5 + h + n);
+      auto run_on = [&](Backend& b) {
+        auto src = b.create_buffer(mask.size());
+        b.upload(*src, mask.data(), mask.size());
+        test::GuardedBuffer dst(b, mask.size());
+        dst.fill_payload(0x5A5A5A5Au);
+        b.begin_frame();
+        b.mask_despeckle(*src, {{w, h}, n}, dst.buffer());
+        b.submit();
+        EXPECT_TRUE(dst.guard_intact());
+        return dst.download<uint8_t>();
+      };
+      EXPECT_EQ(run_on(test::cpu_backend()), run_on(*vk));
+    }
+}
+
 TEST(MaskMorphology, RejectsBadArguments) {
   Backend& b = test::cpu_backend();
   auto a = b.create_buffer(64), c = b.create_buffer(64), small = b.create_buffer(60);
@@ -141,6 +181,10 @@ TEST(MaskMorphology, RejectsBadArguments) {
   EXPECT_THROW(b.mask_morphology(*small, {{8, 8}, MorphologyOp::kDilate, 1}, *c), Error);
   EXPECT_THROW(b.mask_morphology(*a, {{8, 8}, static_cast<MorphologyOp>(2), 1}, *c), Error);
   EXPECT_THROW(b.mask_morphology(*a, {{8, 8}, MorphologyOp::kErode, 1, static_cast<MorphologyAxis>(2)}, *c), Error);
+  EXPECT_THROW(b.mask_despeckle(*a, {{8, 8}, 0}, *c), Error);
+  EXPECT_THROW(b.mask_despeckle(*a, {{8, 8}, 9}, *c), Error);
+  EXPECT_THROW(b.mask_despeckle(*a, {{8, 8}, 2}, *a), Error);
+  EXPECT_THROW(b.mask_despeckle(*small, {{8, 8}, 2}, *c), Error);
   b.submit();
 }
 

@@ -66,4 +66,13 @@ struct MorphologyParams {
   MorphologyAxis axis = MorphologyAxis::kRows;
 };
 
+// Speck removal: a foreground pixel stays foreground (kLabelForeground) only when at least
+// min_neighbours of its 8 neighbours inside the image are foreground too; everything else
+// becomes 0. Isolated noise pixels go, while a 1-pixel-wide line (2 neighbours) stays, which an
+// opening would erase.
+struct DespeckleParams {
+  ImageShape shape;
+  int min_neighbours = 2;         // 1..8
+};
+
 }  // namespace vkp

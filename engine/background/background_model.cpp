@@ -82,12 +82,18 @@ void BackgroundModel::learn(const cv::Mat& image) {
 }
 
 void BackgroundModel::record_cleaning() {
-  // Opening then closing, each square step as a pass along the rows and one along the columns,
-  // ping-ponging between scratch_ and mask_; an even number of passes ends in mask_.
+  // Despeckle, then opening and closing (each square step a pass along the rows and one along
+  // the columns), ping-ponging between scratch_ and mask_; cleaned_ is where it ends.
   const Buffer* src = labels_.get();
+  auto next = [&]() -> Buffer& { return src == scratch_.get() ? *mask_ : *scratch_; };
+  if (settings_.despeckle_neighbours > 0) {
+    Buffer& dst = next();
+    backend_.mask_despeckle(*src, {params_.shape, settings_.despeckle_neighbours}, dst);
+    src = &dst;
+  }
   auto step = [&](MorphologyOp op, int radius) {
     for (MorphologyAxis axis : {MorphologyAxis::kRows, MorphologyAxis::kColumns}) {
-      Buffer& dst = src == scratch_.get() ? *mask_ : *scratch_;
+      Buffer& dst = next();
       backend_.mask_morphology(*src, {params_.shape, op, radius, axis}, dst);
       src = &dst;
     }
@@ -100,7 +106,7 @@ void BackgroundModel::record_cleaning() {
     step(MorphologyOp::kDilate, settings_.close_radius);
     step(MorphologyOp::kErode, settings_.close_radius);
   }
-  // With no step at all, finish() thresholds the labels instead.
+  cleaned_ = src == labels_.get() ? nullptr : src;  // no step at all: finish() thresholds the labels
 }
 
 void BackgroundModel::record(const cv::Mat& image) {
@@ -126,9 +132,8 @@ BackgroundMasks BackgroundModel::finish() {
   if (skip_) return m;
   const size_t n = params_.shape.pixels();
   backend_.download(*labels_, m.labels.data, n);
-  const bool cleaned = settings_.open_radius > 0 || settings_.close_radius > 0;
-  if (cleaned) {
-    backend_.download(*mask_, m.foreground.data, n);
+  if (cleaned_ != nullptr) {
+    backend_.download(*cleaned_, m.foreground.data, n);
   } else {
     m.foreground = (m.labels == kLabelForeground);  // OpenCV's comparison gives 255 / 0
   }

@@ -65,6 +65,7 @@ class BackgroundModel {
   int learned_ = 0;         // person-free images (or first frames) learned
   bool pending_ = false;    // record() called, finish() not yet
   bool skip_ = false;       // the recorded frame only started the model
+  const Buffer* cleaned_ = nullptr;  // where the recorded cleaning ends; nullptr: no cleaning
 };
 
 struct StereoMasks {

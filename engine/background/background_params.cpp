@@ -35,6 +35,8 @@ BackgroundKernelParams kernel_params(const BackgroundParams& p, ImageShape shape
   require(p.open_radius >= 0 && p.open_radius <= 7, "background model: open_radius must be 0..7");
   require(p.close_radius >= 0 && p.close_radius <= 7, "background model: close_radius must be 0..7");
   require(p.min_blob_area >= 0, "background model: min_blob_area must not be negative");
+  require(p.despeckle_neighbours >= 0 && p.despeckle_neighbours <= 8,
+          "background model: despeckle_neighbours must be 0..8");
   BackgroundKernelParams k;
   k.shape = shape;
   k.channels = channels;

@@ -22,9 +22,11 @@ struct BackgroundParams {
   double shadow_spread = 0.15;        // max - min of the ratios (pixel noise alone spreads 9
                                       // ratios by ~0.12 over a background of 50 grey levels)
   double shadow_min_mean = 24.0;      // grey levels: darker backgrounds never count as shadowed
-  // Mask cleaning.
-  int open_radius = 1;                // erode then dilate: removes specks narrower than 3 px
-  int close_radius = 2;               // dilate then erode: fills holes narrower than 5 px
+  // Mask cleaning, in this order: despeckle, opening, closing, small blobs.
+  int despeckle_neighbours = 3;       // 0 = off; else a foreground pixel needs this many of its
+                                      // 8 neighbours: specks and 1-px lines go, 2-px limbs stay
+  int open_radius = 0;                // erode then dilate (off: it erases thin limbs of far people)
+  int close_radius = 1;               // dilate then erode: fills holes narrower than 3 px
   int min_blob_area = 120;            // pixels (8-connected) of the smallest kept blob
 };
 
