@@ -123,9 +123,15 @@ const bool registered = [] {
     for (const char* label : {"cpu", "vulkan"})
       for (double f : {0.0, 0.05, 0.20, 0.50}) {
         const std::string mode = f == 0 ? "full" : "fg" + std::to_string(static_cast<int>(std::lround(f * 100)));
-        benchmark::RegisterBenchmark(("StereoBM/" + std::string(label) + "/640x480/d" + ds + "/" + mode).c_str(),
-                                     BM_BlockMatch, std::string(label), d, f)
-            ->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true)->MinTime(0.05)->UseRealTime();
+        auto* b = benchmark::RegisterBenchmark(
+            ("StereoBM/" + std::string(label) + "/640x480/d" + ds + "/" + mode).c_str(), BM_BlockMatch,
+            std::string(label), d, f);
+        b->Unit(benchmark::kMillisecond)->ReportAggregatesOnly(true)->UseRealTime();
+        // A frame takes seconds on lavapipe: one iteration per repetition there keeps a run in minutes.
+        if (std::string(label) == "vulkan")
+          b->Repetitions(3)->Iterations(1);
+        else
+          b->Repetitions(5)->MinTime(0.05);
       }
     benchmark::RegisterBenchmark(("StereoBM/opencv/640x480/d" + ds + "/full").c_str(), BM_OpenCvStereoBM, d)
         ->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true)->MinTime(0.05)->UseRealTime();

@@ -241,22 +241,34 @@ class RowMatcher {
 };
 
 // Row r of an image, padded by h clamped pixels either side: padded[c] = img(clamp(c - h), r).
-template <class T, class Get>
-std::vector<std::vector<T>> padded_rows(const ImageShape& s, int h, Get get) {
-  std::vector<std::vector<T>> rows(static_cast<size_t>(s.height), std::vector<T>(static_cast<size_t>(s.width + 2 * h)));
-  for (int r = 0; r < s.height; ++r)
-    for (int c = 0; c < s.width + 2 * h; ++c) rows[r][c] = get(clampi(c - h, 0, s.width - 1), r);
+// row(r) gives the image row (already mirrored for the right view).
+template <class T, class Row>
+std::vector<std::vector<T>> padded_rows(const ImageShape& s, int h, Row row) {
+  const int w = s.width;
+  std::vector<std::vector<T>> rows(static_cast<size_t>(s.height), std::vector<T>(static_cast<size_t>(w + 2 * h)));
+  for (int r = 0; r < s.height; ++r) {
+    const std::vector<T> src = row(r);
+    T* dst = rows[r].data();
+    std::fill(dst, dst + h, src[0]);
+    std::copy(src.begin(), src.end(), dst + h);
+    std::fill(dst + h + w, dst + w + 2 * h, src[w - 1]);
+  }
   return rows;
 }
 
 // Row r reversed and padded for the other view: rev[i] = img(clamp(w + h - 1 - i), r), long
 // enough for every x - d the matcher reads (x >= -h, d < max_disparity).
-template <class T, class Get>
-std::vector<std::vector<T>> reversed_rows(const ImageShape& s, int h, int nd, Get get) {
-  const int len = s.width + 2 * h + nd;
+template <class T, class Row>
+std::vector<std::vector<T>> reversed_rows(const ImageShape& s, int h, int nd, Row row) {
+  const int w = s.width, len = w + 2 * h + nd;
   std::vector<std::vector<T>> rows(static_cast<size_t>(s.height), std::vector<T>(static_cast<size_t>(len)));
-  for (int r = 0; r < s.height; ++r)
-    for (int i = 0; i < len; ++i) rows[r][i] = get(clampi(s.width + h - 1 - i, 0, s.width - 1), r);
+  for (int r = 0; r < s.height; ++r) {
+    const std::vector<T> src = row(r);
+    T* dst = rows[r].data();
+    std::fill(dst, dst + h, src[w - 1]);                // i < h: x = w + h - 1 - i >= w
+    std::reverse_copy(src.begin(), src.end(), dst + h);  // i = h .. h + w - 1: x = w - 1 .. 0
+    std::fill(dst + h + w, dst + len, src[0]);           // x < 0
+  }
   return rows;
 }
 
@@ -341,36 +353,45 @@ void block_match(const MatchViews& v, std::span<const uint8_t> mask, const Block
   const ImageShape& s = p.shape;
   const int h = p.block / 2;
   const bool mirror = p.right_view;
+  const size_t w = static_cast<size_t>(s.width);
+  // Row r of a per-pixel array, mirrored for the right view, converted by `get`.
+  auto row_of = [&](auto get) {
+    return [&, get](int r) {
+      using T = decltype(get(size_t{0}));
+      std::vector<T> out(w);
+      for (size_t x = 0; x < w; ++x) out[x] = get(r * w + (mirror ? w - 1 - x : x));
+      return out;
+    };
+  };
   std::vector<uint8_t> mask_m;
   if (!mask.empty()) {
     mask_m.resize(s.pixels());
     for (int y = 0; y < s.height; ++y)
-      for (int x = 0; x < s.width; ++x) mask_m[static_cast<size_t>(y) * s.width + x] = mask[mirrored(s, x, y, mirror)];
+      for (size_t x = 0; x < w; ++x) mask_m[y * w + x] = mask[mirrored(s, static_cast<int>(x), y, mirror)];
   }
   std::vector<uint16_t> out(s.pixels());
   if (p.cost == MatchCost::Sad) {
     const auto ref_img = mirror ? v.right_gray : v.left_gray;
     const auto oth_img = mirror ? v.left_gray : v.right_gray;
-    auto ref_at = [&](int x, int y) { return ref_img[mirrored(s, x, y, mirror)]; };
-    auto oth_at = [&](int x, int y) { return oth_img[mirrored(s, x, y, mirror)]; };
-    const auto ref = padded_rows<uint8_t>(s, h, ref_at);
-    const auto oth = reversed_rows<uint8_t>(s, h, p.max_disparity, oth_at);
+    const auto ref = padded_rows<uint8_t>(s, h, row_of([&](size_t i) { return ref_img[i]; }));
+    const auto oth = reversed_rows<uint8_t>(s, h, p.max_disparity, row_of([&](size_t i) { return oth_img[i]; }));
     std::vector<std::vector<uint8_t>> tex;
     if (p.texture_threshold > 0) {
       const int cap = p.prefilter_cap;
-      tex = padded_rows<uint8_t>(s, h, [&](int x, int y) { return static_cast<uint8_t>(std::abs(ref_at(x, y) - cap)); });
+      tex = padded_rows<uint8_t>(
+          s, h, row_of([&](size_t i) { return static_cast<uint8_t>(std::abs(ref_img[i] - cap)); }));
     }
     match_left(ref, oth, tex, mask_m, p, out);
   } else {
     const auto ref_codes = mirror ? v.right_codes : v.left_codes;
     const auto oth_codes = mirror ? v.left_codes : v.right_codes;
-    const auto ref = padded_rows<uint64_t>(s, h, [&](int x, int y) { return code_at(ref_codes, mirrored(s, x, y, mirror)); });
-    const auto oth = reversed_rows<uint64_t>(s, h, p.max_disparity,
-                                             [&](int x, int y) { return code_at(oth_codes, mirrored(s, x, y, mirror)); });
+    const auto ref = padded_rows<uint64_t>(s, h, row_of([&](size_t i) { return code_at(ref_codes, i); }));
+    const auto oth =
+        reversed_rows<uint64_t>(s, h, p.max_disparity, row_of([&](size_t i) { return code_at(oth_codes, i); }));
     match_left(ref, oth, {}, mask_m, p, out);
   }
   for (int y = 0; y < s.height; ++y)
-    for (int x = 0; x < s.width; ++x) disparity[mirrored(s, x, y, mirror)] = out[static_cast<size_t>(y) * s.width + x];
+    for (size_t x = 0; x < w; ++x) disparity[mirrored(s, static_cast<int>(x), y, mirror)] = out[y * w + x];
   zero_padding(disparity, s);
 }
 

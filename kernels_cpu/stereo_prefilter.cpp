@@ -4,17 +4,27 @@
 
 namespace vkp::cpu {
 
+namespace {
+
+uint8_t response(int sx, int cap) { return static_cast<uint8_t>(std::clamp(sx, -cap, cap) + cap); }
+
+// One row: rows a, m, b are y-1, y, y+1 (clamped). The interior runs without clamping (and
+// vectorises); the two edge pixels clamp x.
+void filter_row(const uint8_t* a, const uint8_t* m, const uint8_t* b, int w, int cap, uint8_t* out) {
+  auto sx = [&](int xl, int xr) { return a[xr] + 2 * m[xr] + b[xr] - a[xl] - 2 * m[xl] - b[xl]; };
+  for (int x = 1; x < w - 1; ++x) out[x] = response(sx(x - 1, x + 1), cap);
+  out[0] = response(sx(0, std::min(1, w - 1)), cap);
+  if (w > 1) out[w - 1] = response(sx(w - 2, w - 1), cap);
+}
+
+}  // namespace
+
 void stereo_prefilter(std::span<const uint8_t> image, const ImageShape& s, int cap, std::span<uint8_t> filtered) {
   const int w = s.width, h = s.height;
-  auto at = [&](int x, int y) { return static_cast<int>(image[static_cast<size_t>(y) * w + x]); };
-  for (int y = 0; y < h; ++y) {
-    const int ya = std::max(y - 1, 0), yb = std::min(y + 1, h - 1);
-    for (int x = 0; x < w; ++x) {
-      const int xl = std::max(x - 1, 0), xr = std::min(x + 1, w - 1);
-      const int sx = at(xr, ya) + 2 * at(xr, y) + at(xr, yb) - at(xl, ya) - 2 * at(xl, y) - at(xl, yb);
-      filtered[static_cast<size_t>(y) * w + x] = static_cast<uint8_t>(std::clamp(sx, -cap, cap) + cap);
-    }
-  }
+  auto row = [&](int y) { return image.data() + static_cast<size_t>(y) * w; };
+  for (int y = 0; y < h; ++y)
+    filter_row(row(std::max(y - 1, 0)), row(y), row(std::min(y + 1, h - 1)), w, cap,
+               filtered.data() + static_cast<size_t>(y) * w);
   std::fill(filtered.begin() + static_cast<std::ptrdiff_t>(s.pixels()),
             filtered.begin() + static_cast<std::ptrdiff_t>(gray_bytes(s.pixels())), uint8_t{0});
 }
