@@ -1,6 +1,7 @@
-// Background subtraction per 640x480 grey view: classify + clean (open, close, small blobs) +
-// update, on each backend (BackgroundModel::apply), against OpenCV's BackgroundSubtractorMOG2
-// (apply, shadow detection on) in the same run, alone and with the same opening and closing.
+// Background subtraction per 640x480 grey view: classify + clean (the defaults: despeckle,
+// closing 3x3, small blobs) + update, on each backend (BackgroundModel record/finish), against
+// OpenCV's BackgroundSubtractorMOG2 (apply, shadow detection on) in the same run, alone and
+// followed by a 3x3 closing (OpenCV has no despeckle; the closing is the like-for-like part).
 #include <chrono>
 #include <cmath>
 #include <map>
@@ -85,14 +86,12 @@ void BM_OpenCvMog2(benchmark::State& state, bool clean) {
   auto mog = cv::createBackgroundSubtractorMOG2(500, 16, true);
   cv::Mat mask;
   mog->apply(s.background, mask);
-  const cv::Mat open = cv::getStructuringElement(cv::MORPH_RECT, {3, 3});
-  const cv::Mat close = cv::getStructuringElement(cv::MORPH_RECT, {5, 5});
+  const cv::Mat close = cv::getStructuringElement(cv::MORPH_RECT, {3, 3});
   size_t k = 0;
   for (auto _ : state) {
     mog->apply(s.frames[k++ % kFrames], mask);
     if (clean) {
       cv::threshold(mask, mask, 200, 255, cv::THRESH_BINARY);  // drop MOG2's shadow value 127
-      cv::morphologyEx(mask, mask, cv::MORPH_OPEN, open);
       cv::morphologyEx(mask, mask, cv::MORPH_CLOSE, close);
     }
     benchmark::DoNotOptimize(mask.data);
@@ -108,7 +107,7 @@ const bool registered = [] {
         ->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true)->MinTime(0.1)->UseRealTime();
   benchmark::RegisterBenchmark("Background/opencv_mog2/640x480", BM_OpenCvMog2, false)
       ->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true)->MinTime(0.1)->UseRealTime();
-  benchmark::RegisterBenchmark("Background/opencv_mog2_open_close/640x480", BM_OpenCvMog2, true)
+  benchmark::RegisterBenchmark("Background/opencv_mog2_close/640x480", BM_OpenCvMog2, true)
       ->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true)->MinTime(0.1)->UseRealTime();
   return true;
 }();
