@@ -359,16 +359,22 @@ void block_match(const MatchViews& v, std::span<const uint8_t> mask, const Block
     return [&, get](int r) {
       using T = decltype(get(size_t{0}));
       std::vector<T> out(w);
-      for (size_t x = 0; x < w; ++x) out[x] = get(r * w + (mirror ? w - 1 - x : x));
+      const size_t base = r * w;
+      if (mirror) {
+        for (size_t x = 0; x < w; ++x) out[x] = get(base + w - 1 - x);
+      } else {
+        for (size_t x = 0; x < w; ++x) out[x] = get(base + x);
+      }
       return out;
     };
   };
   std::vector<uint8_t> mask_m;
-  if (!mask.empty()) {
+  if (!mask.empty() && mirror) {
     mask_m.resize(s.pixels());
     for (int y = 0; y < s.height; ++y)
       for (size_t x = 0; x < w; ++x) mask_m[y * w + x] = mask[mirrored(s, static_cast<int>(x), y, mirror)];
   }
+  const std::span<const uint8_t> mask_view = mirror ? std::span<const uint8_t>(mask_m) : mask;
   std::vector<uint16_t> out(s.pixels());
   if (p.cost == MatchCost::Sad) {
     const auto ref_img = mirror ? v.right_gray : v.left_gray;
@@ -381,17 +387,21 @@ void block_match(const MatchViews& v, std::span<const uint8_t> mask, const Block
       tex = padded_rows<uint8_t>(
           s, h, row_of([&](size_t i) { return static_cast<uint8_t>(std::abs(ref_img[i] - cap)); }));
     }
-    match_left(ref, oth, tex, mask_m, p, out);
+    match_left(ref, oth, tex, mask_view, p, out);
   } else {
     const auto ref_codes = mirror ? v.right_codes : v.left_codes;
     const auto oth_codes = mirror ? v.left_codes : v.right_codes;
     const auto ref = padded_rows<uint64_t>(s, h, row_of([&](size_t i) { return code_at(ref_codes, i); }));
     const auto oth =
         reversed_rows<uint64_t>(s, h, p.max_disparity, row_of([&](size_t i) { return code_at(oth_codes, i); }));
-    match_left(ref, oth, {}, mask_m, p, out);
+    match_left(ref, oth, {}, mask_view, p, out);
   }
-  for (int y = 0; y < s.height; ++y)
-    for (size_t x = 0; x < w; ++x) disparity[mirrored(s, static_cast<int>(x), y, mirror)] = out[y * w + x];
+  if (mirror) {
+    for (int y = 0; y < s.height; ++y)
+      for (size_t x = 0; x < w; ++x) disparity[mirrored(s, static_cast<int>(x), y, mirror)] = out[y * w + x];
+  } else {
+    std::copy(out.begin(), out.end(), disparity.begin());
+  }
   zero_padding(disparity, s);
 }
 
