@@ -169,7 +169,7 @@ StereoMasks StereoBackground::apply(const cv::Mat& left, const cv::Mat& right) {
   backend_.begin_frame();
   left_.record(left);
   right_.record(right);
-  backend_.submit();
+  times_ = backend_.submit();
   StereoMasks m;
   m.left = left_.finish();
   m.right = right_.finish();

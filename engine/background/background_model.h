@@ -80,10 +80,13 @@ class StereoBackground {
   StereoMasks apply(const cv::Mat& left, const cv::Mat& right);
   const BackgroundModel& left() const { return left_; }
   const BackgroundModel& right() const { return right_; }
+  // The kernels' device times of the last apply().
+  const std::vector<KernelTime>& last_times() const { return times_; }
 
  private:
   Backend& backend_;
   BackgroundModel left_, right_;
+  std::vector<KernelTime> times_;
 };
 
 }  // namespace vkp

@@ -13,6 +13,7 @@
 #include "engine/stereo/block_matcher.h"
 #include "engine/stereo/sgm_matcher.h"
 #include "engine/stereo/stereo_image.h"
+#include "engine/stereo/subtraction_stereo.h"
 #include "engine/timing_stats.h"
 #include "host/backend_factory.h"
 #include "host/cli/commands.h"
@@ -56,6 +57,21 @@ std::optional<GrayImage> read_mask(const std::string& path, const ImageShape& sh
   return m;
 }
 
+// --background L0,R0: the person-free views the background model learns, the views' size.
+std::optional<StereoPair> read_background(const DisparityOptions& o, const ImageShape& shape) {
+  if (o.background.empty()) return std::nullopt;
+  const size_t comma = o.background.find(',');
+  require(comma != std::string::npos && comma > 0 && comma + 1 < o.background.size() &&
+              o.background.find(',', comma + 1) == std::string::npos,
+          "--background: expected L0.png,R0.png, got '" + o.background + "'");
+  StereoPair views = read_stereo_pair(o.background.substr(0, comma), o.background.substr(comma + 1));
+  require(views.left.shape == shape, "--background: the person-free views are " +
+                                         std::to_string(views.left.shape.width) + "x" +
+                                         std::to_string(views.left.shape.height) + " but the views are " +
+                                         std::to_string(shape.width) + "x" + std::to_string(shape.height));
+  return views;
+}
+
 double valid_fraction(const DisparityMap& d) {
   size_t valid = 0;
   for (uint16_t v : d.values) valid += v != 0;
@@ -63,22 +79,27 @@ double valid_fraction(const DisparityMap& d) {
 }
 
 int run_disparity(const DisparityOptions& o) {
-  // Methods and inputs another part of vkpeople will provide; each is one branch here.
   require(o.method == "bm" || o.method == "sgm", "--method: expected bm or sgm, got '" + o.method + "'");
   if (o.method == "sgm") {
     require(!o.block && o.cost == "sad", "--block/--cost: block matching options, not used by --method sgm");
     require(o.foreground.empty(), "--foreground: --method sgm matches the whole frame (use bm for masks)");
+    require(o.background.empty(), "--background: --method sgm matches the whole frame (use bm for subtraction)");
   }
-  require(o.background.empty(), "--background: the background model is not available in vkpeople disparity yet");
+  require(o.foreground.empty() || o.background.empty(), "--foreground and --background: give one of them, not both");
   const StereoPair pair = read_stereo_pair(o.left, o.right);
   const std::optional<GrayImage> mask = read_mask(o.foreground, pair.left.shape);
+  const std::optional<StereoPair> empty_views = read_background(o, pair.left.shape);
   const BlockMatchParams params = bm_params(o, pair.left.shape);
   require(lower_extension(o.out) == ".png", o.out + ": disparity map must be written as .png");
 
   auto backend = make_backend(o.backend);
   std::optional<BlockMatcher> bm;
   std::optional<SgmMatcher> sgm;
-  if (o.method == "sgm") {
+  std::optional<SubtractionStereo> subtraction;
+  if (empty_views) {
+    subtraction.emplace(*backend, params, o.lr_check);
+    subtraction->learn(empty_views->left, empty_views->right);
+  } else if (o.method == "sgm") {
     SgmParams sp;  // engine/stereo/sgm_matcher.h defaults
     sp.disparities = o.max_disparity;
     sp.lr_check = o.lr_check;
@@ -90,12 +111,15 @@ int run_disparity(const DisparityOptions& o) {
   std::vector<double> ms;
   for (int k = 0; k < o.repeat; ++k) {
     const auto t0 = std::chrono::steady_clock::now();
-    map = sgm ? sgm->match(pair.left, pair.right) : bm->compute(pair.left, pair.right, mask ? &*mask : nullptr);
+    if (subtraction)
+      map = subtraction->compute(pair.left, pair.right).disparity;
+    else
+      map = sgm ? sgm->match(pair.left, pair.right) : bm->compute(pair.left, pair.right, mask ? &*mask : nullptr);
     ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
   }
   double kernel_ms = 0;
-  if (sgm)
-    for (const auto& t : sgm->last_times()) kernel_ms += t.ms;
+  if (sgm || subtraction)
+    for (const auto& t : sgm ? sgm->last_times() : subtraction->last_times()) kernel_ms += t.ms;
   else
     kernel_ms = bm->last_device_ms();
   write_disparity_png(o.out, map);
@@ -111,7 +135,8 @@ int run_disparity(const DisparityOptions& o) {
                             {"block", sgm ? nlohmann::json(nullptr) : nlohmann::json(params.block)},
                             {"max_disparity", params.max_disparity},
                             {"lr_check", o.lr_check},
-                            {"foreground", !o.foreground.empty()},
+                            {"foreground", !o.foreground.empty() || subtraction.has_value()},
+                            {"background", !o.background.empty()},
                             {"valid_fraction", valid_fraction(map)},
                             {"backend", backend->device().description},
                             {"kernel_ms", kernel_ms},
@@ -132,7 +157,8 @@ CommandRunner add_disparity_command(CLI::App& app) {
   cmd->add_option("--method", o->method, "bm (block matching) or sgm (default bm)");
   cmd->add_option("--cost", o->cost, "bm window cost: sad (x-Sobel prefiltered) or census (default sad)");
   cmd->add_option("--foreground", o->foreground, "8-bit mask of the left view: match only its nonzero pixels");
-  cmd->add_option("--background", o->background, "background model (not available yet)");
+  cmd->add_option("--background", o->background,
+                  "L0.png,R0.png: person-free views; match only what the background model calls foreground");
   cmd->add_flag("--lr-check", o->lr_check, "drop disparities that the right view's map does not confirm");
   add_backend_options(cmd, o->backend);
   cmd->add_option("--out", o->out, "disparity PNG: 16-bit, value = round(16 d), 0 = no match")->required();
