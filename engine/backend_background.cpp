@@ -4,23 +4,15 @@
 #include <string>
 
 #include "engine/backend.h"
+#include "engine/backend_checks.h"
 #include "engine/error.h"
 
 namespace vkp {
 
+using checks::check_image_shape;
+using checks::require_bytes;
+
 namespace {
-
-void require_bytes(const Buffer& b, size_t bytes, const std::string& what) {
-  require(bytes <= b.size(),
-          what + ": needs " + std::to_string(bytes) + " bytes but the buffer holds " + std::to_string(b.size()));
-}
-
-void check_image_shape(const ImageShape& s, const std::string& kernel) {
-  // 16384 per side keeps pixels * channels * 8 bytes of state far below 2^32 invocations.
-  require(s.width > 0 && s.height > 0 && s.width <= 16384 && s.height <= 16384,
-          kernel + ": image size must be 1..16384 per side, got " + std::to_string(s.width) + "x" +
-              std::to_string(s.height));
-}
 
 void check_params(const BackgroundKernelParams& p, const std::string& kernel) {
   check_image_shape(p.shape, kernel);

@@ -4,25 +4,16 @@
 #include <string>
 
 #include "engine/backend.h"
+#include "engine/backend_checks.h"
 #include "engine/error.h"
 #include "engine/stereo/census.h"
 
 namespace vkp {
 
+using checks::check_image_shape;
+using checks::require_bytes;
+
 namespace {
-
-void require_bytes(const Buffer& b, size_t bytes, const std::string& what) {
-  require(bytes <= b.size(),
-          what + ": needs " + std::to_string(bytes) + " bytes but the buffer holds " + std::to_string(b.size()));
-}
-
-// 16384 per side keeps pixel counts, and their census and disparity words, well inside uint32
-// (the invocation counts travel as uint32 in push constants).
-void check_image_shape(const ImageShape& s, const std::string& kernel) {
-  require(s.width > 0 && s.height > 0 && s.width <= 16384 && s.height <= 16384,
-          kernel + ": image size must be 1..16384 per side, got " + std::to_string(s.width) + "x" +
-              std::to_string(s.height));
-}
 
 void check_disparities(int disparities, const std::string& kernel) {
   require(disparities >= 4 && disparities <= kSgmMaxDisparities && disparities % 4 == 0,

@@ -3,16 +3,14 @@
 #include <string>
 
 #include "engine/backend.h"
+#include "engine/backend_checks.h"
 #include "engine/error.h"
 
 namespace vkp {
 
-namespace {
+using checks::require_bytes;
 
-void need_bytes(const Buffer& b, size_t bytes, const std::string& what) {
-  require(bytes <= b.size(),
-          what + ": needs " + std::to_string(bytes) + " bytes but the buffer holds " + std::to_string(b.size()));
-}
+namespace {
 
 void check_plane(const YdPlaneShape& plane, const std::string& kernel) {
   try {
@@ -34,9 +32,9 @@ void Backend::yd_histogram(const Buffer& disparity, const ImageShape& image, con
               std::to_string(image.height));
   require(plane.columns == image.width, "yd_histogram: plane has " + std::to_string(plane.columns) +
                                             " columns but the image is " + std::to_string(image.width) + " wide");
-  need_bytes(disparity, disparity_bytes(image.pixels()), "yd_histogram disparity");
-  need_bytes(row_limits, static_cast<size_t>(plane.bins) * sizeof(int32_t), "yd_histogram row limits");
-  need_bytes(histogram, plane.bytes(), "yd_histogram histogram");
+  require_bytes(disparity, disparity_bytes(image.pixels()), "yd_histogram disparity");
+  require_bytes(row_limits, static_cast<size_t>(plane.bins) * sizeof(int32_t), "yd_histogram row limits");
+  require_bytes(histogram, plane.bytes(), "yd_histogram histogram");
   run_yd_histogram(disparity, image, row_limits, plane, histogram);
 }
 
@@ -48,10 +46,10 @@ void Backend::scale_adaptive_filter(const Buffer& histogram, const Buffer& taps,
               tap_words <= std::numeric_limits<uint32_t>::max(),
           "scale_adaptive_filter: the taps table needs at least 4 words per bin (" +
               std::to_string(plane.bins * 4) + "), got " + std::to_string(tap_words));
-  need_bytes(histogram, plane.bytes(), "scale_adaptive_filter histogram");
-  need_bytes(taps, tap_words * 4, "scale_adaptive_filter taps");
-  need_bytes(psi, plane.bytes(), "scale_adaptive_filter psi");
-  need_bytes(psi_hat, plane.bytes(), "scale_adaptive_filter psi_hat");
+  require_bytes(histogram, plane.bytes(), "scale_adaptive_filter histogram");
+  require_bytes(taps, tap_words * 4, "scale_adaptive_filter taps");
+  require_bytes(psi, plane.bytes(), "scale_adaptive_filter psi");
+  require_bytes(psi_hat, plane.bytes(), "scale_adaptive_filter psi_hat");
   require(&psi != &psi_hat && &psi != &histogram && &psi_hat != &histogram,
           "scale_adaptive_filter: histogram, psi and psi_hat must be three different buffers");
   run_scale_adaptive_filter(histogram, taps, tap_words, plane, psi, psi_hat);
