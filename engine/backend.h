@@ -108,7 +108,6 @@ class Backend {
   // sum -> left-view and (unless right is nullptr) right-view disparity maps (uint16,
   // disparity_bytes each). kernels_cpu/sgm_select.h
   void sgm_select(const Buffer& sum, Buffer& left, Buffer* right, const SgmSelectParams& params);
-  // --- end stereo: census transform and semi-global matching ---
 
   // --- stereo: block matching, left-right check, disparity to depth ---
   // image (8-bit grey, gray_bytes) -> filtered (gray_bytes): OpenCV StereoBM's x-Sobel prefilter,
@@ -134,7 +133,6 @@ class Backend {
   // disparity (uint16, 16 d) -> depth (float metres per pixel): z = fx_baseline * 16 / v, 0 where
   // v = 0. kernels_cpu/disparity_to_depth.h
   void disparity_to_depth(const Buffer& disparity, Buffer& depth, const DisparityToDepthParams& params);
-  // --- end stereo: block matching, left-right check, disparity to depth ---
 
   // --- background model and foreground masks ---
   // image (p.channels bytes per pixel, background_image_bytes) against the model state
@@ -150,7 +148,6 @@ class Backend {
   // Foreground pixels with too few foreground neighbours cleared, src -> dst (gray_bytes each,
   // different buffers). kernels_cpu/mask_despeckle.h
   void mask_despeckle(const Buffer& src, const DespeckleParams& p, Buffer& dst);
-  // --- end background model and foreground masks ---
 
   // --- Y-D plane and scale-adaptive filter ---
   // Seed 002's Y-D plane (engine/stereo/yd_plane_layout.h: one row of plane.columns cells per
@@ -163,7 +160,6 @@ class Backend {
   // eq. 16), with the taps table of scale_adaptive_taps (tap_words uint32). kernels_cpu/scale_adaptive_filter.h
   void scale_adaptive_filter(const Buffer& histogram, const Buffer& taps, size_t tap_words, const YdPlaneShape& plane,
                              Buffer& psi, Buffer& psi_hat);
-  // --- end Y-D plane and scale-adaptive filter ---
 
  protected:
   virtual void run_upload(Buffer& dst, const void* src, size_t bytes, size_t offset) = 0;
@@ -184,7 +180,6 @@ class Backend {
                             const SgmCostParams& params) = 0;
   virtual void run_sgm_aggregate(const Buffer& cost, Buffer& sum, const SgmAggregateParams& params) = 0;
   virtual void run_sgm_select(const Buffer& sum, Buffer& left, Buffer* right, const SgmSelectParams& params) = 0;
-  // --- end stereo: census transform and semi-global matching ---
 
   // --- stereo: block matching, left-right check, disparity to depth ---
   virtual void run_stereo_prefilter(const Buffer& image, Buffer& filtered, const ImageShape& shape, int cap) = 0;
@@ -194,7 +189,6 @@ class Backend {
                                       int max_diff16) = 0;
   virtual void run_disparity_to_depth(const Buffer& disparity, Buffer& depth,
                                       const DisparityToDepthParams& params) = 0;
-  // --- end stereo: block matching, left-right check, disparity to depth ---
 
   // --- background model and foreground masks ---
   virtual void run_background_classify(const Buffer& image, const Buffer& state, const BackgroundKernelParams& p,
@@ -203,14 +197,12 @@ class Backend {
                                      Buffer& state) = 0;
   virtual void run_mask_morphology(const Buffer& src, const MorphologyParams& p, Buffer& dst) = 0;
   virtual void run_mask_despeckle(const Buffer& src, const DespeckleParams& p, Buffer& dst) = 0;
-  // --- end background model and foreground masks ---
 
   // --- Y-D plane and scale-adaptive filter ---
   virtual void run_yd_histogram(const Buffer& disparity, const ImageShape& image, const Buffer& row_limits,
                                 const YdPlaneShape& plane, Buffer& histogram) = 0;
   virtual void run_scale_adaptive_filter(const Buffer& histogram, const Buffer& taps, size_t tap_words,
                                          const YdPlaneShape& plane, Buffer& psi, Buffer& psi_hat) = 0;
-  // --- end Y-D plane and scale-adaptive filter ---
 
  private:
   void require_frame(const char* kernel) const;

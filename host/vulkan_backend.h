@@ -65,17 +65,14 @@ class VulkanBackend final : public Backend {
                     const SgmCostParams& params) override;
   void run_sgm_aggregate(const Buffer& cost, Buffer& sum, const SgmAggregateParams& params) override;
   void run_sgm_select(const Buffer& sum, Buffer& left, Buffer* right, const SgmSelectParams& params) override;
-  // --- end stereo: census transform and semi-global matching ---
 
   // --- stereo: block matching, left-right check, disparity to depth ---
   void run_stereo_prefilter(const Buffer& image, Buffer& filtered, const ImageShape& shape, int cap) override;
   void run_block_match(const Buffer& left, const Buffer& right, const Buffer* mask, Buffer& disparity,
-                               const BlockMatchParams& params) override;
+                       const BlockMatchParams& params) override;
   void run_disparity_lr_check(const Buffer& left, const Buffer& right, Buffer& out, const ImageShape& shape,
-                                      int max_diff16) override;
-  void run_disparity_to_depth(const Buffer& disparity, Buffer& depth,
-                                      const DisparityToDepthParams& params) override;
-  // --- end stereo: block matching, left-right check, disparity to depth ---
+                              int max_diff16) override;
+  void run_disparity_to_depth(const Buffer& disparity, Buffer& depth, const DisparityToDepthParams& params) override;
 
   // --- background model and foreground masks ---
   void run_background_classify(const Buffer& image, const Buffer& state, const BackgroundKernelParams& p,
@@ -84,14 +81,12 @@ class VulkanBackend final : public Backend {
                              Buffer& state) override;
   void run_mask_morphology(const Buffer& src, const MorphologyParams& p, Buffer& dst) override;
   void run_mask_despeckle(const Buffer& src, const DespeckleParams& p, Buffer& dst) override;
-  // --- end background model and foreground masks ---
 
   // --- Y-D plane and scale-adaptive filter ---
   void run_yd_histogram(const Buffer& disparity, const ImageShape& image, const Buffer& row_limits,
                         const YdPlaneShape& plane, Buffer& histogram) override;
   void run_scale_adaptive_filter(const Buffer& histogram, const Buffer& taps, size_t tap_words,
                                  const YdPlaneShape& plane, Buffer& psi, Buffer& psi_hat) override;
-  // --- end Y-D plane and scale-adaptive filter ---
 
  private:
   const vk::ComputePipeline& pipeline(const vk::PipelineDesc& desc);
