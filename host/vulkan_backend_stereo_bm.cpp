@@ -1,5 +1,7 @@
 // VulkanBackend's block-matching family: shaders/stereo_prefilter.comp, block_match.comp,
 // disparity_lr_check.comp, disparity_to_depth.comp.
+#include <algorithm>
+
 #include "host/vulkan/command_recorder.h"
 #include "host/vulkan_backend.h"
 #include "host/vulkan_backend_support.h"
@@ -18,7 +20,7 @@ struct PrefilterPush {
 };
 struct BlockMatchPush {
   uint32_t base, count, width, height, max_disparity, block, census, uniqueness, texture_threshold, cap, subpixel,
-      right_view, use_mask, segments;
+      right_view, use_mask, tiles_x;
 };
 struct LrCheckPush {
   uint32_t base, count, width, height;
@@ -42,10 +44,13 @@ void VulkanBackend::run_stereo_prefilter(const Buffer& image, Buffer& filtered, 
 
 void VulkanBackend::run_block_match(const Buffer& left, const Buffer& right, const Buffer* mask, Buffer& disparity,
                                     const BlockMatchParams& p) {
-  // One work group per segment of 2 x local_size pixels of a row (shaders/block_match.comp).
-  const uint32_t segments = (u32(p.shape.width) + 2 * local_size_ - 1) / (2 * local_size_);
+  // One work group per tile of 8 G columns x local_size / G rows, G = min(4, local_size)
+  // (shaders/block_match.comp derives the same geometry from its work-group size).
+  const uint32_t runs = std::min(4u, local_size_), tile_w = 8 * runs, tile_h = local_size_ / runs;
+  const uint32_t tiles_x = (u32(p.shape.width) + tile_w - 1) / tile_w;
+  const uint32_t tiles_y = (u32(p.shape.height) + tile_h - 1) / tile_h;
   const BlockMatchPush push{0,
-                            u32(p.shape.height) * segments * local_size_,
+                            tiles_x * tiles_y * local_size_,
                             u32(p.shape.width),
                             u32(p.shape.height),
                             u32(p.max_disparity),
@@ -57,7 +62,7 @@ void VulkanBackend::run_block_match(const Buffer& left, const Buffer& right, con
                             p.subpixel ? 1u : 0u,
                             p.right_view ? 1u : 0u,
                             mask != nullptr ? 1u : 0u,
-                            segments};
+                            tiles_x};
   // Without a mask the shader never reads binding 2; the left view stands in for it.
   const vk::Binding b[] = {{&dev(left), vk::Access::Read},
                            {&dev(right), vk::Access::Read},

@@ -1,14 +1,23 @@
 #version 450
 // Block matching, as kernels_cpu/block_match.h defines it, bit for bit. A work group takes a
-// segment of 2 x (work-group size) pixels of one row; for each candidate d it first sums the
-// window's column of pixel costs for every column the segment needs (2 per invocation plus the
-// 2h-column rim) into shared memory, then each invocation adds 2h+1 of them for each of its two
-// pixels: about 2 (block + 1) pixel costs per pixel and candidate instead of block^2. The
-// decision (winner, uniqueness, texture, sub-pixel) is pick_disparity's, line for line.
-// Foreground-only: a work group whose pixels are all masked out writes zeros and leaves before
-// any cost is computed, so the work follows the mask's area (person blobs are compact) and a
-// mask made on the device never has to be read back or compacted.
+// tile of kTileW = 8 G columns x kTileH rows (G = min(4, work-group size), kTileH = size / G)
+// and, for each candidate d in turn, box-filters the tile's pixel costs in two sliding passes:
+//  1. an invocation per column (the tile's plus the 2h-column rim) walks down the tile's rows,
+//     adding the row that enters the window and subtracting the one that leaves, and writes the
+//     column sums V(c, y) into shared memory;
+//  2. an invocation per 8-pixel run of one row slides along it: C(x) = C(x-1) + V(x+h) - V(x-h-1),
+//     and folds C(x, d) into that pixel's winner-take-all state, kept in registers.
+// So a pixel costs O(1) per candidate (about 2 pixel costs and 2 shared reads), whatever the
+// window, and no per-pixel cost array is held. The state is what pick_disparity needs, built as
+// d rises: the first least cost c0 at `best`, the costs at best-1 and best+1 (the parabola) and
+// the least cost more than 1 px from best (uniqueness), which is the least of the costs before
+// best-1 (a prefix minimum, taken when best is set) and of those after best+1 (since then).
+// The texture sum (SAD) is one more box filter pass, of |ref - cap|, before d = 0.
+// Foreground-only: a tile with no masked pixel writes zeros and leaves before any cost is
+// computed, and a tile's candidates stop at its masked pixels' largest n, so the work follows
+// the mask's area (person blobs are compact) and a mask made on the device is never read back.
 #extension GL_GOOGLE_include_directive : require
+#extension GL_EXT_control_flow_attributes : require
 #include "common.glsl"
 layout(local_size_x_id = 0) in;
 layout(push_constant) uniform Push {
@@ -24,29 +33,34 @@ layout(push_constant) uniform Push {
   uint subpixel;
   uint right_view;
   uint use_mask;
-  uint segments;      // segments of 2 x work-group size pixels per row
+  uint tiles_x;       // tiles per row of tiles (host/vulkan_backend_stereo_bm.cpp: same geometry)
 } pc;
 layout(std430, set = 0, binding = 0) readonly buffer Left { uint left[]; };
 layout(std430, set = 0, binding = 1) readonly buffer Right { uint right[]; };
 layout(std430, set = 0, binding = 2) readonly buffer Mask { uint mask[]; };
 layout(std430, set = 0, binding = 3) coherent buffer Disparity { uint disparity[]; };
 
-const int kMaxDisparities = 256;  // engine/stereo/block_matching.h
-const int kMaxHalfBlock = 15;     // kMaxBlock = 31
+const uint kRun = 8u;            // pixels of one row per invocation in pass 2
+const uint kMaxHalfBlock = 15u;  // kMaxBlock = 31 (engine/stereo/block_matching.h)
+const uint kRuns = gl_WorkGroupSize.x < 4u ? gl_WorkGroupSize.x : 4u;  // runs per tile row
+const uint kTileW = kRun * kRuns;
+const uint kTileH = gl_WorkGroupSize.x / kRuns;
+const uint kNone = 0xffffffffu;  // "no such cost yet"; window costs are < 2^16
 
-shared uint columns[2 * gl_WorkGroupSize.x + 2 * kMaxHalfBlock];
+shared uint vsum[kTileH * (kTileW + 2u * kMaxHalfBlock)];  // V(c, y) of one candidate, row-major
 shared uint any_foreground;
-uint costs[2 * kMaxDisparities];  // this invocation's two pixels, interleaved: costs[2 d + i]
+shared uint most_candidates;
 
 uint byte_at_left(uint i) { return (left[i >> 2] >> ((i & 3u) * 8u)) & 0xffu; }
 uint byte_at_right(uint i) { return (right[i >> 2] >> ((i & 3u) * 8u)) & 0xffu; }
-uint ref_byte(uint a) { return pc.right_view == 0u ? byte_at_left(a) : byte_at_right(a); }
 
-// c(ref(a), other(b)) for pixel indices a (reference view) and b (other view).
-uint pixel_cost(uint a, uint b) {
+// c(ref(a), other(b)) for pixel indices a (reference view) and b (other view); d < 0 stands for
+// the texture term |ref(a) - cap| (SAD only).
+uint pixel_cost(uint a, uint b, int d) {
   bool left_ref = pc.right_view == 0u;
   if (pc.census == 0u) {
     int va = int(left_ref ? byte_at_left(a) : byte_at_right(a));
+    if (d < 0) return uint(abs(va - int(pc.cap)));
     int vb = int(left_ref ? byte_at_right(b) : byte_at_left(b));
     return uint(abs(va - vb));
   }
@@ -56,46 +70,77 @@ uint pixel_cost(uint a, uint b) {
 }
 
 bool wanted(int x, int y) {
-  if (x >= int(pc.width)) return false;
+  if (x >= int(pc.width) || y >= int(pc.height)) return false;
   uint p = uint(y) * pc.width + uint(x);
   return pc.use_mask == 0u || ((mask[p >> 2] >> ((p & 3u) * 8u)) & 0xffu) != 0u;
 }
 
 int candidates(int x) { return min(int(pc.max_disparity), pc.right_view == 0u ? x + 1 : int(pc.width) - x); }
 
-uint window_texture(int x, int y, int h) {
-  uint t = 0u;
-  for (int j = -h; j <= h; ++j)
-    for (int k = -h; k <= h; ++k) {
-      uint a = uint(clamp(y + j, 0, int(pc.height) - 1)) * pc.width + uint(clamp(x + k, 0, int(pc.width) - 1));
-      t += uint(abs(int(ref_byte(a)) - int(pc.cap)));
+// Pass 1 for candidate d: column sums of the tile's rows [y0, y0 + rows) into vsum.
+void column_sums(int x0, int y0, int rows, int h, int d) {
+  int w = int(pc.width), hgt = int(pc.height), s = pc.right_view == 0u ? 1 : -1;
+  uint stride = kTileW + uint(2 * h);
+  for (uint c = gl_LocalInvocationID.x; c < stride; c += gl_WorkGroupSize.x) {
+    int xc = x0 - h + int(c);
+    uint xr = uint(clamp(xc, 0, w - 1)), xo = uint(clamp(xc - s * d, 0, w - 1));
+    uint v = 0u;
+    for (int j = -h; j <= h; ++j) {
+      uint row = uint(clamp(y0 + j, 0, hgt - 1)) * pc.width;
+      v += pixel_cost(row + xr, row + xo, d);
     }
-  return t;
+    vsum[c] = v;
+    for (int r = 1; r < rows; ++r) {
+      uint in_row = uint(min(y0 + r + h, hgt - 1)) * pc.width;
+      uint out_row = uint(max(y0 + r - h - 1, 0)) * pc.width;
+      v += pixel_cost(in_row + xr, in_row + xo, d);
+      v -= pixel_cost(out_row + xr, out_row + xo, d);
+      vsum[uint(r) * stride + c] = v;
+    }
+  }
 }
 
-// pick_disparity of kernels_cpu/block_match.cpp over costs[2 d + i], d < n.
-uint decide(uint i, int n, uint texture) {
-  int best = 0;
-  for (int d = 1; d < n; ++d)
-    if (costs[2 * d + int(i)] < costs[2 * best + int(i)]) best = d;
-  if (pc.census == 0u && texture < pc.texture_threshold) return 0u;
-  uint c0 = costs[2 * best + int(i)];
-  if (pc.uniqueness > 0u) {
-    uint limit = c0 * (100u + pc.uniqueness);
-    for (int d = 0; d < n; ++d)
-      if (abs(d - best) > 1 && costs[2 * d + int(i)] * 100u <= limit) return 0u;
-  }
-  int offset = 0;
-  if (pc.subpixel != 0u && best > 0 && best < n - 1) {
-    int cm = int(costs[2 * (best - 1) + int(i)]), cp = int(costs[2 * (best + 1) + int(i)]);
-    int a = cm - cp;
-    int q = 2 * (cm + cp - 2 * int(c0));
-    if (q > 0) {
-      int magnitude = int(uint(32 * abs(a) + q) / uint(2 * q));
-      offset = a < 0 ? -magnitude : magnitude;
+// Pass 2 for candidate d (-1: the texture sum): this invocation's 8 window costs, slid along the
+// row from vsum, folded into each pixel's state.
+void fold_candidate(int d, uint base, int h, int n[kRun], inout uint texture[kRun], inout uint c0[kRun],
+                    inout uint best[kRun], inout uint cm[kRun], inout uint cp[kRun], inout uint prev[kRun],
+                    inout uint before[kRun], inout uint left_min[kRun], inout uint right_min[kRun]) {
+  uint sum = 0u;
+  for (int j = 0; j < 2 * h; ++j) sum += vsum[base + uint(j)];
+  [[unroll]] for (uint k = 0u; k < kRun; ++k) {
+    sum += vsum[base + k + uint(2 * h)];
+    if (k > 0u) sum -= vsum[base + k - 1u];
+    if (d < 0) {
+      texture[k] = sum;
+    } else if (d < n[k]) {
+      uint c = sum & 0xffffu;  // the CPU's uint16 costs (exact: they fit, block_matching.h)
+      if (d == 0) {
+        c0[k] = c;
+        best[k] = 0u;
+        cm[k] = 0u;
+        cp[k] = 0u;
+        prev[k] = c;
+        before[k] = kNone;
+        left_min[k] = kNone;
+        right_min[k] = kNone;
+      } else {
+        uint ud = uint(d);
+        if (c < c0[k]) {  // a new winner at d: best-1 = d-1, costs before it = before
+          left_min[k] = before[k];
+          cm[k] = prev[k];
+          best[k] = ud;
+          c0[k] = c;
+          right_min[k] = kNone;
+        } else if (ud == best[k] + 1u) {
+          cp[k] = c;
+        } else {
+          right_min[k] = min(right_min[k], c);
+        }
+        before[k] = min(before[k], prev[k]);  // now the least cost at d' <= d-1
+        prev[k] = c;
+      }
     }
   }
-  return uint(max(16 * best + offset, 1));
 }
 
 // Writes one pixel's 16 bits; the other half of the word belongs to another invocation (or, past
@@ -111,51 +156,72 @@ void main() {
   uint t = VKP_INVOCATION;
   uint lane = gl_LocalInvocationID.x;
   uint group = t / gl_WorkGroupSize.x;
-  uint span = 2u * gl_WorkGroupSize.x;
   // Whole work groups exist or not (count is a multiple of the group size): barriers are safe.
   if (t >= pc.count) return;
-  int y = int(group / pc.segments);
-  int x0 = int((group % pc.segments) * span);
-  int xa = x0 + 2 * int(lane);
-  bool want[2] = bool[2](wanted(xa, y), wanted(xa + 1, y));
+  int x0 = int((group % pc.tiles_x) * kTileW), y0 = int((group / pc.tiles_x) * kTileH);
+  // This invocation's run in pass 2 (lanes past kRuns * kTileH only help in pass 1).
+  bool has_run = lane < kRuns * kTileH;
+  int y = y0 + int(lane / kRuns), xa = x0 + int((lane % kRuns) * kRun);
 
-  if (lane == 0u) any_foreground = 0u;
+  bool want[kRun];
+  int n[kRun];
+  int most = 0;
+  [[unroll]] for (uint k = 0u; k < kRun; ++k) {
+    want[k] = has_run && wanted(xa + int(k), y);
+    n[k] = want[k] ? candidates(xa + int(k)) : 0;
+    most = max(most, n[k]);
+  }
+  if (lane == 0u) {
+    any_foreground = 0u;
+    most_candidates = 0u;
+  }
   barrier();
-  if (want[0] || want[1]) atomicOr(any_foreground, 1u);
+  if (most > 0) atomicMax(most_candidates, uint(most));
   barrier();
-  if (any_foreground == 0u) {
-    for (int i = 0; i < 2; ++i)
-      if (xa + i < int(pc.width)) store(uint(y) * pc.width + uint(xa + i), 0u);
+  int ds = int(most_candidates);
+  if (ds == 0) {  // no foreground in the tile
+    if (has_run && y < int(pc.height))
+      [[unroll]] for (uint k = 0u; k < kRun; ++k)
+        if (xa + int(k) < int(pc.width)) store(uint(y) * pc.width + uint(xa + int(k)), 0u);
     return;
   }
 
-  int w = int(pc.width), hgt = int(pc.height), h = int(pc.block) / 2;
-  int s = pc.right_view == 0u ? 1 : -1;
-  int n[2] = int[2](want[0] ? candidates(xa) : 0, want[1] ? candidates(xa + 1) : 0);
-  uint needed = span + uint(2 * h);
-  for (int d = 0; d < int(pc.max_disparity); ++d) {
-    barrier();  // the previous candidate's columns have been read
-    for (uint c = lane; c < needed; c += gl_WorkGroupSize.x) {
-      int xc = x0 - h + int(c);
-      uint xr = uint(clamp(xc, 0, w - 1)), xo = uint(clamp(xc - s * d, 0, w - 1));
-      uint sum = 0u;
-      for (int j = -h; j <= h; ++j) {
-        uint row = uint(clamp(y + j, 0, hgt - 1)) * pc.width;
-        sum += pixel_cost(row + xr, row + xo);
-      }
-      columns[c] = sum;
-    }
+  int h = int(pc.block) / 2;
+  int rows = min(int(kTileH), int(pc.height) - y0);
+  uint stride = kTileW + uint(2 * h);
+  uint base = (lane / kRuns) * stride + (lane % kRuns) * kRun;  // vsum index of column xa - h
+  bool need_texture = pc.census == 0u && pc.texture_threshold > 0u;
+  // Winner-take-all state per pixel (see the header).
+  uint c0[kRun], best[kRun], cm[kRun], cp[kRun], prev[kRun], before[kRun], left_min[kRun], right_min[kRun];
+  uint texture[kRun];
+  [[unroll]] for (uint k = 0u; k < kRun; ++k) texture[k] = 0u;
+  for (int d = need_texture ? -1 : 0; d < ds; ++d) {
+    barrier();  // pass 2 of the previous candidate has read vsum
+    column_sums(x0, y0, rows, h, d);
     barrier();
-    if (d < max(n[0], n[1])) {
-      uint first = 0u;
-      for (int k = 0; k <= 2 * h; ++k) first += columns[2u * lane + uint(k)];
-      costs[2 * d] = first;
-      costs[2 * d + 1] = first - columns[2u * lane] + columns[2u * lane + uint(2 * h + 1)];
-    }
+    if (has_run) fold_candidate(d, base, h, n, texture, c0, best, cm, cp, prev, before, left_min, right_min);
   }
-  for (int i = 0; i < 2; ++i) {
-    if (xa + i >= w) continue;
-    uint texture = pc.census == 0u && pc.texture_threshold > 0u ? window_texture(xa + i, y, h) : 0u;
-    store(uint(y) * pc.width + uint(xa + i), want[i] ? decide(uint(i), n[i], texture) : 0u);
+  if (!has_run || y >= int(pc.height)) return;
+  [[unroll]] for (uint k = 0u; k < kRun; ++k) {
+    int x = xa + int(k);
+    if (x >= int(pc.width)) continue;
+    uint v = 0u;
+    if (want[k] && !(need_texture && texture[k] < pc.texture_threshold)) {
+      uint other = min(left_min[k], right_min[k]);
+      bool unique = pc.uniqueness == 0u || other == kNone || other * 100u > c0[k] * (100u + pc.uniqueness);
+      if (unique) {
+        int b = int(best[k]), offset = 0;
+        if (pc.subpixel != 0u && b > 0 && b < n[k] - 1) {
+          int a = int(cm[k]) - int(cp[k]);
+          int q = 2 * (int(cm[k]) + int(cp[k]) - 2 * int(c0[k]));
+          if (q > 0) {
+            int magnitude = int(uint(32 * abs(a) + q) / uint(2 * q));
+            offset = a < 0 ? -magnitude : magnitude;
+          }
+        }
+        v = uint(max(16 * b + offset, 1));
+      }
+    }
+    store(uint(y) * pc.width + uint(x), v);
   }
 }
