@@ -47,26 +47,31 @@ const uint kTileW = kRun * kRuns;
 const uint kTileH = gl_WorkGroupSize.x / kRuns;
 const uint kNone = 0xffffffffu;  // "no such cost yet"; window costs are < 2^16
 
-shared uint vsum[kTileH * (kTileW + 2u * kMaxHalfBlock)];  // V(c, y) of one candidate, row-major
+// Candidates per pass (and per pair of barriers): 4 while their column sums fit in 16 KiB.
+const uint kStep = kTileH <= 16u ? 4u : (kTileH <= 32u ? 2u : 1u);
+const uint kPlane = kTileH * (kTileW + 2u * kMaxHalfBlock);
+shared uint vsum[kStep * kPlane];  // V(c, y) of candidate d0 + i in plane i, row-major
 shared uint any_foreground;
 shared uint most_candidates;
 
 uint byte_at_left(uint i) { return (left[i >> 2] >> ((i & 3u) * 8u)) & 0xffu; }
 uint byte_at_right(uint i) { return (right[i >> 2] >> ((i & 3u) * 8u)) & 0xffu; }
 
-// c(ref(a), other(b)) for pixel indices a (reference view) and b (other view); d < 0 stands for
-// the texture term |ref(a) - cap| (SAD only).
-uint pixel_cost(uint a, uint b, int d) {
-  bool left_ref = pc.right_view == 0u;
-  if (pc.census == 0u) {
-    int va = int(left_ref ? byte_at_left(a) : byte_at_right(a));
-    if (d < 0) return uint(abs(va - int(pc.cap)));
-    int vb = int(left_ref ? byte_at_right(b) : byte_at_left(b));
-    return uint(abs(va - vb));
-  }
-  uvec2 ca = left_ref ? uvec2(left[2u * a], left[2u * a + 1u]) : uvec2(right[2u * a], right[2u * a + 1u]);
-  uvec2 cb = left_ref ? uvec2(right[2u * b], right[2u * b + 1u]) : uvec2(left[2u * b], left[2u * b + 1u]);
-  return uint(bitCount(ca.x ^ cb.x) + bitCount(ca.y ^ cb.y));
+// A pixel of the reference view (a) and of the other view (b): its prefiltered byte (SAD) or its
+// two-word census code.
+uvec2 ref_at(uint a) {
+  if (pc.census == 0u) return uvec2(pc.right_view == 0u ? byte_at_left(a) : byte_at_right(a), 0u);
+  return pc.right_view == 0u ? uvec2(left[2u * a], left[2u * a + 1u]) : uvec2(right[2u * a], right[2u * a + 1u]);
+}
+uvec2 other_at(uint b) {
+  if (pc.census == 0u) return uvec2(pc.right_view == 0u ? byte_at_right(b) : byte_at_left(b), 0u);
+  return pc.right_view == 0u ? uvec2(right[2u * b], right[2u * b + 1u]) : uvec2(left[2u * b], left[2u * b + 1u]);
+}
+
+// c(ref, other); d < 0 stands for the texture term |ref - cap| (SAD only).
+uint pixel_cost(uvec2 r, uvec2 o, int d) {
+  if (pc.census == 0u) return uint(abs(int(r.x) - int(d < 0 ? pc.cap : o.x)));
+  return uint(bitCount(r.x ^ o.x) + bitCount(r.y ^ o.y));
 }
 
 bool wanted(int x, int y) {
@@ -77,25 +82,35 @@ bool wanted(int x, int y) {
 
 int candidates(int x) { return min(int(pc.max_disparity), pc.right_view == 0u ? x + 1 : int(pc.width) - x); }
 
-// Pass 1 for candidate d: column sums of the tile's rows [y0, y0 + rows) into vsum.
-void column_sums(int x0, int y0, int rows, int h, int d) {
+// Pass 1 for candidates d0 .. d0 + kStep - 1: column sums of the tile's rows [y0, y0 + rows) into
+// vsum, plane i for d0 + i. The reference pixel is read once for all kStep candidates.
+void column_sums(int x0, int y0, int rows, int h, int d0) {
   int w = int(pc.width), hgt = int(pc.height), s = pc.right_view == 0u ? 1 : -1;
   uint stride = kTileW + uint(2 * h);
   for (uint c = gl_LocalInvocationID.x; c < stride; c += gl_WorkGroupSize.x) {
     int xc = x0 - h + int(c);
-    uint xr = uint(clamp(xc, 0, w - 1)), xo = uint(clamp(xc - s * d, 0, w - 1));
-    uint v = 0u;
+    uint xr = uint(clamp(xc, 0, w - 1));
+    uint xo[kStep], v[kStep];
+    for (uint i = 0u; i < kStep; ++i) {
+      xo[i] = uint(clamp(xc - s * (d0 + int(i)), 0, w - 1));
+      v[i] = 0u;
+    }
     for (int j = -h; j <= h; ++j) {
       uint row = uint(clamp(y0 + j, 0, hgt - 1)) * pc.width;
-      v += pixel_cost(row + xr, row + xo, d);
+      uvec2 r = ref_at(row + xr);
+      for (uint i = 0u; i < kStep; ++i) v[i] += pixel_cost(r, other_at(row + xo[i]), d0 + int(i));
     }
-    vsum[c] = v;
-    for (int r = 1; r < rows; ++r) {
-      uint in_row = uint(min(y0 + r + h, hgt - 1)) * pc.width;
-      uint out_row = uint(max(y0 + r - h - 1, 0)) * pc.width;
-      v += pixel_cost(in_row + xr, in_row + xo, d);
-      v -= pixel_cost(out_row + xr, out_row + xo, d);
-      vsum[uint(r) * stride + c] = v;
+    for (uint i = 0u; i < kStep; ++i) vsum[i * kPlane + c] = v[i];
+    for (int y = 1; y < rows; ++y) {
+      uint in_row = uint(min(y0 + y + h, hgt - 1)) * pc.width;
+      uint out_row = uint(max(y0 + y - h - 1, 0)) * pc.width;
+      uvec2 r_in = ref_at(in_row + xr), r_out = ref_at(out_row + xr);
+      for (uint i = 0u; i < kStep; ++i) {
+        int d = d0 + int(i);
+        v[i] += pixel_cost(r_in, other_at(in_row + xo[i]), d);
+        v[i] -= pixel_cost(r_out, other_at(out_row + xo[i]), d);
+        vsum[i * kPlane + uint(y) * stride + c] = v[i];
+      }
     }
   }
 }
@@ -195,11 +210,14 @@ void main() {
   uint c0[kRun], best[kRun], cm[kRun], cp[kRun], prev[kRun], before[kRun], left_min[kRun], right_min[kRun];
   uint texture[kRun];
   [[unroll]] for (uint k = 0u; k < kRun; ++k) texture[k] = 0u;
-  for (int d = need_texture ? -1 : 0; d < ds; ++d) {
-    barrier();  // pass 2 of the previous candidate has read vsum
-    column_sums(x0, y0, rows, h, d);
+  for (int d0 = need_texture ? -1 : 0; d0 < ds; d0 += int(kStep)) {
+    barrier();  // pass 2 of the previous candidates has read vsum
+    column_sums(x0, y0, rows, h, d0);
     barrier();
-    if (has_run) fold_candidate(d, base, h, n, texture, c0, best, cm, cp, prev, before, left_min, right_min);
+    if (has_run)
+      for (uint i = 0u; i < kStep; ++i)
+        fold_candidate(d0 + int(i), i * kPlane + base, h, n, texture, c0, best, cm, cp, prev, before, left_min,
+                       right_min);
   }
   if (!has_run || y >= int(pc.height)) return;
   [[unroll]] for (uint k = 0u; k < kRun; ++k) {
