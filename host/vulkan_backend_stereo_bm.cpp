@@ -19,8 +19,8 @@ struct PrefilterPush {
   int32_t cap;
 };
 struct BlockMatchPush {
-  uint32_t base, count, width, height, max_disparity, block, census, uniqueness, texture_threshold, cap, subpixel,
-      right_view, use_mask, tiles_x;
+  uint32_t base, count, width, height, max_disparity, block, uniqueness, texture_threshold, cap, subpixel, use_mask,
+      tiles_x;
 };
 struct LrCheckPush {
   uint32_t base, count, width, height;
@@ -55,12 +55,10 @@ void VulkanBackend::run_block_match(const Buffer& left, const Buffer& right, con
                             u32(p.shape.height),
                             u32(p.max_disparity),
                             u32(p.block),
-                            p.cost == MatchCost::Census ? 1u : 0u,
                             u32(p.uniqueness_percent),
                             u32(p.texture_threshold),
                             u32(p.prefilter_cap),
                             p.subpixel ? 1u : 0u,
-                            p.right_view ? 1u : 0u,
                             mask != nullptr ? 1u : 0u,
                             tiles_x};
   // Without a mask the shader never reads binding 2; the left view stands in for it.
@@ -68,8 +66,10 @@ void VulkanBackend::run_block_match(const Buffer& left, const Buffer& right, con
                            {&dev(right), vk::Access::Read},
                            {&dev(mask != nullptr ? *mask : left), vk::Access::Read},
                            {&dev(disparity), vk::Access::ReadWrite}};  // atomics on half words
-  recorder_->dispatch(pipeline({"block_match", 4, sizeof(BlockMatchPush), {}}), b, bytes_of(push), push.count,
-                      "block_match");
+  // The cost and the view select the pipeline (specialisation constants 1 and 2).
+  const uint32_t census = p.cost == MatchCost::Census ? 1u : 0u, right_view = p.right_view ? 1u : 0u;
+  recorder_->dispatch(pipeline({"block_match", 4, sizeof(BlockMatchPush), {census, right_view}}), b, bytes_of(push),
+                      push.count, "block_match");
 }
 
 void VulkanBackend::run_disparity_lr_check(const Buffer& left, const Buffer& right, Buffer& out, const ImageShape& s,

@@ -20,18 +20,20 @@
 #extension GL_EXT_control_flow_attributes : require
 #include "common.glsl"
 layout(local_size_x_id = 0) in;
+// The cost and the view are specialisation constants, not push constants: lavapipe runs both
+// sides of every branch (with masks), so a pipeline per case keeps the inner loops to one cost.
+layout(constant_id = 1) const uint kCensus = 0u;     // 0: SAD of prefiltered bytes, 1: Hamming of census codes
+layout(constant_id = 2) const uint kRightView = 0u;  // 1: the right view's map
 layout(push_constant) uniform Push {
   VKP_PUSH_HEADER
   uint width;
   uint height;
   uint max_disparity;
   uint block;
-  uint census;        // 0: SAD of prefiltered bytes, 1: Hamming of two-word census codes
   uint uniqueness;    // percent
   uint texture_threshold;
   uint cap;
   uint subpixel;
-  uint right_view;
   uint use_mask;
   uint tiles_x;       // tiles per row of tiles (host/vulkan_backend_stereo_bm.cpp: same geometry)
 } pc;
@@ -60,17 +62,17 @@ uint byte_at_right(uint i) { return (right[i >> 2] >> ((i & 3u) * 8u)) & 0xffu; 
 // A pixel of the reference view (a) and of the other view (b): its prefiltered byte (SAD) or its
 // two-word census code.
 uvec2 ref_at(uint a) {
-  if (pc.census == 0u) return uvec2(pc.right_view == 0u ? byte_at_left(a) : byte_at_right(a), 0u);
-  return pc.right_view == 0u ? uvec2(left[2u * a], left[2u * a + 1u]) : uvec2(right[2u * a], right[2u * a + 1u]);
+  if (kCensus == 0u) return uvec2(kRightView == 0u ? byte_at_left(a) : byte_at_right(a), 0u);
+  return kRightView == 0u ? uvec2(left[2u * a], left[2u * a + 1u]) : uvec2(right[2u * a], right[2u * a + 1u]);
 }
 uvec2 other_at(uint b) {
-  if (pc.census == 0u) return uvec2(pc.right_view == 0u ? byte_at_right(b) : byte_at_left(b), 0u);
-  return pc.right_view == 0u ? uvec2(right[2u * b], right[2u * b + 1u]) : uvec2(left[2u * b], left[2u * b + 1u]);
+  if (kCensus == 0u) return uvec2(kRightView == 0u ? byte_at_right(b) : byte_at_left(b), 0u);
+  return kRightView == 0u ? uvec2(right[2u * b], right[2u * b + 1u]) : uvec2(left[2u * b], left[2u * b + 1u]);
 }
 
 // c(ref, other); d < 0 stands for the texture term |ref - cap| (SAD only).
 uint pixel_cost(uvec2 r, uvec2 o, int d) {
-  if (pc.census == 0u) return uint(abs(int(r.x) - int(d < 0 ? pc.cap : o.x)));
+  if (kCensus == 0u) return uint(abs(int(r.x) - int(d < 0 ? pc.cap : o.x)));
   return uint(bitCount(r.x ^ o.x) + bitCount(r.y ^ o.y));
 }
 
@@ -80,12 +82,12 @@ bool wanted(int x, int y) {
   return pc.use_mask == 0u || ((mask[p >> 2] >> ((p & 3u) * 8u)) & 0xffu) != 0u;
 }
 
-int candidates(int x) { return min(int(pc.max_disparity), pc.right_view == 0u ? x + 1 : int(pc.width) - x); }
+int candidates(int x) { return min(int(pc.max_disparity), kRightView == 0u ? x + 1 : int(pc.width) - x); }
 
 // Pass 1 for candidates d0 .. d0 + kStep - 1: column sums of the tile's rows [y0, y0 + rows) into
 // vsum, plane i for d0 + i. The reference pixel is read once for all kStep candidates.
 void column_sums(int x0, int y0, int rows, int h, int d0) {
-  int w = int(pc.width), hgt = int(pc.height), s = pc.right_view == 0u ? 1 : -1;
+  int w = int(pc.width), hgt = int(pc.height), s = kRightView == 0u ? 1 : -1;
   uint stride = kTileW + uint(2 * h);
   for (uint c = gl_LocalInvocationID.x; c < stride; c += gl_WorkGroupSize.x) {
     int xc = x0 - h + int(c);
@@ -205,7 +207,7 @@ void main() {
   int rows = min(int(kTileH), int(pc.height) - y0);
   uint stride = kTileW + uint(2 * h);
   uint base = (lane / kRuns) * stride + (lane % kRuns) * kRun;  // vsum index of column xa - h
-  bool need_texture = pc.census == 0u && pc.texture_threshold > 0u;
+  bool need_texture = kCensus == 0u && pc.texture_threshold > 0u;
   // Winner-take-all state per pixel (see the header).
   uint c0[kRun], best[kRun], cm[kRun], cp[kRun], prev[kRun], before[kRun], left_min[kRun], right_min[kRun];
   uint texture[kRun];
