@@ -1,10 +1,10 @@
 #version 450
 // Block matching, as kernels_cpu/block_match.h defines it, bit for bit. A work group takes a
 // tile of kTileW = 8 G columns x kTileH rows (G = min(4, work-group size), kTileH = size / G)
-// and, for each candidate d in turn, box-filters the tile's pixel costs in two sliding passes:
+// and, for kStep candidates d at a time, box-filters the tile's pixel costs in two sliding passes:
 //  1. an invocation per column (the tile's plus the 2h-column rim) walks down the tile's rows,
 //     adding the row that enters the window and subtracting the one that leaves, and writes the
-//     column sums V(c, y) into shared memory;
+//     column sums V(c, y) of each of the step's candidates into shared memory;
 //  2. an invocation per 8-pixel run of one row slides along it: C(x) = C(x-1) + V(x+h) - V(x-h-1),
 //     and folds C(x, d) into that pixel's winner-take-all state, kept in registers.
 // So a pixel costs O(1) per candidate (about 2 pixel costs and 2 shared reads), whatever the
@@ -20,8 +20,9 @@
 #extension GL_EXT_control_flow_attributes : require
 #include "common.glsl"
 layout(local_size_x_id = 0) in;
-// The cost and the view are specialisation constants, not push constants: lavapipe runs both
-// sides of every branch (with masks), so a pipeline per case keeps the inner loops to one cost.
+// The cost and the view are specialisation constants, not push constants: a driver that runs
+// invocations as SIMD lanes (lavapipe) may evaluate both sides of a branch under masks, so a
+// pipeline per case keeps the inner loops to one cost (measured: 816 -> 533 ms, d64 on lavapipe).
 layout(constant_id = 1) const uint kCensus = 0u;     // 0: SAD of prefiltered bytes, 1: Hamming of census codes
 layout(constant_id = 2) const uint kRightView = 0u;  // 1: the right view's map
 layout(push_constant) uniform Push {
