@@ -44,9 +44,9 @@ void VulkanBackend::run_stereo_prefilter(const Buffer& image, Buffer& filtered, 
 
 void VulkanBackend::run_block_match(const Buffer& left, const Buffer& right, const Buffer* mask, Buffer& disparity,
                                     const BlockMatchParams& p) {
-  // One work group per tile of 8 G columns x local_size / G rows, G = min(4, local_size)
+  // One work group per tile of 8 G columns x min(local_size / G, 64) rows, G = min(4, local_size)
   // (shaders/block_match.comp derives the same geometry from its work-group size).
-  const uint32_t runs = std::min(4u, local_size_), tile_w = 8 * runs, tile_h = local_size_ / runs;
+  const uint32_t runs = std::min(4u, local_size_), tile_w = 8 * runs, tile_h = std::min(local_size_ / runs, 64u);
   const uint32_t tiles_x = (u32(p.shape.width) + tile_w - 1) / tile_w;
   const uint32_t tiles_y = (u32(p.shape.height) + tile_h - 1) / tile_h;
   const BlockMatchPush push{0,

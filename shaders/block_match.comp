@@ -1,6 +1,6 @@
 #version 450
 // Block matching, as kernels_cpu/block_match.h defines it, bit for bit. A work group takes a
-// tile of kTileW = 8 G columns x kTileH rows (G = min(4, work-group size), kTileH = size / G)
+// tile of kTileW = 8 G columns x kTileH rows (G = min(4, work-group size), kTileH = min(size / G, 64))
 // and, for kStep candidates d at a time, box-filters the tile's pixel costs in two sliding passes:
 //  1. an invocation per column (the tile's plus the 2h-column rim) walks down the tile's rows,
 //     adding the row that enters the window and subtracting the one that leaves, and writes the
@@ -47,7 +47,8 @@ const uint kRun = 8u;            // pixels of one row per invocation in pass 2
 const uint kMaxHalfBlock = 15u;  // kMaxBlock = 31 (engine/stereo/block_matching.h)
 const uint kRuns = gl_WorkGroupSize.x < 4u ? gl_WorkGroupSize.x : 4u;  // runs per tile row
 const uint kTileW = kRun * kRuns;
-const uint kTileH = gl_WorkGroupSize.x / kRuns;
+// At most 64 rows, which keeps vsum within 16 KiB (Vulkan's least maxComputeSharedMemorySize).
+const uint kTileH = gl_WorkGroupSize.x / kRuns < 64u ? gl_WorkGroupSize.x / kRuns : 64u;
 const uint kNone = 0xffffffffu;  // "no such cost yet"; window costs are < 2^16
 
 // Candidates per pass (and per pair of barriers): 4 while their column sums fit in 16 KiB.
