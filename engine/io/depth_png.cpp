@@ -9,6 +9,7 @@
 
 #include "engine/error.h"
 #include "engine/io/file_io.h"
+#include "engine/io/image_file.h"
 
 namespace vkp {
 
@@ -39,16 +40,6 @@ std::uint16_t to_mm(float depth_m) {
   if (!(depth_m > 0) || !std::isfinite(depth_m)) return 0;
   const double mm = std::round(static_cast<double>(depth_m) * 1000.0);
   return mm > 65535.0 ? 0 : static_cast<std::uint16_t>(mm);
-}
-
-void write_image(const std::filesystem::path& temp, const cv::Mat& img, const std::string& path) {
-  bool ok = false;
-  try {
-    ok = cv::imwrite(temp.string(), img);
-  } catch (const cv::Exception& e) {
-    fail(path, "cannot write PNG: " + e.err);
-  }
-  if (!ok) fail(path, "cannot write PNG");
 }
 
 }  // namespace
@@ -85,8 +76,7 @@ void write_depth_png(const std::string& path, const DepthFrame& frame) {
     auto* row = img.ptr<std::uint16_t>(y);
     for (int x = 0; x < frame.width; ++x) row[x] = to_mm(frame.at(x, y));
   }
-  replace_file_atomically(path, temp_path_keeping_extension(path),
-                          [&](const std::filesystem::path& temp) { write_image(temp, img, path); });
+  write_image_atomically(path, img);
 }
 
 }  // namespace vkp

@@ -8,6 +8,7 @@
 
 #include "engine/error.h"
 #include "engine/io/file_io.h"
+#include "engine/io/image_file.h"
 
 namespace vkp {
 
@@ -59,15 +60,7 @@ void write_disparity_png(const std::string& path, const DisparityMap& map) {
     fail(path, "cannot write a disparity map of " + size_text(map.shape) + " with " +
                    std::to_string(map.values.size()) + " values");
   const cv::Mat img(map.shape.height, map.shape.width, CV_16UC1, const_cast<uint16_t*>(map.values.data()));
-  replace_file_atomically(path, temp_path_keeping_extension(path), [&](const std::filesystem::path& temp) {
-    bool ok = false;
-    try {
-      ok = cv::imwrite(temp.string(), img);
-    } catch (const cv::Exception& e) {
-      fail(path, "cannot write PNG: " + e.err);
-    }
-    if (!ok) fail(path, "cannot write PNG");
-  });
+  write_image_atomically(path, img);
 }
 
 DisparityMap read_disparity_png(const std::string& path) {

@@ -5,13 +5,12 @@
 #include <optional>
 #include <regex>
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "engine/detections.h"
 #include "engine/error.h"
 #include "engine/floor_tracker.h"
-#include "engine/io/file_io.h"
+#include "engine/io/image_file.h"
 #include "engine/io/frame_source.h"
 #include "engine/rdsf/rdsf_detector.h"
 #include "engine/timing_stats.h"
@@ -86,9 +85,7 @@ void draw(const std::string& path, const DepthFrame& f, const std::vector<Detect
     std::snprintf(label, sizeof label, "%.2f m", d.center.norm());
     cv::putText(img, label, {r.x + 2, std::max(r.y - 4, 12)}, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(255, 255, 255), 1);
   }
-  replace_file_atomically(path, temp_path_keeping_extension(path), [&](const std::filesystem::path& tmp) {
-    require(cv::imwrite(tmp.string(), img), path + ": cannot write the picture");
-  });
+  write_image_atomically(path, img);
 }
 
 int run_detect(const DetectOptions& o) {

@@ -4,11 +4,11 @@
 #include <cmath>
 #include <cstdio>
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "engine/error.h"
 #include "engine/io/file_io.h"
+#include "engine/io/image_file.h"
 
 namespace vkp::cli {
 
@@ -121,15 +121,7 @@ void write_pr_curve_png(const std::string& path, const std::vector<PrPoint>& cur
                         const std::string& subtitle) {
   require(lower_extension(path) == ".png", "--plot: " + path + ": the file name must end in .png");
   const cv::Mat img = draw_pr_curve(curve, ap, subtitle);
-  replace_file_atomically(path, temp_path_keeping_extension(path), [&](const std::filesystem::path& temp) {
-    bool written = false;
-    try {
-      written = cv::imwrite(temp.string(), img);
-    } catch (const cv::Exception& e) {
-      throw Error("--plot: " + path + ": " + e.msg);
-    }
-    require(written, "--plot: " + path + ": could not be written");
-  });
+  write_image_atomically(path, img, "--plot: ");
 }
 
 }  // namespace vkp::cli

@@ -4,10 +4,10 @@
 #include <iostream>
 #include <optional>
 
-#include <opencv2/imgcodecs.hpp>
 
 #include "engine/error.h"
 #include "engine/io/file_io.h"
+#include "engine/io/image_file.h"
 #include "engine/sim/dataset_writer.h"
 #include "engine/sim/preview.h"
 #include "engine/sim/scenarios.h"
@@ -48,9 +48,7 @@ void write_preview(const sim::Scenario& s, const std::string& path) {
   require(lower_extension(path) == ".png", "--preview: " + path + ": must be a .png file");
   const sim::RenderedFrame f = sim::render_frame(s, s.frames - 1);
   const cv::Mat img = sim::preview_image(s, f);
-  replace_file_atomically(path, temp_path_keeping_extension(path), [&](const std::filesystem::path& tmp) {
-    require(cv::imwrite(tmp.string(), img), "--preview: " + path + ": cannot write PNG");
-  });
+  write_image_atomically(path, img, "--preview: ");
 }
 
 int run_simulate(const SimulateOptions& o) {

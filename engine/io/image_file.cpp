@@ -1,0 +1,25 @@
+#include "engine/io/image_file.h"
+
+#include <filesystem>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "engine/error.h"
+#include "engine/io/file_io.h"
+
+namespace vkp {
+
+void write_image_atomically(const std::string& path, const cv::Mat& img, const std::string& context) {
+  const std::string failed = context + path + ": cannot write the image";
+  replace_file_atomically(path, temp_path_keeping_extension(path), [&](const std::filesystem::path& temp) {
+    bool ok = false;
+    try {
+      ok = cv::imwrite(temp.string(), img);
+    } catch (const cv::Exception& e) {
+      throw Error(failed + ": " + e.err);
+    }
+    require(ok, failed);
+  });
+}
+
+}  // namespace vkp
