@@ -3,7 +3,6 @@
 // backend, with OpenCV's StereoBM on the same pair and the same window in the same run.
 #include <chrono>
 #include <cmath>
-#include <cstring>
 #include <random>
 
 #include <benchmark/benchmark.h>
@@ -30,12 +29,6 @@ cv::Mat teddy_view(const char* file) {
   return out;
 }
 
-GrayImage as_gray(const cv::Mat& m) {
-  GrayImage g{{m.cols, m.rows}, std::vector<uint8_t>(m.total())};
-  std::memcpy(g.pixels.data(), m.data, m.total());
-  return g;
-}
-
 struct Pair {
   cv::Mat left, right;
   GrayImage gl, gr;
@@ -45,8 +38,8 @@ const Pair* teddy_640() {
   static const Pair pair = [] {
     Pair p{teddy_view("im2.png"), teddy_view("im6.png"), {}, {}};
     if (!p.left.empty() && !p.right.empty()) {
-      p.gl = as_gray(p.left);
-      p.gr = as_gray(p.right);
+      p.gl = to_gray_image(p.left);
+      p.gr = to_gray_image(p.right);
     }
     return p;
   }();

@@ -36,7 +36,7 @@ const StereoPair& bench_pair() {
     if (!p.left.pixels.empty()) {
       for (int v = 0; v < 2; ++v) {
         const GrayImage& g = v == 0 ? p.left : p.right;
-        cv::Mat src(g.shape.height, g.shape.width, CV_8UC1, const_cast<uint8_t*>(g.pixels.data()));
+        const cv::Mat src = as_mat(g);
         cv::Mat dst(kHeight, kWidth, CV_8UC1, (v == 0 ? out.left : out.right).pixels.data());
         cv::resize(src, dst, dst.size(), 0, 0, cv::INTER_LINEAR);
       }
@@ -96,8 +96,7 @@ void BM_Sgm(benchmark::State& state, const std::string& label, int disparities, 
 
 void BM_OpenCvSgbm(benchmark::State& state, int disparities) {
   const StereoPair& pair = bench_pair();
-  cv::Mat left(kHeight, kWidth, CV_8UC1, const_cast<uint8_t*>(pair.left.pixels.data()));
-  cv::Mat right(kHeight, kWidth, CV_8UC1, const_cast<uint8_t*>(pair.right.pixels.data()));
+  const cv::Mat left = as_mat(pair.left), right = as_mat(pair.right);
   const int block = 3;
   auto sgbm = cv::StereoSGBM::create(0, disparities, block, 24 * block * block, 96 * block * block);
   cv::Mat disp;

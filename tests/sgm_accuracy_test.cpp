@@ -11,6 +11,7 @@
 
 #include "engine/stereo/disparity_metric.h"
 #include "engine/stereo/sgm_matcher.h"
+#include "opencv_disparity.h"
 #include "test_support.h"
 
 namespace vkp {
@@ -20,19 +21,10 @@ namespace {
 const std::map<std::string, int> kSgbmBlock = {{"tsukuba", 3}, {"venus", 3}, {"teddy", 5}};
 
 DisparityMap opencv_sgbm(const StereoPair& views, int max_disparity, int block) {
-  const auto mat = [](const GrayImage& g) {
-    return cv::Mat(g.shape.height, g.shape.width, CV_8UC1, const_cast<uint8_t*>(g.pixels.data()));
-  };
   cv::Mat disp;
   cv::StereoSGBM::create(0, max_disparity, block, 24 * block * block, 96 * block * block)
-      ->compute(mat(views.left), mat(views.right), disp);
-  DisparityMap map{views.left.shape, std::vector<uint16_t>(views.left.shape.pixels())};
-  for (int y = 0; y < disp.rows; ++y)
-    for (int x = 0; x < disp.cols; ++x) {
-      const int16_t v = disp.at<int16_t>(y, x);  // 16 d, negative = no match: the same scale as ours
-      map.values[static_cast<size_t>(y) * disp.cols + x] = v > 0 ? static_cast<uint16_t>(v) : 0;
-    }
-  return map;
+      ->compute(as_mat(views.left), as_mat(views.right), disp);
+  return test::from_opencv_disparity(disp);
 }
 
 TEST(SgmAccuracy, NoWorseThanOpenCvStereoSgbmOnMiddlebury) {

@@ -10,28 +10,17 @@
 
 #include "engine/stereo/block_matcher.h"
 #include "engine/stereo/disparity_metric.h"
+#include "opencv_disparity.h"
 #include "test_support.h"
 
 namespace vkp {
 namespace {
 
-cv::Mat as_mat(const GrayImage& g) {
-  return cv::Mat(g.shape.height, g.shape.width, CV_8UC1, const_cast<uint8_t*>(g.pixels.data())).clone();
-}
-
-// OpenCV writes 16 d as int16 with negative = no match; 0 (d = 0) is a match, kept as 1 the way
-// our maps keep it.
 DisparityMap opencv_bm(const MiddleburyPair& p) {
   const auto bm = cv::StereoBM::create(p.max_disparity, p.opencv_block);
   cv::Mat disp;
   bm->compute(as_mat(p.views.left), as_mat(p.views.right), disp);
-  DisparityMap m{p.views.left.shape, std::vector<uint16_t>(p.views.left.shape.pixels())};
-  for (int y = 0; y < disp.rows; ++y)
-    for (int x = 0; x < disp.cols; ++x) {
-      const int v = disp.at<int16_t>(y, x);
-      m.values[static_cast<size_t>(y) * disp.cols + x] = static_cast<uint16_t>(v < 0 ? 0 : std::max(v, 1));
-    }
-  return m;
+  return test::from_opencv_disparity(disp);
 }
 
 TEST(StereoBmAccuracy, NoWorseThanOpenCvStereoBmOnEachMiddleburyPair) {

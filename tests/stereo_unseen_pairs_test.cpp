@@ -17,22 +17,11 @@
 #include "engine/stereo/block_matcher.h"
 #include "engine/stereo/disparity_metric.h"
 #include "engine/stereo/sgm_matcher.h"
-#include "engine/stereo/subtraction_stereo.h"
+#include "opencv_disparity.h"
 #include "test_support.h"
 
 namespace vkp {
 namespace {
-
-DisparityMap from_opencv(const cv::Mat& disp) {
-  // OpenCV writes 16 d as int16, negative = no match; d = 0 is kept as 1 the way our maps keep it.
-  DisparityMap m{{disp.cols, disp.rows}, std::vector<uint16_t>(static_cast<size_t>(disp.cols) * disp.rows)};
-  for (int y = 0; y < disp.rows; ++y)
-    for (int x = 0; x < disp.cols; ++x) {
-      const int v = disp.at<int16_t>(y, x);
-      m.values[static_cast<size_t>(y) * disp.cols + x] = static_cast<uint16_t>(v < 0 ? 0 : std::max(v, 1));
-    }
-  return m;
-}
 
 struct SimPair {
   GrayImage left, right;
@@ -66,8 +55,8 @@ void compare(const std::string& scenario, uint64_t seed, int frame) {
   sp.disparities = p.max_disparity;
   const double ours_bm = score_disparity(bm.compute(p.left, p.right), p.truth).bad_fraction();
   const double ours_sgm = score_disparity(compute_sgm(test::cpu_backend(), p.left, p.right, sp), p.truth).bad_fraction();
-  const double cv_bm = score_disparity(from_opencv(bm_disp), p.truth).bad_fraction();
-  const double cv_sgbm = score_disparity(from_opencv(sgbm_disp), p.truth).bad_fraction();
+  const double cv_bm = score_disparity(test::from_opencv_disparity(bm_disp), p.truth).bad_fraction();
+  const double cv_sgbm = score_disparity(test::from_opencv_disparity(sgbm_disp), p.truth).bad_fraction();
   std::printf("[ unseen ] %s seed %llu frame %d (D=%d): BM %.3f vs StereoBM %.3f; SGM %.3f vs StereoSGBM %.3f\n",
               scenario.c_str(), static_cast<unsigned long long>(seed), frame, p.max_disparity, ours_bm, cv_bm, ours_sgm,
               cv_sgbm);

@@ -32,6 +32,18 @@ cv::Mat decode(const std::string& path, int flags) {
 
 }  // namespace
 
+cv::Mat as_mat(const GrayImage& image) {
+  return cv::Mat(image.shape.height, image.shape.width, CV_8UC1, const_cast<uint8_t*>(image.pixels.data()));
+}
+
+GrayImage to_gray_image(const cv::Mat& image) {
+  require(image.type() == CV_8UC1, "to_gray_image: expected an 8-bit single-channel image");
+  GrayImage g{{image.cols, image.rows}, std::vector<uint8_t>(static_cast<size_t>(image.cols) * image.rows)};
+  for (int y = 0; y < image.rows; ++y)
+    std::memcpy(&g.pixels[static_cast<size_t>(y) * image.cols], image.ptr(y), image.cols);
+  return g;
+}
+
 GrayImage read_gray_image(const std::string& path) {
   // Read unchanged first so that a 16-bit file is an error rather than silently scaled down.
   const cv::Mat raw = decode(path, cv::IMREAD_UNCHANGED);

@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include <opencv2/core.hpp>
+
 #include "engine/stereo/stereo_buffers.h"
 
 namespace vkp {
@@ -21,6 +23,11 @@ struct DisparityMap {
   std::vector<uint16_t> values;
   uint16_t at(int x, int y) const { return values[static_cast<size_t>(y) * shape.width + x]; }
 };
+
+// The same pixels as a cv::Mat header (no copy; OpenCV callers must only read it) and back
+// (a copy; Error unless the Mat is 8-bit single-channel), for the OpenCV-based parts.
+cv::Mat as_mat(const GrayImage& image);
+GrayImage to_gray_image(const cv::Mat& image);
 
 // Reads PNG/PPM/PGM (anything OpenCV decodes) as 8-bit grey; colour is converted by OpenCV's
 // luminance weights, 16-bit images are rejected. Throws Error "path: ..." (missing, unreadable,

@@ -38,8 +38,4 @@ class SubtractionStereo {
   std::vector<KernelTime> times_;
 };
 
-// The same pixels as a cv::Mat header (no copy) and back (a copy), for the OpenCV-based parts.
-cv::Mat as_mat(const GrayImage& image);
-GrayImage to_gray_image(const cv::Mat& mask);
-
 }  // namespace vkp
