@@ -85,7 +85,9 @@ TEST_P(SimTruth, FloorPixelsLieOnTheWrittenGroundPlane) {
     for (int u = 0; u < f.depth.width; ++u) {
       const double z = f.depth.at(u, v);
       if (f.view.prim[f.view.index(u, v)] != f.scene.floor_prim || !(z > 0)) continue;
-      if (s.depth_sensor != DepthSensor::kStereo && z > 4.0) continue;  // beyond: noise of decimetres
+      // Beyond: noise of decimetres. The ToF camera looks down a corridor at 12-22° and sees the
+      // floor only from ~3.5 m on, so its limit is further out.
+      if (s.depth_sensor != DepthSensor::kStereo && z > (s.depth_sensor == DepthSensor::kTof ? 6.0 : 4.0)) continue;
       h.push_back(floor.height_of(s.setup.depth.back_project(u, v, z)));
     }
   ASSERT_GT(h.size(), 200u);

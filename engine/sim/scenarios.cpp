@@ -111,8 +111,10 @@ void build_corridor(Scenario& s) {
   std::mt19937_64 rig = make_rng(s.seed, kWholeRun, Stream::kRig);
   s.depth_sensor = DepthSensor::kTof;
   s.setup.depth = PinholeCamera(tof_intrinsics());
-  // Seed 001's ToF camera hangs about 2.5 m up, looking down the corridor.
-  place_head(s, {0.3, 1.2, uniform(rig, 2.2, 2.8)}, uniform(rig, -0.05, 0.05), uniform(rig, 20.0, 35.0) * kDeg);
+  // Seed 001's ToF camera hangs about 2.5 m up, looking down the corridor. Tilted 12-22°, so the
+  // top of its 34.6° vertical field of view still passes above a standing head at the far end
+  // (7.5 m, the sensor's range): at 35° every head within range was above the image.
+  place_head(s, {0.3, 1.2, uniform(rig, 2.2, 2.8)}, uniform(rig, -0.05, 0.05), uniform(rig, 12.0, 22.0) * kDeg);
   add_room(s.scene, {0, 0}, {20, 2.4}, 2.7, g);
   add_door(s.scene, {3.5, 0}, {0, 1}, g);
   add_door(s.scene, {6.5, 2.4}, {0, -1}, g);
