@@ -63,7 +63,8 @@ rdsf::WindowScore score_window(const IntegralHistogramView& view, const rdsf::Wi
     counts_of(view, w, rects[wk[0]], a);
     counts_of(view, w, rects[wk[1]], b);
     for (int i = 0; i < p.lut_bins; ++i) lut[i] = std::bit_cast<float>(wk[3 + i]);
-    float h = rdsf::lut_value(lut, bhattacharyya(a.counts, b.counts));
+    const uint32_t first = rdsf::first_bin(w), n = rdsf::end_bin(w) - first;
+    float h = rdsf::lut_value(lut, bhattacharyya(a.counts.subspan(first, n), b.counts.subspan(first, n)));
     if (p.occlusion) h *= 1.0f - occluded_fraction(a, b, w.occluding_bins);  // eq. 11
     out.score += h;
     out.evaluated = static_cast<uint32_t>(t + 1);

@@ -23,7 +23,7 @@ layout(std430, set = 0, binding = 3) readonly buffer Rects { uint rects[]; };  /
 layout(std430, set = 0, binding = 4) writeonly buffer Scores { uint scores[]; };  // 4 words each
 
 const uint WINDOW_WORDS = 28u;
-const uint COL = 0u, ROW = 9u, OCCLUDING = 26u;
+const uint COL = 0u, ROW = 9u, OCCLUDING = 26u, BIN_RANGE = 27u;
 
 shared float partial[gl_WorkGroupSize.x];
 shared bool done;
@@ -61,12 +61,14 @@ float weak_value(uint w, uint t) {
   ivec4 b = pixel_rect(w, rects[min(weak[base + 1u], 491u)]);
   uint na = 0u, nb = 0u, occluded = 0u;
   uint occluding = uint(win[w + OCCLUDING]);
+  uint range = uint(win[w + BIN_RANGE]), first = range & 0xffffu, end = range >> 16;
   precise float sum = 0.0;
   for (uint i = 0u; i < pc.bins; ++i) {
     uint ca = rect_count(a, i), cb = rect_count(b, i);
+    if (i < occluding) occluded += ca + cb;
+    if (i < first || i >= end) continue;  // outside the histogram (Model::relative_bins)
     na += ca;
     nb += cb;
-    if (i < occluding) occluded += ca + cb;
     sum += sqrt(float(ca) * float(cb));
   }
   float s = (na == 0u || nb == 0u) ? 0.0 : sum / sqrt(float(na) * float(nb));

@@ -13,6 +13,27 @@ namespace {
 
 int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
 
+// The five people of five_people.pcd as image columns of their torsos (read off the depth image
+// at rows 200-300, left to right), and their depth range (1.6-3.0 m, the data's README).
+struct PersonColumns {
+  double u0, u1;
+};
+constexpr PersonColumns kFivePeople[] = {{30, 150}, {145, 245}, {280, 370}, {365, 470}, {470, 610}};
+
+// Which of the five people a detection's centre projects onto: the one whose columns hold it
+// (the nearer middle where two overlap), -1 for none.
+int person_of(const Detection& d, const Intrinsics& k) {
+  const double u = k.cx + k.fx * d.center.x() / d.center.z();
+  int best = -1;
+  double best_gap = 1e9;
+  for (int k = 0; k < 5; ++k) {
+    const auto& p = kFivePeople[k];
+    const double gap = std::abs(u - 0.5 * (p.u0 + p.u1));
+    if (u >= p.u0 && u <= p.u1 && gap < best_gap) best = k, best_gap = gap;
+  }
+  return best;
+}
+
 TEST(DetectCli, FivePeopleWritesADetectionsFileOnBothBackends) {
   VKP_REQUIRE_DATA(pcd, "five_people/five_people.pcd");
   const auto dir = test::temp_dir("detect_cli");
@@ -27,10 +48,17 @@ TEST(DetectCli, FivePeopleWritesADetectionsFileOnBothBackends) {
     ASSERT_TRUE(f.ground_plane.has_value()) << "the floor is found automatically";
     EXPECT_NEAR(f.ground_plane->camera_height(), 1.27, 0.05);
     EXPECT_EQ(f.timing_ms->runs, 2);
+    // The shipped model finds exactly the five people, each once, with the automatic floor.
+    ASSERT_EQ(f.frames[0].detections.size(), 5u) << backend;
+    std::vector<int> found;
     for (const auto& d : f.frames[0].detections) {
       EXPECT_EQ(d.method, "rdsf");
-      EXPECT_GT(d.center.z(), 0.5);
+      EXPECT_GT(d.center.z(), 1.6);
+      EXPECT_LT(d.center.z(), 3.2);
+      found.push_back(person_of(d, *f.camera));
     }
+    std::sort(found.begin(), found.end());
+    EXPECT_EQ(found, (std::vector<int>{0, 1, 2, 3, 4})) << backend << ": a person missed or found twice";
     EXPECT_TRUE(std::filesystem::exists(picture));
   }
 }

@@ -96,10 +96,12 @@ class RdsfScoreEquivalence : public testing::TestWithParam<bool> {};  // occlusi
 TEST_P(RdsfScoreEquivalence, RandomModelsAndWindowsOnAGeneratedFrame) {
   VKP_REQUIRE_VULKAN(vulkan);
   const DepthFrame f = synthetic_depth_frame(320, 240, 3);
-  for (const bool cascade : {false, true}) {
-    SCOPED_TRACE(cascade ? "soft cascade" : "no cascade");
+  for (const bool cascade : {false, true})
+  for (const int relative : {0, 4}) {
+    SCOPED_TRACE(std::string(cascade ? "soft cascade" : "no cascade") + ", relative bins " + std::to_string(relative));
     // 150 weak classifiers: more than one block of any work-group size up to 128.
-    const rdsf::Model m = random_model(150, 5, cascade);
+    rdsf::Model m = random_model(150, 5, cascade);
+    m.relative_bins = relative;
     const auto windows = random_windows(300, f.width, f.height, m, 9);
     const auto cpu = score(test::cpu_backend(), f, windows, m, GetParam());
     expect_equivalent(cpu, score(*vulkan, f, windows, m, GetParam()));
@@ -116,9 +118,40 @@ TEST_P(RdsfScoreEquivalence, FivePeopleFrame) {
   VKP_REQUIRE_DATA(pcd, "five_people/five_people.pcd");
   VKP_REQUIRE_VULKAN(vulkan);
   const DepthFrame f = load_depth_frame(pcd.string(), std::nullopt);
-  const rdsf::Model m = random_model(64, 7, true);
-  const auto windows = random_windows(200, f.width, f.height, m, 11);
-  expect_equivalent(score(test::cpu_backend(), f, windows, m, GetParam()), score(*vulkan, f, windows, m, GetParam()));
+  for (const int relative : {0, 5}) {
+    SCOPED_TRACE("relative bins " + std::to_string(relative));
+    rdsf::Model m = random_model(64, 7, true);
+    m.relative_bins = relative;
+    const auto windows = random_windows(200, f.width, f.height, m, 11);
+    expect_equivalent(score(test::cpu_backend(), f, windows, m, GetParam()), score(*vulkan, f, windows, m, GetParam()));
+  }
+}
+
+// A wall at 4 m behind the window's depth, with the right half of the frame 3 m further back:
+// rectangle b (the whole window) sees half wall, half far background. Absolute histograms give
+// S = sqrt(1/2) against the wall-only rectangle a; relative ones (5 bins = 1.5 m each side of
+// the window's 4 m) drop the far half, so b is all wall and S = 1.
+TEST(RdsfScore, RelativeHistogramsDropBinsFarFromTheWindow) {
+  DepthFrame f;
+  f.width = 80;
+  f.height = 160;
+  f.depth_m.assign(80 * 160, 4.0f);
+  for (int y = 0; y < 160; ++y)
+    for (int x = 40; x < 80; ++x) f.depth_m[y * 80 + x] = 7.0f;
+  rdsf::Model m;
+  m.window_top_fraction = 1.0f;
+  rdsf::WeakClassifier w;
+  w.rect_a = 0;                                                       // top-left cell: wall
+  w.rect_b = static_cast<uint16_t>(rdsf::rectangles().size() - 1);  // bottom 8x8-cell square: half and half
+  for (int i = 0; i < m.lut_bins; ++i) w.lut.push_back((i + 0.5f) / m.lut_bins);  // h(S) = S
+  m.weak = {w};
+  for (const int relative : {0, 5}) {
+    m.relative_bins = relative;
+    const std::vector<rdsf::WindowCells> windows = {rdsf::window_cells({0, 0, 80, 160}, 4.0f, m)};
+    // The table is read between bin centres and clamped past the last one: h(1) = 1 - 0.5/K.
+    const float expected = relative ? (m.lut_bins - 0.5f) / m.lut_bins : std::sqrt(0.5f);
+    EXPECT_NEAR(score(test::cpu_backend(), f, windows, m, false)[0].score, expected, 1e-5) << relative;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Occlusion, RdsfScoreEquivalence, testing::Bool(),

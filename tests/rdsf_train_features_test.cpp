@@ -89,8 +89,11 @@ TEST(RdsfTrainFeatures, DotProductOfRootedHistogramsIsTheKernelsBhattacharyya) {
   }
 }
 
-TEST(RdsfTrainFeatures, RunningSumsAgreeWithTheScoringKernel) {
+class RdsfTrainFeaturesRange : public testing::TestWithParam<int> {};  // Model::relative_bins
+
+TEST_P(RdsfTrainFeaturesRange, RunningSumsAgreeWithTheScoringKernel) {
   Model m = random_model(40, 4);
+  m.relative_bins = GetParam();
   const Frame f = make_frame(m, 96, 80);
   const auto ws = windows(m);
   ASSERT_GT(ws[2].occluding_bins, 0u);  // the 5 m window sees the 1.5 m occluder as occluding
@@ -108,6 +111,11 @@ TEST(RdsfTrainFeatures, RunningSumsAgreeWithTheScoringKernel) {
     }
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(Histograms, RdsfTrainFeaturesRange, testing::Values(0, 2, 5),
+                         [](const testing::TestParamInfo<int>& p) {
+                           return p.param ? "Relative" + std::to_string(p.param) : std::string("Absolute");
+                         });
 
 TEST(RdsfTrainFeatures, OcclusionRateCountsOccludingBinsOverBothAreas) {
   const Model m;

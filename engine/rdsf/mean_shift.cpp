@@ -7,10 +7,9 @@ namespace vkp::rdsf {
 
 namespace {
 
-// The Gaussian kernel is cut at 3 bandwidths (weight e^-4.5 ≈ 1%): points are bucketed in cubes
-// of that size, so an ascent only visits the 27 cubes around it instead of every point.
-constexpr double kCutoff = 3.0;
-
+// Epanechnikov kernel of radius h (Comaniciu & Meer, seed 001's ref. 11): its mean-shift step
+// is the weighted mean of the points within h. Points are bucketed in cubes of side h, so an
+// ascent visits only the 27 cubes around it.
 struct Grid {
   double cell;
   std::unordered_map<int64_t, std::vector<int>> cells;
@@ -37,20 +36,20 @@ struct Grid {
   }
 };
 
-// One mean-shift ascent from `start`: x <- Σ w_i k(|x - x_i|²/h²) x_i / Σ w_i k(...), k the
-// Gaussian profile exp(-r/2) (seed 001 eq. 12 with a Gaussian kernel).
+// One mean-shift ascent from `start`: x <- Σ w_i g(|x - x_i|²/h²) x_i / Σ w_i g(...) (seed 001
+// eq. 12), g = 1 inside the radius and 0 outside (the Epanechnikov kernel's profile derivative).
+// A Gaussian of σ = h cannot be used here: a mixture of two equal Gaussians is unimodal unless
+// they are more than 2σ apart, and people shoulder to shoulder stand 0.35-0.5 m apart.
 Eigen::Vector3d ascend(Eigen::Vector3d x, const std::vector<Eigen::Vector3d>& pts, const std::vector<double>& w,
                        const Grid& grid, double h) {
-  const double inv_h2 = 1.0 / (h * h), cut2 = kCutoff * kCutoff * h * h;
+  const double h2 = h * h;
   for (int iter = 0; iter < 100; ++iter) {
     Eigen::Vector3d num = Eigen::Vector3d::Zero();
     double den = 0;
     grid.around(x, [&](int i) {
-      const double d2 = (x - pts[i]).squaredNorm();
-      if (d2 > cut2) return;
-      const double k = w[i] * std::exp(-0.5 * d2 * inv_h2);
-      num += k * pts[i];
-      den += k;
+      if ((x - pts[i]).squaredNorm() > h2) return;
+      num += w[i] * pts[i];
+      den += w[i];
     });
     if (!(den > 0)) return x;
     const Eigen::Vector3d next = num / den;
@@ -67,7 +66,7 @@ std::vector<Mode> mean_shift(const std::vector<Eigen::Vector3d>& points, const s
                              double bandwidth_m) {
   std::vector<Mode> modes;
   if (points.empty()) return modes;
-  const Grid grid(points, kCutoff * bandwidth_m);
+  const Grid grid(points, bandwidth_m);
   for (size_t i = 0; i < points.size(); ++i) {
     const Eigen::Vector3d m = ascend(points[i], points, weights, grid, bandwidth_m);
     // Ascents that end within half a bandwidth of each other found the same mode.

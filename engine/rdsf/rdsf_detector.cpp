@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 
 #include "engine/error.h"
 #include "engine/projection.h"
+#include "engine/rdsf/vote_position.h"
 
 namespace vkp::rdsf {
 
@@ -153,6 +155,15 @@ double person_height(const DepthFrame& f, const PinholeCamera& camera, const Gro
 
 }  // namespace
 
+Eigen::Vector3d Detector::vote_point(const DepthFrame& frame, const GroundPlane& ground, const Window& w) const {
+  // The middle of the classified part (the upper body), where the strip's depths are read.
+  const double lift = model_.window_height_m * (1.0 - 0.5 * model_.window_top_fraction);
+  const double window_depth = (w.floor_point + lift * ground.normal()).z();
+  const auto z = measured_depth(frame, w.box, model_.window_top_fraction, window_depth);
+  if (!z) return w.floor_point;
+  return floor_point_at_depth(ground, w.floor_point, lift, *z + VoteOptions{}.body_half_depth_m);
+}
+
 FrameResult Detector::detect(const DepthFrame& frame, const PinholeCamera& camera, const GroundPlane& ground) {
   FrameResult r;
   r.windows = scan(frame, camera, ground);
@@ -160,22 +171,28 @@ FrameResult Detector::detect(const DepthFrame& frame, const PinholeCamera& camer
   std::vector<Eigen::Vector3d> points;
   std::vector<double> weights;
   std::vector<int> index;
+  r.votes.resize(r.windows.size());
   for (size_t i = 0; i < r.windows.size(); ++i) {
+    r.votes[i] = r.windows[i].floor_point;
     if (r.scores[i].rejected || !(r.scores[i].score > model_.threshold)) continue;
-    points.push_back(r.windows[i].floor_point);
+    if (options_.snap_votes) r.votes[i] = vote_point(frame, ground, r.windows[i]);
+    points.push_back(r.votes[i]);
     weights.push_back(r.scores[i].score - model_.threshold);
     index.push_back(static_cast<int>(i));
   }
   for (const Mode& m : mean_shift(points, weights, options_.bandwidth_m)) {
-    float best = -1e30f;
-    for (int k : m.members) best = std::max(best, r.scores[index[k]].score);
+    // The mode's score is its mass, the sum of its windows' margins over the threshold: a person
+    // is seen by many neighbouring windows, a stray false positive by few.
+    double mass = 0;
+    for (int k : m.members) mass += weights[k];
+    if (!(mass > model_.detection_threshold)) continue;
     const auto w = window_at(frame, camera, ground, m.position);
     if (!w) continue;  // the mode's own window falls off the image: no box to report
     Detection d;
     d.height = person_height(frame, camera, ground, *w, model_.window_height_m);
     d.center = w->floor_point + ground.normal() * (0.5 * d.height);
     d.box = w->box;
-    d.score = best;
+    d.score = static_cast<float>(mass);
     d.method = "rdsf";
     r.detections.push_back(d);
   }

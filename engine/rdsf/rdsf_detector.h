@@ -28,6 +28,7 @@ struct DetectorOptions {
   double min_valid = 0.25;          // fraction of the classified box's pixels with a reading
   bool occlusion = true;            // seed 001 eq. 11
   double bandwidth_m = 0.3;         // seed 001 eq. 12: mean-shift bandwidth
+  bool snap_votes = true;           // vote at the measured depth (vote_position.h), not the window's
 };
 
 // One window of the scan: where it stands and what the classifier reads.
@@ -41,6 +42,7 @@ struct Window {
 struct FrameResult {
   std::vector<Window> windows;
   std::vector<WindowScore> scores;  // one per window
+  std::vector<Eigen::Vector3d> votes;  // one per window: where it voted (its floor point if it did not)
   std::vector<Detection> detections;
   std::vector<KernelTime> kernel_times;
 };
@@ -56,6 +58,9 @@ class Detector {
                                  std::vector<KernelTime>* times = nullptr);
   // scan + score + threshold + mean-shift: the people in the frame.
   FrameResult detect(const DepthFrame& frame, const PinholeCamera& camera, const GroundPlane& ground);
+
+  // Where a positive window votes in the mean-shift (vote_position.h).
+  Eigen::Vector3d vote_point(const DepthFrame& frame, const GroundPlane& ground, const Window& w) const;
 
   const Model& model() const { return model_; }
   const DetectorOptions& options() const { return options_; }

@@ -42,14 +42,17 @@ void FeatureTable::add(const IntegralHistogramView& view, const WindowCells& w) 
     const CellRect& c = rects[r];
     const PixelRect px = clipped({w.col[c.cx], w.row[c.cy], w.col[c.cx + c.s], w.row[c.cy + c.s]}, view.shape());
     view.rect_counts(px, counts);
+    const uint32_t first = first_bin(w), end = end_bin(w);
     uint64_t total = 0, occluded = 0;
     for (int n = 0; n < bins_; ++n) {
-      total += counts[n];
+      if (static_cast<uint32_t>(n) >= first && static_cast<uint32_t>(n) < end) total += counts[n];
       if (static_cast<uint32_t>(n) < w.occluding_bins) occluded += counts[n];
     }
     auto& h = sqrt_hist_[r];
-    for (int n = 0; n < bins_; ++n)
-      h.push_back(total > 0 ? std::sqrt(static_cast<float>(counts[n]) / static_cast<float>(total)) : 0.0f);
+    for (int n = 0; n < bins_; ++n) {
+      const bool kept = static_cast<uint32_t>(n) >= first && static_cast<uint32_t>(n) < end;
+      h.push_back(kept && total > 0 ? std::sqrt(static_cast<float>(counts[n]) / static_cast<float>(total)) : 0.0f);
+    }
     occluded_[r].push_back(static_cast<uint32_t>(occluded));
     area_[r].push_back(static_cast<uint32_t>(px.area()));
   }

@@ -41,6 +41,8 @@ void Model::validate(const std::string& name) const {
   if (!(window_width_m > 0 && window_height_m > 0)) fail(name, "window size must be positive");
   if (!(window_top_fraction > 0 && window_top_fraction <= 1)) fail(name, "window_top_fraction must be in (0, 1]");
   if (!(occlusion_margin_m >= 0)) fail(name, "occlusion_margin_m must be >= 0");
+  if (relative_bins < 0 || relative_bins > DepthBinning::kMaxBins) fail(name, "relative_bins must be in 0..64");
+  if (!(detection_threshold >= 0) || !std::isfinite(detection_threshold)) fail(name, "detection_threshold must be >= 0");
   for (size_t t = 0; t < weak.size(); ++t) {
     const auto& w = weak[t];
     const std::string where = "weak[" + std::to_string(t) + "]: ";
@@ -71,6 +73,8 @@ Model read_model(const std::string& path) {
   m.window_top_fraction = get<float>(j, "window_top_fraction", path);
   m.occlusion_margin_m = get<float>(j, "occlusion_margin_m", path);
   m.threshold = get<float>(j, "threshold", path);
+  if (j.contains("detection_threshold")) m.detection_threshold = get<float>(j, "detection_threshold", path);
+  if (j.contains("relative_bins")) m.relative_bins = get<int>(j, "relative_bins", path);
   if (!j.contains("weak") || !j["weak"].is_array()) fail(path, "\"weak\" must be an array");
   for (const json& w : j["weak"]) {
     WeakClassifier c;
@@ -91,7 +95,9 @@ void write_model(const std::string& path, const Model& m) {
             {"bin_m", m.binning.bin_m},   {"lut_bins", m.lut_bins},
             {"window_width_m", m.window_width_m}, {"window_height_m", m.window_height_m},
             {"window_top_fraction", m.window_top_fraction}, {"occlusion_margin_m", m.occlusion_margin_m},
-            {"threshold", m.threshold},   {"weak", json::array()}};
+            {"threshold", m.threshold},   {"detection_threshold", m.detection_threshold},
+            {"relative_bins", m.relative_bins},
+            {"weak", json::array()}};
   for (const auto& w : m.weak)
     j["weak"].push_back({{"a", w.rect_a},
                          {"b", w.rect_b},

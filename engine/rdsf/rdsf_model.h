@@ -33,6 +33,14 @@ struct Model {
   float window_top_fraction = 0.6f;  // seed 001 §4.1: the top 60% of the body is classified
   float occlusion_margin_m = 0.3f;   // seed 001 eq. 9: occluding if d < z_w - 0.3 m
   float threshold = 0.0f;            // a window is a person when its score exceeds this
+  // A merged detection is reported when its score (the sum of its windows' score - threshold)
+  // exceeds this; set by the trainer on full frames (detection_threshold.h). 0 keeps every mode.
+  float detection_threshold = 0.0f;
+  // Histograms relative to the window's depth (issue 4 asks to try them): when > 0, each
+  // rectangle's histogram keeps only the bins within this many bins of the one holding the
+  // window's depth, normalised over those, so that the background far behind and occluders far
+  // in front drop out. 0 = absolute: all bins (seed 001).
+  int relative_bins = 0;
   std::vector<WeakClassifier> weak;
 
   void validate(const std::string& name) const;  // throws Error naming `name`

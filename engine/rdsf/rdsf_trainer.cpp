@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "engine/error.h"
+#include "engine/rdsf/detection_threshold.h"
 #include "engine/rdsf/rdsf_detector.h"
 #include "engine/rdsf/rdsf_rectangles.h"
 #include "engine/rdsf/rdsf_training_set.h"
@@ -31,10 +32,11 @@ struct Sets {
   TrainingSet fit, calibration;
   bool by_dataset = false;
   Sets(int bins, bool by_dataset) : fit(bins), calibration(bins), by_dataset(by_dataset) {}
-  TrainingSet& of(const LoadedFrame& f, const TrainOptions& o) {
+  bool calibrates(const LoadedFrame& f, const TrainOptions& o) const {
     const int unit = by_dataset ? f.dataset : f.frame / o.frame_step;
-    return unit % o.calibration_every == o.calibration_every - 1 ? calibration : fit;
+    return unit % o.calibration_every == o.calibration_every - 1;
   }
+  TrainingSet& of(const LoadedFrame& f, const TrainOptions& o) { return calibrates(f, o) ? calibration : fit; }
 };
 
 Sets collect(Backend& backend, const Detector& det, const std::vector<sim::SimDataset>& data, const TrainOptions& o) {
@@ -257,6 +259,27 @@ json evaluate(Backend& backend, Model& m, const std::vector<sim::SimDataset>& he
           {"mean_weak_evaluated_scan", h.scan_windows ? static_cast<double>(h.scan_evaluated) / h.scan_windows : 0.0}};
 }
 
+// The detection threshold: the whole detector (scan, scores, merge) on every calibration frame,
+// its detections matched to the people, and the F1-best threshold on their scores.
+json calibrate_detections(Backend& backend, Model& m, const std::vector<sim::SimDataset>& data, const TrainOptions& o,
+                          const Sets& sets) {
+  m.detection_threshold = 0.0f;
+  Detector det(backend, m);
+  MatchedScores scores;
+  int frames = 0;
+  for_each_frame(backend, data, m.binning, o.samples, o.frame_step, [&](const LoadedFrame& f) {
+    if (!sets.calibrates(f, o)) return;
+    match_detections(det.detect(f.depth, *f.camera, f.ground).detections, f.ground, f.people, o.match_distance_m,
+                     scores);
+    ++frames;
+  });
+  const DetectionPoint p = best_f1_point(scores);
+  m.detection_threshold = p.threshold;
+  return {{"frames", frames}, {"people", scores.people}, {"true_positive_modes", scores.true_positive.size()},
+          {"false_positive_modes", scores.false_positive.size()}, {"detection_threshold", p.threshold},
+          {"precision", p.precision}, {"recall", p.recall}, {"f1", p.f1}};
+}
+
 json counts_json(const TrainingSet& s) {
   json j;
   for (SampleKind k : {SampleKind::kPositive, SampleKind::kScan, SampleKind::kNearMiss, SampleKind::kObject,
@@ -285,8 +308,9 @@ TrainResult train_rdsf(Backend& backend, const TrainOptions& o, std::ostream* lo
   const auto held = open_datasets(o.held_out, "--held-out");
   Model model;
   model.lut_bins = o.boost.lut_bins;
+  model.relative_bins = o.relative_bins;
   json report = {{"seed", o.seed}, {"rounds", o.boost.rounds}, {"pool", o.boost.pool}, {"lut_bins", o.boost.lut_bins},
-                 {"data", o.data}, {"held_out", o.held_out}, {"phases", json::array()}};
+                 {"relative_bins", o.relative_bins}, {"data", o.data}, {"held_out", o.held_out}, {"phases", json::array()}};
 
   auto t = Clock::now();
   Sets sets = collect(backend, Detector(backend, model), data, o);
@@ -317,7 +341,14 @@ TrainResult train_rdsf(Backend& backend, const TrainOptions& o, std::ostream* lo
     report["phases"].push_back({{"phase", "evaluation"}, {"seconds", seconds_since(t)}});
     say(log, "held-out: " + report["held_out_evaluation"].dump());
   }
+  t = Clock::now();
+  json frames = calibrate_detections(backend, model, data, o, sets);
+  frames["phase"] = "detection threshold";
+  frames["seconds"] = seconds_since(t);
+  report["phases"].push_back(frames);
+  say(log, "detection threshold: " + frames.dump());
   report["threshold"] = model.threshold;
+  report["detection_threshold"] = model.detection_threshold;
   report["weak_classifiers"] = model.weak.size();
   report["total_seconds"] = seconds_since(start);
   return {std::move(model), std::move(report)};

@@ -33,6 +33,10 @@ struct TrainOptions {
   // samples themselves the tables are overconfident, so thresholds set there reject unseen
   // positives.
   int calibration_every = 5;
+  // Full frames of the calibration datasets set the detection threshold (detection_threshold.h):
+  // a detection within this of a person along the floor is theirs (scripts/evaluate_rdsf's rule).
+  double match_distance_m = 0.3;
+  int relative_bins = 0;  // Model::relative_bins of the model trained (0: absolute histograms)
 };
 
 struct TrainResult {

@@ -1,5 +1,6 @@
 #include "engine/rdsf/rdsf_window.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -23,7 +24,14 @@ WindowCells window_cells(const ImageBox& box, float depth_m, const Model& m) {
   uint32_t n = 0;
   while (n < static_cast<uint32_t>(m.binning.bins) && edges[n + 1] <= limit) ++n;
   w.occluding_bins = n;
-  w.depth_m = depth_m;
+  uint32_t first = 0, end = static_cast<uint32_t>(m.binning.bins);
+  if (m.relative_bins > 0) {
+    const int own = std::clamp(static_cast<int>(std::floor((depth_m - m.binning.min_m) / m.binning.bin_m)), 0,
+                               m.binning.bins - 1);
+    first = static_cast<uint32_t>(std::max(0, own - m.relative_bins));
+    end = static_cast<uint32_t>(std::min(m.binning.bins, own + 1 + m.relative_bins));
+  }
+  w.bin_range = first | end << 16;
   return w;
 }
 

@@ -14,8 +14,10 @@ struct WindowCells {
   int32_t col[kCellsX + 1];   // pixel x of each cell column edge
   int32_t row[kCellsY + 1];   // pixel y of each cell row edge
   uint32_t occluding_bins;    // bins [0, occluding_bins) are closer than depth - margin
-  float depth_m;              // z of the window in the camera frame
+  uint32_t bin_range;         // the histogram's bins [first, end): first | end << 16 (Model::relative_bins)
 };
+inline uint32_t first_bin(const WindowCells& w) { return w.bin_range & 0xffffu; }
+inline uint32_t end_bin(const WindowCells& w) { return w.bin_range >> 16; }
 static_assert(sizeof(WindowCells) == 28 * 4, "shaders/rdsf_score.comp reads 28 words per window");
 
 // The part of `box` the model classifies (its top window_top_fraction), cut into cells.

@@ -4,12 +4,14 @@
 #include <iostream>
 #include <optional>
 #include <regex>
+#include <sstream>
 
 #include <opencv2/imgproc.hpp>
 
 #include "engine/detections.h"
 #include "engine/error.h"
 #include "engine/floor_tracker.h"
+#include "engine/io/file_io.h"
 #include "engine/io/image_file.h"
 #include "engine/io/frame_source.h"
 #include "engine/rdsf/rdsf_detector.h"
@@ -32,6 +34,7 @@ struct DetectOptions {
   std::string out = "-";
   int repeat = 1;
   std::string draw;
+  std::string windows;
   bool no_occlusion = false;
   double grid_step = 0.1;
 };
@@ -88,6 +91,23 @@ void draw(const std::string& path, const DepthFrame& f, const std::vector<Detect
   write_image_atomically(path, img);
 }
 
+// Every scanned window with its score, one CSV row each: for looking at what the classifier saw.
+void write_windows(const std::string& path, const rdsf::FrameResult& r) {
+  std::ostringstream csv;
+  csv << "floor_x,floor_y,floor_z,vote_x,vote_y,vote_z,u,v,w,h,score,evaluated,rejected\n";
+  for (size_t i = 0; i < r.windows.size(); ++i) {
+    const auto& w = r.windows[i];
+    const auto& s = r.scores[i];
+    const auto& vote = r.votes[i];
+    csv << w.floor_point.x() << ',' << w.floor_point.y() << ',' << w.floor_point.z() << ',' << vote.x() << ','
+        << vote.y() << ',' << vote.z() << ',' << w.box.u << ','
+        << w.box.v << ',' << w.box.w << ',' << w.box.h << ',' << s.score << ',' << s.evaluated << ','
+        << s.rejected << '\n';
+  }
+  const std::string text = csv.str();
+  replace_file_atomically(path, path + ".tmp", [&](const std::filesystem::path& tmp) { write_file_bytes(tmp, text); });
+}
+
 int run_detect(const DetectOptions& o) {
   require(o.method == "rdsf", "--method: only rdsf is built so far, got '" + o.method + "'");
   const std::optional<GroundPlane> fixed_ground = parse_ground(o.ground);
@@ -125,6 +145,7 @@ int run_detect(const DetectOptions& o) {
       out.ground_plane = *ground;
     }
     out.frames.push_back({source.frame_number(i), std::filesystem::path(source.path(i)).filename().string(), r.detections});
+    if (!o.windows.empty()) write_windows(numbered(o.windows, source.frame_number(i), source.size() > 1), r);
     if (!o.draw.empty()) draw(numbered(o.draw, source.frame_number(i), source.size() > 1), frame, r.detections);
     double kernel_ms = 0;
     for (const auto& k : r.kernel_times) kernel_ms += k.ms;
@@ -149,6 +170,7 @@ CommandRunner add_detect_command(CLI::App& app) {
   cmd->add_option("--out", o->out, "detections file (default: stdout)");
   cmd->add_option("--repeat", o->repeat, "detect N times per frame and report the timing")->check(CLI::Range(1, 100000));
   cmd->add_option("--draw", o->draw, "write the depth image with boxes and distances (FILE.png; numbered per frame)");
+  cmd->add_option("--windows", o->windows, "write every scanned window and its score (FILE.csv; numbered per frame)");
   cmd->add_option("--grid-step", o->grid_step, "raster-scan step on the floor, metres")->check(CLI::Range(0.02, 0.5));
   cmd->add_flag("--no-occlusion", o->no_occlusion, "score without occlusion weighting (seed 001 eq. 6)");
   return [o] { return run_detect(*o); };

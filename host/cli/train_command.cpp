@@ -78,6 +78,10 @@ CommandRunner add_train_command(CLI::App& app) {
   cmd->add_option("--calibration-every", t.calibration_every,
                   "every n-th training frame calibrates cascade and threshold instead of being boosted")
       ->capture_default_str();
+  cmd->add_option("--relative-bins", t.relative_bins,
+                  "histograms relative to the window's depth: keep this many bins each side of its own (0: absolute)")
+      ->check(CLI::Range(0, 24))
+      ->capture_default_str();
   cmd->add_option("--threads", t.boost.threads, "threads of the feature search")->capture_default_str();
   cmd->add_option("--backend", o->backend.name, "backend of histograms and scoring: cpu|vulkan|auto")
       ->check(CLI::IsMember({"cpu", "vulkan", "auto"}))

@@ -1,0 +1,39 @@
+#include "engine/rdsf/vote_position.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace vkp::rdsf {
+
+std::optional<double> measured_depth(const DepthFrame& frame, const ImageBox& box, double top_fraction,
+                                     double window_depth, const VoteOptions& options) {
+  const auto clamp_x = [&](double x) { return std::clamp(static_cast<int>(std::lround(x)), 0, frame.width); };
+  const auto clamp_y = [&](double y) { return std::clamp(static_cast<int>(std::lround(y)), 0, frame.height); };
+  const int x0 = clamp_x(box.u + box.w / 3), x1 = clamp_x(box.u + 2 * box.w / 3);
+  const int y0 = clamp_y(box.v), y1 = clamp_y(box.v + box.h * top_fraction);
+  std::vector<float> depths;
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x) {
+      const float z = frame.at(x, y);
+      if (z > 0 && std::isfinite(z) && std::abs(z - window_depth) <= options.search_m) depths.push_back(z);
+    }
+  if (static_cast<int>(depths.size()) < options.min_pixels) return std::nullopt;
+  const auto mid = depths.begin() + depths.size() / 2;
+  std::nth_element(depths.begin(), mid, depths.end());
+  return *mid;
+}
+
+Eigen::Vector3d floor_point_at_depth(const GroundPlane& ground, const Eigen::Vector3d& floor_point, double lift,
+                                     double z) {
+  // Along the floor ray p(s) = foot + s (floor_point - foot), the camera depth of p(s) + lift·n is
+  // affine in s, so two evaluations give s exactly.
+  const Eigen::Vector3d foot = -ground.camera_height() * ground.normal();
+  const Eigen::Vector3d up = lift * ground.normal();
+  const double z0 = (foot + up).z(), z1 = (floor_point + up).z();
+  if (std::abs(z1 - z0) < 1e-9) return floor_point;
+  const double s = (z - z0) / (z1 - z0);
+  return foot + s * (floor_point - foot);
+}
+
+}  // namespace vkp::rdsf
