@@ -38,7 +38,7 @@ TEST(RdsfTrainCascade, KeepsTheRequestedFractionOfPositives) {
   const int n = 2000, weak = 30;
   const auto sums = walks(n, weak, 1);
   for (double keep : {0.9, 0.995, 1.0}) {
-    const auto r = rejection_thresholds(sums, n, weak, {keep, 0.0});
+    const auto r = rejection_thresholds(sums, n, weak, {keep, 0.0, 0.0});
     ASSERT_EQ(r.size(), static_cast<size_t>(weak));
     const int alive = survivors(sums, n, weak, r);
     EXPECT_GE(alive, static_cast<int>(std::ceil(keep * n))) << keep;
@@ -52,17 +52,30 @@ TEST(RdsfTrainCascade, KeepsTheRequestedFractionOfPositives) {
 
 TEST(RdsfTrainCascade, MarginLowersEveryThreshold) {
   const auto sums = walks(500, 10, 2);
-  const auto a = rejection_thresholds(sums, 500, 10, {0.99, 0.0});
-  const auto b = rejection_thresholds(sums, 500, 10, {0.99, 0.25});
+  const auto a = rejection_thresholds(sums, 500, 10, {0.99, 0.0, 0.0});
+  const auto b = rejection_thresholds(sums, 500, 10, {0.99, 0.25, 0.0});
   for (int t = 0; t < 10; ++t) EXPECT_FLOAT_EQ(b[t], a[t] - 0.25f);
 }
 
 TEST(RdsfTrainCascade, ThresholdsAreTheMinimaOfTheKeptPositives) {
   // 4 positives, 2 weak; final scores 3, 1, 2, -5: keeping 75% drops the last one.
   const std::vector<float> sums = {1, 3, -1, 1, 0.5f, 2, -2, -5};
-  const auto r = rejection_thresholds(sums, 4, 2, {0.75, 0.0});
+  const auto r = rejection_thresholds(sums, 4, 2, {0.75, 0.0, 0.0});
   EXPECT_FLOAT_EQ(r[0], -1.0f);
   EXPECT_FLOAT_EQ(r[1], 1.0f);
+}
+
+TEST(RdsfTrainCascade, LossBudgetRaisesThresholdsAndRejectsAtMostThatShare) {
+  const int n = 2000, weak = 30;
+  const auto sums = walks(n, weak, 3);
+  const auto minima = rejection_thresholds(sums, n, weak, {1.0, 0.0, 0.0});
+  for (double loss : {0.01, 0.05}) {
+    const auto r = rejection_thresholds(sums, n, weak, {1.0, 0.0, loss});
+    const int lost = n - survivors(sums, n, weak, r);
+    EXPECT_LE(lost, static_cast<int>(loss * n)) << loss;
+    EXPECT_GT(lost, static_cast<int>(0.5 * loss * n)) << loss << ": the budget should be mostly used";
+    for (int t = 0; t < weak; ++t) EXPECT_GT(r[t], minima[t]) << loss << " stage " << t;
+  }
 }
 
 TEST(RdsfTrainCascade, OperatingPointAllowsAtMostTheRateOfNegatives) {

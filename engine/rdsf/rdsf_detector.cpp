@@ -96,7 +96,9 @@ std::vector<Window> Detector::scan(const DepthFrame& frame, const PinholeCamera&
     const double half = (y + ground.camera_height()) * spread + model_.window_width_m;
     for (double x = -std::floor(half / step) * step; x <= half + 1e-9; x += step) {
       auto w = window_at(frame, camera, ground, to_camera.apply(Eigen::Vector3d(x, y, 0)));
-      if (w && valid.fraction(classified_part(w->box, model_)) >= options_.min_valid) out.push_back(*w);
+      if (w && valid.fraction(classified_part(w->box, model_)) >= options_.min_valid &&
+          has_depth_support(frame, ground, *w))
+        out.push_back(*w);
     }
   }
   return out;
@@ -154,6 +156,22 @@ double person_height(const DepthFrame& f, const PinholeCamera& camera, const Gro
 }
 
 }  // namespace
+
+bool Detector::has_depth_support(const DepthFrame& frame, const GroundPlane& ground, const Window& w) const {
+  const double min_support = options_.min_support;
+  if (min_support <= 0) return true;
+  const double lift = model_.window_height_m * (1.0 - 0.5 * model_.window_top_fraction);
+  const double depth = (w.floor_point + lift * ground.normal()).z();
+  int supported = 0;
+  for (int cy = 0; cy < kCellsY; ++cy)
+    for (int cx = 0; cx < kCellsX; ++cx) {
+      const int x = (w.cells.col[cx] + w.cells.col[cx + 1]) / 2, y = (w.cells.row[cy] + w.cells.row[cy + 1]) / 2;
+      if (x < 0 || y < 0 || x >= frame.width || y >= frame.height) continue;
+      const float z = frame.at(x, y);
+      supported += z > 0 && std::isfinite(z) && std::abs(z - depth) <= options_.support_m;
+    }
+  return supported >= min_support * kCellsX * kCellsY;
+}
 
 Eigen::Vector3d Detector::vote_point(const DepthFrame& frame, const GroundPlane& ground, const Window& w) const {
   // The middle of the classified part (the upper body), where the strip's depths are read.

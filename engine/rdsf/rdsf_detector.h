@@ -26,6 +26,12 @@ struct DetectorOptions {
   double min_box_px = 16;           // windows narrower than this in the image are dropped
   double min_inside = 0.6;          // fraction of the classified box that must be in the image
   double min_valid = 0.25;          // fraction of the classified box's pixels with a reading
+  // Depth support: at least this fraction of the classified part's 8 x 16 cell centres must read
+  // a depth within support_m of the window's own. A window standing where nothing is (on empty
+  // floor in front of a person, in the gap before a wall) sees only things at other depths;
+  // a person's window sees the person. Dropping those windows before scoring is most of the scan.
+  double min_support = 0.1;
+  double support_m = 0.45;
   bool occlusion = true;            // seed 001 eq. 11
   double bandwidth_m = 0.3;         // seed 001 eq. 12: mean-shift bandwidth
   bool snap_votes = true;           // vote at the measured depth (vote_position.h), not the window's
@@ -59,6 +65,8 @@ class Detector {
   // scan + score + threshold + mean-shift: the people in the frame.
   FrameResult detect(const DepthFrame& frame, const PinholeCamera& camera, const GroundPlane& ground);
 
+  // Whether the window passes the depth-support test (DetectorOptions::min_support).
+  bool has_depth_support(const DepthFrame& frame, const GroundPlane& ground, const Window& w) const;
   // Where a positive window votes in the mean-shift (vote_position.h).
   Eigen::Vector3d vote_point(const DepthFrame& frame, const GroundPlane& ground, const Window& w) const;
 

@@ -83,7 +83,9 @@ struct Context {
   // windows are learnt as what they are at detection time.
   bool add(const Eigen::Vector3d& p, int8_t label, SampleKind kind) {
     auto w = det.window_at(frame, camera, ground, p);
-    if (!w || valid_fraction(frame, *w, det.model(), label > 0) < det.options().min_valid) return false;
+    if (!w || valid_fraction(frame, *w, det.model(), label > 0) < det.options().min_valid ||
+        !det.has_depth_support(frame, ground, *w))
+      return false;
     out.push_back({std::move(*w), label, kind});
     return true;
   }

@@ -16,14 +16,43 @@ std::vector<float> rejection_thresholds(std::span<const float> sums, int positiv
   require(sums.size() == static_cast<size_t>(positives) * weak, "soft cascade: running sums are not positives x weak");
   require(o.keep_positives > 0 && o.keep_positives <= 1, "soft cascade: keep_positives must be in (0, 1]");
   require(o.margin >= 0, "soft cascade: margin must be >= 0");
+  require(o.loss >= 0 && o.loss < 1, "soft cascade: loss must be in [0, 1)");
   std::vector<int> order(positives);
   std::iota(order.begin(), order.end(), 0);
   auto final_score = [&](int i) { return sums[static_cast<size_t>(i) * weak + weak - 1]; };
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return final_score(a) > final_score(b); });
   const int kept = std::max(1, static_cast<int>(std::ceil(o.keep_positives * positives)));
-  std::vector<float> out(weak, std::numeric_limits<float>::infinity());
-  for (int r = 0; r < kept; ++r)
-    for (int t = 0; t < weak; ++t) out[t] = std::min(out[t], sums[static_cast<size_t>(order[r]) * weak + t]);
+  order.resize(kept);
+  const auto at = [&](int r, int t) { return sums[static_cast<size_t>(order[r]) * weak + t]; };
+  std::vector<std::vector<float>> columns(weak, std::vector<float>(kept));  // sorted sums per stage
+  for (int t = 0; t < weak; ++t) {
+    for (int r = 0; r < kept; ++r) columns[t][r] = at(r, t);
+    std::sort(columns[t].begin(), columns[t].end());
+  }
+  const auto thresholds = [&](int rank) {
+    std::vector<float> out(weak);
+    for (int t = 0; t < weak; ++t) out[t] = columns[t][rank];
+    return out;
+  };
+  const auto rejected = [&](const std::vector<float>& r) {
+    int n = 0;
+    for (int i = 0; i < kept; ++i)
+      for (int t = 0; t < weak; ++t)
+        if (at(i, t) < r[t]) {
+          ++n;
+          break;
+        }
+    return n;
+  };
+  // The largest quantile rank whose thresholds reject at most the budget (monotone in the rank).
+  const int budget = static_cast<int>(std::floor(o.loss * kept + 1e-9));
+  int lo = 0, hi = kept - 1;
+  while (lo < hi) {
+    const int mid = (lo + hi + 1) / 2;
+    if (rejected(thresholds(mid)) <= budget) lo = mid;
+    else hi = mid - 1;
+  }
+  std::vector<float> out = thresholds(lo);
   for (float& v : out) v -= static_cast<float>(o.margin);
   return out;
 }

@@ -1,10 +1,12 @@
 // The soft cascade of a boosted classifier and its operating point.
 //
-// Rejection thresholds (direct backward pruning, Zhang & Viola 2007, in its simplest form): keep
+// Rejection thresholds (direct backward pruning, Zhang & Viola 2007, with a loss budget): keep
 // the `keep_positives` fraction of training positives with the highest final score; after weak
-// classifier t, reject_below[t] = the smallest running sum among those kept positives at t, less a
-// margin for positives the training set did not see. A window below it cannot be one of the kept
-// positives, so stopping it changes nothing for them, while most negatives fall below early.
+// classifier t, reject_below[t] = the q-quantile of those kept positives' running sums at t, less
+// a margin for positives the training set did not see. q = 0 is the smallest running sum, which
+// rejects no kept positive; but the weakest positives' sums dip far below the rest (one weak
+// classifier can give -2), so the minima let almost every window run to the end. q is the largest
+// value at which the cascade rejects at most `loss` of the kept positives at some stage.
 #pragma once
 #include <span>
 #include <vector>
@@ -13,7 +15,8 @@ namespace vkp::rdsf {
 
 struct CascadeOptions {
   double keep_positives = 0.995;  // of the training positives, ranked by final score
-  double margin = 0.25;           // subtracted from every threshold (score units)
+  double margin = 0.1;            // subtracted from every threshold (score units)
+  double loss = 0.02;             // of the kept positives, the share the cascade may reject
 };
 
 // running_sums: positive-major, positives x weak (row i = positive i's sums after each weak

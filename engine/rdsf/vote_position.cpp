@@ -12,9 +12,11 @@ std::optional<double> measured_depth(const DepthFrame& frame, const ImageBox& bo
   const auto clamp_y = [&](double y) { return std::clamp(static_cast<int>(std::lround(y)), 0, frame.height); };
   const int x0 = clamp_x(box.u + box.w / 3), x1 = clamp_x(box.u + 2 * box.w / 3);
   const int y0 = clamp_y(box.v), y1 = clamp_y(box.v + box.h * top_fraction);
+  // At most ~32 x 64 samples: a median needs no more, and a near window's strip is 20k pixels.
+  const int sx = std::max(1, (x1 - x0) / 32), sy = std::max(1, (y1 - y0) / 64);
   std::vector<float> depths;
-  for (int y = y0; y < y1; ++y)
-    for (int x = x0; x < x1; ++x) {
+  for (int y = y0; y < y1; y += sy)
+    for (int x = x0; x < x1; x += sx) {
       const float z = frame.at(x, y);
       if (z > 0 && std::isfinite(z) && std::abs(z - window_depth) <= options.search_m) depths.push_back(z);
     }

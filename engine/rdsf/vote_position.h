@@ -22,8 +22,9 @@ struct VoteOptions {
   int min_pixels = 20;           // fewer readings in the strip: keep the window's floor point
 };
 
-// The median depth of the readings in the middle third (by width) of the box's top `top_fraction`,
-// within options.search_m of window_depth; nullopt when fewer than options.min_pixels.
+// The median depth of the readings in the middle third (by width) of the box's top `top_fraction`
+// (sampled on a grid of at most ~32 x 64), within options.search_m of window_depth; nullopt when
+// fewer than options.min_pixels.
 std::optional<double> measured_depth(const DepthFrame& frame, const ImageBox& box, double top_fraction,
                                      double window_depth, const VoteOptions& options = {});
 

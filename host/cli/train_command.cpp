@@ -75,6 +75,9 @@ CommandRunner add_train_command(CLI::App& app) {
                   "fraction of detected calibration positives every cascade stage keeps")->capture_default_str();
   cmd->add_option("--cascade-margin", t.cascade.margin, "subtracted from every rejection threshold")
       ->capture_default_str();
+  cmd->add_option("--cascade-loss", t.cascade.loss, "share of the kept positives the cascade may reject")
+      ->check(CLI::Range(0.0, 0.5))
+      ->capture_default_str();
   cmd->add_option("--calibration-every", t.calibration_every,
                   "every n-th training frame calibrates cascade and threshold instead of being boosted")
       ->capture_default_str();
