@@ -34,6 +34,12 @@ TEST(RdsfMeanShift, SeparatesClustersABandwidthApartAndMergesCloseOnes) {
     EXPECT_NEAR(std::min(std::abs(m.position.x()), std::abs(m.position.x() - 0.9)), 0.0, 0.05);
   }
   EXPECT_EQ(rdsf::mean_shift({{0, 0, 1}, {0.05, 0, 1}}, {1, 1}, 0.3).size(), 1u);
+  // Two people 0.35 m apart stay two; a weak mode 0.2 m from the heavier one joins it.
+  const auto close = rdsf::mean_shift({{0, 0, 3}, {0.35, 0, 3}, {-0.2, 0, 3}}, {5, 4, 0.5}, 0.3);
+  ASSERT_EQ(close.size(), 2u);
+  EXPECT_NEAR(close[0].position.x(), 0.0, 1e-9);  // heaviest first, at its own position
+  EXPECT_EQ(close[0].members.size(), 2u);
+  EXPECT_NEAR(close[1].position.x(), 0.35, 1e-9);
   EXPECT_TRUE(rdsf::mean_shift({}, {}, 0.3).empty());
 }
 

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <unordered_map>
 
@@ -60,6 +61,30 @@ Eigen::Vector3d ascend(Eigen::Vector3d x, const std::vector<Eigen::Vector3d>& pt
   return x;
 }
 
+// The flat kernel can leave a weak mode between two people (votes of both overlapping there): a
+// mode within one bandwidth of a heavier one is not separable from it at this bandwidth, so its
+// votes join the heavier one. Modes come out heaviest first.
+std::vector<Mode> absorb_weak_neighbours(std::vector<Mode> modes, const std::vector<double>& w, double h) {
+  std::vector<double> mass(modes.size(), 0.0);
+  for (size_t m = 0; m < modes.size(); ++m)
+    for (int i : modes[m].members) mass[m] += w[i];
+  std::vector<size_t> order(modes.size());
+  for (size_t m = 0; m < order.size(); ++m) order[m] = m;
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return mass[a] > mass[b]; });
+  std::vector<Mode> kept;
+  for (size_t m : order) {
+    Mode* host = nullptr;
+    for (Mode& k : kept)
+      if ((k.position - modes[m].position).norm() < h) {
+        host = &k;
+        break;
+      }
+    if (host == nullptr) kept.push_back(std::move(modes[m]));
+    else host->members.insert(host->members.end(), modes[m].members.begin(), modes[m].members.end());
+  }
+  return kept;
+}
+
 }  // namespace
 
 std::vector<Mode> mean_shift(const std::vector<Eigen::Vector3d>& points, const std::vector<double>& weights,
@@ -79,7 +104,7 @@ std::vector<Mode> mean_shift(const std::vector<Eigen::Vector3d>& points, const s
     }
     same->members.push_back(static_cast<int>(i));
   }
-  return modes;
+  return absorb_weak_neighbours(std::move(modes), weights, bandwidth_m);
 }
 
 }  // namespace vkp::rdsf

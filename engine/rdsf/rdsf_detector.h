@@ -88,8 +88,9 @@ class Detector {
   size_t window_capacity_ = 0;
 };
 
-// 3D mean-shift (seed 001 eq. 12) over weighted points with a Gaussian kernel of bandwidth h:
-// the modes, each with the indices of the points that converged to it.
+// 3D mean-shift (seed 001 eq. 12) over weighted points with the Epanechnikov kernel of radius h:
+// the modes, heaviest first, each with the indices of the points that converged to it (a mode
+// within h of a heavier one is merged into it).
 struct Mode {
   Eigen::Vector3d position;
   std::vector<int> members;

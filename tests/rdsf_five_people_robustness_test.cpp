@@ -1,0 +1,177 @@
+// The shipped RDSF model on the real five_people frame as it would look through other cameras:
+// re-rendered through cameras tilted and rolled by several degrees, at lower resolutions, with
+// more depth noise, and cropped, each with its floor found automatically. The reference people
+// are the detections on the original frame, which tests/detect_cli_test.cpp checks against the
+// five people read off the image; here each variant is scored against the same people (centres
+// within 0.3 m along the floor, the evaluator's match distance).
+//
+// What holds today (models/rdsf.json), and so what is asserted: every variant misses at most one
+// person and has at most one false detection, and over all variants of a test at most one person
+// is missed and at most two false detections appear. Measured: the 7 turned cameras find all 35
+// people, with one weak false detection (score 0.7-1.6, every person scores 3.4 or more) 6 m away
+// behind the back wall in 2 of them; at 320x240 turned by (4, -3) degrees the half-hidden middle
+// person is missed; noise and crops are exact.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "engine/floor_plane_estimator.h"
+#include "engine/io/frame_loader.h"
+#include "engine/io/pcd_reader.h"
+#include "engine/rdsf/rdsf_detector.h"
+#include "host/model_paths.h"
+#include "tests/floor_test_frames.h"
+#include "tests/test_support.h"
+
+namespace vkp {
+namespace {
+
+const Intrinsics kKinect{525, 525, 319.5, 239.5, 640, 480};
+
+struct Found {
+  std::vector<Detection> detections;
+  GroundPlane ground;
+};
+
+Found detect(const DepthFrame& f) {
+  const auto floor = estimate_floor_plane(f);
+  EXPECT_TRUE(floor.has_value()) << f.source << ": no floor found";
+  if (!floor) return {};
+  rdsf::Detector det(test::cpu_backend(), rdsf::read_model(default_model_path("rdsf.json")));
+  return {det.detect(f, PinholeCamera(*f.camera), floor->plane).detections, floor->plane};
+}
+
+struct Score {
+  int expected = 0, matched = 0, false_detections = 0;
+};
+
+// Each expected person matched by at most one detection within 0.3 m; the rest are false.
+Score score_people(const std::string& name, const Found& found, const std::vector<Eigen::Vector3d>& expected) {
+  std::vector<int> taken(expected.size(), 0);
+  Score s;
+  s.expected = static_cast<int>(expected.size());
+  std::string seen;  // what was found, for the failure message
+  for (const auto& d : found.detections) {
+    int best = -1;
+    double best_d = 0.3, nearest = 1e9;
+    const Eigen::Vector3d at = found.ground.project(d.center);
+    for (size_t k = 0; k < expected.size(); ++k) {
+      const double dist = (found.ground.project(expected[k]) - at).norm();
+      nearest = std::min(nearest, dist);
+      if (!taken[k] && dist <= best_d) best = static_cast<int>(k), best_d = dist;
+    }
+    if (best < 0) ++s.false_detections;
+    else taken[best] = 1, ++s.matched;
+    char line[160];
+    std::snprintf(line, sizeof line, "  (%.2f, %.2f, %.2f) score %.1f, %.2f m from the nearest person\n", d.center.x(),
+                  d.center.y(), d.center.z(), d.score, nearest);
+    seen += line;
+  }
+  EXPECT_GE(s.matched, s.expected - 1) << name << ": people missed; found\n" << seen;
+  EXPECT_LE(s.false_detections, 1) << name << ": false detections; found\n" << seen;
+  return s;
+}
+
+// Over all variants of one test: at most one person missed and two false detections.
+class Tally {
+ public:
+  void add(const Score& s) {
+    total_.expected += s.expected;
+    total_.matched += s.matched;
+    total_.false_detections += s.false_detections;
+  }
+  ~Tally() {
+    EXPECT_GE(total_.matched, total_.expected - 1) << "people missed over all variants";
+    EXPECT_LE(total_.false_detections, 2) << "false detections over all variants";
+  }
+
+ private:
+  Score total_;
+};
+
+class FivePeopleRobustness : public testing::Test {
+ protected:
+  void SetUp() override {
+    VKP_REQUIRE_DATA(path, "five_people/five_people.pcd");
+    const OrganizedCloud cloud = read_pcd(path.string());
+    points_ = test::cloud_points(cloud);
+    original_ = load_depth_frame(path.string(), std::nullopt);
+    reference_ = detect(original_).detections;
+    ASSERT_EQ(reference_.size(), 5u) << "the original frame must give the five people";
+  }
+  // The reference centres as seen by a camera turned by r.
+  std::vector<Eigen::Vector3d> reference(const Eigen::Matrix3d& r) const {
+    std::vector<Eigen::Vector3d> out;
+    for (const auto& d : reference_) out.push_back(r * d.center);
+    return out;
+  }
+  DepthFrame turned(double tilt, double roll, const Intrinsics& k, uint64_t noise = 0) const {
+    char name[96];
+    std::snprintf(name, sizeof name, "five_people tilt %+.0f roll %+.0f %dx%d%s", tilt, roll, k.width, k.height,
+                  noise ? " +noise" : "");
+    const test::Points pts = noise ? test::with_depth_noise(points_, noise) : points_;
+    return test::render(test::rotated(pts, test::camera_turn(tilt, roll)), k, name);
+  }
+  Score score_turned(double tilt, double roll, const Intrinsics& k, uint64_t noise = 0) const {
+    const DepthFrame f = turned(tilt, roll, k, noise);
+    return score_people(f.source, detect(f), reference(test::camera_turn(tilt, roll)));
+  }
+
+  test::Points points_;
+  DepthFrame original_;
+  std::vector<Detection> reference_;
+};
+
+TEST_F(FivePeopleRobustness, CamerasTiltedAndRolled) {
+  Tally tally;
+  for (const auto& [tilt, roll] :
+       std::vector<std::pair<double, double>>{{5, 0}, {-5, 0}, {8, 0}, {0, 5}, {0, -5}, {6, 4}, {-5, -4}})
+    tally.add(score_turned(tilt, roll, kKinect));
+}
+
+TEST_F(FivePeopleRobustness, LowerResolutions) {
+  Tally tally;
+  tally.add(score_turned(0, 0, test::scaled(kKinect, 320, 240)));
+  tally.add(score_turned(4, -3, test::scaled(kKinect, 320, 240)));
+  tally.add(score_turned(0, 0, test::scaled(kKinect, 176, 144)));
+}
+
+TEST_F(FivePeopleRobustness, MoreDepthNoise) {
+  Tally tally;
+  tally.add(score_turned(0, 0, kKinect, 11));
+  tally.add(score_turned(-4, 3, kKinect, 12));
+}
+
+// Crops keep the people wholly inside them: the left half holds the two leftmost people, the
+// right half the two rightmost (the middle person straddles the cut and may go either way).
+TEST_F(FivePeopleRobustness, Cropped) {
+  const auto u_of = [](const Detection& d) { return kKinect.cx + kKinect.fx * d.center.x() / d.center.z(); };
+  for (const bool left : {true, false}) {
+    const DepthFrame f = test::crop(original_, left ? 0 : 320, 0, 320, 480);
+    const Found found = detect(f);
+    std::vector<Eigen::Vector3d> inside;
+    int straddling = 0;
+    for (const auto& d : reference_) {
+      const double u = u_of(d), half = 0.5 * d.box.w;
+      if (left ? u + half <= 320 : u - half >= 320) inside.push_back(d.center);
+      else if (left ? u - half < 320 : u + half > 320) ++straddling;
+    }
+    std::vector<Detection> kept;  // detections of people inside the crop (drop the straddler's)
+    for (const auto& d : found.detections) {
+      bool of_straddler = true;
+      for (const auto& c : inside)
+        if ((found.ground.project(c) - found.ground.project(d.center)).norm() <= 0.3) of_straddler = false;
+      if (!of_straddler || straddling == 0) kept.push_back(d);
+    }
+    EXPECT_LE(found.detections.size(), inside.size() + straddling) << (left ? "left" : "right") << " half";
+    const Score s = score_people(left ? "left half" : "right half", {kept, found.ground}, inside);
+    EXPECT_EQ(s.matched, s.expected) << (left ? "left" : "right") << " half";
+    EXPECT_EQ(s.false_detections, 0) << (left ? "left" : "right") << " half";
+  }
+}
+
+}  // namespace
+}  // namespace vkp
