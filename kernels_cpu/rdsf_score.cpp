@@ -1,6 +1,9 @@
 #include "kernels_cpu/rdsf_score.h"
 
+#include <algorithm>
 #include <array>
+#include <memory>
+#include <optional>
 #include <bit>
 #include <cmath>
 #include <vector>
@@ -28,20 +31,56 @@ float bhattacharyya(std::span<const uint32_t> a, std::span<const uint32_t> b) {
 
 namespace {
 
-// On the stack: scoring visits two rectangles per weak classifier per window.
+// The integral histogram at the window's 9 x 17 cell-edge lattice, clamped to the image, filled on
+// first use. Every rectangle of the window has its corners on this lattice, and since the edges
+// are monotone, clamping the corners is the kernel's clipping of the rectangle. Reading the
+// 153 lattice points once instead of 8 scattered corners per weak classifier keeps the window's
+// reads in cache: the frame's integral histogram (30 MB at 640x480) does not fit.
+class Lattice {
+ public:
+  Lattice(const IntegralHistogramShape& shape, std::span<const uint32_t> integral, const rdsf::WindowCells& w)
+      : shape_(shape), integral_(integral), bins_(shape.bins) {
+    for (int i = 0; i <= rdsf::kCellsX; ++i) x_[i] = std::clamp(w.col[i], 0, shape.width);
+    for (int j = 0; j <= rdsf::kCellsY; ++j) y_[j] = std::clamp(w.row[j], 0, shape.height);
+    filled_.fill(0);
+  }
+  const uint32_t* at(int i, int j) {
+    const int k = j * (rdsf::kCellsX + 1) + i;
+    uint32_t* dst = &counts_[static_cast<size_t>(k) * bins_];
+    if (!filled_[k]) {
+      const uint32_t* src = integral_.data() + shape_.cell_offset(x_[i], y_[j]);
+      std::copy(src, src + bins_, dst);
+      filled_[k] = 1;
+    }
+    return dst;
+  }
+  int x(int i) const { return x_[i]; }
+  int y(int j) const { return y_[j]; }
+
+ private:
+  static constexpr int kPoints = (rdsf::kCellsX + 1) * (rdsf::kCellsY + 1);
+  const IntegralHistogramShape& shape_;
+  std::span<const uint32_t> integral_;
+  int bins_;
+  std::array<int, rdsf::kCellsX + 1> x_;
+  std::array<int, rdsf::kCellsY + 1> y_;
+  std::array<uint8_t, kPoints> filled_;
+  std::array<uint32_t, kPoints * DepthBinning::kMaxBins> counts_;
+};
+
 struct RectCounts {
   std::array<uint32_t, DepthBinning::kMaxBins> storage;
   std::span<uint32_t> counts;
   uint32_t area = 0;
 };
 
-void counts_of(const IntegralHistogramView& view, const rdsf::WindowCells& w, const rdsf::CellRect& c,
-               RectCounts& out) {
-  PixelRect r{w.col[c.cx], w.row[c.cy], w.col[c.cx + c.s], w.row[c.cy + c.s]};
-  r = clip_rect(r, view.shape());
-  out.counts = std::span<uint32_t>(out.storage).first(view.shape().bins);
-  view.rect_counts(r, out.counts);
-  out.area = static_cast<uint32_t>(r.area());
+void counts_of(Lattice& l, const rdsf::CellRect& c, int bins, RectCounts& out) {
+  const uint32_t *a = l.at(c.cx, c.cy), *b = l.at(c.cx + c.s, c.cy);
+  const uint32_t *d = l.at(c.cx + c.s, c.cy + c.s), *e = l.at(c.cx, c.cy + c.s);
+  // Unsigned wrap-around makes d - b - e + a exact even when intermediate values wrap.
+  for (int i = 0; i < bins; ++i) out.storage[i] = d[i] - b[i] - e[i] + a[i];
+  out.counts = std::span<uint32_t>(out.storage).first(bins);
+  out.area = static_cast<uint32_t>((l.x(c.cx + c.s) - l.x(c.cx)) * (l.y(c.cy + c.s) - l.y(c.cy)));
 }
 
 float occluded_fraction(const RectCounts& a, const RectCounts& b, uint32_t occluding_bins) {
@@ -51,19 +90,19 @@ float occluded_fraction(const RectCounts& a, const RectCounts& b, uint32_t occlu
   return area > 0 ? static_cast<float>(occluded) / static_cast<float>(area) : 0.0f;
 }
 
-rdsf::WindowScore score_window(const IntegralHistogramView& view, const rdsf::WindowCells& w,
-                               std::span<const uint32_t> packed, const rdsf::ScoreParams& p) {
+rdsf::WindowScore score_window(Lattice& lattice, int bins, const rdsf::WindowCells& w,
+                               std::span<const uint32_t> packed, std::span<const float> luts,
+                               const rdsf::ScoreParams& p) {
   const auto& rects = rdsf::rectangles();
   const size_t stride = rdsf::packed_stride(p.lut_bins);
-  std::vector<float> lut(p.lut_bins);
+  const uint32_t first = rdsf::first_bin(w), n = rdsf::end_bin(w) - first;
   rdsf::WindowScore out{0.0f, 0, 0, 0};
+  RectCounts a, b;
   for (int t = 0; t < p.weak; ++t) {
     const uint32_t* wk = packed.data() + t * stride;
-    RectCounts a, b;
-    counts_of(view, w, rects[wk[0]], a);
-    counts_of(view, w, rects[wk[1]], b);
-    for (int i = 0; i < p.lut_bins; ++i) lut[i] = std::bit_cast<float>(wk[3 + i]);
-    const uint32_t first = rdsf::first_bin(w), n = rdsf::end_bin(w) - first;
+    counts_of(lattice, rects[wk[0]], bins, a);
+    counts_of(lattice, rects[wk[1]], bins, b);
+    const std::span<const float> lut = luts.subspan(static_cast<size_t>(t) * p.lut_bins, p.lut_bins);
     float h = rdsf::lut_value(lut, bhattacharyya(a.counts.subspan(first, n), b.counts.subspan(first, n)));
     if (p.occlusion) h *= 1.0f - occluded_fraction(a, b, w.occluding_bins);  // eq. 11
     out.score += h;
@@ -88,8 +127,17 @@ void rdsf_score(std::span<const uint32_t> integral, const IntegralHistogramShape
     for (int k = 0; k < 2; ++k)
       require(packed_weak[t * rdsf::packed_stride(p.lut_bins) + k] < rdsf::kRectangles,
               "rdsf_score: weak classifier " + std::to_string(t) + " names a rectangle past 491");
-  const IntegralHistogramView view(shape, integral.first(shape.words()));
-  for (size_t i = 0; i < windows.size(); ++i) scores[i] = score_window(view, windows[i], packed_weak, p);
+  require(integral.size() >= shape.words(), "rdsf_score: integral histogram too small");
+  std::vector<float> luts(static_cast<size_t>(p.weak) * p.lut_bins);  // the tables as floats, once
+  for (int t = 0; t < p.weak; ++t)
+    for (int i = 0; i < p.lut_bins; ++i)
+      luts[static_cast<size_t>(t) * p.lut_bins + i] =
+          std::bit_cast<float>(packed_weak[t * rdsf::packed_stride(p.lut_bins) + 3 + i]);
+  auto lattice = std::make_unique<std::optional<Lattice>>();  // 40 KB: off the stack
+  for (size_t i = 0; i < windows.size(); ++i) {
+    lattice->emplace(shape, integral, windows[i]);
+    scores[i] = score_window(**lattice, shape.bins, windows[i], packed_weak, luts, p);
+  }
 }
 
 }  // namespace vkp::cpu

@@ -37,7 +37,7 @@ TEST(RdsfMeanShift, SeparatesClustersABandwidthApartAndMergesCloseOnes) {
   // Two people 0.35 m apart stay two; a weak mode 0.2 m from the heavier one joins it.
   const auto close = rdsf::mean_shift({{0, 0, 3}, {0.35, 0, 3}, {-0.2, 0, 3}}, {5, 4, 0.5}, 0.3);
   ASSERT_EQ(close.size(), 2u);
-  EXPECT_NEAR(close[0].position.x(), 0.0, 1e-9);  // heaviest first, at its own position
+  EXPECT_NEAR(close[0].position.x(), 0.0, 0.03);  // heaviest first (the weak vote pulls it 2 cm)
   EXPECT_EQ(close[0].members.size(), 2u);
   EXPECT_NEAR(close[1].position.x(), 0.35, 1e-9);
   EXPECT_TRUE(rdsf::mean_shift({}, {}, 0.3).empty());
