@@ -127,17 +127,23 @@ TEST_P(RdsfScoreEquivalence, FivePeopleFrame) {
   }
 }
 
+// An 80 x 160 frame of a wall 4 m away, with the part from (x0, y0) to the far corner at `depth`.
+DepthFrame wall_with_patch(float depth, int x0, int y0) {
+  DepthFrame f;
+  f.width = 80;
+  f.height = 160;
+  f.depth_m.assign(80 * 160, 4.0f);
+  for (int y = y0; y < 160; ++y)
+    for (int x = x0; x < 80; ++x) f.depth_m[y * 80 + x] = depth;
+  return f;
+}
+
 // A wall at 4 m behind the window's depth, with the right half of the frame 3 m further back:
 // rectangle b (the whole window) sees half wall, half far background. Absolute histograms give
 // S = sqrt(1/2) against the wall-only rectangle a; relative ones (5 bins = 1.5 m each side of
 // the window's 4 m) drop the far half, so b is all wall and S = 1.
 TEST(RdsfScore, RelativeHistogramsDropBinsFarFromTheWindow) {
-  DepthFrame f;
-  f.width = 80;
-  f.height = 160;
-  f.depth_m.assign(80 * 160, 4.0f);
-  for (int y = 0; y < 160; ++y)
-    for (int x = 40; x < 80; ++x) f.depth_m[y * 80 + x] = 7.0f;
+  const DepthFrame f = wall_with_patch(7.0f, 40, 0);
   rdsf::Model m;
   m.window_top_fraction = 1.0f;
   rdsf::WeakClassifier w;
@@ -159,12 +165,7 @@ INSTANTIATE_TEST_SUITE_P(Occlusion, RdsfScoreEquivalence, testing::Bool(),
 
 // A flat wall 4 m away with a box 1 m in front of the window's lower half: occlusion rate by hand.
 TEST(RdsfScore, OcclusionRateWeightsTheWeakClassifier) {
-  DepthFrame f;
-  f.width = 80;
-  f.height = 160;
-  f.depth_m.assign(80 * 160, 4.0f);
-  for (int y = 80; y < 160; ++y)
-    for (int x = 0; x < 80; ++x) f.depth_m[y * 80 + x] = 3.0f;  // occluder: 1 m in front
+  const DepthFrame f = wall_with_patch(3.0f, 0, 80);  // occluder: 1 m in front of the lower half
   rdsf::Model m;
   m.window_top_fraction = 1.0f;
   rdsf::WeakClassifier w;
