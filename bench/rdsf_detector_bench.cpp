@@ -2,10 +2,15 @@
 // frames and windows per second, windows per frame and the mean number of weak classifiers the
 // soft cascade lets each window evaluate. Frames: five_people.pcd (640x480 Kinect, PCL's floor
 // given, as PCL's own benchmark figure is measured) and a simulated corridor ToF frame (176x144).
+// Peer: what a pile of OpenCV calls does for people, OpenCV's HOG people detector (Dalal-Triggs,
+// cv::HOGDescriptor::getDefaultPeopleDetector, detectMultiScale with its defaults) on the same
+// frame's colour image; PCL itself is not built here.
 #include <chrono>
 #include <filesystem>
 
 #include <benchmark/benchmark.h>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/objdetect.hpp>
 
 #include "bench_support.h"
 #include "engine/error.h"
@@ -68,6 +73,28 @@ void BM_RdsfDetect(benchmark::State& state, const std::string& label, const std:
   state.counters["weak_per_window"] = windows > 0 ? evaluated / windows : 0;
   state.counters["people"] = people / frames;
 }
+
+void BM_OpenCvHogPeople(benchmark::State& state) {
+  std::optional<BenchFrame> f = five_people();
+  if (!f || !f->frame.has_rgb()) {
+    state.SkipWithError("../shared/data/five_people absent");
+    return;
+  }
+  const cv::Mat rgb(f->frame.height, f->frame.width, CV_8UC3, f->frame.rgb.data());
+  cv::Mat bgr;
+  cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+  cv::HOGDescriptor hog;
+  hog.setSVMDetector(cv::HOGDescriptor::getDefaultPeopleDetector());
+  std::vector<cv::Rect> found;
+  for (auto _ : state) {
+    hog.detectMultiScale(bgr, found);
+    benchmark::DoNotOptimize(found.data());
+  }
+  state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["people"] = static_cast<double>(found.size());
+}
+BENCHMARK(BM_OpenCvHogPeople)->Name("RdsfDetect/opencv_hog_peer/five_people_colour")->Unit(benchmark::kMillisecond)
+    ->Repetitions(5)->ReportAggregatesOnly(true)->MinTime(0.05)->UseRealTime();
 
 const bool registered = [] {
   for (const char* label : {"cpu", "vulkan"})
