@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "engine/detections.h"
 #include "test_support.h"
@@ -61,6 +63,35 @@ TEST(DetectCli, FivePeopleWritesADetectionsFileOnBothBackends) {
     EXPECT_EQ(found, (std::vector<int>{0, 1, 2, 3, 4})) << backend << ": a person missed or found twice";
     EXPECT_TRUE(std::filesystem::exists(picture));
   }
+}
+
+// --windows: one CSV row per scanned window (as many as detect reports on stderr), and the
+// detections' windows among them score above the model's threshold.
+TEST(DetectCli, WindowsCsvListsEveryScannedWindow) {
+  VKP_REQUIRE_DATA(pcd, "five_people/five_people.pcd");
+  const auto dir = test::temp_dir("detect_cli_windows");
+  const auto csv = dir / "windows.csv";
+  const auto r = test::run_vkpeople("detect --input " + pcd.string() + " --backend cpu --out " +
+                                    (dir / "d.json").string() + " --windows " + csv.string());
+  ASSERT_EQ(r.status, 0) << r.out;
+  std::ifstream in(csv);
+  std::string header, line;
+  std::getline(in, header);
+  EXPECT_EQ(header, "floor_x,floor_y,floor_z,vote_x,vote_y,vote_z,u,v,w,h,score,evaluated,rejected");
+  int rows = 0, voted = 0;
+  while (std::getline(in, line)) {
+    ++rows;
+    std::vector<double> v;
+    std::stringstream ss(line);
+    for (std::string cell; std::getline(ss, cell, ',');) v.push_back(std::stod(cell));
+    ASSERT_EQ(v.size(), 13u) << line;
+    voted += (v[0] != v[3] || v[2] != v[5]) ? 1 : 0;  // moved to the measured depth
+  }
+  const size_t at = r.out.find(" windows, ");
+  ASSERT_NE(at, std::string::npos) << r.out;
+  const size_t start = r.out.rfind(' ', at - 1) + 1;
+  EXPECT_EQ(rows, std::stoi(r.out.substr(start, at - start))) << r.out;
+  EXPECT_GT(voted, 5) << "the positive windows vote at their measured depth";
 }
 
 TEST(DetectCli, BadInputGivesOneLineNamingIt) {
