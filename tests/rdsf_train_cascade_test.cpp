@@ -1,6 +1,7 @@
 // Soft-cascade thresholds and the operating point: the requested fraction of positives survives
 // every stage, and the threshold lets through at most the requested share of negatives.
 #include <algorithm>
+#include <cmath>
 #include <random>
 #include <vector>
 
@@ -76,6 +77,21 @@ TEST(RdsfTrainCascade, LossBudgetRaisesThresholdsAndRejectsAtMostThatShare) {
     EXPECT_GT(lost, static_cast<int>(0.5 * loss * n)) << loss << ": the budget should be mostly used";
     for (int t = 0; t < weak; ++t) EXPECT_GT(r[t], minima[t]) << loss << " stage " << t;
   }
+}
+
+TEST(RdsfTrainCascade, CheckpointsRejectOnlyAtPowersOfTwoAndCutDeeper) {
+  const int n = 2000, weak = 40;
+  const auto sums = walks(n, weak, 4);
+  CascadeOptions every{1.0, 0.0, 0.02}, checkpoints{1.0, 0.0, 0.02, true};
+  const auto a = rejection_thresholds(sums, n, weak, every);
+  const auto b = rejection_thresholds(sums, n, weak, checkpoints);
+  for (int t = 0; t < weak; ++t) {
+    const bool check = t + 1 == 4 || t + 1 == 8 || t + 1 == 16 || t + 1 == 32;
+    EXPECT_EQ(rejects_at(t, checkpoints), check) << t;
+    if (!check) EXPECT_TRUE(std::isinf(b[t]) && b[t] < 0) << t;
+    else EXPECT_GT(b[t], a[t]) << "stage " << t << ": fewer stages share the budget";
+  }
+  EXPECT_LE(n - survivors(sums, n, weak, b), static_cast<int>(0.02 * n));
 }
 
 TEST(RdsfTrainCascade, OperatingPointAllowsAtMostTheRateOfNegatives) {

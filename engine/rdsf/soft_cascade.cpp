@@ -10,6 +10,12 @@
 
 namespace vkp::rdsf {
 
+bool rejects_at(int t, const CascadeOptions& o) {
+  if (!o.checkpoints) return true;
+  const int n = t + 1;  // weak classifiers evaluated
+  return n >= 4 && (n & (n - 1)) == 0;
+}
+
 std::vector<float> rejection_thresholds(std::span<const float> sums, int positives, int weak,
                                         const CascadeOptions& o) {
   require(positives >= 1 && weak >= 1, "soft cascade: needs at least one positive and one weak classifier");
@@ -31,7 +37,8 @@ std::vector<float> rejection_thresholds(std::span<const float> sums, int positiv
   }
   const auto thresholds = [&](int rank) {
     std::vector<float> out(weak);
-    for (int t = 0; t < weak; ++t) out[t] = columns[t][rank];
+    for (int t = 0; t < weak; ++t)
+      out[t] = rejects_at(t, o) ? columns[t][rank] : -std::numeric_limits<float>::infinity();
     return out;
   };
   const auto rejected = [&](const std::vector<float>& r) {

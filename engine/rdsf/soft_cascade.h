@@ -7,6 +7,8 @@
 // rejects no kept positive; but the weakest positives' sums dip far below the rest (one weak
 // classifier can give -2), so the minima let almost every window run to the end. q is the largest
 // value at which the cascade rejects at most `loss` of the kept positives at some stage.
+// With `checkpoints`, only the stages after 4, 8, 16, 32, ... weak classifiers reject (the others
+// get -inf): the budget is shared by a few stages instead of all, so each can cut deeper.
 #pragma once
 #include <span>
 #include <vector>
@@ -17,7 +19,11 @@ struct CascadeOptions {
   double keep_positives = 0.995;  // of the training positives, ranked by final score
   double margin = 0.1;            // subtracted from every threshold (score units)
   double loss = 0.02;             // of the kept positives, the share the cascade may reject
+  bool checkpoints = false;       // reject only after 4, 8, 16, ... weak classifiers
 };
+
+// Whether stage t (0-based: after weak classifier t) may reject under these options.
+bool rejects_at(int t, const CascadeOptions& options);
 
 // running_sums: positive-major, positives x weak (row i = positive i's sums after each weak
 // classifier). Returns one threshold per weak classifier.

@@ -78,6 +78,8 @@ CommandRunner add_train_command(CLI::App& app) {
   cmd->add_option("--cascade-loss", t.cascade.loss, "share of the kept positives the cascade may reject")
       ->check(CLI::Range(0.0, 0.5))
       ->capture_default_str();
+  cmd->add_flag("--cascade-checkpoints", t.cascade.checkpoints,
+                "reject only after 4, 8, 16, ... weak classifiers (the loss budget shared by fewer stages)");
   cmd->add_option("--calibration-every", t.calibration_every,
                   "every n-th training frame calibrates cascade and threshold instead of being boosted")
       ->capture_default_str();
