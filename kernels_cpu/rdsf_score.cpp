@@ -128,6 +128,10 @@ void rdsf_score(std::span<const uint32_t> integral, const IntegralHistogramShape
       require(packed_weak[t * rdsf::packed_stride(p.lut_bins) + k] < rdsf::kRectangles,
               "rdsf_score: weak classifier " + std::to_string(t) + " names a rectangle past 491");
   require(integral.size() >= shape.words(), "rdsf_score: integral histogram too small");
+  for (size_t i = 0; i < windows.size(); ++i)
+    require(rdsf::first_bin(windows[i]) <= rdsf::end_bin(windows[i]) &&
+                rdsf::end_bin(windows[i]) <= static_cast<uint32_t>(shape.bins),
+            "rdsf_score: window " + std::to_string(i) + " has a bin range outside the histogram");
   std::vector<float> luts(static_cast<size_t>(p.weak) * p.lut_bins);  // the tables as floats, once
   for (int t = 0; t < p.weak; ++t)
     for (int i = 0; i < p.lut_bins; ++i)

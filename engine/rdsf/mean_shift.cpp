@@ -15,7 +15,10 @@ struct Grid {
   double cell;
   std::unordered_map<int64_t, std::vector<int>> cells;
 
-  static int64_t key(int64_t x, int64_t y, int64_t z) { return (x * 73856093) ^ (y * 19349663) ^ (z * 83492791); }
+  // 21 bits per axis (±2^20 cells of 0.3 m: ±300 km), packed, so no two neighbours share a key.
+  static int64_t key(int64_t x, int64_t y, int64_t z) {
+    return ((x & 0x1FFFFF) << 42) | ((y & 0x1FFFFF) << 21) | (z & 0x1FFFFF);
+  }
   Eigen::Array3i coords(const Eigen::Vector3d& p) const { return (p.array() / cell).floor().cast<int>(); }
 
   Grid(const std::vector<Eigen::Vector3d>& pts, double c) : cell(c) {

@@ -203,7 +203,8 @@ FrameResult Detector::detect(const DepthFrame& frame, const PinholeCamera& camer
     // is seen by many neighbouring windows, a stray false positive by few.
     double mass = 0;
     for (int k : m.members) mass += weights[k];
-    if (!(mass > model_.detection_threshold)) continue;
+    // Compared as the float it is reported as: the trainer set the threshold on those floats.
+    if (!(static_cast<float>(mass) > model_.detection_threshold)) continue;
     const auto w = window_at(frame, camera, ground, m.position);
     if (!w) continue;  // the mode's own window falls off the image: no box to report
     Detection d;

@@ -20,7 +20,7 @@ std::optional<double> measured_depth(const DepthFrame& frame, const ImageBox& bo
       const float z = frame.at(x, y);
       if (z > 0 && std::isfinite(z) && std::abs(z - window_depth) <= options.search_m) depths.push_back(z);
     }
-  if (static_cast<int>(depths.size()) < options.min_pixels) return std::nullopt;
+  if (depths.empty() || static_cast<int>(depths.size()) < options.min_pixels) return std::nullopt;
   const auto mid = depths.begin() + depths.size() / 2;
   std::nth_element(depths.begin(), mid, depths.end());
   return *mid;
@@ -35,6 +35,7 @@ Eigen::Vector3d floor_point_at_depth(const GroundPlane& ground, const Eigen::Vec
   const double z0 = (foot + up).z(), z1 = (floor_point + up).z();
   if (std::abs(z1 - z0) < 1e-9) return floor_point;
   const double s = (z - z0) / (z1 - z0);
+  if (!(s > 0) || !std::isfinite(s)) return floor_point;  // at or behind the camera's foot
   return foot + s * (floor_point - foot);
 }
 

@@ -30,7 +30,7 @@ std::optional<double> measured_depth(const DepthFrame& frame, const ImageBox& bo
 
 // The floor point on the floor ray from the camera's foot through floor_point at which a point
 // `lift` above the floor has camera-frame depth z. Returns floor_point when the ray is parallel
-// to the image plane.
+// to the image plane or when that point would be at or behind the camera's foot.
 Eigen::Vector3d floor_point_at_depth(const GroundPlane& ground, const Eigen::Vector3d& floor_point, double lift,
                                      double z);
 
