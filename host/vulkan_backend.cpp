@@ -205,7 +205,15 @@ void VulkanBackend::run_rdsf_score(const Buffer& integral, const IntegralHistogr
   const vk::Binding b[] = {{&dev(integral), vk::Access::Read}, {&dev(windows), vk::Access::Read},
                            {&weak_buf, vk::Access::Read},      {&rect_buf, vk::Access::Read},
                            {&dev(scores), vk::Access::Write}};
-  recorder_->dispatch(pipeline({"rdsf_score", 5, sizeof(RdsfPush), {}}), b, bytes_of(push), push.count, "rdsf_score");
+  // The window's corner lattice goes to shared memory when it fits beside the block's partial sums
+  // (specialisation constants 1 and 2; shaders/rdsf_score.comp).
+  const uint32_t lattice_words = static_cast<uint32_t>((rdsf::kCellsX + 1) * (rdsf::kCellsY + 1) * s.bins);
+  const bool lattice =
+      (lattice_words + local_size_ + 4) * sizeof(uint32_t) <= device_->limits().maxComputeSharedMemorySize &&
+      !std::getenv("VKPEOPLE_RDSF_NO_LATTICE");
+  recorder_->dispatch(
+      pipeline({"rdsf_score", 5, sizeof(RdsfPush), {lattice ? 1u : 0u, lattice ? lattice_words : 1u}}), b,
+      bytes_of(push), push.count, "rdsf_score");
 }
 
 void VulkanBackend::run_copy_buffer(const Buffer& src, Buffer& dst, size_t bytes) {

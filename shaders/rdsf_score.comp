@@ -7,6 +7,13 @@
 #extension GL_GOOGLE_include_directive : require
 #include "common.glsl"
 layout(local_size_x_id = 0) in;
+// The window's 9 x 17 lattice of cell-edge corners, each with its `bins` integral counts, read once
+// into shared memory when it fits (the host sets kLattice = 1 and kLatticeWords = 153 x bins):
+// every rectangle of the window has its corners on the lattice, so the weak classifiers then read
+// shared memory instead of 8 scattered corners of the frame's integral each (kernels_cpu does the
+// same). The edges are monotone, so clamping the lattice to the image is the rectangles' clipping.
+layout(constant_id = 1) const uint kLattice = 0u;
+layout(constant_id = 2) const uint kLatticeWords = 1u;
 layout(push_constant) uniform Push {
   VKP_PUSH_HEADER         // count = windows x work-group size
   uint width;
@@ -27,6 +34,9 @@ const uint COL = 0u, ROW = 9u, OCCLUDING = 26u, BIN_RANGE = 27u;
 
 shared float partial[gl_WorkGroupSize.x];
 shared bool done;
+shared uint lattice[kLatticeWords];
+const uint LATTICE_COLS = 9u;  // kCellsX + 1
+const uint LATTICE_POINTS = 153u;  // (kCellsX + 1) x (kCellsY + 1)
 
 uint cell(int x, int y, uint b) { return (uint(y) * (pc.width + 1u) + uint(x)) * pc.bins + b; }
 
@@ -44,6 +54,23 @@ uint rect_count(ivec4 q, uint b) {
   return cells[cell(q.z, q.w, b)] - cells[cell(q.z, q.y, b)] - cells[cell(q.x, q.w, b)] + cells[cell(q.x, q.y, b)];
 }
 
+// Lattice point (i, j)'s count of bin b, i.e. the integral at the clamped cell edges.
+uint lattice_at(uint i, uint j, uint b) { return lattice[(j * LATTICE_COLS + i) * pc.bins + b]; }
+
+uint lattice_count(uint r, uint b) {
+  uint cx = r & 0xffu, cy = (r >> 8) & 0xffu, s = (r >> 16) & 0xffu;
+  return lattice_at(cx + s, cy + s, b) - lattice_at(cx + s, cy, b) - lattice_at(cx, cy + s, b) + lattice_at(cx, cy, b);
+}
+
+void load_lattice(uint w, uint lane) {
+  for (uint k = lane; k < LATTICE_POINTS * pc.bins; k += gl_WorkGroupSize.x) {
+    uint point = k / pc.bins, b = k - point * pc.bins;
+    uint i = point % LATTICE_COLS, j = point / LATTICE_COLS;
+    int x = clamp(win[w + COL + i], 0, int(pc.width)), y = clamp(win[w + ROW + j], 0, int(pc.height));
+    lattice[k] = cells[cell(x, y, b)];
+  }
+}
+
 float lut_value(uint base, float s) {
   int k = int(pc.lut_bins);
   precise float x = s * float(k) - 0.5;
@@ -57,14 +84,16 @@ float lut_value(uint base, float s) {
 
 float weak_value(uint w, uint t) {
   uint base = t * (3u + pc.lut_bins);
-  ivec4 a = pixel_rect(w, rects[min(weak[base], 491u)]);
-  ivec4 b = pixel_rect(w, rects[min(weak[base + 1u], 491u)]);
+  uint ra = rects[min(weak[base], 491u)], rb = rects[min(weak[base + 1u], 491u)];
+  ivec4 a = pixel_rect(w, ra);
+  ivec4 b = pixel_rect(w, rb);
   uint na = 0u, nb = 0u, occluded = 0u;
   uint occluding = uint(win[w + OCCLUDING]);
   uint range = uint(win[w + BIN_RANGE]), first = range & 0xffffu, end = range >> 16;
   precise float sum = 0.0;
   for (uint i = 0u; i < pc.bins; ++i) {
-    uint ca = rect_count(a, i), cb = rect_count(b, i);
+    uint ca = kLattice != 0u ? lattice_count(ra, i) : rect_count(a, i);
+    uint cb = kLattice != 0u ? lattice_count(rb, i) : rect_count(b, i);
     if (i < occluding) occluded += ca + cb;
     if (i < first || i >= end) continue;  // outside the histogram (Model::relative_bins)
     na += ca;
@@ -89,6 +118,7 @@ void main() {
   float running = 0.0;
   uint evaluated = 0u, rejected = 0u;
   if (lane == 0u) done = false;
+  if (kLattice != 0u) load_lattice(w, lane);
   barrier();
   for (uint first = 0u; first < pc.weak; first += gl_WorkGroupSize.x) {
     uint t = first + lane;

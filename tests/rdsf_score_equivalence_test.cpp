@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <random>
 
@@ -123,7 +124,13 @@ TEST_P(RdsfScoreEquivalence, FivePeopleFrame) {
     rdsf::Model m = random_model(64, 7, true);
     m.relative_bins = relative;
     const auto windows = random_windows(200, f.width, f.height, m, 11);
-    expect_equivalent(score(test::cpu_backend(), f, windows, m, GetParam()), score(*vulkan, f, windows, m, GetParam()));
+    const auto cpu = score(test::cpu_backend(), f, windows, m, GetParam());
+    expect_equivalent(cpu, score(*vulkan, f, windows, m, GetParam()));  // corner lattice in shared memory
+    // The shader's other path, corners read from the frame's integral (devices whose shared memory
+    // cannot hold the lattice).
+    setenv("VKPEOPLE_RDSF_NO_LATTICE", "1", 1);
+    expect_equivalent(cpu, score(*vulkan, f, windows, m, GetParam()));
+    unsetenv("VKPEOPLE_RDSF_NO_LATTICE");
   }
 }
 
