@@ -1,7 +1,7 @@
 // The RDSF detector per frame on each backend, with the shipped model (models/rdsf.json):
 // frames and windows per second, windows per frame and the mean number of weak classifiers the
 // soft cascade lets each window evaluate. Frames: five_people.pcd (640x480 Kinect, PCL's floor
-// given, as PCL's own benchmark figure is measured) and a simulated corridor ToF frame (176x144).
+// given, as PCL's own benchmark figure is measured) and a simulated corridor ToF frame (176x144, two people in reach).
 // Peer: what a pile of OpenCV calls does for people, OpenCV's HOG people detector (Dalal-Triggs,
 // cv::HOGDescriptor::getDefaultPeopleDetector, detectMultiScale with its defaults) on the same
 // frame's colour image; PCL itself is not built here.
@@ -36,8 +36,9 @@ std::optional<BenchFrame> five_people() {
 }
 
 BenchFrame corridor() {
-  const sim::Scenario s = sim::make_scenario("corridor", 3, 10);
-  sim::RenderedFrame r = sim::render_frame(s, 5);
+  // Seed 952, frame 15 (scripts/evaluate_rdsf's corridor sequence): two people within the ToF's reach.
+  const sim::Scenario s = sim::make_scenario("corridor", 952, 16);
+  sim::RenderedFrame r = sim::render_frame(s, 15);
   r.depth.camera = s.setup.depth.intrinsics();
   return {r.depth, sim::ground_plane_of(s)};
 }
