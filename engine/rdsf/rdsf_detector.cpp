@@ -160,8 +160,7 @@ double person_height(const DepthFrame& f, const PinholeCamera& camera, const Gro
 bool Detector::has_depth_support(const DepthFrame& frame, const GroundPlane& ground, const Window& w) const {
   const double min_support = options_.min_support;
   if (min_support <= 0) return true;
-  const double lift = model_.window_height_m * (1.0 - 0.5 * model_.window_top_fraction);
-  const double depth = (w.floor_point + lift * ground.normal()).z();
+  const double depth = (w.floor_point + classified_middle() * ground.normal()).z();
   int supported = 0;
   for (int cy = 0; cy < kCellsY; ++cy)
     for (int cx = 0; cx < kCellsX; ++cx) {
@@ -174,8 +173,7 @@ bool Detector::has_depth_support(const DepthFrame& frame, const GroundPlane& gro
 }
 
 Eigen::Vector3d Detector::vote_point(const DepthFrame& frame, const GroundPlane& ground, const Window& w) const {
-  // The middle of the classified part (the upper body), where the strip's depths are read.
-  const double lift = model_.window_height_m * (1.0 - 0.5 * model_.window_top_fraction);
+  const double lift = classified_middle();
   const double window_depth = (w.floor_point + lift * ground.normal()).z();
   const auto z = measured_depth(frame, w.box, model_.window_top_fraction, window_depth);
   if (!z) return w.floor_point;

@@ -70,6 +70,10 @@ class Detector {
   // Where a positive window votes in the mean-shift (vote_position.h).
   Eigen::Vector3d vote_point(const DepthFrame& frame, const GroundPlane& ground, const Window& w) const;
 
+  // Height above the floor of the middle of the classified part (the upper body): where the
+  // depth-support test and the vote read the window's own depth.
+  double classified_middle() const { return model_.window_height_m * (1.0 - 0.5 * model_.window_top_fraction); }
+
   const Model& model() const { return model_; }
   const DetectorOptions& options() const { return options_; }
 
