@@ -18,12 +18,6 @@ using test::CliRun;
 CliRun run(const std::string& args) { return test::run_vkpeople(args); }
 CliRun run_stdout(const std::string& args) { return test::run_vkpeople(args, "2>/dev/null"); }
 
-int lines(const std::string& s) {
-  int n = 0;
-  for (char c : s) n += c == '\n';
-  return n;
-}
-
 TEST(Cli, InfoJsonNamesTheChosenDevice) {
   VKP_REQUIRE_VULKAN(vulkan);
   const CliRun r = run_stdout("info --json");
@@ -54,12 +48,7 @@ TEST(Cli, BadInputGivesOneLineNamingIt) {
       {"info --device -3", "--device"},
       {"frobnicate", "frobnicate"},
   };
-  for (const auto& c : cases) {
-    const CliRun r = run(c.args);
-    EXPECT_NE(r.status, 0) << c.args;
-    EXPECT_EQ(lines(r.out), 1) << c.args << " printed:\n" << r.out;
-    EXPECT_NE(r.out.find(c.names), std::string::npos) << c.args << " printed:\n" << r.out;
-  }
+  for (const auto& c : cases) test::expect_one_line_error(c.args, c.names);
 }
 
 TEST(Cli, HelpExitsZero) {

@@ -13,8 +13,6 @@
 namespace vkp {
 namespace {
 
-int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
-
 // The five people of five_people.pcd as image columns of their torsos (read off the depth image
 // at rows 200-300, left to right), and their depth range (1.6-3.0 m, the data's README).
 struct PersonColumns {
@@ -108,14 +106,8 @@ TEST(DetectCli, BadInputGivesOneLineNamingIt) {
       {"--input " + pcd.string() + " --repeat 0", "--repeat"},
   };
   const auto dir = test::temp_dir("detect_cli_bad");
-  for (const auto& c : cases) {
-    const auto out = dir / "never.json";
-    const auto r = test::run_vkpeople("detect --backend cpu " + c.args + " --out " + out.string());
-    EXPECT_NE(r.status, 0) << c.args;
-    EXPECT_EQ(lines(r.out), 1) << c.args << " printed:\n" << r.out;
-    EXPECT_NE(r.out.find(c.names), std::string::npos) << c.args << " printed:\n" << r.out;
-    EXPECT_FALSE(std::filesystem::exists(out)) << c.args << ": an output was written";
-  }
+  const auto out = dir / "never.json";
+  for (const auto& c : cases) test::expect_one_line_error("detect --backend cpu " + c.args + " --out " + out.string(), c.names, out);
 }
 
 }  // namespace

@@ -18,7 +18,6 @@
 namespace vkp {
 namespace {
 
-int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
 
 std::string tsukuba(const char* file) {
   return (test::shared_data_dir() / "middlebury" / "tsukuba" / file).string();
@@ -95,14 +94,9 @@ TEST(DisparityCli, BadInputGivesOneLineNamingIt) {
       {pair + " --max-disparity 16 --foreground " + (dir / "small.png").string(), "small.png"},
       {pair + " --max-disparity 16 --repeat 0", "--repeat"},
   };
-  for (const auto& c : cases) {
-    const auto out = dir / "never.png";
-    const auto r = test::run_vkpeople("disparity --backend cpu " + c.args + " --out " + out.string());
-    EXPECT_NE(r.status, 0) << c.args;
-    EXPECT_EQ(lines(r.out), 1) << c.args << " printed:\n" << r.out;
-    EXPECT_NE(r.out.find(c.names), std::string::npos) << c.args << " printed:\n" << r.out;
-    EXPECT_FALSE(std::filesystem::exists(out)) << c.args << ": an output was written";
-  }
+  const auto out = dir / "never.png";
+  for (const auto& c : cases)
+    test::expect_one_line_error("disparity --backend cpu " + c.args + " --out " + out.string(), c.names, out);
   const auto r = test::run_vkpeople("disparity --backend cpu " + pair + " --max-disparity 16 --out " +
                                     (dir / "d.jpg").string());
   EXPECT_NE(r.status, 0);

@@ -1,5 +1,6 @@
 #include "test_support.h"
 
+#include <algorithm>
 #include <unistd.h>
 
 #include <sys/wait.h>
@@ -115,6 +116,16 @@ CliRun run_vkpeople(const std::string& args, const std::string& streams) {
   const int status = pclose(pipe);
   r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
+}
+
+void expect_one_line_error(const std::string& args, const std::string& names, const std::filesystem::path& never) {
+  const CliRun r = run_vkpeople(args);
+  EXPECT_NE(r.status, 0) << args;
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << args << " printed:\n" << r.out;
+  EXPECT_NE(r.out.find(names), std::string::npos) << args << " printed:\n" << r.out;
+  if (!never.empty()) {
+    EXPECT_FALSE(std::filesystem::exists(never)) << args << ": an output was written";
+  }
 }
 
 void release_backends() {

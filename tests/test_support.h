@@ -42,6 +42,10 @@ struct CliRun {
 };
 CliRun run_vkpeople(const std::string& args, const std::string& streams = "2>&1");
 
+// Runs vkpeople with `args` and expects the command line's promise for bad input: a non-zero
+// exit, exactly one line of output, containing `names`, and (when given) no file at `never`.
+void expect_one_line_error(const std::string& args, const std::string& names, const std::filesystem::path& never = {});
+
 // Runs `read` and expects a one-line vkp::Error naming path's file name and containing `part`.
 void expect_file_error(const std::function<void()>& read, const std::filesystem::path& path,
                        const std::string& part);
