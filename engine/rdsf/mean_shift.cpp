@@ -68,12 +68,11 @@ Eigen::Vector3d ascend(Eigen::Vector3d x, const std::vector<Eigen::Vector3d>& pt
 // mode within one bandwidth of a heavier one is not separable from it at this bandwidth, so its
 // votes join the heavier one. Modes come out heaviest first.
 std::vector<Mode> absorb_weak_neighbours(std::vector<Mode> modes, const std::vector<double>& w, double h) {
-  std::vector<double> mass(modes.size(), 0.0);
-  for (size_t m = 0; m < modes.size(); ++m)
-    for (int i : modes[m].members) mass[m] += w[i];
+  for (Mode& m : modes)
+    for (int i : m.members) m.mass += w[i];
   std::vector<size_t> order(modes.size());
   for (size_t m = 0; m < order.size(); ++m) order[m] = m;
-  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return mass[a] > mass[b]; });
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return modes[a].mass > modes[b].mass; });
   std::vector<Mode> kept;
   for (size_t m : order) {
     Mode* host = nullptr;
@@ -83,7 +82,10 @@ std::vector<Mode> absorb_weak_neighbours(std::vector<Mode> modes, const std::vec
         break;
       }
     if (host == nullptr) kept.push_back(std::move(modes[m]));
-    else host->members.insert(host->members.end(), modes[m].members.begin(), modes[m].members.end());
+    else {
+      host->members.insert(host->members.end(), modes[m].members.begin(), modes[m].members.end());
+      host->mass += modes[m].mass;
+    }
   }
   return kept;
 }

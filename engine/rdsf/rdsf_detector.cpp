@@ -199,17 +199,15 @@ FrameResult Detector::detect(const DepthFrame& frame, const PinholeCamera& camer
   for (const Mode& m : mean_shift(points, weights, options_.bandwidth_m)) {
     // The mode's score is its mass, the sum of its windows' margins over the threshold: a person
     // is seen by many neighbouring windows, a stray false positive by few.
-    double mass = 0;
-    for (int k : m.members) mass += weights[k];
     // Compared as the float it is reported as: the trainer set the threshold on those floats.
-    if (!(static_cast<float>(mass) > model_.detection_threshold)) continue;
+    if (!(static_cast<float>(m.mass) > model_.detection_threshold)) continue;
     const auto w = window_at(frame, camera, ground, m.position);
     if (!w) continue;  // the mode's own window falls off the image: no box to report
     Detection d;
     d.height = person_height(frame, camera, ground, *w, model_.window_height_m);
     d.center = w->floor_point + ground.normal() * (0.5 * d.height);
     d.box = w->box;
-    d.score = static_cast<float>(mass);
+    d.score = static_cast<float>(m.mass);
     d.method = "rdsf";
     r.detections.push_back(d);
   }

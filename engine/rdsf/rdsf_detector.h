@@ -98,6 +98,7 @@ class Detector {
 struct Mode {
   Eigen::Vector3d position;
   std::vector<int> members;
+  double mass = 0;  // the sum of the members' weights
 };
 std::vector<Mode> mean_shift(const std::vector<Eigen::Vector3d>& points, const std::vector<double>& weights,
                              double bandwidth_m);
