@@ -1,8 +1,15 @@
 find_package(benchmark REQUIRED)
-file(GLOB VKP_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
-add_executable(vkpeople_bench bench_main.cpp ${VKP_BENCH_SOURCES})
+add_executable(vkpeople_bench bench_main.cpp
+  background_bench.cpp
+  integral_histogram_bench.cpp
+  rdsf_detector_bench.cpp
+  rect_histogram_bench.cpp
+  stereo_bm_bench.cpp
+  stereo_sgm_bench.cpp
+  yd_plane_bench.cpp
+)
 target_compile_definitions(vkpeople_bench PRIVATE VKP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(vkpeople_bench PRIVATE vkp_host vkp_kernels_cpu vkp_engine benchmark::benchmark opencv_core opencv_imgproc opencv_calib3d opencv_video opencv_objdetect)
+target_link_libraries(vkpeople_bench PRIVATE vkp_vulkan vkp_sim vkp_eval benchmark::benchmark opencv_core opencv_imgproc opencv_calib3d opencv_video opencv_objdetect)
 
 # CI runs the smallest size once so a benchmark that no longer runs is caught; it asserts nothing
 # about speed (numbers go to docs/benchmarks.md from full runs).

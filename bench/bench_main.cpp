@@ -6,8 +6,8 @@
 #include <benchmark/benchmark.h>
 
 #include "bench_support.h"
-#include "engine/error.h"
-#include "engine/timing_stats.h"
+#include "engine/core/error.h"
+#include "engine/core/timing_stats.h"
 #include "host/backend_factory.h"
 
 namespace vkp::bench {

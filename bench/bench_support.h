@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/backend.h"
+#include "engine/kernels/backend.h"
 
 namespace vkp::bench {
 

@@ -7,8 +7,8 @@
 #include <opencv2/imgproc.hpp>
 
 #include "bench_support.h"
-#include "engine/depth_histograms.h"
-#include "engine/synthetic_depth.h"
+#include "engine/histograms/depth_histograms.h"
+#include "sim/synthetic_depth.h"
 #include "kernels_cpu/depth_quantize.h"
 
 namespace vkp::bench {

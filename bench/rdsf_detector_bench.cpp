@@ -13,11 +13,11 @@
 #include <opencv2/objdetect.hpp>
 
 #include "bench_support.h"
-#include "engine/error.h"
+#include "engine/core/error.h"
 #include "engine/io/frame_loader.h"
 #include "engine/rdsf/rdsf_detector.h"
-#include "engine/sim/dataset_writer.h"
-#include "engine/sim/simulator.h"
+#include "sim/dataset_writer.h"
+#include "sim/simulator.h"
 #include "host/model_paths.h"
 
 namespace vkp::bench {
@@ -25,14 +25,14 @@ namespace {
 
 struct BenchFrame {
   DepthFrame frame;
-  GroundPlane ground;
+  FloorPlane ground;
 };
 
 std::optional<BenchFrame> five_people() {
   const std::filesystem::path p = std::filesystem::path(VKP_SOURCE_DIR) / "../shared/data/five_people/five_people.pcd";
   if (!std::filesystem::exists(p)) return std::nullopt;
   // PCL's plane for this frame (README of shared/data), in DESIGN.md's sign.
-  return BenchFrame{load_depth_frame(p.string(), std::nullopt), GroundPlane{{0.0103586, -0.997011, -0.0765573, 1.26614}}};
+  return BenchFrame{load_depth_frame(p.string(), std::nullopt), FloorPlane{{0.0103586, -0.997011, -0.0765573, 1.26614}}};
 }
 
 BenchFrame corridor() {

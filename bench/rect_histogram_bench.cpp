@@ -5,7 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include "bench_support.h"
-#include "engine/synthetic_depth.h"
+#include "sim/synthetic_depth.h"
 #include "kernels_cpu/depth_quantize.h"
 #include "kernels_cpu/integral_histogram.h"
 #include "kernels_cpu/rect_histogram.h"

@@ -1,6 +1,54 @@
-# The public C++ API: frames, geometry, readers, the Backend interface, detectors.
-file(GLOB_RECURSE VKP_ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(vkp_engine STATIC ${VKP_ENGINE_SOURCES})
-target_include_directories(vkp_engine PUBLIC ${PROJECT_SOURCE_DIR})
+# The runtime library: what a robot program needs at run time (frames, geometry, the floor, the
+# kernels' contract, detectors, stereo, io). It knows nothing of the simulator, the trainers or
+# the evaluator (sim/, train/, eval/), nor of Vulkan (host/).
+add_library(vkp_engine STATIC
+  background/background_model.cpp
+  background/background_params.cpp
+  background/blob_filter.cpp
+  core/detections.cpp
+  core/timing_stats.cpp
+  floor/depth_samples.cpp
+  floor/floor_plane_estimator.cpp
+  floor/floor_tracker.cpp
+  floor/plane_band.cpp
+  geometry/camera.cpp
+  geometry/intrinsics_recovery.cpp
+  geometry/projection.cpp
+  histograms/depth_histograms.cpp
+  io/camera_file.cpp
+  io/dataset.cpp
+  io/depth_png.cpp
+  io/file_io.cpp
+  io/frame_loader.cpp
+  io/frame_source.cpp
+  io/image_file.cpp
+  io/pcd_header.cpp
+  io/pcd_reader.cpp
+  io/pcd_writer.cpp
+  kernels/backend.cpp
+  kernels/backend_background.cpp
+  kernels/backend_stereo_bm.cpp
+  kernels/backend_stereo_sgm.cpp
+  kernels/backend_yd.cpp
+  kernels/block_matching.cpp
+  kernels/depth_binning.cpp
+  kernels/integral_histogram.cpp
+  kernels/yd_plane_layout.cpp
+  rdsf/mean_shift.cpp
+  rdsf/rdsf_detector.cpp
+  rdsf/rdsf_model.cpp
+  rdsf/rdsf_rectangles.cpp
+  rdsf/rdsf_window.cpp
+  rdsf/vote_position.cpp
+  stereo/block_matcher.cpp
+  stereo/sgm_matcher.cpp
+  stereo/stereo_depth.cpp
+  stereo/stereo_image.cpp
+  stereo/subtraction_stereo.cpp
+  stereo/yd_mounds.cpp
+  stereo/yd_params.cpp
+  stereo/yd_plane.cpp
+)
+target_include_directories(vkp_engine PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(vkp_engine PUBLIC opencv_core opencv_imgcodecs Eigen3::Eigen nlohmann_json::nlohmann_json
                                   PRIVATE liblzf::liblzf)

@@ -1,8 +1,37 @@
-# The Vulkan runtime and backend, backend choice, and the vkpeople command.
-file(GLOB VKP_HOST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/vulkan/*.cpp)
-add_library(vkp_host STATIC ${VKP_HOST_SOURCES})
-target_link_libraries(vkp_host PUBLIC vkp_engine vkp_kernels_cpu vkp_shaders Vulkan::Vulkan)
+# The Vulkan runtime and backend, and backend creation: with vkp_engine, vkp_kernels_cpu and
+# vkp_shaders the runtime a robot program links.
+add_library(vkp_vulkan STATIC
+  backend_factory.cpp
+  model_paths.cpp
+  vulkan/buffer.cpp
+  vulkan/command_recorder.cpp
+  vulkan/compute_pipeline.cpp
+  vulkan/device.cpp
+  vulkan/instance.cpp
+  vulkan/memory_allocator.cpp
+  vulkan/pipeline_cache.cpp
+  vulkan/timestamp_queries.cpp
+  vulkan/vk_check.cpp
+  vulkan_backend.cpp
+  vulkan_backend_background.cpp
+  vulkan_backend_stereo_bm.cpp
+  vulkan_backend_stereo_sgm.cpp
+  vulkan_backend_yd.cpp
+)
+target_link_libraries(vkp_vulkan PUBLIC vkp_engine vkp_kernels_cpu vkp_shaders Vulkan::Vulkan)
 
-file(GLOB VKP_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
-add_executable(vkpeople ${VKP_CLI_SOURCES})
-target_link_libraries(vkpeople PRIVATE vkp_host CLI11::CLI11 opencv_imgproc opencv_imgcodecs)
+add_executable(vkpeople
+  cli/commands.cpp
+  cli/detect_command.cpp
+  cli/disparity_command.cpp
+  cli/eval_command.cpp
+  cli/eval_report.cpp
+  cli/ground_command.cpp
+  cli/histogram_command.cpp
+  cli/info_command.cpp
+  cli/main.cpp
+  cli/pr_curve_plot.cpp
+  cli/simulate_command.cpp
+  cli/train_command.cpp
+)
+target_link_libraries(vkpeople PRIVATE vkp_vulkan vkp_sim vkp_train vkp_eval CLI11::CLI11 opencv_imgproc opencv_imgcodecs)

@@ -4,7 +4,7 @@
 #include <cstring>
 #include <iostream>
 
-#include "engine/error.h"
+#include "engine/core/error.h"
 #include "host/vulkan_backend.h"
 #include "kernels_cpu/cpu_backend.h"
 

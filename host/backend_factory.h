@@ -5,7 +5,7 @@
 #include <optional>
 #include <string>
 
-#include "engine/backend.h"
+#include "engine/kernels/backend.h"
 
 namespace vkp {
 

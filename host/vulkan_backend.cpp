@@ -5,7 +5,7 @@
 #include <cstring>
 #include <span>
 
-#include "engine/error.h"
+#include "engine/core/error.h"
 #include "host/vulkan/buffer.h"
 #include "host/vulkan/command_recorder.h"
 #include "host/vulkan/compute_pipeline.h"

@@ -1,4 +1,4 @@
-// The Vulkan backend: the kernels of engine/backend.h as the compute shaders of shaders/.
+// The Vulkan backend: the kernels of engine/kernels/backend.h as the compute shaders of shaders/.
 #pragma once
 #include <filesystem>
 #include <map>
@@ -6,7 +6,7 @@
 #include <optional>
 #include <string>
 
-#include "engine/backend.h"
+#include "engine/kernels/backend.h"
 
 namespace vkp::vk {
 class Instance;

@@ -5,8 +5,8 @@
 #include <cstddef>
 #include <span>
 
-#include "engine/backend.h"
-#include "engine/error.h"
+#include "engine/kernels/backend.h"
+#include "engine/core/error.h"
 #include "host/vulkan/buffer.h"
 
 namespace vkp::vk_internal {

@@ -1,4 +1,27 @@
 # The CPU reference of every kernel and the CpuBackend that runs them.
-file(GLOB VKP_KERNELS_CPU_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(vkp_kernels_cpu STATIC ${VKP_KERNELS_CPU_SOURCES})
+add_library(vkp_kernels_cpu STATIC
+  background_classify.cpp
+  background_update.cpp
+  block_match.cpp
+  census_transform.cpp
+  cpu_backend.cpp
+  cpu_backend_background.cpp
+  cpu_backend_stereo_bm.cpp
+  cpu_backend_stereo_sgm.cpp
+  cpu_backend_yd.cpp
+  depth_quantize.cpp
+  disparity_lr_check.cpp
+  disparity_to_depth.cpp
+  integral_histogram.cpp
+  mask_despeckle.cpp
+  mask_morphology.cpp
+  rdsf_score.cpp
+  rect_histogram.cpp
+  scale_adaptive_filter.cpp
+  sgm_aggregate.cpp
+  sgm_cost.cpp
+  sgm_select.cpp
+  stereo_prefilter.cpp
+  yd_histogram.cpp
+)
 target_link_libraries(vkp_kernels_cpu PUBLIC vkp_engine)

@@ -1,6 +1,6 @@
 // Background subtraction, step 1: each pixel against the background model -> label byte
 // (kLabelBackground, kLabelShadow, kLabelForeground). Integer fixed point throughout
-// (engine/background/background_kernels.h), so the shader agrees bit for bit.
+// (engine/kernels/background_kernels.h), so the shader agrees bit for bit.
 //
 // Per channel c: d = x*256 - mean (Q8), d4 = (d + 8) >> 4 (Q4, arithmetic shift),
 //   outside(c) = d4^2 > max((k2 * var) >> 8, floor2).
@@ -13,7 +13,7 @@
 #include <cstdint>
 #include <span>
 
-#include "engine/background/background_kernels.h"
+#include "engine/kernels/background_kernels.h"
 
 namespace vkp::cpu {
 

@@ -10,7 +10,7 @@
 #include <cstdint>
 #include <span>
 
-#include "engine/background/background_kernels.h"
+#include "engine/kernels/background_kernels.h"
 
 namespace vkp::cpu {
 

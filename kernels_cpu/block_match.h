@@ -5,12 +5,12 @@
 #include <cstdint>
 #include <span>
 
-#include "engine/stereo/block_matching.h"
+#include "engine/kernels/block_matching.h"
 
 namespace vkp::cpu {
 
 // The two views as block_match reads them: prefiltered grey levels (Sad, one byte per pixel) or
-// census codes (Census, two words per pixel, engine/stereo/census.h).
+// census codes (Census, two words per pixel, engine/kernels/census.h).
 struct MatchViews {
   std::span<const uint8_t> left_gray, right_gray;      // Sad
   std::span<const uint32_t> left_codes, right_codes;   // Census

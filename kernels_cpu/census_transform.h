@@ -3,8 +3,8 @@
 #include <cstdint>
 #include <span>
 
-#include "engine/stereo/census.h"
-#include "engine/stereo/stereo_buffers.h"
+#include "engine/kernels/census.h"
+#include "engine/kernels/image_layout.h"
 
 namespace vkp::cpu {
 

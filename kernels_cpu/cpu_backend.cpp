@@ -4,7 +4,7 @@
 #include <cstring>
 #include <new>
 
-#include "engine/error.h"
+#include "engine/core/error.h"
 #include "kernels_cpu/cpu_backend_internal.h"
 #include "kernels_cpu/depth_quantize.h"
 #include "kernels_cpu/integral_histogram.h"

@@ -1,8 +1,8 @@
-// The reference backend: every kernel of engine/backend.h on the host, run as it is recorded.
+// The reference backend: every kernel of engine/kernels/backend.h on the host, run as it is recorded.
 #pragma once
 #include <vector>
 
-#include "engine/backend.h"
+#include "engine/kernels/backend.h"
 
 namespace vkp {
 

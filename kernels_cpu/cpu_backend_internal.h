@@ -7,7 +7,7 @@
 #include <new>
 #include <span>
 
-#include "engine/error.h"
+#include "engine/core/error.h"
 #include "kernels_cpu/cpu_backend.h"
 
 namespace vkp::cpu_internal {

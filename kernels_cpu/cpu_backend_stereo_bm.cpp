@@ -1,6 +1,6 @@
 // CpuBackend's block-matching family: stereo_prefilter, block_match, disparity_lr_check,
-// disparity_to_depth (engine/backend.h).
-#include "engine/stereo/census.h"
+// disparity_to_depth (engine/kernels/backend.h).
+#include "engine/kernels/census.h"
 #include "kernels_cpu/block_match.h"
 #include "kernels_cpu/cpu_backend.h"
 #include "kernels_cpu/cpu_backend_internal.h"

@@ -1,6 +1,6 @@
 // CpuBackend's Y-D plane kernels (seed 002): the references of kernels_cpu/yd_histogram.h and
 // kernels_cpu/scale_adaptive_filter.h on host buffers.
-#include "engine/error.h"
+#include "engine/core/error.h"
 #include "kernels_cpu/cpu_backend.h"
 #include "kernels_cpu/cpu_backend_internal.h"
 #include "kernels_cpu/scale_adaptive_filter.h"

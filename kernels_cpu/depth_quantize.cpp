@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "engine/error.h"
+#include "engine/core/error.h"
 
 namespace vkp::cpu {
 

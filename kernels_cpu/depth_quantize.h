@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <span>
 
-#include "engine/depth_binning.h"
+#include "engine/kernels/depth_binning.h"
 
 namespace vkp::cpu {
 

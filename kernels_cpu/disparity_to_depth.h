@@ -1,10 +1,10 @@
 // Stereo disparity to metric depth, so a stereo head feeds the same depth detectors as a
-// depth sensor (engine/camera.h StereoRig: z = fx * baseline / d).
+// depth sensor (engine/geometry/camera.h StereoRig: z = fx * baseline / d).
 #pragma once
 #include <cstdint>
 #include <span>
 
-#include "engine/stereo/block_matching.h"
+#include "engine/kernels/block_matching.h"
 
 namespace vkp::cpu {
 

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <array>
 
-#include "engine/depth_binning.h"
-#include "engine/error.h"
+#include "engine/kernels/depth_binning.h"
+#include "engine/core/error.h"
 
 namespace vkp::cpu {
 

@@ -1,9 +1,9 @@
-// Integral histograms of quantised depth (layout: engine/integral_histogram.h).
+// Integral histograms of quantised depth (layout: engine/kernels/integral_histogram.h).
 #pragma once
 #include <cstdint>
 #include <span>
 
-#include "engine/integral_histogram.h"
+#include "engine/kernels/integral_histogram.h"
 
 namespace vkp::cpu {
 

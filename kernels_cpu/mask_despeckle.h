@@ -1,11 +1,11 @@
-// Speck removal on a foreground mask (DespeckleParams, engine/background/background_kernels.h):
+// Speck removal on a foreground mask (DespeckleParams, engine/kernels/background_kernels.h):
 // dst = kLabelForeground where src is kLabelForeground and at least min_neighbours of its 8
 // neighbours inside the image are too; 0 elsewhere (shadow and background bytes included).
 #pragma once
 #include <cstdint>
 #include <span>
 
-#include "engine/background/background_kernels.h"
+#include "engine/kernels/background_kernels.h"
 
 namespace vkp::cpu {
 

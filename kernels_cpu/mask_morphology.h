@@ -2,13 +2,13 @@
 // clipped to the image (pixels outside neither erode nor dilate: border objects keep their
 // edge). A pixel is set where its byte is kLabelForeground (shadow and background are unset);
 // dst = kLabelForeground where erode: every window pixel is set / dilate: any is, else 0.
-// Rows then columns = the square (2r+1)^2 operation (engine/background/background_kernels.h).
+// Rows then columns = the square (2r+1)^2 operation (engine/kernels/background_kernels.h).
 // Opening (erode, dilate) removes specks; closing (dilate, erode) fills pinholes.
 #pragma once
 #include <cstdint>
 #include <span>
 
-#include "engine/background/background_kernels.h"
+#include "engine/kernels/background_kernels.h"
 
 namespace vkp::cpu {
 

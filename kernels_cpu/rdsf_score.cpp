@@ -8,8 +8,8 @@
 #include <cmath>
 #include <vector>
 
-#include "engine/depth_binning.h"
-#include "engine/error.h"
+#include "engine/kernels/depth_binning.h"
+#include "engine/core/error.h"
 #include "engine/rdsf/rdsf_model.h"
 #include "kernels_cpu/rect_histogram.h"
 

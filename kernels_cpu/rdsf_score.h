@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <span>
 
-#include "engine/integral_histogram.h"
+#include "engine/kernels/integral_histogram.h"
 #include "engine/rdsf/rdsf_window.h"
 
 namespace vkp::cpu {

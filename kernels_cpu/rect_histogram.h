@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <span>
 
-#include "engine/integral_histogram.h"
+#include "engine/kernels/integral_histogram.h"
 
 namespace vkp::cpu {
 

@@ -4,7 +4,7 @@
 #include <bit>
 #include <string>
 
-#include "engine/error.h"
+#include "engine/core/error.h"
 
 namespace vkp::cpu {
 

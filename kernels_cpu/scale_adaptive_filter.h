@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <span>
 
-#include "engine/stereo/yd_plane_layout.h"
+#include "engine/kernels/yd_plane_layout.h"
 
 namespace vkp::cpu {
 

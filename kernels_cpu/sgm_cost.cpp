@@ -4,8 +4,8 @@
 #include <bit>
 #include <vector>
 
-#include "engine/error.h"
-#include "engine/stereo/census.h"
+#include "engine/core/error.h"
+#include "engine/kernels/census.h"
 
 namespace vkp::cpu {
 

@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <span>
 
-#include "engine/stereo/sgm_volumes.h"
+#include "engine/kernels/sgm_volumes.h"
 
 namespace vkp::cpu {
 

@@ -5,8 +5,8 @@
 #include <cstdint>
 #include <span>
 
-#include "engine/stereo/stereo_buffers.h"
-#include "engine/stereo/yd_plane_layout.h"
+#include "engine/kernels/image_layout.h"
+#include "engine/kernels/yd_plane_layout.h"
 
 namespace vkp::cpu {
 

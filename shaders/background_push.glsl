@@ -1,6 +1,6 @@
 // The push constants of background_classify and background_update, mirrored by
 // BackgroundPush in host/vulkan_backend_background.cpp and explained at BackgroundKernelParams
-// (engine/background/background_kernels.h). Also the byte and state accessors both share.
+// (engine/kernels/background_kernels.h). Also the byte and state accessors both share.
 layout(push_constant) uniform Push {
   VKP_PUSH_HEADER
   uint width;

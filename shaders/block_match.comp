@@ -44,7 +44,7 @@ layout(std430, set = 0, binding = 2) readonly buffer Mask { uint mask[]; };
 layout(std430, set = 0, binding = 3) coherent buffer Disparity { uint disparity[]; };
 
 const uint kRun = 8u;            // pixels of one row per invocation in pass 2
-const uint kMaxHalfBlock = 15u;  // kMaxBlock = 31 (engine/stereo/block_matching.h)
+const uint kMaxHalfBlock = 15u;  // kMaxBlock = 31 (engine/kernels/block_matching.h)
 const uint kRuns = gl_WorkGroupSize.x < 4u ? gl_WorkGroupSize.x : 4u;  // runs per tile row
 const uint kTileW = kRun * kRuns;
 // At most 64 rows, which keeps vsum within 16 KiB (Vulkan's least maxComputeSharedMemorySize).

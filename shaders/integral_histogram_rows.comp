@@ -1,7 +1,7 @@
 #version 450
 // Pass 1 of 2: each invocation owns one (row, bin) and writes that bin's running count along
 // the row. Neighbouring invocations own neighbouring bins, so each step of the row loop writes
-// one contiguous run of `bins` words (bin-interleaved layout, engine/integral_histogram.h).
+// one contiguous run of `bins` words (bin-interleaved layout, engine/kernels/integral_histogram.h).
 #extension GL_GOOGLE_include_directive : require
 #include "common.glsl"
 layout(local_size_x_id = 0) in;

@@ -1,6 +1,6 @@
 #version 450
 // Seed 002 eq. 14: Psi(y, b) = sum_o P(y, b + o) G_d,b(o), one invocation per plane cell, taps
-// and weights from the table both backends read (engine/stereo/yd_plane_layout.h), summed in
+// and weights from the table both backends read (engine/kernels/yd_plane_layout.h), summed in
 // the CPU's order with no fused multiply-add (precise), as kernels_cpu/scale_adaptive_filter.cpp.
 #extension GL_GOOGLE_include_directive : require
 #include "common.glsl"

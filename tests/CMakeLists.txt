@@ -1,9 +1,59 @@
 # One GoogleTest binary; ctest sees each test on its own (gtest_discover_tests).
 find_package(GTest REQUIRED)
 include(GoogleTest)
-file(GLOB VKP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-add_executable(vkpeople_tests test_main.cpp test_support.cpp equivalence_support.cpp ${VKP_TEST_SOURCES})
-target_link_libraries(vkpeople_tests PRIVATE vkp_host vkp_kernels_cpu vkp_engine GTest::gtest liblzf::liblzf opencv_calib3d)
+add_executable(vkpeople_tests test_main.cpp test_support.cpp equivalence_support.cpp
+  assignment_test.cpp
+  background_equivalence_test.cpp
+  background_model_test.cpp
+  background_sim_eval_test.cpp
+  block_match_equivalence_test.cpp
+  camera_file_test.cpp
+  census_transform_equivalence_test.cpp
+  cli_test.cpp
+  depth_png_test.cpp
+  detect_cli_test.cpp
+  disparity_cli_test.cpp
+  disparity_metric_test.cpp
+  eval_cli_test.cpp
+  evaluation_test.cpp
+  floor_plane_test.cpp
+  frame_loader_test.cpp
+  geometry_test.cpp
+  ground_cli_test.cpp
+  integral_histogram_equivalence_test.cpp
+  intrinsics_recovery_test.cpp
+  mask_morphology_equivalence_test.cpp
+  pcd_reader_test.cpp
+  rdsf_detector_test.cpp
+  rdsf_five_people_robustness_test.cpp
+  rdsf_merge_test.cpp
+  rdsf_model_test.cpp
+  rdsf_score_equivalence_test.cpp
+  rdsf_train_boost_test.cpp
+  rdsf_train_cascade_test.cpp
+  rdsf_train_end_to_end_test.cpp
+  rdsf_train_features_test.cpp
+  rdsf_train_samples_test.cpp
+  rect_histogram_equivalence_test.cpp
+  scale_adaptive_filter_equivalence_test.cpp
+  sgm_accuracy_test.cpp
+  sgm_cli_test.cpp
+  sgm_equivalence_test.cpp
+  sim_dataset_test.cpp
+  sim_geometry_test.cpp
+  sim_noise_test.cpp
+  sim_truth_test.cpp
+  stereo_bm_accuracy_test.cpp
+  stereo_middlebury_equivalence_test.cpp
+  stereo_unseen_pairs_test.cpp
+  subtraction_stereo_test.cpp
+  tracking_evaluation_test.cpp
+  vulkan_runtime_test.cpp
+  yd_histogram_equivalence_test.cpp
+  yd_mounds_test.cpp
+  yd_params_test.cpp
+)
+target_link_libraries(vkpeople_tests PRIVATE vkp_vulkan vkp_sim vkp_train vkp_eval GTest::gtest liblzf::liblzf opencv_calib3d)
 target_compile_definitions(vkpeople_tests PRIVATE
   VKP_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
   VKP_BINARY_DIR="${CMAKE_BINARY_DIR}")

@@ -7,8 +7,8 @@
 #include <random>
 #include <set>
 
-#include "engine/assignment.h"
-#include "engine/error.h"
+#include "eval/assignment.h"
+#include "engine/core/error.h"
 
 namespace vkp {
 namespace {

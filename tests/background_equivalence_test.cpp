@@ -8,8 +8,8 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "engine/background/background_params.h"
-#include "engine/backend.h"
-#include "engine/error.h"
+#include "engine/kernels/backend.h"
+#include "engine/core/error.h"
 #include "equivalence_support.h"
 #include "kernels_cpu/background_classify.h"
 #include "kernels_cpu/background_update.h"

@@ -10,8 +10,8 @@
 
 #include "engine/background/background_model.h"
 #include "engine/background/blob_filter.h"
-#include "engine/error.h"
-#include "engine/sim/background_views.h"
+#include "engine/core/error.h"
+#include "sim/background_views.h"
 #include "test_support.h"
 
 namespace vkp {

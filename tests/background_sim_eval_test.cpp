@@ -12,11 +12,11 @@
 #include <vector>
 
 #include "engine/background/background_model.h"
-#include "engine/background/mask_score.h"
-#include "engine/sim/background_views.h"
-#include "engine/sim/dataset.h"
-#include "engine/sim/dataset_writer.h"
-#include "engine/sim/simulator.h"
+#include "eval/mask_score.h"
+#include "sim/background_views.h"
+#include "engine/io/dataset.h"
+#include "sim/dataset_writer.h"
+#include "sim/simulator.h"
 #include "test_support.h"
 
 namespace vkp {
@@ -107,7 +107,7 @@ TEST(BackgroundSimEval, BackgroundViewsAreTheFramesWithoutPeople) {
 TEST(BackgroundSimEval, StereoDatasetsCarryTheBackgroundViews) {
   const auto dir = test::temp_dir("sim-background") / "data";
   sim::write_dataset(sim::make_scenario("overhead", 3, 1), dir.string(), {});
-  const sim::SimDataset d = sim::open_dataset(dir.string());
+  const SimDataset d = open_dataset(dir.string());
   ASSERT_EQ(d.background.size(), 2u);
   const sim::BackgroundViews bg = sim::render_background_views(sim::make_scenario("overhead", 3, 1));
   const cv::Mat left = cv::imread(d.background.at("background_left"), cv::IMREAD_UNCHANGED);
@@ -117,7 +117,7 @@ TEST(BackgroundSimEval, StereoDatasetsCarryTheBackgroundViews) {
   // Scenarios without stereo have none.
   const auto office = test::temp_dir("sim-background-office") / "data";
   sim::write_dataset(sim::make_scenario("office", 3, 1), office.string(), {});
-  EXPECT_TRUE(sim::open_dataset(office.string()).background.empty());
+  EXPECT_TRUE(open_dataset(office.string()).background.empty());
 }
 
 }  // namespace

@@ -10,10 +10,10 @@
 #include <functional>
 #include <random>
 
-#include "engine/error.h"
+#include "engine/core/error.h"
 #include "engine/stereo/block_matcher.h"
-#include "engine/stereo/census.h"
-#include "engine/stereo/disparity_metric.h"
+#include "engine/kernels/census.h"
+#include "eval/disparity_metric.h"
 #include "engine/stereo/stereo_depth.h"
 #include "equivalence_support.h"
 #include "kernels_cpu/block_match.h"

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 #include <opencv2/core.hpp>
 
-#include "engine/error.h"
+#include "engine/core/error.h"
 #include "engine/io/camera_file.h"
 #include "tests/synthetic_cloud.h"
 #include "tests/test_support.h"

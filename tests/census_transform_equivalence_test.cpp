@@ -8,9 +8,9 @@
 
 #include <opencv2/imgcodecs.hpp>
 
-#include "engine/backend.h"
-#include "engine/error.h"
-#include "engine/stereo/census.h"
+#include "engine/kernels/backend.h"
+#include "engine/core/error.h"
+#include "engine/kernels/census.h"
 #include "equivalence_support.h"
 #include "kernels_cpu/census_transform.h"
 #include "test_support.h"

@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "engine/backend.h"
+#include "engine/kernels/backend.h"
 #include "test_support.h"
 
 namespace vkp {

@@ -7,7 +7,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
-#include "engine/error.h"
+#include "engine/core/error.h"
 #include "engine/io/depth_png.h"
 #include "tests/synthetic_cloud.h"
 #include "tests/test_support.h"

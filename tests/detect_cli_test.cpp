@@ -7,7 +7,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "engine/detections.h"
+#include "engine/core/detections.h"
 #include "test_support.h"
 
 namespace vkp {

@@ -2,7 +2,7 @@
 #pragma once
 #include <vector>
 
-#include "engine/detections.h"
+#include "engine/core/detections.h"
 
 namespace vkp::test {
 

@@ -11,7 +11,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
-#include "engine/stereo/disparity_metric.h"
+#include "eval/disparity_metric.h"
 #include "engine/stereo/stereo_image.h"
 #include "test_support.h"
 

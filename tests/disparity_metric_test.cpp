@@ -8,8 +8,8 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
-#include "engine/error.h"
-#include "engine/stereo/disparity_metric.h"
+#include "engine/core/error.h"
+#include "eval/disparity_metric.h"
 #include "engine/stereo/stereo_image.h"
 #include "test_support.h"
 

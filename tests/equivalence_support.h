@@ -6,8 +6,8 @@
 #include <random>
 #include <vector>
 
-#include "engine/backend.h"
-#include "engine/depth_frame.h"
+#include "engine/kernels/backend.h"
+#include "engine/core/depth_frame.h"
 #include "engine/rdsf/rdsf_model.h"
 
 namespace vkp::test {

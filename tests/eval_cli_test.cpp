@@ -10,7 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
-#include "engine/detections.h"
+#include "engine/core/detections.h"
 #include "test_support.h"
 
 namespace vkp {
@@ -26,7 +26,7 @@ Outcome vkpeople(const std::string& args, const std::string& streams = "2>&1") {
 // ids, visible fractions, boxes, and a tilted camera's floor plane.
 DetectionsFile truth_file() {
   DetectionsFile f;
-  f.ground_plane = GroundPlane{{0, -0.96, -0.28, 2.2}};
+  f.ground_plane = FloorPlane{{0, -0.96, -0.28, 2.2}};
   for (int frame = 0; frame < 6; ++frame) {
     FrameDetections fr{frame, "frame" + std::to_string(frame) + ".pcd", {}};
     for (int k = 0; k < 3; ++k) {

@@ -6,8 +6,8 @@
 #include <cmath>
 
 #include "detections_builder.h"
-#include "engine/error.h"
-#include "engine/evaluation.h"
+#include "engine/core/error.h"
+#include "eval/evaluation.h"
 
 namespace vkp {
 namespace {
@@ -254,7 +254,7 @@ TEST(EvaluationDontCare, ASecondPredictionOnADontCarePersonIsFalse) {
 
 // A camera looking down: up is (0, -0.8, -0.6) in its frame. A prediction 1 m "higher" along
 // that normal stands on the same floor point, but is 0.6 m away in x-z.
-GroundPlane tilted() { return GroundPlane{{0, -0.8, -0.6, 2.0}}; }
+FloorPlane tilted() { return FloorPlane{{0, -0.8, -0.6, 2.0}}; }
 
 TEST(EvaluationFloor, UsesTheTruthPlaneElseThePredictionsElseLevel) {
   const Detection t = at(0.5, 4);
@@ -266,14 +266,14 @@ TEST(EvaluationFloor, UsesTheTruthPlaneElseThePredictionsElseLevel) {
   EXPECT_EQ(eval(truth, pred).tp, 1);
   EXPECT_EQ(eval(truth, pred).floor_source, "pred");
   truth.ground_plane = tilted();
-  pred.ground_plane = GroundPlane{};  // level: would give 0.6 m
+  pred.ground_plane = FloorPlane{};  // level: would give 0.6 m
   EXPECT_EQ(eval(truth, pred).tp, 1);
   EXPECT_EQ(eval(truth, pred).floor_source, "truth");
 }
 
 TEST(EvaluationFloor, RejectsANormalThatIsNotUnit) {
   DetectionsFile truth = file({{at(0, 4)}});
-  truth.ground_plane = GroundPlane{{0, -2, 0, 1}};
+  truth.ground_plane = FloorPlane{{0, -2, 0, 1}};
   try {
     eval(truth, file({{}}));
     FAIL() << "no error";

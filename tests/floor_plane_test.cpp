@@ -13,9 +13,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "engine/error.h"
-#include "engine/floor_plane_estimator.h"
-#include "engine/floor_tracker.h"
+#include "engine/core/error.h"
+#include "engine/floor/floor_plane_estimator.h"
+#include "engine/floor/floor_tracker.h"
 #include "engine/io/pcd_reader.h"
 #include "tests/floor_test_frames.h"
 #include "tests/test_support.h"
@@ -28,8 +28,8 @@ using test::FloorFrame;
 const Intrinsics kKinect{525, 525, 319.5, 239.5, 640, 480};
 
 // PCL's plane for five_people.pcd (its unit test; PCL's sign), turned to ours: normal up, d = height.
-GroundPlane pcl_floor() {
-  GroundPlane g;
+FloorPlane pcl_floor() {
+  FloorPlane g;
   g.coeffs << 0.0103586, -0.997011, -0.0765573, 1.26614;
   return g;
 }
@@ -46,7 +46,7 @@ DepthSamples frame_samples(const DepthFrame& f) {
 
 // The camera height is the plane extrapolated back to the camera's foot, metres from the nearest
 // floor in view; where people stand is the floor in view, so both are reported.
-PlaneError plane_error(const GroundPlane& est, const GroundPlane& truth, const DepthFrame& frame) {
+PlaneError plane_error(const FloorPlane& est, const FloorPlane& truth, const DepthFrame& frame) {
   const double c = std::clamp(est.normal().normalized().dot(truth.normal().normalized()), -1.0, 1.0);
   PlaneError e{std::acos(c) * 180 / M_PI, std::abs(est.camera_height() - truth.camera_height()), 0};
   const DepthSamples s = frame_samples(frame);
@@ -204,7 +204,7 @@ TEST(FloorPlane, RoomsRolledAndSmall) {
 // Samples on a world plane z = height of the room (camera frame), to show which surface dominates.
 std::size_t samples_on(const FloorFrame& f, double height) {
   const DepthSamples s = frame_samples(f.frame);
-  GroundPlane level = f.truth;
+  FloorPlane level = f.truth;
   level.coeffs[3] -= height;
   return PlaneBand(s, InlierBand{}).count(level.coeffs);
 }
@@ -281,7 +281,7 @@ TEST(FloorTracker, KeepsThePlaneUntilTheCameraMoves) {
   FloorTracker tracker;
   ASSERT_TRUE(tracker.update(d.frame));
   EXPECT_FALSE(tracker.reused());
-  const GroundPlane first = tracker.current()->plane;
+  const FloorPlane first = tracker.current()->plane;
 
   // The same view with fresh sensor noise: the plane holds and is kept as it was.
   const auto again = tracker.update(turned_five_people(d, 0, 0, kKinect, 21).frame);

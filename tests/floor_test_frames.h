@@ -13,10 +13,10 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include "engine/depth_frame.h"
-#include "engine/depth_noise.h"
-#include "engine/ground_plane.h"
-#include "engine/intrinsics.h"
+#include "engine/core/depth_frame.h"
+#include "engine/geometry/depth_noise.h"
+#include "engine/floor/floor_plane.h"
+#include "engine/geometry/intrinsics.h"
 
 namespace vkp::test {
 
@@ -26,7 +26,7 @@ using Points = std::vector<Eigen::Vector3d>;
 struct FloorFrame {
   std::string name;
   DepthFrame frame;
-  GroundPlane truth;
+  FloorPlane truth;
 };
 
 inline Points cloud_points(const OrganizedCloud& c) {
@@ -45,8 +45,8 @@ inline Eigen::Matrix3d camera_turn(double tilt_deg, double roll_deg) {
       .toRotationMatrix();
 }
 
-inline GroundPlane turned(const GroundPlane& g, const Eigen::Matrix3d& r) {
-  GroundPlane out;
+inline FloorPlane turned(const FloorPlane& g, const Eigen::Matrix3d& r) {
+  FloorPlane out;
   out.coeffs << r * g.normal(), g.coeffs[3];  // rotation about the camera centre keeps its height
   return out;
 }
@@ -92,7 +92,7 @@ inline Points rotated(const Points& pts, const Eigen::Matrix3d& r) {
   return out;
 }
 
-// Each point moved along its ray by Kinect-like axial noise (Nguyen et al. 2012, engine/depth_noise.h).
+// Each point moved along its ray by Kinect-like axial noise (Nguyen et al. 2012, engine/geometry/depth_noise.h).
 inline Points with_depth_noise(const Points& pts, uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> unit(0, 1);

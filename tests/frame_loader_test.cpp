@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "engine/error.h"
+#include "engine/core/error.h"
 #include "engine/io/camera_file.h"
 #include "engine/io/depth_png.h"
 #include "engine/io/frame_loader.h"

@@ -5,9 +5,9 @@
 
 #include <gtest/gtest.h>
 
-#include "engine/camera.h"
-#include "engine/ground_plane.h"
-#include "engine/projection.h"
+#include "engine/geometry/camera.h"
+#include "engine/floor/floor_plane.h"
+#include "engine/geometry/projection.h"
 
 namespace vkp {
 namespace {
@@ -27,11 +27,11 @@ Pose random_pose(std::mt19937& rng) {
 }
 
 // The plane of a camera `height` above the floor, looking down by tilt and rolled by roll (deg).
-GroundPlane camera_over_floor(double height, double tilt_deg, double roll_deg) {
+FloorPlane camera_over_floor(double height, double tilt_deg, double roll_deg) {
   // Up in the camera frame: level is -y; looking down by t tips it towards -z: (0, -cos t, -sin t).
   const Eigen::Matrix3d r = (Eigen::AngleAxisd(roll_deg * M_PI / 180, Vec3::UnitZ()) *
                              Eigen::AngleAxisd(tilt_deg * M_PI / 180, Vec3::UnitX())).toRotationMatrix();
-  GroundPlane g;
+  FloorPlane g;
   g.coeffs << r * Vec3(0, -1, 0), height;
   return g;
 }
@@ -102,7 +102,7 @@ TEST(Geometry, StereoDisparityDepthRoundTrip) {
 }
 
 TEST(Geometry, FloorFrameIsRightHandedWithHeightAsZ) {
-  for (const GroundPlane& g : {camera_over_floor(1.27, 0, 0), camera_over_floor(2.5, 30, 4),
+  for (const FloorPlane& g : {camera_over_floor(1.27, 0, 0), camera_over_floor(2.5, 30, 4),
                                camera_over_floor(0.8, -10, -5), camera_over_floor(3, 90, 0)}) {
     const Pose f = floor_to_camera(g);
     EXPECT_LT((f.rotation.transpose() * f.rotation - Eigen::Matrix3d::Identity()).norm(), 1e-12);
@@ -123,7 +123,7 @@ TEST(Geometry, FloorFrameIsRightHandedWithHeightAsZ) {
 TEST(Geometry, LevelWindowHasTheExpectedPixelSize) {
   // Level camera 1.27 m up; a 0.6 x 1.8 m window 3 m straight ahead: v = cy + f*y/z.
   const PinholeCamera cam(kKinect);
-  const GroundPlane g = camera_over_floor(1.27, 0, 0);
+  const FloorPlane g = camera_over_floor(1.27, 0, 0);
   const auto box = project_window(cam, g, Vec3(0, 1.27, 3), 0.6, 1.8);
   ASSERT_TRUE(box);
   EXPECT_NEAR(box->u, 319.5 - 525 * 0.3 / 3, 1e-9);
@@ -133,7 +133,7 @@ TEST(Geometry, LevelWindowHasTheExpectedPixelSize) {
 }
 
 TEST(Geometry, WindowStandsUprightFacingTheCamera) {
-  const GroundPlane g = camera_over_floor(2.5, 25, 3);
+  const FloorPlane g = camera_over_floor(2.5, 25, 3);
   const Pose f = floor_to_camera(g);
   for (const Vec3& q : {Vec3(0, 3, 0), Vec3(-1.5, 4, 0), Vec3(2, 2.5, 0.3)}) {
     const auto c = window_corners(g, f.apply(q), 0.6, 1.8);  // q.z = 0.3 is put on the floor
@@ -153,7 +153,7 @@ TEST(Geometry, WindowStandsUprightFacingTheCamera) {
 TEST(Geometry, FartherWindowIsSmallerAndStandsOnItsFloorPoint) {
   for (const auto& lens : {std::optional<Distortion>{}, std::optional<Distortion>{kLens}}) {
     const PinholeCamera cam(kKinect, lens);
-    const GroundPlane g = camera_over_floor(1.8, 15, -4);
+    const FloorPlane g = camera_over_floor(1.8, 15, -4);
     const Pose f = floor_to_camera(g);
     std::optional<ImageBox> previous;
     for (double ahead = 2.5; ahead < 8; ahead += 0.5) {
@@ -192,7 +192,7 @@ TEST(Geometry, FartherWindowIsSmallerAndStandsOnItsFloorPoint) {
 
 TEST(Geometry, WindowStraightAheadIsAThinFloorBox) {
   const PinholeCamera cam(kKinect, kLens);
-  const GroundPlane g = camera_over_floor(2.2, 20, 0);
+  const FloorPlane g = camera_over_floor(2.2, 20, 0);
   const Pose f = floor_to_camera(g);
   const auto window = project_window(cam, g, f.apply(Vec3(0, 4, 0)), 0.6, 1.8);
   const auto box = project_box(cam, f, FloorBox{Vec3(-0.3, 4, 0), Vec3(0.3, 4, 1.8)});
@@ -224,7 +224,7 @@ std::optional<ImageBox> brute_force_box(const PinholeCamera& cam, const Pose& f,
 }
 
 TEST(Geometry, BoxImageMatchesDenseSampling) {
-  const GroundPlane g = camera_over_floor(1.5, 12, 3);
+  const FloorPlane g = camera_over_floor(1.5, 12, 3);
   const Pose f = floor_to_camera(g);
   const FloorBox boxes[] = {
       {Vec3(-0.5, 3, 0), Vec3(0.3, 3.6, 1.2)},     // in view
@@ -247,7 +247,7 @@ TEST(Geometry, BoxImageMatchesDenseSampling) {
 
 TEST(Geometry, BoxBehindOrOutsideHasNoImage) {
   const PinholeCamera cam(kKinect);
-  const GroundPlane g = camera_over_floor(1.5, 0, 0);
+  const FloorPlane g = camera_over_floor(1.5, 0, 0);
   const Pose f = floor_to_camera(g);
   EXPECT_FALSE(project_box(cam, f, FloorBox{Vec3(-0.5, -3, 0), Vec3(0.5, -2, 1.8)}));  // behind
   EXPECT_FALSE(project_box(cam, f, FloorBox{Vec3(-9, 2, 0), Vec3(-8, 3, 1.8)}));       // far left

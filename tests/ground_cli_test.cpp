@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "engine/depth_frame.h"
+#include "engine/core/depth_frame.h"
 #include "engine/io/camera_file.h"
 #include "engine/io/depth_png.h"
 #include "tests/test_support.h"

@@ -6,8 +6,8 @@
 
 #include <gtest/gtest.h>
 
-#include "engine/error.h"
-#include "engine/intrinsics_recovery.h"
+#include "engine/core/error.h"
+#include "engine/geometry/intrinsics_recovery.h"
 #include "engine/io/pcd_reader.h"
 #include "tests/synthetic_cloud.h"
 #include "tests/test_support.h"

@@ -7,8 +7,8 @@
 
 #include <opencv2/imgcodecs.hpp>
 
-#include "engine/backend.h"
-#include "engine/error.h"
+#include "engine/kernels/backend.h"
+#include "engine/core/error.h"
 #include "equivalence_support.h"
 #include "kernels_cpu/mask_despeckle.h"
 #include "kernels_cpu/mask_morphology.h"

@@ -9,7 +9,7 @@
 #include <gtest/gtest.h>
 #include <lzf.h>
 
-#include "engine/error.h"
+#include "engine/core/error.h"
 #include "engine/io/pcd_reader.h"
 #include "engine/io/pcd_writer.h"
 #include "tests/synthetic_cloud.h"

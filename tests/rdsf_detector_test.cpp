@@ -6,7 +6,7 @@
 
 #include "engine/io/frame_loader.h"
 #include "engine/rdsf/rdsf_detector.h"
-#include "engine/synthetic_depth.h"
+#include "sim/synthetic_depth.h"
 #include "equivalence_support.h"
 #include "test_support.h"
 
@@ -14,7 +14,7 @@ namespace vkp {
 namespace {
 
 // PCL's floor for five_people.pcd (its sign flipped to ours: normal up, d = camera height).
-const GroundPlane kFivePeopleFloor{{0.0103586, -0.997011, -0.0765573, 1.26614}};
+const FloorPlane kFivePeopleFloor{{0.0103586, -0.997011, -0.0765573, 1.26614}};
 
 TEST(RdsfMeanShift, SeparatesClustersABandwidthApartAndMergesCloseOnes) {
   std::vector<Eigen::Vector3d> pts;
@@ -46,7 +46,7 @@ TEST(RdsfMeanShift, SeparatesClustersABandwidthApartAndMergesCloseOnes) {
 TEST(RdsfDetector, RasterScanWindowsStandOnTheFloorAndScaleWithDistance) {
   const DepthFrame f = synthetic_depth_frame(640, 480, 2);
   const PinholeCamera camera(*f.camera);
-  const GroundPlane level{{0, -1, 0, 1.2}};  // level camera 1.2 m up
+  const FloorPlane level{{0, -1, 0, 1.2}};  // level camera 1.2 m up
   rdsf::Model m;
   const rdsf::Detector det(test::cpu_backend(), m);
   const auto windows = det.scan(f, camera, level);

@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/floor_plane_estimator.h"
+#include "engine/floor/floor_plane_estimator.h"
 #include "engine/io/frame_loader.h"
 #include "engine/io/pcd_reader.h"
 #include "engine/rdsf/rdsf_detector.h"
@@ -33,7 +33,7 @@ const Intrinsics kKinect{525, 525, 319.5, 239.5, 640, 480};
 
 struct Found {
   std::vector<Detection> detections;
-  GroundPlane ground;
+  FloorPlane ground;
 };
 
 Found detect(const DepthFrame& f) {

@@ -5,13 +5,13 @@
 #include <cmath>
 #include <limits>
 
-#include "engine/rdsf/detection_threshold.h"
+#include "train/rdsf/detection_threshold.h"
 #include "engine/rdsf/vote_position.h"
 
 namespace vkp::rdsf {
 namespace {
 
-const GroundPlane kTilted{{0, -std::cos(0.3), -std::sin(0.3), 1.5}};  // 1.5 m up, looking 17° down
+const FloorPlane kTilted{{0, -std::cos(0.3), -std::sin(0.3), 1.5}};  // 1.5 m up, looking 17° down
 
 TEST(RdsfVote, FloorPointAtDepthGivesThatDepthAtTheLift) {
   const Eigen::Vector3d on_floor = kTilted.project(Eigen::Vector3d(0.4, 0.5, 3.0));
@@ -39,7 +39,7 @@ TEST(RdsfVote, MeasuredDepthIsTheMedianOfTheMiddleStripNearTheWindow) {
 }
 
 TEST(RdsfDetectionThreshold, GreedyMatchingAndTheF1BestThreshold) {
-  const GroundPlane level{{0, -1, 0, 1.0}};
+  const FloorPlane level{{0, -1, 0, 1.0}};
   std::vector<TruthOnFloor> people = {{{0, 1, 3}, true}, {{1, 1, 3}, true}, {{-1, 1, 3}, false}};
   auto det = [](double x, float score) {
     Detection d;

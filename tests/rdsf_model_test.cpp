@@ -5,7 +5,7 @@
 #include <cmath>
 #include <fstream>
 
-#include "engine/error.h"
+#include "engine/core/error.h"
 #include "engine/rdsf/rdsf_model.h"
 #include "test_support.h"
 

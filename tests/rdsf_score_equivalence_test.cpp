@@ -8,12 +8,12 @@
 #include <limits>
 #include <random>
 
-#include "engine/depth_histograms.h"
+#include "engine/histograms/depth_histograms.h"
 #include "engine/io/frame_loader.h"
 #include "engine/rdsf/rdsf_model.h"
 #include "engine/rdsf/rdsf_rectangles.h"
 #include "engine/rdsf/rdsf_window.h"
-#include "engine/synthetic_depth.h"
+#include "sim/synthetic_depth.h"
 #include "equivalence_support.h"
 #include "kernels_cpu/rdsf_score.h"
 #include "test_support.h"

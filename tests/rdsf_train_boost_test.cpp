@@ -7,8 +7,8 @@
 
 #include <gtest/gtest.h>
 
-#include "engine/error.h"
-#include "engine/rdsf/real_adaboost.h"
+#include "engine/core/error.h"
+#include "train/rdsf/real_adaboost.h"
 #include "kernels_cpu/rdsf_score.h"
 
 namespace vkp::rdsf {

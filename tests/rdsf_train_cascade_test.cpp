@@ -7,8 +7,8 @@
 
 #include <gtest/gtest.h>
 
-#include "engine/error.h"
-#include "engine/rdsf/soft_cascade.h"
+#include "engine/core/error.h"
+#include "train/rdsf/soft_cascade.h"
 
 namespace vkp::rdsf {
 namespace {

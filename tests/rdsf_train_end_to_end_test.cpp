@@ -9,10 +9,10 @@
 
 #include <gtest/gtest.h>
 
-#include "engine/rdsf/rdsf_trainer.h"
-#include "engine/rdsf/rdsf_training_set.h"
-#include "engine/sim/dataset_writer.h"
-#include "engine/sim/scenarios.h"
+#include "train/rdsf/rdsf_trainer.h"
+#include "train/rdsf/rdsf_training_set.h"
+#include "sim/dataset_writer.h"
+#include "sim/scenarios.h"
 #include "test_support.h"
 
 namespace vkp::rdsf {

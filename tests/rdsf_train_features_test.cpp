@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include "engine/rdsf/rdsf_feature_table.h"
+#include "train/rdsf/rdsf_feature_table.h"
 #include "engine/rdsf/rdsf_rectangles.h"
 #include "kernels_cpu/depth_quantize.h"
 #include "kernels_cpu/integral_histogram.h"

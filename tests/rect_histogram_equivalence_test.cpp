@@ -3,7 +3,7 @@
 
 #include <random>
 
-#include "engine/error.h"
+#include "engine/core/error.h"
 #include "equivalence_support.h"
 #include "kernels_cpu/depth_quantize.h"
 #include "kernels_cpu/integral_histogram.h"

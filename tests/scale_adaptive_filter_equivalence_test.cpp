@@ -16,7 +16,7 @@
 
 #include "engine/stereo/yd_params.h"
 #include "engine/stereo/yd_plane.h"
-#include "engine/stereo/yd_plane_layout.h"
+#include "engine/kernels/yd_plane_layout.h"
 #include "equivalence_support.h"
 #include "kernels_cpu/scale_adaptive_filter.h"
 #include "kernels_cpu/yd_histogram.h"
@@ -204,7 +204,7 @@ TEST(ScaleAdaptiveFilterEquivalence, MiddleburyTeddyTruthMatchesCpu) {
 // The whole engine entry on simulated frames: same Psi-hat from both backends.
 TEST(ScaleAdaptiveFilterEquivalence, SimulatedRobotFramesMatchCpu) {
   VKP_REQUIRE_VULKAN(vulkan);
-  const sim::SimDataset& ds = test::robot_thermal_dataset();
+  const SimDataset& ds = test::robot_thermal_dataset();
   const YdParams params = yd_params_from_rig(*ds.camera.stereo, ds.truth.ground_plane);
   ImageShape image;
   auto d = test::read_disparity_png(ds.frames[0].path("disparity"), image);

@@ -1,5 +1,5 @@
 // Semi-global matching against OpenCV's StereoSGBM on the Middlebury pairs, both computed here
-// and scored with the one stereo metric (engine/stereo/disparity_metric.h): ours must be no
+// and scored with the one stereo metric (eval/disparity_metric.h): ours must be no
 // worse, pair by pair, with the same parameters for every pair except the disparity range.
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 
 #include <opencv2/calib3d.hpp>
 
-#include "engine/stereo/disparity_metric.h"
+#include "eval/disparity_metric.h"
 #include "engine/stereo/sgm_matcher.h"
 #include "opencv_disparity.h"
 #include "test_support.h"

@@ -7,9 +7,9 @@
 #include <random>
 #include <vector>
 
-#include "engine/backend.h"
-#include "engine/error.h"
-#include "engine/stereo/census.h"
+#include "engine/kernels/backend.h"
+#include "engine/core/error.h"
+#include "engine/kernels/census.h"
 #include "engine/stereo/sgm_matcher.h"
 #include "engine/stereo/stereo_image.h"
 #include "equivalence_support.h"

@@ -9,11 +9,11 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
 
-#include "engine/error.h"
+#include "engine/core/error.h"
 #include "engine/io/file_io.h"
-#include "engine/sim/dataset.h"
-#include "engine/sim/dataset_writer.h"
-#include "engine/sim/scenarios.h"
+#include "engine/io/dataset.h"
+#include "sim/dataset_writer.h"
+#include "sim/scenarios.h"
 #include "test_support.h"
 
 namespace vkp::sim {

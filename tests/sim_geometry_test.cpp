@@ -4,12 +4,12 @@
 
 #include <gtest/gtest.h>
 
-#include "engine/sim/body_model.h"
-#include "engine/sim/primitives.h"
-#include "engine/sim/random.h"
-#include "engine/sim/renderer.h"
-#include "engine/sim/scenarios.h"
-#include "engine/sim/truth.h"
+#include "sim/body_model.h"
+#include "sim/primitives.h"
+#include "sim/random.h"
+#include "sim/renderer.h"
+#include "sim/scenarios.h"
+#include "sim/truth.h"
 
 namespace vkp::sim {
 namespace {

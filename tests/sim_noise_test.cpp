@@ -6,14 +6,14 @@
 
 #include <gtest/gtest.h>
 
-#include "engine/sim/kinect_model.h"
-#include "engine/sim/random.h"
-#include "engine/sim/renderer.h"
-#include "engine/sim/scenarios.h"
-#include "engine/sim/simulator.h"
-#include "engine/sim/stereo_model.h"
-#include "engine/sim/thermal_model.h"
-#include "engine/sim/tof_model.h"
+#include "sim/kinect_model.h"
+#include "sim/random.h"
+#include "sim/renderer.h"
+#include "sim/scenarios.h"
+#include "sim/simulator.h"
+#include "sim/stereo_model.h"
+#include "sim/thermal_model.h"
+#include "sim/tof_model.h"
 
 namespace vkp::sim {
 namespace {

@@ -7,9 +7,9 @@
 
 #include <gtest/gtest.h>
 
-#include "engine/sim/dataset_writer.h"
-#include "engine/sim/scenarios.h"
-#include "engine/sim/simulator.h"
+#include "sim/dataset_writer.h"
+#include "sim/scenarios.h"
+#include "sim/simulator.h"
 
 namespace vkp::sim {
 namespace {
@@ -28,7 +28,7 @@ class SimTruth : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(SimTruth, VisiblePixelsLieInTheBoxAtTheBodysPosition) {
   const Scenario s = make_scenario(GetParam(), 21, 30);
-  const GroundPlane floor = ground_plane_of(s);
+  const FloorPlane floor = ground_plane_of(s);
   const PinholeCamera& cam = s.setup.depth;
   int people_checked = 0;
   for (int frame : {0, 17, 29}) {
@@ -77,7 +77,7 @@ TEST_P(SimTruth, VisiblePixelsLieInTheBoxAtTheBodysPosition) {
 
 TEST_P(SimTruth, FloorPixelsLieOnTheWrittenGroundPlane) {
   const Scenario s = make_scenario(GetParam(), 22, 5);
-  const GroundPlane floor = ground_plane_of(s);
+  const FloorPlane floor = ground_plane_of(s);
   EXPECT_NEAR(floor.camera_height(), s.setup.camera_to_world->translation.z(), 1e-12);
   const RenderedFrame f = render_frame(s, 4);
   std::vector<double> h;

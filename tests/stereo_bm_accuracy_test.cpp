@@ -9,7 +9,7 @@
 #include <opencv2/core.hpp>
 
 #include "engine/stereo/block_matcher.h"
-#include "engine/stereo/disparity_metric.h"
+#include "eval/disparity_metric.h"
 #include "opencv_disparity.h"
 #include "test_support.h"
 

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "engine/stereo/block_matcher.h"
-#include "engine/stereo/disparity_metric.h"
+#include "eval/disparity_metric.h"
 #include "engine/stereo/sgm_matcher.h"
 #include "test_support.h"
 

@@ -13,9 +13,9 @@
 #include <cstdio>
 #include <string>
 
-#include "engine/sim/simulator.h"
+#include "sim/simulator.h"
 #include "engine/stereo/block_matcher.h"
-#include "engine/stereo/disparity_metric.h"
+#include "eval/disparity_metric.h"
 #include "engine/stereo/sgm_matcher.h"
 #include "opencv_disparity.h"
 #include "test_support.h"

@@ -16,9 +16,9 @@
 
 #include <opencv2/imgcodecs.hpp>
 
-#include "engine/sim/background_views.h"
-#include "engine/sim/simulator.h"
-#include "engine/stereo/block_matching.h"
+#include "sim/background_views.h"
+#include "sim/simulator.h"
+#include "engine/kernels/block_matching.h"
 #include "engine/stereo/subtraction_stereo.h"
 #include "test_support.h"
 

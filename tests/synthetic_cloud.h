@@ -9,8 +9,8 @@
 #include <limits>
 #include <string>
 
-#include "engine/depth_frame.h"
-#include "engine/intrinsics.h"
+#include "engine/core/depth_frame.h"
+#include "engine/geometry/intrinsics.h"
 
 namespace vkp::test {
 

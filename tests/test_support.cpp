@@ -10,7 +10,7 @@
 #include <cstdlib>
 #include <memory>
 
-#include "engine/error.h"
+#include "engine/core/error.h"
 #include "host/vulkan_backend.h"
 #include "kernels_cpu/cpu_backend.h"
 

@@ -5,8 +5,8 @@
 #include <cmath>
 
 #include "detections_builder.h"
-#include "engine/error.h"
-#include "engine/evaluation.h"
+#include "engine/core/error.h"
+#include "eval/evaluation.h"
 
 namespace vkp {
 namespace {

@@ -4,7 +4,7 @@
 
 #include <fstream>
 
-#include "engine/error.h"
+#include "engine/core/error.h"
 #include "equivalence_support.h"
 #include "host/backend_factory.h"
 #include "host/vulkan/buffer.h"

@@ -4,8 +4,8 @@
 
 #include <numeric>
 
-#include "engine/error.h"
-#include "engine/stereo/yd_plane_layout.h"
+#include "engine/core/error.h"
+#include "engine/kernels/yd_plane_layout.h"
 #include "equivalence_support.h"
 #include "kernels_cpu/yd_histogram.h"
 #include "test_support.h"
@@ -116,7 +116,7 @@ TEST(YdHistogramEquivalence, MiddleburyTeddyTruthMatchesCpu) {
 
 TEST(YdHistogramEquivalence, SimulatedRobotFramesMatchCpu) {
   VKP_REQUIRE_VULKAN(vulkan);
-  const sim::SimDataset& ds = test::robot_thermal_dataset();
+  const SimDataset& ds = test::robot_thermal_dataset();
   const YdParams params = yd_params_from_rig(*ds.camera.stereo, ds.truth.ground_plane);
   for (int f : {0, 3}) {
     ImageShape image;

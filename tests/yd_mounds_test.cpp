@@ -17,7 +17,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "engine/stereo/block_matcher.h"
-#include "engine/stereo/block_matching.h"
+#include "engine/kernels/block_matching.h"
 #include "engine/stereo/stereo_image.h"
 #include "engine/stereo/yd_mounds.h"
 #include "engine/stereo/yd_plane.h"
@@ -110,15 +110,15 @@ struct Counts {
 };
 
 // A frame's disparity map: the simulator's truth, or a matcher's from the two views.
-using DisparitySource = std::function<std::vector<uint16_t>(const sim::SimFrameFiles&)>;
+using DisparitySource = std::function<std::vector<uint16_t>(const SimFrameFiles&)>;
 
-std::vector<uint16_t> true_disparity(const sim::SimFrameFiles& frame) {
+std::vector<uint16_t> true_disparity(const SimFrameFiles& frame) {
   ImageShape shape;
   return test::read_disparity_png(frame.path("disparity"), shape);
 }
 
 // Matches each visible person to its strongest mound; counts what is left over.
-void count_dataset(const sim::SimDataset& ds, Counts& c, const DisparitySource& disparity = true_disparity) {
+void count_dataset(const SimDataset& ds, Counts& c, const DisparitySource& disparity = true_disparity) {
   const StereoRig& rig = *ds.camera.stereo;
   const YdParams params = yd_params_from_rig(rig, ds.truth.ground_plane);
   const ImageShape image{rig.left.width(), rig.left.height()};
@@ -191,10 +191,10 @@ TEST(YdMounds, OneMoundPerVisiblePersonOnSimulatedFrames) {
 TEST(YdMounds, MostVisiblePeopleWithBlockMatchingDisparity) {
   Counts c;
   for (uint64_t seed : {7, 21}) {
-    const sim::SimDataset& ds = test::robot_thermal_dataset(seed);
+    const SimDataset& ds = test::robot_thermal_dataset(seed);
     const ImageShape shape{ds.camera.stereo->left.width(), ds.camera.stereo->left.height()};
     BlockMatcher matcher(test::cpu_backend(), default_block_match_params(shape, 64), true);
-    count_dataset(ds, c, [&](const sim::SimFrameFiles& frame) {
+    count_dataset(ds, c, [&](const SimFrameFiles& frame) {
       return matcher.compute(read_gray_image(frame.path("left")), read_gray_image(frame.path("right"))).values;
     });
   }

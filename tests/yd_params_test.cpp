@@ -4,9 +4,9 @@
 
 #include <cmath>
 
-#include "engine/error.h"
+#include "engine/core/error.h"
 #include "engine/stereo/yd_params.h"
-#include "engine/stereo/yd_plane_layout.h"
+#include "engine/kernels/yd_plane_layout.h"
 #include "yd_test_inputs.h"
 
 namespace vkp {
@@ -51,7 +51,7 @@ TEST(YdParams, PitchedRowLimitPutsThePointAtTheHeightLimit) {
   cam.rotation.col(1) = Eigen::Vector3d(-std::sin(t), 0, -std::cos(t));
   cam.rotation.col(2) = Eigen::Vector3d(std::cos(t), 0, -std::sin(t));
   cam.translation = {0, 0, 1.3};
-  const GroundPlane floor = floor_from_camera_to_world(cam);
+  const FloorPlane floor = floor_from_camera_to_world(cam);
   EXPECT_NEAR(floor.tilt_deg(), 10, 1e-9);
   EXPECT_NEAR(floor.camera_height(), 1.3, 1e-12);
 
@@ -70,9 +70,9 @@ TEST(YdParams, PitchedRowLimitPutsThePointAtTheHeightLimit) {
 
 // The camera file's camera_to_world gives the floor that the simulator writes into truth.json.
 TEST(YdParams, FloorFromCameraToWorldMatchesTheSimulatorsTruth) {
-  const sim::SimDataset& ds = test::robot_thermal_dataset();
+  const SimDataset& ds = test::robot_thermal_dataset();
   ASSERT_TRUE(ds.camera.camera_to_world.has_value() && ds.truth.ground_plane.has_value());
-  const GroundPlane floor = floor_from_camera_to_world(*ds.camera.camera_to_world);
+  const FloorPlane floor = floor_from_camera_to_world(*ds.camera.camera_to_world);
   EXPECT_LT((floor.coeffs - ds.truth.ground_plane->coeffs).cwiseAbs().maxCoeff(), 1e-6);
   const YdParams p = yd_params_from_rig(*ds.camera.stereo, floor);
   EXPECT_NEAR(p.rig_height_m(), 1.375, 0.1 + 1e-9);  // the scenario's 1.275-1.475 m

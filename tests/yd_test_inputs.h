@@ -10,11 +10,11 @@
 
 #include <opencv2/imgcodecs.hpp>
 
-#include "engine/error.h"
-#include "engine/sim/dataset.h"
-#include "engine/sim/dataset_writer.h"
-#include "engine/sim/scenarios.h"
-#include "engine/stereo/disparity_metric.h"
+#include "engine/core/error.h"
+#include "engine/io/dataset.h"
+#include "sim/dataset_writer.h"
+#include "sim/scenarios.h"
+#include "eval/disparity_metric.h"
 #include "engine/stereo/yd_params.h"
 #include "test_support.h"
 
@@ -61,14 +61,14 @@ inline std::vector<uint16_t> teddy_disparity(ImageShape& shape) {
 
 // Four frames of robot-thermal for a seed (7 unless given), written once per process into a
 // temp folder and read back.
-inline const sim::SimDataset& robot_thermal_dataset(uint64_t seed = 7) {
-  static std::map<uint64_t, sim::SimDataset> written;
+inline const SimDataset& robot_thermal_dataset(uint64_t seed = 7) {
+  static std::map<uint64_t, SimDataset> written;
   if (auto it = written.find(seed); it != written.end()) return it->second;
   const auto dir = temp_dir("yd-robot-thermal-" + std::to_string(seed)) / "data";
   sim::WriteOptions o;
   o.threads = 2;
   sim::write_dataset(sim::make_scenario("robot-thermal", seed, 4), dir.string(), o);
-  return written[seed] = sim::open_dataset(dir.string());
+  return written[seed] = open_dataset(dir.string());
 }
 
 // A frame's true disparity map (16-bit round(16 d)).

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "engine/background/blob_filter.h"
-#include "engine/error.h"
+#include "engine/core/error.h"
 
 namespace vkp {
 

@@ -15,7 +15,7 @@
 #include <opencv2/core.hpp>
 
 #include "engine/background/background_params.h"
-#include "engine/backend.h"
+#include "engine/kernels/backend.h"
 
 namespace vkp {
 

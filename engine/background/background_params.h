@@ -1,7 +1,7 @@
 // The background model's parameters in natural units, and their fixed-point form for the
 // kernels (BackgroundKernelParams). Defaults and why: docs/methods/background_subtraction.md.
 #pragma once
-#include "engine/background/background_kernels.h"
+#include "engine/kernels/background_kernels.h"
 
 namespace vkp {
 

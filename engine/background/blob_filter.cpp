@@ -2,8 +2,8 @@
 
 #include <vector>
 
-#include "engine/background/background_kernels.h"
-#include "engine/error.h"
+#include "engine/kernels/background_kernels.h"
+#include "engine/core/error.h"
 
 namespace vkp {
 

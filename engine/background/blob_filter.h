@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <span>
 
-#include "engine/stereo/stereo_buffers.h"
+#include "engine/kernels/image_layout.h"
 
 namespace vkp {
 

@@ -7,7 +7,7 @@
 
 #include <opencv2/core.hpp>
 
-#include "engine/error.h"
+#include "engine/core/error.h"
 #include "engine/io/file_io.h"
 
 namespace vkp {

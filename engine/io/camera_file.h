@@ -2,8 +2,8 @@
 #pragma once
 #include <string>
 
-#include "engine/camera.h"
-#include "engine/intrinsics.h"
+#include "engine/geometry/camera.h"
+#include "engine/geometry/intrinsics.h"
 
 namespace vkp {
 

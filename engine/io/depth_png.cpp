@@ -7,7 +7,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
-#include "engine/error.h"
+#include "engine/core/error.h"
 #include "engine/io/file_io.h"
 #include "engine/io/image_file.h"
 

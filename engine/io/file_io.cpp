@@ -4,7 +4,7 @@
 #include <fstream>
 #include <system_error>
 
-#include "engine/error.h"
+#include "engine/core/error.h"
 
 namespace vkp {
 

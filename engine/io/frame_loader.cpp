@@ -3,8 +3,8 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "engine/error.h"
-#include "engine/intrinsics_recovery.h"
+#include "engine/core/error.h"
+#include "engine/geometry/intrinsics_recovery.h"
 #include "engine/io/camera_file.h"
 #include "engine/io/depth_png.h"
 #include "engine/io/file_io.h"

@@ -3,7 +3,7 @@
 #include <optional>
 #include <string>
 
-#include "engine/depth_frame.h"
+#include "engine/core/depth_frame.h"
 
 namespace vkp {
 

@@ -5,10 +5,10 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "engine/error.h"
+#include "engine/core/error.h"
 #include "engine/io/file_io.h"
 #include "engine/io/frame_loader.h"
-#include "engine/sim/dataset.h"
+#include "engine/io/dataset.h"
 
 namespace vkp {
 
@@ -44,8 +44,8 @@ std::vector<std::string> pattern_frames(const std::string& pattern) {
 FrameSource::FrameSource(const std::string& input, const std::optional<std::string>& camera_path)
     : camera_(camera_path) {
   std::error_code ec;
-  if (fs::is_directory(input, ec) && sim::is_dataset_dir(input)) {
-    const sim::SimDataset d = sim::open_dataset(input);
+  if (fs::is_directory(input, ec) && is_dataset_dir(input)) {
+    const SimDataset d = open_dataset(input);
     for (const auto& f : d.frames) {
       if (!f.has("depth")) continue;
       paths_.push_back(f.path("depth"));

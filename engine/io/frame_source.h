@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/depth_frame.h"
+#include "engine/core/depth_frame.h"
 
 namespace vkp {
 

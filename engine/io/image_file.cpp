@@ -4,7 +4,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 
-#include "engine/error.h"
+#include "engine/core/error.h"
 #include "engine/io/file_io.h"
 
 namespace vkp {

@@ -5,7 +5,7 @@
 #include <charconv>
 #include <map>
 
-#include "engine/error.h"
+#include "engine/core/error.h"
 
 namespace vkp {
 

@@ -8,7 +8,7 @@
 
 #include <lzf.h>
 
-#include "engine/error.h"
+#include "engine/core/error.h"
 #include "engine/io/file_io.h"
 #include "engine/io/pcd_header.h"
 

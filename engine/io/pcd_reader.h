@@ -2,7 +2,7 @@
 #pragma once
 #include <string>
 
-#include "engine/depth_frame.h"
+#include "engine/core/depth_frame.h"
 
 namespace vkp {
 

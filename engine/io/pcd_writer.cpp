@@ -6,7 +6,7 @@
 
 #include <lzf.h>
 
-#include "engine/error.h"
+#include "engine/core/error.h"
 #include "engine/io/file_io.h"
 
 namespace vkp {

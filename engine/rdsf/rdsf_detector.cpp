@@ -4,8 +4,8 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "engine/error.h"
-#include "engine/projection.h"
+#include "engine/core/error.h"
+#include "engine/geometry/projection.h"
 #include "engine/rdsf/vote_position.h"
 
 namespace vkp::rdsf {
@@ -61,7 +61,7 @@ Detector::Detector(Backend& backend, Model model, DetectorOptions options)
 }
 
 std::optional<Window> Detector::window_at(const DepthFrame& frame, const PinholeCamera& camera,
-                                          const GroundPlane& ground, const Eigen::Vector3d& floor_point) const {
+                                          const FloorPlane& ground, const Eigen::Vector3d& floor_point) const {
   const auto corners = window_corners(ground, floor_point, model_.window_width_m, model_.window_height_m);
   double u0 = 1e300, v0 = 1e300, u1 = -1e300, v1 = -1e300;
   for (const auto& c : corners) {
@@ -84,7 +84,7 @@ std::optional<Window> Detector::window_at(const DepthFrame& frame, const Pinhole
 }
 
 std::vector<Window> Detector::scan(const DepthFrame& frame, const PinholeCamera& camera,
-                                   const GroundPlane& ground) const {
+                                   const FloorPlane& ground) const {
   const Pose to_camera = floor_to_camera(ground);
   const ValidIntegral valid(frame);
   // Half the horizontal field of view along the floor, generously: the image tests drop the rest.
@@ -138,7 +138,7 @@ namespace {
 
 // The person's height: the 95th percentile of the heights above the floor of the pixels in the
 // box that lie within 0.3 m of the window's depth; the window's own height when there are none.
-double person_height(const DepthFrame& f, const PinholeCamera& camera, const GroundPlane& ground, const Window& w,
+double person_height(const DepthFrame& f, const PinholeCamera& camera, const FloorPlane& ground, const Window& w,
                      double fallback) {
   std::vector<double> heights;
   const int x0 = std::clamp(static_cast<int>(w.box.u), 0, f.width), x1 = std::clamp(static_cast<int>(w.box.u + w.box.w), 0, f.width);
@@ -157,7 +157,7 @@ double person_height(const DepthFrame& f, const PinholeCamera& camera, const Gro
 
 }  // namespace
 
-bool Detector::has_depth_support(const DepthFrame& frame, const GroundPlane& ground, const Window& w) const {
+bool Detector::has_depth_support(const DepthFrame& frame, const FloorPlane& ground, const Window& w) const {
   const double min_support = options_.min_support;
   if (min_support <= 0) return true;
   const double depth = (w.floor_point + classified_middle() * ground.normal()).z();
@@ -172,7 +172,7 @@ bool Detector::has_depth_support(const DepthFrame& frame, const GroundPlane& gro
   return supported >= min_support * kCellsX * kCellsY;
 }
 
-Eigen::Vector3d Detector::vote_point(const DepthFrame& frame, const GroundPlane& ground, const Window& w) const {
+Eigen::Vector3d Detector::vote_point(const DepthFrame& frame, const FloorPlane& ground, const Window& w) const {
   const double lift = classified_middle();
   const double window_depth = (w.floor_point + lift * ground.normal()).z();
   const auto z = measured_depth(frame, w.box, model_.window_top_fraction, window_depth);
@@ -180,7 +180,7 @@ Eigen::Vector3d Detector::vote_point(const DepthFrame& frame, const GroundPlane&
   return floor_point_at_depth(ground, w.floor_point, lift, *z + VoteOptions{}.body_half_depth_m);
 }
 
-FrameResult Detector::detect(const DepthFrame& frame, const PinholeCamera& camera, const GroundPlane& ground) {
+FrameResult Detector::detect(const DepthFrame& frame, const PinholeCamera& camera, const FloorPlane& ground) {
   FrameResult r;
   r.windows = scan(frame, camera, ground);
   r.scores = score(frame, r.windows, &r.kernel_times);

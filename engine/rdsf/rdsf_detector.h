@@ -8,12 +8,12 @@
 
 #include <Eigen/Core>
 
-#include "engine/backend.h"
-#include "engine/camera.h"
-#include "engine/depth_frame.h"
-#include "engine/depth_histograms.h"
-#include "engine/detections.h"
-#include "engine/ground_plane.h"
+#include "engine/kernels/backend.h"
+#include "engine/geometry/camera.h"
+#include "engine/core/depth_frame.h"
+#include "engine/histograms/depth_histograms.h"
+#include "engine/core/detections.h"
+#include "engine/floor/floor_plane.h"
 #include "engine/rdsf/rdsf_model.h"
 #include "engine/rdsf/rdsf_window.h"
 
@@ -58,17 +58,17 @@ class Detector {
   Detector(Backend& backend, Model model, DetectorOptions options = {});
 
   // The 3D raster scan for this frame's camera and floor (host; no kernels).
-  std::vector<Window> scan(const DepthFrame& frame, const PinholeCamera& camera, const GroundPlane& ground) const;
+  std::vector<Window> scan(const DepthFrame& frame, const PinholeCamera& camera, const FloorPlane& ground) const;
   // Histograms + scores of `windows` in one submission; returns one score per window.
   std::vector<WindowScore> score(const DepthFrame& frame, const std::vector<Window>& windows,
                                  std::vector<KernelTime>* times = nullptr);
   // scan + score + threshold + mean-shift: the people in the frame.
-  FrameResult detect(const DepthFrame& frame, const PinholeCamera& camera, const GroundPlane& ground);
+  FrameResult detect(const DepthFrame& frame, const PinholeCamera& camera, const FloorPlane& ground);
 
   // Whether the window passes the depth-support test (DetectorOptions::min_support).
-  bool has_depth_support(const DepthFrame& frame, const GroundPlane& ground, const Window& w) const;
+  bool has_depth_support(const DepthFrame& frame, const FloorPlane& ground, const Window& w) const;
   // Where a positive window votes in the mean-shift (vote_position.h).
-  Eigen::Vector3d vote_point(const DepthFrame& frame, const GroundPlane& ground, const Window& w) const;
+  Eigen::Vector3d vote_point(const DepthFrame& frame, const FloorPlane& ground, const Window& w) const;
 
   // Height above the floor of the middle of the classified part (the upper body): where the
   // depth-support test and the vote read the window's own depth.
@@ -79,7 +79,7 @@ class Detector {
 
   // The window of a person standing at floor_point (used for training positives too); nullopt
   // when it fails the scan's image tests.
-  std::optional<Window> window_at(const DepthFrame& frame, const PinholeCamera& camera, const GroundPlane& ground,
+  std::optional<Window> window_at(const DepthFrame& frame, const PinholeCamera& camera, const FloorPlane& ground,
                                   const Eigen::Vector3d& floor_point) const;
 
  private:

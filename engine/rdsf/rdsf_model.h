@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/depth_binning.h"
+#include "engine/kernels/depth_binning.h"
 
 namespace vkp::rdsf {
 

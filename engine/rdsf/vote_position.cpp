@@ -26,7 +26,7 @@ std::optional<double> measured_depth(const DepthFrame& frame, const ImageBox& bo
   return *mid;
 }
 
-Eigen::Vector3d floor_point_at_depth(const GroundPlane& ground, const Eigen::Vector3d& floor_point, double lift,
+Eigen::Vector3d floor_point_at_depth(const FloorPlane& ground, const Eigen::Vector3d& floor_point, double lift,
                                      double z) {
   // Along the floor ray p(s) = foot + s (floor_point - foot), the camera depth of p(s) + lift·n is
   // affine in s, so two evaluations give s exactly.

@@ -9,10 +9,10 @@
 
 #include <Eigen/Core>
 
-#include "engine/camera.h"
-#include "engine/depth_frame.h"
-#include "engine/ground_plane.h"
-#include "engine/projection.h"
+#include "engine/geometry/camera.h"
+#include "engine/core/depth_frame.h"
+#include "engine/floor/floor_plane.h"
+#include "engine/geometry/projection.h"
 
 namespace vkp::rdsf {
 
@@ -31,7 +31,7 @@ std::optional<double> measured_depth(const DepthFrame& frame, const ImageBox& bo
 // The floor point on the floor ray from the camera's foot through floor_point at which a point
 // `lift` above the floor has camera-frame depth z. Returns floor_point when the ray is parallel
 // to the image plane or when that point would be at or behind the camera's foot.
-Eigen::Vector3d floor_point_at_depth(const GroundPlane& ground, const Eigen::Vector3d& floor_point, double lift,
+Eigen::Vector3d floor_point_at_depth(const FloorPlane& ground, const Eigen::Vector3d& floor_point, double lift,
                                      double z);
 
 }  // namespace vkp::rdsf

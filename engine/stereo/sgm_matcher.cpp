@@ -2,8 +2,8 @@
 
 #include <string>
 
-#include "engine/error.h"
-#include "engine/stereo/census.h"
+#include "engine/core/error.h"
+#include "engine/kernels/census.h"
 
 namespace vkp {
 

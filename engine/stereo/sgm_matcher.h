@@ -6,7 +6,7 @@
 #include <memory>
 #include <vector>
 
-#include "engine/backend.h"
+#include "engine/kernels/backend.h"
 #include "engine/stereo/stereo_image.h"
 
 namespace vkp {

@@ -1,6 +1,6 @@
 #include "engine/stereo/stereo_depth.h"
 
-#include "engine/error.h"
+#include "engine/core/error.h"
 
 namespace vkp {
 

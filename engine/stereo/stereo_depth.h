@@ -1,9 +1,9 @@
 // A disparity map as a DepthFrame, so the depth detectors run on a stereo head: the
-// disparity_to_depth kernel with the rig's fx * baseline (engine/camera.h StereoRig).
+// disparity_to_depth kernel with the rig's fx * baseline (engine/geometry/camera.h StereoRig).
 #pragma once
-#include "engine/backend.h"
-#include "engine/camera.h"
-#include "engine/depth_frame.h"
+#include "engine/kernels/backend.h"
+#include "engine/geometry/camera.h"
+#include "engine/core/depth_frame.h"
 #include "engine/stereo/stereo_image.h"
 
 namespace vkp {

@@ -6,7 +6,7 @@
 
 #include <opencv2/core.hpp>
 
-#include "engine/stereo/stereo_buffers.h"
+#include "engine/kernels/image_layout.h"
 
 namespace vkp {
 

@@ -4,7 +4,7 @@
 #include <limits>
 #include <string>
 
-#include "engine/error.h"
+#include "engine/core/error.h"
 
 namespace vkp {
 
@@ -56,7 +56,7 @@ YdParams seed002_yd_params() {
   return p;
 }
 
-YdParams yd_params_from_rig(const StereoRig& rig, const std::optional<GroundPlane>& floor, double rig_height_m) {
+YdParams yd_params_from_rig(const StereoRig& rig, const std::optional<FloorPlane>& floor, double rig_height_m) {
   YdParams p;
   const Intrinsics& k = rig.left.intrinsics();
   p.fx = k.fx;
@@ -64,15 +64,15 @@ YdParams yd_params_from_rig(const StereoRig& rig, const std::optional<GroundPlan
   p.cy = k.cy;
   p.image_height = k.height;
   p.baseline_m = rig.baseline_m;
-  p.floor = floor ? *floor : GroundPlane{{0, -1, 0, rig_height_m}};
+  p.floor = floor ? *floor : FloorPlane{{0, -1, 0, rig_height_m}};
   p.validate();
   return p;
 }
 
-GroundPlane floor_from_camera_to_world(const Pose& camera_to_world) {
+FloorPlane floor_from_camera_to_world(const Pose& camera_to_world) {
   // World z is up: the up normal in camera coordinates is R^T e_z, the camera's height t_z.
   const Eigen::Vector3d n = camera_to_world.rotation.transpose() * Eigen::Vector3d::UnitZ();
-  return GroundPlane{{n.x(), n.y(), n.z(), camera_to_world.translation.z()}};
+  return FloorPlane{{n.x(), n.y(), n.z(), camera_to_world.translation.z()}};
 }
 
 }  // namespace vkp

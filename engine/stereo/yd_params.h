@@ -4,8 +4,8 @@
 #pragma once
 #include <optional>
 
-#include "engine/camera.h"
-#include "engine/ground_plane.h"
+#include "engine/geometry/camera.h"
+#include "engine/floor/floor_plane.h"
 
 namespace vkp {
 
@@ -23,7 +23,7 @@ struct YdParams {
   // The floor in the (left) camera frame; its height term is the rig height HR. The seed assumes a
   // level camera (plane y = HR); a tilted rig's plane makes the row limit exact for pitch (roll is
   // ignored: the limit is taken at the principal column).
-  GroundPlane floor;
+  FloorPlane floor;
   // Body (Table 2, seed 002), metres.
   double height_limit_m = 2.1;   // HL
   double thickness_m = 0.18;     // dh
@@ -54,10 +54,10 @@ YdParams seed002_yd_params();
 
 // From a camera file: the rig's intrinsics and baseline; the floor plane when known (from a
 // detector or a simulator's truth), else a level camera at rig_height_m. Body sizes from Table 2.
-YdParams yd_params_from_rig(const StereoRig& rig, const std::optional<GroundPlane>& floor, double rig_height_m = 1.375);
+YdParams yd_params_from_rig(const StereoRig& rig, const std::optional<FloorPlane>& floor, double rig_height_m = 1.375);
 
 // The floor plane in the camera frame from a camera_to_world pose whose world z is up and floor
 // z = 0 (what `simulate` writes in camera.yml).
-GroundPlane floor_from_camera_to_world(const Pose& camera_to_world);
+FloorPlane floor_from_camera_to_world(const Pose& camera_to_world);
 
 }  // namespace vkp

@@ -6,9 +6,9 @@
 #include <span>
 #include <vector>
 
-#include "engine/backend.h"
+#include "engine/kernels/backend.h"
 #include "engine/stereo/yd_params.h"
-#include "engine/stereo/yd_plane_layout.h"
+#include "engine/kernels/yd_plane_layout.h"
 
 namespace vkp {
 

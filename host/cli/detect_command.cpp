@@ -8,14 +8,14 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "engine/detections.h"
-#include "engine/error.h"
-#include "engine/floor_tracker.h"
+#include "engine/core/detections.h"
+#include "engine/core/error.h"
+#include "engine/floor/floor_tracker.h"
 #include "engine/io/file_io.h"
 #include "engine/io/image_file.h"
 #include "engine/io/frame_source.h"
 #include "engine/rdsf/rdsf_detector.h"
-#include "engine/timing_stats.h"
+#include "engine/core/timing_stats.h"
 #include "host/backend_factory.h"
 #include "host/cli/commands.h"
 #include "host/model_paths.h"
@@ -39,7 +39,7 @@ struct DetectOptions {
   double grid_step = 0.1;
 };
 
-std::optional<GroundPlane> parse_ground(const std::string& text) {
+std::optional<FloorPlane> parse_ground(const std::string& text) {
   if (text == "auto") return std::nullopt;
   static const std::regex number(R"(\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*)");
   std::vector<double> v;
@@ -59,7 +59,7 @@ std::optional<GroundPlane> parse_ground(const std::string& text) {
   require(n > 1e-6 && std::isfinite(n), "--ground: the normal (a, b, c) must not be zero");
   g /= n;
   require(g[3] > 0, "--ground: d must be positive (the camera's height above the floor; DESIGN.md sign)");
-  return GroundPlane{g};
+  return FloorPlane{g};
 }
 
 std::string numbered(const std::string& path, int frame, bool many) {
@@ -110,7 +110,7 @@ void write_windows(const std::string& path, const rdsf::FrameResult& r) {
 
 int run_detect(const DetectOptions& o) {
   require(o.method == "rdsf", "--method: only rdsf is built so far, got '" + o.method + "'");
-  const std::optional<GroundPlane> fixed_ground = parse_ground(o.ground);
+  const std::optional<FloorPlane> fixed_ground = parse_ground(o.ground);
   const std::string model_path = o.model.empty() ? default_model_path("rdsf.json") : o.model;
   rdsf::Model model = rdsf::read_model(model_path);
   const FrameSource source(o.input, o.camera);
@@ -128,7 +128,7 @@ int run_detect(const DetectOptions& o) {
     const DepthFrame frame = source.load(i);
     require(frame.camera.has_value(), source.path(i) + ": no camera (give --camera)");
     const PinholeCamera camera(*frame.camera);
-    std::optional<GroundPlane> ground = fixed_ground;
+    std::optional<FloorPlane> ground = fixed_ground;
     if (!ground) {
       const auto est = tracker.update(frame);
       require(est.has_value(), source.path(i) + ": no floor plane found; give --ground a,b,c,d");

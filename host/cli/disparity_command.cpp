@@ -8,13 +8,13 @@
 
 #include <nlohmann/json.hpp>
 
-#include "engine/error.h"
+#include "engine/core/error.h"
 #include "engine/io/file_io.h"
 #include "engine/stereo/block_matcher.h"
 #include "engine/stereo/sgm_matcher.h"
 #include "engine/stereo/stereo_image.h"
 #include "engine/stereo/subtraction_stereo.h"
-#include "engine/timing_stats.h"
+#include "engine/core/timing_stats.h"
 #include "host/backend_factory.h"
 #include "host/cli/commands.h"
 

@@ -5,9 +5,9 @@
 #include <iostream>
 #include <string>
 
-#include "engine/detections.h"
-#include "engine/error.h"
-#include "engine/evaluation.h"
+#include "engine/core/detections.h"
+#include "engine/core/error.h"
+#include "eval/evaluation.h"
 #include "engine/io/file_io.h"
 #include "host/cli/commands.h"
 #include "host/cli/eval_report.h"

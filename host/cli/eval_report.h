@@ -4,7 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "engine/evaluation.h"
+#include "eval/evaluation.h"
 
 namespace vkp::cli {
 

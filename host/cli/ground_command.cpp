@@ -5,8 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "engine/error.h"
-#include "engine/floor_plane_estimator.h"
+#include "engine/core/error.h"
+#include "engine/floor/floor_plane_estimator.h"
 #include "engine/io/frame_loader.h"
 #include "host/cli/commands.h"
 

@@ -9,11 +9,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "engine/depth_histograms.h"
-#include "engine/error.h"
+#include "engine/histograms/depth_histograms.h"
+#include "engine/core/error.h"
 #include "engine/io/frame_loader.h"
-#include "engine/synthetic_depth.h"
-#include "engine/timing_stats.h"
+#include "sim/synthetic_depth.h"
+#include "engine/core/timing_stats.h"
 #include "host/backend_factory.h"
 #include "host/cli/commands.h"
 

@@ -4,7 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "engine/error.h"
+#include "engine/core/error.h"
 #include "host/cli/commands.h"
 #include "host/vulkan/device.h"
 #include "host/vulkan/instance.h"

@@ -3,7 +3,7 @@
 #include <iostream>
 #include <map>
 
-#include "engine/error.h"
+#include "engine/core/error.h"
 #include "host/cli/commands.h"
 
 int main(int argc, char** argv) {

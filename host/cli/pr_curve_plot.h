@@ -5,7 +5,7 @@
 
 #include <opencv2/core.hpp>
 
-#include "engine/average_precision.h"
+#include "eval/average_precision.h"
 
 namespace vkp::cli {
 

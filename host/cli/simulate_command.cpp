@@ -5,13 +5,13 @@
 #include <optional>
 
 
-#include "engine/error.h"
+#include "engine/core/error.h"
 #include "engine/io/file_io.h"
 #include "engine/io/image_file.h"
-#include "engine/sim/dataset_writer.h"
-#include "engine/sim/preview.h"
-#include "engine/sim/scenarios.h"
-#include "engine/sim/simulator.h"
+#include "sim/dataset_writer.h"
+#include "sim/preview.h"
+#include "sim/scenarios.h"
+#include "sim/simulator.h"
 #include "host/cli/commands.h"
 
 namespace vkp::cli {

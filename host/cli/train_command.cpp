@@ -3,9 +3,9 @@
 #include <iostream>
 #include <memory>
 
-#include "engine/error.h"
+#include "engine/core/error.h"
 #include "engine/io/file_io.h"
-#include "engine/rdsf/rdsf_trainer.h"
+#include "train/rdsf/rdsf_trainer.h"
 #include "host/backend_factory.h"
 #include "host/cli/commands.h"
 

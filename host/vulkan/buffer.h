@@ -4,7 +4,7 @@
 
 #include <vulkan/vulkan.h>
 
-#include "engine/backend.h"
+#include "engine/kernels/backend.h"
 #include "host/vulkan/memory_allocator.h"
 
 namespace vkp::vk {

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cstring>
 
-#include "engine/error.h"
+#include "engine/core/error.h"
 #include "host/vulkan/vk_check.h"
 
 namespace vkp::vk {

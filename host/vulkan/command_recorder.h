@@ -11,7 +11,7 @@
 
 #include <vulkan/vulkan.h>
 
-#include "engine/backend.h"
+#include "engine/kernels/backend.h"
 #include "host/vulkan/buffer.h"
 #include "host/vulkan/compute_pipeline.h"
 #include "host/vulkan/device.h"

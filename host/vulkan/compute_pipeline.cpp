@@ -1,6 +1,6 @@
 #include "host/vulkan/compute_pipeline.h"
 
-#include "engine/error.h"
+#include "engine/core/error.h"
 #include "host/vulkan/vk_check.h"
 #include "shaders/shader_registry.h"
 

@@ -4,7 +4,7 @@
 #include <cstring>
 #include <iostream>
 
-#include "engine/error.h"
+#include "engine/core/error.h"
 #include "host/vulkan/vk_check.h"
 
 namespace vkp::vk {

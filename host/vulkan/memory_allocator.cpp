@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include "engine/error.h"
+#include "engine/core/error.h"
 #include "host/vulkan/vk_check.h"
 
 namespace vkp::vk {

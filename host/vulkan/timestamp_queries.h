@@ -5,7 +5,7 @@
 
 #include <vulkan/vulkan.h>
 
-#include "engine/backend.h"
+#include "engine/kernels/backend.h"
 #include "host/vulkan/device.h"
 
 namespace vkp::vk {

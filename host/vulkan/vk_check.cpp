@@ -1,6 +1,6 @@
 #include "host/vulkan/vk_check.h"
 
-#include "engine/error.h"
+#include "engine/core/error.h"
 
 namespace vkp::vk {
 

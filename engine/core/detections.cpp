@@ -1,0 +1,153 @@
+#include "engine/core/detections.h"
+
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "engine/core/error.h"
+#include "engine/io/file_io.h"
+
+namespace vkp {
+
+namespace {
+
+using nlohmann::json;
+
+[[noreturn]] void fail(const std::string& name, const std::string& what) { throw Error(name + ": " + what); }
+
+double number(const json& j, const char* key, const std::string& where, const std::string& name) {
+  if (!j.contains(key) || !j[key].is_number()) fail(name, where + "\"" + key + "\" must be a number");
+  return j[key].get<double>();
+}
+
+template <size_t N>
+std::array<double, N> numbers(const json& j, const char* key, const std::string& where, const std::string& name) {
+  if (!j.contains(key) || !j[key].is_array() || j[key].size() != N)
+    fail(name, where + "\"" + key + "\" must be an array of " + std::to_string(N) + " numbers");
+  std::array<double, N> out;
+  for (size_t i = 0; i < N; ++i) {
+    if (!j[key][i].is_number()) fail(name, where + "\"" + key + "\" must hold numbers");
+    out[i] = j[key][i].get<double>();
+  }
+  return out;
+}
+
+std::optional<int> optional_int(const json& j, const char* key, const std::string& where, const std::string& name) {
+  if (!j.contains(key) || j[key].is_null()) return std::nullopt;
+  if (!j[key].is_number_integer()) fail(name, where + "\"" + key + "\" must be an integer or null");
+  return j[key].get<int>();
+}
+
+Detection parse_detection(const json& j, const std::string& where, const std::string& name) {
+  if (!j.is_object()) fail(name, where + "a detection must be an object");
+  Detection d;
+  const auto c = numbers<3>(j, "center", where, name);
+  d.center = {c[0], c[1], c[2]};
+  d.height = j.contains("height") ? number(j, "height", where, name) : 0.0;
+  if (j.contains("box")) {
+    const auto b = numbers<4>(j, "box", where, name);
+    d.box = {b[0], b[1], b[2], b[3]};
+  }
+  d.score = j.contains("score") ? number(j, "score", where, name) : 0.0;
+  if (j.contains("method") && j["method"].is_string()) d.method = j["method"].get<std::string>();
+  d.track_id = optional_int(j, "track_id", where, name);
+  d.id = optional_int(j, "id", where, name);
+  if (j.contains("visible") && !j["visible"].is_null()) d.visible = number(j, "visible", where, name);
+  if (j.contains("pose") && j["pose"].is_string()) d.pose = j["pose"].get<std::string>();
+  return d;
+}
+
+json detection_json(const Detection& d) {
+  json j = {{"center", {d.center.x(), d.center.y(), d.center.z()}},
+            {"height", d.height},
+            {"box", {d.box.u, d.box.v, d.box.w, d.box.h}},
+            {"score", d.score},
+            {"method", d.method},
+            {"track_id", d.track_id ? json(*d.track_id) : json(nullptr)}};
+  if (d.id) j["id"] = *d.id;
+  if (d.visible) j["visible"] = *d.visible;
+  if (!d.pose.empty()) j["pose"] = d.pose;
+  return j;
+}
+
+}  // namespace
+
+DetectionsFile parse_detections(const std::string& text, const std::string& name) {
+  json root;
+  try {
+    root = json::parse(text);
+  } catch (const json::parse_error& e) {
+    fail(name, std::string("not valid JSON (") + e.what() + ")");
+  }
+  if (!root.is_object()) fail(name, "the top level must be an object");
+  DetectionsFile f;
+  if (root.contains("camera") && root["camera"].is_object()) {
+    const json& c = root["camera"];
+    Intrinsics k;
+    k.fx = number(c, "fx", "camera: ", name);
+    k.fy = number(c, "fy", "camera: ", name);
+    k.cx = number(c, "cx", "camera: ", name);
+    k.cy = number(c, "cy", "camera: ", name);
+    k.width = static_cast<int>(number(c, "width", "camera: ", name));
+    k.height = static_cast<int>(number(c, "height", "camera: ", name));
+    f.camera = k;
+  }
+  if (root.contains("ground_plane") && !root["ground_plane"].is_null()) {
+    const auto g = numbers<4>(root, "ground_plane", "", name);
+    f.ground_plane = FloorPlane{{g[0], g[1], g[2], g[3]}};
+  }
+  if (root.contains("backend") && root["backend"].is_string()) f.backend = root["backend"].get<std::string>();
+  if (root.contains("timing_ms") && root["timing_ms"].is_object()) {
+    const json& t = root["timing_ms"];
+    f.timing_ms = TimingStats{number(t, "median", "timing_ms: ", name), number(t, "p90", "timing_ms: ", name),
+                              static_cast<int>(number(t, "runs", "timing_ms: ", name))};
+  }
+  if (!root.contains("frames") || !root["frames"].is_array()) fail(name, "\"frames\" must be an array");
+  for (size_t i = 0; i < root["frames"].size(); ++i) {
+    const json& fr = root["frames"][i];
+    const std::string where = "frames[" + std::to_string(i) + "]: ";
+    if (!fr.is_object()) fail(name, where + "must be an object");
+    FrameDetections out;
+    out.frame = fr.contains("frame") ? static_cast<int>(number(fr, "frame", where, name)) : static_cast<int>(i);
+    if (fr.contains("source") && fr["source"].is_string()) out.source = fr["source"].get<std::string>();
+    if (!fr.contains("detections") || !fr["detections"].is_array()) fail(name, where + "\"detections\" must be an array");
+    for (size_t k = 0; k < fr["detections"].size(); ++k)
+      out.detections.push_back(
+          parse_detection(fr["detections"][k], where + "detections[" + std::to_string(k) + "]: ", name));
+    f.frames.push_back(std::move(out));
+  }
+  return f;
+}
+
+DetectionsFile read_detections(const std::string& path) { return parse_detections(read_file_bytes(path), path); }
+
+std::string detections_to_json(const DetectionsFile& f, int indent) {
+  json root;
+  if (f.camera)
+    root["camera"] = {{"fx", f.camera->fx}, {"fy", f.camera->fy}, {"cx", f.camera->cx},
+                      {"cy", f.camera->cy}, {"width", f.camera->width}, {"height", f.camera->height}};
+  root["ground_plane"] = f.ground_plane ? json{f.ground_plane->coeffs[0], f.ground_plane->coeffs[1],
+                                               f.ground_plane->coeffs[2], f.ground_plane->coeffs[3]}
+                                        : json(nullptr);
+  root["backend"] = f.backend;
+  const TimingStats t = f.timing_ms.value_or(TimingStats{});
+  root["timing_ms"] = {{"median", t.median}, {"p90", t.p90}, {"runs", t.runs}};
+  root["frames"] = json::array();
+  for (const auto& fr : f.frames) {
+    json dets = json::array();
+    for (const auto& d : fr.detections) dets.push_back(detection_json(d));
+    root["frames"].push_back({{"frame", fr.frame}, {"source", fr.source}, {"detections", dets}});
+  }
+  return root.dump(indent);
+}
+
+void write_detections(const std::string& path, const DetectionsFile& f) {
+  const std::string text = detections_to_json(f, 1) + "\n";
+  if (path == "-") {
+    std::cout << text;
+    return;
+  }
+  replace_file_atomically(path, path + ".tmp", [&](const std::filesystem::path& tmp) { write_file_bytes(tmp, text); });
+}
+
+}  // namespace vkp

@@ -1,0 +1,88 @@
+// Camera geometry shared by every detector: pinhole intrinsics with optional OpenCV distortion,
+// rigid poses, a rectified stereo rig and a thermal camera registered to the depth/stereo frame.
+// Camera frame as OpenCV/PCL: x right, y down, z forward, metres.
+#pragma once
+#include <array>
+#include <optional>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "engine/geometry/intrinsics.h"
+
+namespace vkp {
+
+// OpenCV's radial-tangential model (k1, k2, p1, p2, k3), applied to normalised coordinates.
+struct Distortion {
+  double k1 = 0, k2 = 0, p1 = 0, p2 = 0, k3 = 0;
+  bool any() const { return k1 != 0 || k2 != 0 || p1 != 0 || p2 != 0 || k3 != 0; }
+};
+
+// A rigid transform: p_to = rotation * p_from + translation.
+struct Pose {
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d translation = Eigen::Vector3d::Zero();
+
+  Eigen::Vector3d apply(const Eigen::Vector3d& p) const { return rotation * p + translation; }
+  Pose inverse() const { return {rotation.transpose(), -(rotation.transpose() * translation)}; }
+  Pose then(const Pose& next) const {  // next ∘ this
+    return {next.rotation * rotation, next.rotation * translation + next.translation};
+  }
+};
+
+class PinholeCamera {
+ public:
+  PinholeCamera() = default;
+  explicit PinholeCamera(const Intrinsics& k, std::optional<Distortion> d = std::nullopt) : k_(k), dist_(d) {}
+
+  const Intrinsics& intrinsics() const { return k_; }
+  const std::optional<Distortion>& distortion() const { return dist_; }
+  int width() const { return k_.width; }
+  int height() const { return k_.height; }
+
+  // Pixel of a point in front of the camera (z > 0); nullopt behind it.
+  std::optional<Eigen::Vector2d> project(const Eigen::Vector3d& p) const;
+  // The 3D point at pixel (u, v) whose z is depth (what a depth sensor reports). With
+  // distortion, the pixel is undistorted iteratively first.
+  Eigen::Vector3d back_project(double u, double v, double depth) const;
+  bool inside(const Eigen::Vector2d& px) const {
+    return px.x() >= 0 && px.y() >= 0 && px.x() < k_.width && px.y() < k_.height;
+  }
+
+ private:
+  Eigen::Vector2d undistort_normalised(const Eigen::Vector2d& distorted) const;
+
+  Intrinsics k_;
+  std::optional<Distortion> dist_;
+};
+
+// A rectified stereo pair: both views share the left camera's intrinsics, the right one sits
+// `baseline_m` along +x. disparity d (px) <-> depth z (m): z = fx * baseline / d.
+struct StereoRig {
+  PinholeCamera left;
+  double baseline_m = 0;
+
+  double depth_from_disparity(double d) const { return d > 0 ? left.intrinsics().fx * baseline_m / d : 0.0; }
+  double disparity_from_depth(double z) const { return z > 0 ? left.intrinsics().fx * baseline_m / z : 0.0; }
+};
+
+// A thermal camera and where it sits: p_thermal = to_thermal.apply(p_depth).
+struct ThermalCamera {
+  PinholeCamera camera;
+  Pose to_thermal;
+};
+
+// Everything a camera file can say about a sensor head.
+struct CameraSetup {
+  PinholeCamera depth;                 // the depth camera, or the stereo rig's left camera
+  std::optional<StereoRig> stereo;
+  std::optional<ThermalCamera> thermal;
+  std::optional<Pose> camera_to_world; // optional extrinsics (e.g. a robot's base frame)
+};
+
+// An axis-aligned 3D box in the camera frame and its image box (u, v, w, h) when projected.
+struct ImageBox {
+  double u = 0, v = 0, w = 0, h = 0;
+};
+
+}  // namespace vkp

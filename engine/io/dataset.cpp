@@ -1,0 +1,96 @@
+#include "engine/io/dataset.h"
+
+#include <cstdio>
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+
+#include "engine/core/error.h"
+#include "engine/io/camera_file.h"
+#include "engine/io/file_io.h"
+
+namespace vkp {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+const std::string& SimFrameFiles::path(const std::string& kind) const {
+  const auto it = files.find(kind);
+  require(it != files.end(), "frame " + std::to_string(index) + ": the dataset has no " + kind + " images");
+  return it->second;
+}
+
+bool is_dataset_dir(const std::string& dir) {
+  std::error_code ec;
+  return fs::is_directory(dir, ec) && fs::exists(fs::path(dir) / "scenario.json", ec);
+}
+
+namespace {
+
+json read_scenario(const fs::path& path) {
+  json j;
+  try {
+    j = json::parse(read_file_bytes(path.string()));
+  } catch (const json::exception& e) {
+    throw Error(path.string() + ": not valid JSON (" + e.what() + ")");
+  }
+  for (const char* key : {"scenario", "seed", "frames", "fps", "sensors", "frame_files"})
+    require(j.contains(key), path.string() + ": missing \"" + key + "\"");
+  require(j["frames"].is_number_integer() && j["frames"].get<int>() >= 1,
+          path.string() + ": \"frames\" must be a positive integer");
+  require(j["frame_files"].is_array(), path.string() + ": \"frame_files\" must be an array");
+  return j;
+}
+
+std::string frame_name(int frame, const std::string& kind) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%06d_%s.png", frame, kind.c_str());
+  return buf;
+}
+
+}  // namespace
+
+SimDataset open_dataset(const std::string& dir) {
+  std::error_code ec;
+  require(fs::is_directory(dir, ec), dir + ": no such dataset folder");
+  const fs::path root(dir);
+  require(fs::exists(root / "scenario.json", ec), dir + ": not a simulate dataset (no scenario.json)");
+  const json j = read_scenario(root / "scenario.json");
+  SimDataset d;
+  d.dir = dir;
+  try {
+    d.scenario = j["scenario"].get<std::string>();
+    d.seed = j["seed"].get<unsigned long long>();
+    d.fps = j["fps"].get<double>();
+    d.sensors = j["sensors"].get<std::vector<std::string>>();
+  } catch (const json::exception& e) {
+    throw Error((root / "scenario.json").string() + ": " + e.what());
+  }
+  d.camera = read_camera_setup((root / "camera.yml").string());
+  d.truth = read_detections((root / "truth.json").string());
+  const int frames = j["frames"].get<int>();
+  require(static_cast<int>(d.truth.frames.size()) == frames,
+          (root / "truth.json").string() + ": has " + std::to_string(d.truth.frames.size()) + " frames, scenario.json says " +
+              std::to_string(frames));
+  for (int i = 0; i < frames; ++i) {
+    SimFrameFiles f;
+    f.index = i;
+    for (const auto& kind : j["frame_files"]) {
+      const fs::path p = root / frame_name(i, kind.get<std::string>());
+      require(fs::is_regular_file(p, ec), p.string() + ": missing from dataset " + dir);
+      f.files[kind.get<std::string>()] = p.string();
+    }
+    d.frames.push_back(std::move(f));
+  }
+  if (j.contains("background_files")) {
+    require(j["background_files"].is_object(), (root / "scenario.json").string() + ": \"background_files\" must be an object");
+    for (const auto& [kind, name] : j["background_files"].items()) {
+      const fs::path p = root / name.get<std::string>();
+      require(fs::is_regular_file(p, ec), p.string() + ": missing from dataset " + dir);
+      d.background[kind] = p.string();
+    }
+  }
+  return d;
+}
+
+}  // namespace vkp

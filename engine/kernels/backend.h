@@ -1,0 +1,215 @@
+// The kernel set every detector is built from, behind one interface with two implementations:
+// CpuBackend (kernels_cpu/, the reference) and VulkanBackend (host/, the compute shaders).
+//
+// Buffers live on the backend's device. A frame's work is recorded between begin_frame() and
+// submit(): on Vulkan that is one command buffer in one queue submission, with the barriers
+// between kernels inserted for you; on the CPU each kernel runs when it is recorded. Upload the
+// inputs before recording the kernels that read them, and download results after submit().
+#pragma once
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/kernels/background_kernels.h"
+#include "engine/kernels/depth_binning.h"
+#include "engine/kernels/integral_histogram.h"
+#include "engine/rdsf/rdsf_window.h"
+#include "engine/kernels/sgm_volumes.h"
+#include "engine/kernels/block_matching.h"
+#include "engine/kernels/image_layout.h"
+#include "engine/kernels/yd_plane_layout.h"
+
+namespace vkp {
+
+class Buffer {
+ public:
+  virtual ~Buffer() = default;
+  virtual size_t size() const = 0;
+};
+
+// Device time of one kernel of the last submitted frame.
+struct KernelTime {
+  std::string kernel;
+  double ms = 0;
+};
+
+struct DeviceInfo {
+  std::string name;         // "cpu" or the Vulkan device name
+  std::string description;  // what goes in outputs' "backend" field
+};
+
+struct DepthQuantizeParams {
+  int pixels = 0;           // depth buffer holds this many floats (metres)
+  DepthBinning binning;
+};
+
+// Kernels are non-virtual: each checks its arguments once, here, and then hands them to the
+// implementation's run_* so that both backends reject the same bad calls with the same message.
+class Backend {
+ public:
+  virtual ~Backend() = default;
+
+  virtual DeviceInfo device() const = 0;
+
+  virtual std::unique_ptr<Buffer> create_buffer(size_t bytes) = 0;
+  // Host -> device; takes effect before any kernel recorded after it.
+  void upload(Buffer& dst, const void* src, size_t bytes, size_t offset = 0);
+  // Device -> host; call outside a frame (after submit()).
+  void download(const Buffer& src, void* dst, size_t bytes, size_t offset = 0);
+
+  void begin_frame();
+  // Runs the recorded work, waits for it, and returns each kernel's device time.
+  std::vector<KernelTime> submit();
+  bool in_frame() const { return in_frame_; }
+
+  // --- kernels (each documented at its CPU reference in kernels_cpu/) ---
+
+  // depth (float metres, params.pixels) -> bins (uint8 per pixel, padded with kNoBin to a
+  // multiple of 4 bytes). kernels_cpu/depth_quantize.h
+  void depth_quantize(const Buffer& depth, Buffer& bins, const DepthQuantizeParams& params);
+
+  // bins (as depth_quantize writes them) -> integral histogram (IntegralHistogramShape layout).
+  // kernels_cpu/integral_histogram.h
+  void integral_histogram(const Buffer& bins, Buffer& integral, const IntegralHistogramShape& shape);
+
+  // For each of `count` PixelRects in rects: its bin counts (count x bins uint32) in counts,
+  // rectangles clipped to the image. kernels_cpu/rect_histogram.h
+  void rect_histogram(const Buffer& integral, const IntegralHistogramShape& shape, const Buffer& rects, int count,
+                      Buffer& counts);
+
+  // Scores params.windows RDSF windows (rdsf::WindowCells) with a packed model
+  // (rdsf::pack_weak_classifiers) into rdsf::WindowScore each. kernels_cpu/rdsf_score.h
+  void rdsf_score(const Buffer& integral, const IntegralHistogramShape& shape, const Buffer& windows,
+                  const Buffer& weak, const rdsf::ScoreParams& params, Buffer& scores);
+
+  // dst[0, bytes) = src[0, bytes), bytes a multiple of 4: the device's memory bandwidth
+  // yardstick for benchmarks.
+  void copy_buffer(const Buffer& src, Buffer& dst, size_t bytes);
+
+  // --- stereo: census transform and semi-global matching ---
+  // image (8-bit grey, shape.pixels() bytes padded to a word: gray_bytes) -> codes (census_bytes:
+  // two uint32 per pixel, pixel p = y*width + x at words 2p and 2p+1). Bit k of the 62-bit code
+  // (bits 0..31 in word 2p, 32..61 in word 2p+1, bits 62-63 zero) is 1 when the k-th neighbour of
+  // the 9x7 window (row-major from (x-4, y-3), centre skipped) is strictly darker than the centre;
+  // coordinates outside the image are clamped to its edge. engine/kernels/census.h,
+  // kernels_cpu/census_transform.h
+  void census_transform(const Buffer& image, Buffer& codes, const ImageShape& shape);
+
+  // Semi-global matching in three kernels over the volumes of engine/kernels/sgm_volumes.h
+  // (index (y*width + x)*disparities + d; disparities a multiple of 4):
+  // census codes of both views -> cost (uint8 Hamming distances, sgm_cost_bytes).
+  // kernels_cpu/sgm_cost.h
+  void sgm_cost(const Buffer& census_left, const Buffer& census_right, Buffer& cost, const SgmCostParams& params);
+  // cost -> sum (uint16, sgm_sum_bytes) of the path costs along params.paths directions.
+  // kernels_cpu/sgm_aggregate.h
+  void sgm_aggregate(const Buffer& cost, Buffer& sum, const SgmAggregateParams& params);
+  // sum -> left-view and (unless right is nullptr) right-view disparity maps (uint16,
+  // disparity_bytes each). kernels_cpu/sgm_select.h
+  void sgm_select(const Buffer& sum, Buffer& left, Buffer* right, const SgmSelectParams& params);
+
+  // --- stereo: block matching, left-right check, disparity to depth ---
+  // image (8-bit grey, gray_bytes) -> filtered (gray_bytes): OpenCV StereoBM's x-Sobel prefilter,
+  // clamp(Sx, -cap, cap) + cap with Sx = I(x+1,y-1) + 2 I(x+1,y) + I(x+1,y+1) - (the same at
+  // x-1), coordinates clamped to the image; cap in 1..kMaxPrefilterCap. The SAD cost's input.
+  // kernels_cpu/stereo_prefilter.h
+  void stereo_prefilter(const Buffer& image, Buffer& filtered, const ImageShape& shape, int cap);
+
+  // Block matching of a rectified pair -> disparity (disparity_bytes: uint16 = 16 d, 0 = none).
+  // left/right are the prefiltered views (Sad, gray_bytes) or their census codes (Census,
+  // census_bytes). mask (gray_bytes, nonzero = compute) or nullptr for the whole frame; pixels
+  // outside it get 0. engine/kernels/block_matching.h, kernels_cpu/block_match.h
+  void block_match(const Buffer& left, const Buffer& right, const Buffer* mask, Buffer& disparity,
+                   const BlockMatchParams& params);
+
+  // left (disparity of the left view) + right (of the right view, same shape) -> out: left with
+  // every pixel set to 0 whose match does not come back: with v = left[y][x] != 0 and
+  // xr = x - (v + 8) / 16, out = v when 0 <= xr, r = right[y][xr] != 0 and |v - r| <= max_diff16
+  // (1/16 px), else 0. out may not alias an input. kernels_cpu/disparity_lr_check.h
+  void disparity_lr_check(const Buffer& left, const Buffer& right, Buffer& out, const ImageShape& shape,
+                          int max_diff16 = kDefaultLrMaxDiff16);
+
+  // disparity (uint16, 16 d) -> depth (float metres per pixel): z = fx_baseline * 16 / v, 0 where
+  // v = 0. kernels_cpu/disparity_to_depth.h
+  void disparity_to_depth(const Buffer& disparity, Buffer& depth, const DisparityToDepthParams& params);
+
+  // --- background model and foreground masks ---
+  // image (p.channels bytes per pixel, background_image_bytes) against the model state
+  // (background_state_bytes) -> labels (kLabelBackground/Shadow/Foreground, gray_bytes).
+  // kernels_cpu/background_classify.h
+  void background_classify(const Buffer& image, const Buffer& state, const BackgroundKernelParams& p, Buffer& labels);
+  // The state learns from image, at alpha_fg where labels is not background. In place.
+  // kernels_cpu/background_update.h
+  void background_update(const Buffer& image, const Buffer& labels, const BackgroundKernelParams& p, Buffer& state);
+  // One pass (rows or columns) of binary erosion/dilation of the kLabelForeground pixels of src
+  // into dst (gray_bytes each; src and dst must differ). kernels_cpu/mask_morphology.h
+  void mask_morphology(const Buffer& src, const MorphologyParams& p, Buffer& dst);
+  // Foreground pixels with too few foreground neighbours cleared, src -> dst (gray_bytes each,
+  // different buffers). kernels_cpu/mask_despeckle.h
+  void mask_despeckle(const Buffer& src, const DespeckleParams& p, Buffer& dst);
+
+  // --- Y-D plane and scale-adaptive filter ---
+  // Seed 002's Y-D plane (engine/kernels/yd_plane_layout.h: one row of plane.columns cells per
+  // disparity bin). disparity (uint16, disparity_bytes) -> histogram (uint32 counts P(y, d),
+  // plane.bytes()) of the pixels at or below each bin's row limit (row_limits: plane.bins int32,
+  // yd_row_limits). plane.columns must equal image.width. kernels_cpu/yd_histogram.h
+  void yd_histogram(const Buffer& disparity, const ImageShape& image, const Buffer& row_limits,
+                    const YdPlaneShape& plane, Buffer& histogram);
+  // histogram -> psi (float, filtered in disparity, eq. 14) -> psi_hat (float, then in columns,
+  // eq. 16), with the taps table of scale_adaptive_taps (tap_words uint32). kernels_cpu/scale_adaptive_filter.h
+  void scale_adaptive_filter(const Buffer& histogram, const Buffer& taps, size_t tap_words, const YdPlaneShape& plane,
+                             Buffer& psi, Buffer& psi_hat);
+
+ protected:
+  virtual void run_upload(Buffer& dst, const void* src, size_t bytes, size_t offset) = 0;
+  virtual void run_download(const Buffer& src, void* dst, size_t bytes, size_t offset) = 0;
+  virtual void run_begin_frame() = 0;
+  virtual std::vector<KernelTime> run_submit() = 0;
+  virtual void run_depth_quantize(const Buffer& depth, Buffer& bins, const DepthQuantizeParams& params) = 0;
+  virtual void run_integral_histogram(const Buffer& bins, Buffer& integral, const IntegralHistogramShape& shape) = 0;
+  virtual void run_rect_histogram(const Buffer& integral, const IntegralHistogramShape& shape, const Buffer& rects,
+                                  int count, Buffer& counts) = 0;
+  virtual void run_rdsf_score(const Buffer& integral, const IntegralHistogramShape& shape, const Buffer& windows,
+                              const Buffer& weak, const rdsf::ScoreParams& params, Buffer& scores) = 0;
+  virtual void run_copy_buffer(const Buffer& src, Buffer& dst, size_t bytes) = 0;
+
+  // --- stereo: census transform and semi-global matching ---
+  virtual void run_census_transform(const Buffer& image, Buffer& codes, const ImageShape& shape) = 0;
+  virtual void run_sgm_cost(const Buffer& census_left, const Buffer& census_right, Buffer& cost,
+                            const SgmCostParams& params) = 0;
+  virtual void run_sgm_aggregate(const Buffer& cost, Buffer& sum, const SgmAggregateParams& params) = 0;
+  virtual void run_sgm_select(const Buffer& sum, Buffer& left, Buffer* right, const SgmSelectParams& params) = 0;
+
+  // --- stereo: block matching, left-right check, disparity to depth ---
+  virtual void run_stereo_prefilter(const Buffer& image, Buffer& filtered, const ImageShape& shape, int cap) = 0;
+  virtual void run_block_match(const Buffer& left, const Buffer& right, const Buffer* mask, Buffer& disparity,
+                               const BlockMatchParams& params) = 0;
+  virtual void run_disparity_lr_check(const Buffer& left, const Buffer& right, Buffer& out, const ImageShape& shape,
+                                      int max_diff16) = 0;
+  virtual void run_disparity_to_depth(const Buffer& disparity, Buffer& depth,
+                                      const DisparityToDepthParams& params) = 0;
+
+  // --- background model and foreground masks ---
+  virtual void run_background_classify(const Buffer& image, const Buffer& state, const BackgroundKernelParams& p,
+                                       Buffer& labels) = 0;
+  virtual void run_background_update(const Buffer& image, const Buffer& labels, const BackgroundKernelParams& p,
+                                     Buffer& state) = 0;
+  virtual void run_mask_morphology(const Buffer& src, const MorphologyParams& p, Buffer& dst) = 0;
+  virtual void run_mask_despeckle(const Buffer& src, const DespeckleParams& p, Buffer& dst) = 0;
+
+  // --- Y-D plane and scale-adaptive filter ---
+  virtual void run_yd_histogram(const Buffer& disparity, const ImageShape& image, const Buffer& row_limits,
+                                const YdPlaneShape& plane, Buffer& histogram) = 0;
+  virtual void run_scale_adaptive_filter(const Buffer& histogram, const Buffer& taps, size_t tap_words,
+                                         const YdPlaneShape& plane, Buffer& psi, Buffer& psi_hat) = 0;
+
+ private:
+  void require_frame(const char* kernel) const;
+  bool in_frame_ = false;
+};
+
+// Bytes the bins buffer of `pixels` pixels occupies: one byte each, rounded up to 4.
+inline size_t depth_bins_bytes(size_t pixels) { return (pixels + 3) / 4 * 4; }
+
+}  // namespace vkp

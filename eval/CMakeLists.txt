@@ -1,0 +1,13 @@
+# The evaluator: matching detections to truth, precision/recall/AP, tracking scores, the
+# Middlebury stereo metric and foreground-mask scores. Linked by the CLI, tests and benchmarks.
+add_library(vkp_eval STATIC
+  assignment.cpp
+  average_precision.cpp
+  disparity_metric.cpp
+  evaluation.cpp
+  evaluation_frames.cpp
+  frame_matching.cpp
+  mask_score.cpp
+  tracking_evaluation.cpp
+)
+target_link_libraries(vkp_eval PUBLIC vkp_engine)

@@ -1,0 +1,47 @@
+#include "sim/truth.h"
+
+#include <vector>
+
+namespace vkp::sim {
+
+FrameDetections frame_truth(const Scene& scene, const GBuffer& g, const View& view, int frame,
+                            const std::string& source) {
+  std::vector<int> visible(scene.people.size(), 0);
+  for (const int p : g.prim)
+    if (p >= 0 && scene.prims[p].owner >= 0) ++visible[scene.prims[p].owner];
+  FrameDetections out;
+  out.frame = frame;
+  out.source = source;
+  const Pose to_camera = view.camera_to_world.inverse();
+  for (size_t k = 0; k < scene.people.size(); ++k) {
+    const PersonInstance& person = scene.people[k];
+    const Coverage c = coverage_alone(scene, view, person.first_prim, person.end_prim);
+    if (c.pixels == 0) continue;
+    Detection d;
+    d.center = to_camera.apply((person.extent.lo + person.extent.hi) / 2);
+    d.height = person.height;
+    d.box = {static_cast<double>(c.u0), static_cast<double>(c.v0), static_cast<double>(c.u1 - c.u0 + 1),
+             static_cast<double>(c.v1 - c.v0 + 1)};
+    d.score = 1;
+    d.method = "truth";
+    d.id = person.id;
+    d.visible = static_cast<double>(visible[k]) / c.pixels;
+    d.pose = person.pose;
+    out.detections.push_back(d);
+  }
+  return out;
+}
+
+cv::Mat person_labels(const Scene& scene, const GBuffer& g) {
+  cv::Mat labels(g.height, g.width, CV_16UC1, cv::Scalar(0));
+  for (int v = 0; v < g.height; ++v) {
+    auto* row = labels.ptr<uint16_t>(v);
+    for (int u = 0; u < g.width; ++u) {
+      const int p = g.prim[g.index(u, v)];
+      if (p >= 0 && scene.prims[p].owner >= 0) row[u] = static_cast<uint16_t>(scene.people[scene.prims[p].owner].id + 1);
+    }
+  }
+  return labels;
+}
+
+}  // namespace vkp::sim

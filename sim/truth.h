@@ -1,0 +1,26 @@
+// The truth of one frame, as seen by the depth (or stereo left) camera:
+//   center  the centre of the body's 3D extent (its world bounding box), in the camera frame
+//   height  the person's standing height
+//   box     the image box of the whole body's projection, visible and occluded parts alike,
+//           clipped to the image (u, v, w, h in pixels, covering whole pixels)
+//   visible pixels where the body is the nearest surface / pixels the body would cover alone
+// People whose body covers no pixel are left out; a person inside the view but hidden has
+// visible 0 and stays.
+#pragma once
+#include <string>
+
+#include <opencv2/core.hpp>
+
+#include "engine/core/detections.h"
+#include "sim/renderer.h"
+#include "sim/scene.h"
+
+namespace vkp::sim {
+
+FrameDetections frame_truth(const Scene& scene, const GBuffer& g, const View& view, int frame,
+                            const std::string& source);
+
+// 16-bit: person id + 1 where a body is the nearest surface, 0 elsewhere.
+cv::Mat person_labels(const Scene& scene, const GBuffer& g);
+
+}  // namespace vkp::sim

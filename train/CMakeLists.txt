@@ -1,0 +1,12 @@
+# The trainers of the shipped models (seed 001's RDSF + Real AdaBoost + soft cascade). Linked by
+# the CLI and tests; never by the runtime library.
+add_library(vkp_train STATIC
+  rdsf/detection_threshold.cpp
+  rdsf/rdsf_feature_table.cpp
+  rdsf/rdsf_samples.cpp
+  rdsf/rdsf_trainer.cpp
+  rdsf/rdsf_training_set.cpp
+  rdsf/real_adaboost.cpp
+  rdsf/soft_cascade.cpp
+)
+target_link_libraries(vkp_train PUBLIC vkp_engine vkp_eval)
