@@ -67,9 +67,9 @@ void BM_Background(benchmark::State& state, const std::string& label) {
   for (auto _ : state) {
     const cv::Mat& f = s.frames[k++ % kFrames];
     model.check_image(f);
-    b->backend->begin_frame();
+    Frame recording = b->backend->begin_frame();
     model.record(f);
-    for (const auto& t : b->backend->submit()) {
+    for (const auto& t : recording.submit()) {
       device_ms += t.ms;
       per_kernel[t.kernel] += t.ms;
     }

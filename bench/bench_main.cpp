@@ -30,9 +30,9 @@ double measure_copy_gbps(Backend& backend, size_t bytes, int runs) {
   std::vector<double> ms;
   for (int i = 0; i < runs + 1; ++i) {
     const auto t0 = std::chrono::steady_clock::now();
-    backend.begin_frame();
+    Frame recording = backend.begin_frame();
     backend.copy_buffer(*src, *dst, bytes);
-    backend.submit();
+    recording.submit();
     const double t = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     if (i > 0) ms.push_back(t);  // the first run pays for pipeline creation and page faults
   }

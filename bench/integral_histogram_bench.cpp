@@ -63,9 +63,9 @@ void BM_CopyBuffer(benchmark::State& state, const std::string& label) {
   double device_ms = 0;
   const auto t0 = Clock::now();
   for (auto _ : state) {
-    b->backend->begin_frame();
+    Frame recording = b->backend->begin_frame();
     b->backend->copy_buffer(*src, *dst, bytes);
-    for (const auto& k : b->backend->submit()) device_ms += k.ms;
+    for (const auto& k : recording.submit()) device_ms += k.ms;
   }
   set_rates(state, *b, 2.0 * bytes, device_ms, Clock::now() - t0);
 }

@@ -88,9 +88,9 @@ void BM_RectHistogramBackend(benchmark::State& state, const std::string& label) 
   be.upload(*rects, d.rects.data(), d.rects.size() * sizeof(PixelRect));
   double device_ms = 0;
   for (auto _ : state) {
-    be.begin_frame();
+    Frame recording = be.begin_frame();
     be.rect_histogram(*integral, d.shape, *rects, kRects, *counts);
-    for (const auto& k : be.submit()) device_ms += k.ms;
+    for (const auto& k : recording.submit()) device_ms += k.ms;
   }
   state.SetItemsProcessed(state.iterations() * kRects);
   state.counters["device_ms"] = device_ms / static_cast<double>(state.iterations());

@@ -128,7 +128,11 @@ void VulkanBackend::run_download(const Buffer& src, void* dst, size_t bytes, siz
 
 void VulkanBackend::run_begin_frame() {}
 
-std::vector<KernelTime> VulkanBackend::run_submit() { return recorder_->submit_and_wait(); }
+void VulkanBackend::run_submit() { recorder_->submit(); }
+
+std::vector<KernelTime> VulkanBackend::run_wait() { return recorder_->wait(); }
+
+void VulkanBackend::run_abort_frame() noexcept { recorder_->abort(); }
 
 const vk::ComputePipeline& VulkanBackend::pipeline(const vk::PipelineDesc& desc) {
   std::string key = desc.shader;

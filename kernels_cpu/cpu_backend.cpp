@@ -30,7 +30,11 @@ void CpuBackend::run_download(const Buffer& src, void* dst, size_t bytes, size_t
 
 void CpuBackend::run_begin_frame() { times_.clear(); }
 
-std::vector<KernelTime> CpuBackend::run_submit() { return std::move(times_); }
+void CpuBackend::run_submit() {}
+
+std::vector<KernelTime> CpuBackend::run_wait() { return std::move(times_); }
+
+void CpuBackend::run_abort_frame() noexcept { times_.clear(); }
 
 void CpuBackend::run_depth_quantize(const Buffer& depth, Buffer& bins, const DepthQuantizeParams& p) {
   timed("depth_quantize", [&] {

@@ -15,7 +15,9 @@ class CpuBackend final : public Backend {
   void run_upload(Buffer& dst, const void* src, size_t bytes, size_t offset) override;
   void run_download(const Buffer& src, void* dst, size_t bytes, size_t offset) override;
   void run_begin_frame() override;
-  std::vector<KernelTime> run_submit() override;
+  void run_submit() override;
+  std::vector<KernelTime> run_wait() override;
+  void run_abort_frame() noexcept override;
   void run_depth_quantize(const Buffer& depth, Buffer& bins, const DepthQuantizeParams& params) override;
   void run_integral_histogram(const Buffer& bins, Buffer& integral, const IntegralHistogramShape& shape) override;
   void run_rect_histogram(const Buffer& integral, const IntegralHistogramShape& shape, const Buffer& rects, int count,

@@ -90,10 +90,10 @@ KernelRun run(Backend& backend, const Inputs& in, int frames) {
   backend.upload(state.buffer(), in.state.data(), state.bytes());
   labels.fill_payload(0x5A5A5A5Au);
   for (int f = 0; f < frames; ++f) {
-    backend.begin_frame();
+    Frame recording = backend.begin_frame();
     backend.background_classify(*image, state.buffer(), p, labels.buffer());
     backend.background_update(*image, labels.buffer(), p, state.buffer());
-    backend.submit();
+    recording.submit();
   }
   return {labels.download<uint8_t>(), state.download<uint32_t>(), labels.guard_intact() && state.guard_intact()};
 }
@@ -196,7 +196,7 @@ TEST(BackgroundEquivalence, RejectsBadArguments) {
   auto image = b.create_buffer(64), state = b.create_buffer(background_state_bytes(64, 1)),
        labels = b.create_buffer(64), small = b.create_buffer(60);
   EXPECT_THROW(b.background_classify(*image, *state, p, *labels), Error);  // outside a frame
-  b.begin_frame();
+  Frame recording = b.begin_frame();
   EXPECT_THROW(b.background_classify(*small, *state, p, *labels), Error);
   EXPECT_THROW(b.background_classify(*image, *small, p, *labels), Error);
   EXPECT_THROW(b.background_update(*image, *small, p, *state), Error);
@@ -212,7 +212,7 @@ TEST(BackgroundEquivalence, RejectsBadArguments) {
   bad = p;
   bad.shape = {0, 8};
   EXPECT_THROW(b.background_classify(*image, *state, bad, *labels), Error);
-  b.submit();
+  recording.submit();
 }
 
 }  // namespace

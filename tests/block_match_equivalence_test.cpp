@@ -196,7 +196,7 @@ std::vector<uint16_t> run_backend(Backend& b, const StereoPair& pair, const Gray
   b.upload(*l, pad(pair.left.pixels).data(), gray_bytes(s.pixels()));
   b.upload(*r, pad(pair.right.pixels).data(), gray_bytes(s.pixels()));
   if (mask != nullptr) b.upload(*m, pad(mask->pixels).data(), gray_bytes(s.pixels()));
-  b.begin_frame();
+  Frame recording = b.begin_frame();
   if (p.cost == MatchCost::Sad) {
     b.stereo_prefilter(*l, lv.buffer(), s, p.prefilter_cap);
     b.stereo_prefilter(*r, rv.buffer(), s, p.prefilter_cap);
@@ -205,7 +205,7 @@ std::vector<uint16_t> run_backend(Backend& b, const StereoPair& pair, const Gray
     b.census_transform(*r, rv.buffer(), s);
   }
   b.block_match(lv.buffer(), rv.buffer(), mask != nullptr ? m.get() : nullptr, out.buffer(), p);
-  b.submit();
+  recording.submit();
   *guards = lv.guard_intact() && rv.guard_intact() && out.guard_intact();
   return out.download<uint16_t>();
 }
@@ -261,9 +261,9 @@ TEST(StereoPrefilterEquivalence, ShaderEqualsCpuAndTheSobelByHand) {
         b->upload(*in, padded.data(), padded.size());
         test::GuardedBuffer out(*b, gray_bytes(sh.pixels()));
         out.fill_payload(0x77777777u);
-        b->begin_frame();
+        Frame recording = b->begin_frame();
         b->stereo_prefilter(*in, out.buffer(), sh, cap);
-        b->submit();
+        recording.submit();
         EXPECT_TRUE(out.guard_intact());
         results[i++] = out.download<uint8_t>();
       }
@@ -304,9 +304,9 @@ TEST(DisparityLrCheckEquivalence, ShaderEqualsCpu) {
       b->upload(*r, right.data(), disparity_bytes(s.pixels()));
       test::GuardedBuffer out(*b, disparity_bytes(s.pixels()));
       out.fill_payload(0x31313131u);
-      b->begin_frame();
+      Frame recording = b->begin_frame();
       b->disparity_lr_check(*l, *r, out.buffer(), s, 24);
-      b->submit();
+      recording.submit();
       EXPECT_TRUE(out.guard_intact());
       results[i++] = out.download<uint16_t>();
     }
@@ -328,9 +328,9 @@ TEST(DisparityToDepthEquivalence, ShaderAgreesWithCpuWithinThreeUlp) {
   auto d = vk->create_buffer(disparity_bytes(s.pixels()));
   vk->upload(*d, disp.data(), disparity_bytes(s.pixels()));
   test::GuardedBuffer out(*vk, s.pixels() * sizeof(float));
-  vk->begin_frame();
+  Frame recording = vk->begin_frame();
   vk->disparity_to_depth(*d, out.buffer(), p);
-  vk->submit();
+  recording.submit();
   EXPECT_TRUE(out.guard_intact());
   const auto got = out.download<float>();
   // Vulkan promises 2.5 ulp for a float divide; the multiply on the host is exact (x16).
@@ -348,7 +348,7 @@ TEST(BlockMatch, BadArgumentsAreOneLineErrors) {
   auto small = b.create_buffer(8), img = b.create_buffer(gray_bytes(100)), out = b.create_buffer(disparity_bytes(100));
   BlockMatchParams p = default_block_match_params({10, 10}, 16);
   auto expect_error = [&](const std::function<void()>& f, const std::string& part) {
-    b.begin_frame();
+    Frame recording = b.begin_frame();
     try {
       f();
       ADD_FAILURE() << "accepted: " << part;
@@ -356,7 +356,7 @@ TEST(BlockMatch, BadArgumentsAreOneLineErrors) {
       EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
       EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos);
     }
-    b.submit();
+    recording.submit();
   };
   BlockMatchParams q = p;
   q.block = 4;

@@ -39,9 +39,9 @@ std::vector<uint32_t> backend_codes(Backend& backend, const std::vector<uint8_t>
   test::GuardedBuffer codes(backend, census_bytes(s.pixels()));
   codes.fill_payload(0x5a5a5a5au);
   backend.upload(*image, img.data(), gray_bytes(s.pixels()));
-  backend.begin_frame();
+  Frame recording = backend.begin_frame();
   backend.census_transform(*image, codes.buffer(), s);
-  backend.submit();
+  recording.submit();
   *guard_intact = codes.guard_intact();
   return codes.download<uint32_t>();
 }
@@ -80,12 +80,12 @@ TEST(CensusTransform, RejectsBadArguments) {
   auto image = cpu.create_buffer(gray_bytes(64));
   auto codes = cpu.create_buffer(census_bytes(64));
   EXPECT_THROW(cpu.census_transform(*image, *codes, {8, 8}), Error);  // outside a frame
-  cpu.begin_frame();
+  Frame recording = cpu.begin_frame();
   EXPECT_THROW(cpu.census_transform(*image, *codes, {0, 8}), Error);
   EXPECT_THROW(cpu.census_transform(*image, *codes, {9, 8}), Error);  // codes too small
   auto small_codes = cpu.create_buffer(census_bytes(64) - 4);
   EXPECT_THROW(cpu.census_transform(*image, *small_codes, {8, 8}), Error);
-  cpu.submit();
+  recording.submit();
 }
 
 TEST(CensusTransformEquivalence, RandomImagesBitForBit) {

@@ -76,10 +76,10 @@ HistogramRun run_histograms(Backend& backend, const DepthFrame& frame, const Dep
   bins.fill_payload(0x5A5A5A5Au);
   integral.fill_payload(0xA5A5A5A5u);
   backend.upload(*depth, frame.depth_m.data(), pixels * sizeof(float));
-  backend.begin_frame();
+  Frame recording = backend.begin_frame();
   backend.depth_quantize(*depth, bins.buffer(), {static_cast<int>(pixels), binning});
   backend.integral_histogram(bins.buffer(), integral.buffer(), shape);
-  backend.submit();
+  recording.submit();
   HistogramRun run;
   run.bins = bins.download<uint8_t>();
   run.integral = integral.download<uint32_t>();

@@ -62,9 +62,9 @@ MorphologyRun run(Backend& backend, const std::vector<uint8_t>& mask, const Morp
   backend.upload(*src, mask.data(), mask.size());
   test::GuardedBuffer dst(backend, mask.size());
   dst.fill_payload(0x5A5A5A5Au);
-  backend.begin_frame();
+  Frame recording = backend.begin_frame();
   backend.mask_morphology(*src, p, dst.buffer());
-  backend.submit();
+  recording.submit();
   return {dst.download<uint8_t>(), dst.guard_intact()};
 }
 
@@ -161,9 +161,9 @@ TEST(MaskDespeckleEquivalence, RandomMasks) {
         b.upload(*src, mask.data(), mask.size());
         test::GuardedBuffer dst(b, mask.size());
         dst.fill_payload(0x5A5A5A5Au);
-        b.begin_frame();
+        Frame recording = b.begin_frame();
         b.mask_despeckle(*src, {{w, h}, n}, dst.buffer());
-        b.submit();
+        recording.submit();
         EXPECT_TRUE(dst.guard_intact());
         return dst.download<uint8_t>();
       };
@@ -174,7 +174,7 @@ TEST(MaskDespeckleEquivalence, RandomMasks) {
 TEST(MaskMorphology, RejectsBadArguments) {
   Backend& b = test::cpu_backend();
   auto a = b.create_buffer(64), c = b.create_buffer(64), small = b.create_buffer(60);
-  b.begin_frame();
+  Frame recording = b.begin_frame();
   EXPECT_THROW(b.mask_morphology(*a, {{8, 8}, MorphologyOp::kErode, 0}, *c), Error);
   EXPECT_THROW(b.mask_morphology(*a, {{8, 8}, MorphologyOp::kErode, 8}, *c), Error);
   EXPECT_THROW(b.mask_morphology(*a, {{8, 8}, MorphologyOp::kErode, 1}, *a), Error);
@@ -185,7 +185,7 @@ TEST(MaskMorphology, RejectsBadArguments) {
   EXPECT_THROW(b.mask_despeckle(*a, {{8, 8}, 9}, *c), Error);
   EXPECT_THROW(b.mask_despeckle(*a, {{8, 8}, 2}, *a), Error);
   EXPECT_THROW(b.mask_despeckle(*small, {{8, 8}, 2}, *c), Error);
-  b.submit();
+  recording.submit();
 }
 
 }  // namespace

@@ -73,12 +73,12 @@ std::vector<rdsf::WindowScore> score(Backend& be, const DepthFrame& f, const std
   test::GuardedBuffer out(be, windows.size() * sizeof(rdsf::WindowScore));
   be.upload(*win_buf, windows.data(), windows.size() * sizeof(rdsf::WindowCells));
   if (!packed.empty()) be.upload(*weak_buf, packed.data(), packed.size() * 4);
-  be.begin_frame();
+  Frame recording = be.begin_frame();
   hist.record(f);
   be.rdsf_score(hist.integral(), hist.shape(), *win_buf, *weak_buf,
                 {static_cast<int>(windows.size()), static_cast<int>(m.weak.size()), m.lut_bins, occlusion},
                 out.buffer());
-  be.submit();
+  recording.submit();
   EXPECT_TRUE(out.guard_intact()) << be.device().name;
   return out.download<rdsf::WindowScore>();
 }

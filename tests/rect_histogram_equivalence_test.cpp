@@ -93,9 +93,9 @@ TEST(RectHistogramEquivalence, BackendsMatchBruteForce) {
     test::GuardedBuffer counts(*backend, rects.size() * 25 * sizeof(uint32_t));
     backend->upload(*integral, fx.integral.data(), fx.shape.bytes());
     backend->upload(*rect_buf, rects.data(), rects.size() * sizeof(PixelRect));
-    backend->begin_frame();
+    Frame recording = backend->begin_frame();
     backend->rect_histogram(*integral, fx.shape, *rect_buf, static_cast<int>(rects.size()), counts.buffer());
-    backend->submit();
+    recording.submit();
     const auto got = counts.download<uint32_t>();
     EXPECT_TRUE(counts.guard_intact()) << backend->device().name;
     for (size_t r = 0; r < rects.size(); ++r) {
@@ -121,11 +121,11 @@ TEST(RectHistogramEquivalence, OneSubmissionChainMatchesCpu) {
     auto counts = backend->create_buffer(rects.size() * 25 * sizeof(uint32_t));
     backend->upload(*depth, f.depth_m.data(), f.depth_m.size() * sizeof(float));
     backend->upload(*rect_buf, rects.data(), rects.size() * sizeof(PixelRect));
-    backend->begin_frame();
+    Frame recording = backend->begin_frame();
     backend->depth_quantize(*depth, *bins, {static_cast<int>(f.depth_m.size()), DepthBinning{}});
     backend->integral_histogram(*bins, *integral, shape);
     backend->rect_histogram(*integral, shape, *rect_buf, static_cast<int>(rects.size()), *counts);
-    const auto times = backend->submit();
+    const auto times = recording.submit();
     EXPECT_GE(times.size(), 3u);
     std::vector<uint32_t> out(rects.size() * 25);
     backend->download(*counts, out.data(), out.size() * 4);

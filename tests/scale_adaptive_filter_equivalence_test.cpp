@@ -41,9 +41,9 @@ Filtered run_backend(Backend& backend, const std::vector<uint32_t>& histogram, c
   psi_hat.fill_payload(0x7fc00000u);
   backend.upload(*hist, histogram.data(), plane.bytes());
   backend.upload(*table, taps.words.data(), taps.words.size() * 4);
-  backend.begin_frame();
+  Frame recording = backend.begin_frame();
   backend.scale_adaptive_filter(*hist, *table, taps.words.size(), plane, psi.buffer(), psi_hat.buffer());
-  backend.submit();
+  recording.submit();
   EXPECT_TRUE(psi.guard_intact() && psi_hat.guard_intact()) << backend.device().name;
   return {psi.download<float>(), psi_hat.download<float>()};
 }
@@ -136,11 +136,11 @@ TEST(ScaleAdaptiveFilter, RejectsBadArguments) {
   const YdPlaneShape plane = yd_plane_shape(8, 4, 4);
   auto a = cpu.create_buffer(plane.bytes()), b = cpu.create_buffer(plane.bytes()), c = cpu.create_buffer(plane.bytes());
   auto taps = cpu.create_buffer(plane.bins * 4 * 4);
-  cpu.begin_frame();
+  Frame recording = cpu.begin_frame();
   EXPECT_THROW(cpu.scale_adaptive_filter(*a, *taps, plane.bins * 4 - 1, plane, *b, *c), Error);  // table too short
   EXPECT_THROW(cpu.scale_adaptive_filter(*a, *taps, plane.bins * 4 + 1, plane, *b, *c), Error);  // past the buffer
   EXPECT_THROW(cpu.scale_adaptive_filter(*a, *taps, plane.bins * 4, plane, *b, *b), Error);      // psi == psi_hat
-  cpu.submit();
+  recording.submit();
 }
 
 TEST(ScaleAdaptiveFilterEquivalence, RandomPlanesMatchCpu) {

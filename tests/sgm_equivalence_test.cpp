@@ -173,7 +173,7 @@ TEST(SgmKernels, RejectBadArguments) {
   auto left = cpu.create_buffer(disparity_bytes(s.pixels()));
   auto right = cpu.create_buffer(disparity_bytes(s.pixels()));
   EXPECT_THROW(cpu.sgm_cost(*census, *census, *cost, {s, 16}), Error);  // outside a frame
-  cpu.begin_frame();
+  Frame recording = cpu.begin_frame();
   EXPECT_THROW(cpu.sgm_cost(*census, *census, *cost, {s, 18}), Error);  // not a multiple of 4
   EXPECT_THROW(cpu.sgm_cost(*census, *census, *cost, {s, 32}), Error);  // volume too small
   EXPECT_THROW(cpu.sgm_aggregate(*cost, *sum, {s, 16, 10, 120, 6}), Error);
@@ -182,7 +182,7 @@ TEST(SgmKernels, RejectBadArguments) {
   EXPECT_THROW(cpu.sgm_aggregate(*sum, *cost, {s, 16, 10, 120, 8}), Error);  // sum buffer too small
   EXPECT_THROW(cpu.sgm_select(*sum, *left, right.get(), {s, 16, 100}), Error);
   EXPECT_THROW(cpu.sgm_select(*sum, *left, left.get(), {s, 16, 10}), Error);
-  cpu.submit();
+  recording.submit();
   SgmParams bad;
   bad.disparities = 30;
   EXPECT_THROW(SgmMatcher(cpu, s, bad), Error);
@@ -211,12 +211,12 @@ SgmRun run_kernels(Backend& b, const StereoPair& pair, const SgmAggregateParams&
   test::GuardedBuffer cost(b, sgm_cost_bytes(n, p.disparities)), sum(b, sgm_sum_bytes(n, p.disparities)),
       left(b, disparity_bytes(n)), right(b, disparity_bytes(n));
   for (auto* g : {&cost, &sum, &left, &right}) g->fill_payload(0xa5a5a5a5u);
-  b.begin_frame();
+  Frame recording = b.begin_frame();
   for (int v = 0; v < 2; ++v) b.census_transform(*image[v], *census[v], s);
   b.sgm_cost(*census[0], *census[1], cost.buffer(), {s, p.disparities});
   b.sgm_aggregate(cost.buffer(), sum.buffer(), p);
   b.sgm_select(sum.buffer(), left.buffer(), &right.buffer(), {s, p.disparities, uniqueness});
-  b.submit();
+  recording.submit();
   SgmRun run{cost.download<uint8_t>(), sum.download<uint16_t>(), left.download<uint16_t>(), right.download<uint16_t>()};
   run.guards_intact = cost.guard_intact() && sum.guard_intact() && left.guard_intact() && right.guard_intact();
   return run;
@@ -257,9 +257,9 @@ TEST(SgmEquivalence, LeftMapAloneIsTheSame) {
     auto sum = b->create_buffer(sgm_sum_bytes(s.pixels(), 16));
     test::GuardedBuffer left(*b, disparity_bytes(s.pixels()));
     b->upload(*sum, run.sum.data(), sgm_sum_bytes(s.pixels(), 16));
-    b->begin_frame();
+    Frame recording = b->begin_frame();
     b->sgm_select(*sum, left.buffer(), nullptr, {s, 16, 10});
-    b->submit();
+    recording.submit();
     EXPECT_EQ(left.download<uint16_t>(), both.left) << b->device().name;
     EXPECT_TRUE(left.guard_intact()) << b->device().name;
   }

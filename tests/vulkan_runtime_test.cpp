@@ -112,16 +112,15 @@ TEST(VulkanRuntime, BarriersOnlyBetweenDependentKernels) {
   std::vector<uint32_t> data(256);
   for (uint32_t i = 0; i < 256; ++i) data[i] = i * 7;
   vk.upload(*a, data.data(), 1024);
-  vk.begin_frame();  // flush the upload: on the staging path it is a recorded copy into `a`
-  vk.submit();
+  vk.begin_frame().submit();  // flush the upload: on the staging path it is a recorded copy into `a`
   const auto before = vk.recorder().barriers_recorded();
-  vk.begin_frame();
+  Frame recording = vk.begin_frame();
   vk.copy_buffer(*a, *b, 1024);  // independent of the next one
   vk.copy_buffer(*a, *c, 1024);
   EXPECT_EQ(vk.recorder().barriers_recorded(), before);
   vk.copy_buffer(*b, *d, 1024);  // reads what the first wrote
   EXPECT_EQ(vk.recorder().barriers_recorded(), before + 1);
-  vk.submit();
+  recording.submit();
   std::vector<uint32_t> out(256);
   vk.download(*d, out.data(), 1024);
   EXPECT_EQ(out, data);
@@ -137,9 +136,9 @@ TEST(CopyBufferEquivalence, LargeCopyIsSplitAndExact) {
     auto src = backend->create_buffer(bytes);
     test::GuardedBuffer dst(*backend, bytes);
     backend->upload(*src, data.data(), bytes);
-    backend->begin_frame();
+    Frame recording = backend->begin_frame();
     backend->copy_buffer(*src, dst.buffer(), bytes);
-    const auto times = backend->submit();
+    const auto times = recording.submit();
     ASSERT_EQ(times.size(), 1u);
     EXPECT_GT(times[0].ms, 0.0) << backend->device().name << ": no kernel time";
     EXPECT_EQ(dst.download<uint32_t>(), data) << backend->device().name;
@@ -155,16 +154,16 @@ TEST(BackendChecks, BadCallsAreRejectedAlikeOnBothBackends) {
     std::vector<char> host(64);
     EXPECT_THROW(backend->upload(*small, host.data(), 17), Error);
     EXPECT_THROW(backend->depth_quantize(*big, *big, {16, {}}), Error) << "outside a frame";
-    backend->begin_frame();
-    EXPECT_THROW(backend->begin_frame(), Error);
+    Frame recording = backend->begin_frame();
+    EXPECT_THROW((void)backend->begin_frame(), Error);
     EXPECT_THROW(backend->depth_quantize(*big, *small, {1000, {}}), Error) << "bins too small";
     EXPECT_THROW(backend->depth_quantize(*big, *big, {16, {0, 0.0f, 0.3f}}), Error) << "zero bins";
     EXPECT_THROW(backend->integral_histogram(*big, *small, {64, 64, 25}), Error) << "output too small";
     EXPECT_THROW(backend->copy_buffer(*big, *small, 32), Error);
     EXPECT_THROW(backend->copy_buffer(*big, *big, 6), Error) << "not a multiple of 4";
     EXPECT_THROW(backend->download(*small, host.data(), 4), Error) << "inside a frame";
-    backend->submit();
-    EXPECT_THROW(backend->submit(), Error);
+    recording.submit();
+    EXPECT_THROW(recording.submit(), Error);
   }
 }
 
@@ -175,11 +174,11 @@ TEST(BackendChecks, UploadInsideAFrameDoesNotReachEarlierKernels) {
     auto src = backend->create_buffer(64), first = backend->create_buffer(64), second = backend->create_buffer(64);
     const std::vector<uint32_t> a(16, 0xAAAAAAAAu), b(16, 0xBBBBBBBBu);
     backend->upload(*src, a.data(), 64);
-    backend->begin_frame();
+    Frame recording = backend->begin_frame();
     backend->copy_buffer(*src, *first, 64);
     backend->upload(*src, b.data(), 64);
     backend->copy_buffer(*src, *second, 64);
-    backend->submit();
+    recording.submit();
     std::vector<uint32_t> got(16);
     backend->download(*first, got.data(), 64);
     EXPECT_EQ(got, a) << backend->device().name;
@@ -188,14 +187,65 @@ TEST(BackendChecks, UploadInsideAFrameDoesNotReachEarlierKernels) {
   }
 }
 
+// An exception between begin_frame and submit drops the frame's recorded work, and the backend
+// runs the next frame as if the failed one had never been opened.
+TEST(BackendChecks, ExceptionMidFrameLeavesTheBackendUsable) {
+  VKP_REQUIRE_VULKAN(vulkan);
+  for (Backend* backend : {&test::cpu_backend(), vulkan}) {
+    auto src = backend->create_buffer(256), dst = backend->create_buffer(256), small = backend->create_buffer(16);
+    std::vector<uint32_t> data(64);
+    for (uint32_t i = 0; i < 64; ++i) data[i] = i * 2654435761u;
+    const std::vector<uint32_t> zeros(64, 0);
+    backend->upload(*dst, zeros.data(), 256);
+    backend->upload(*src, data.data(), 256);
+    try {
+      Frame recording = backend->begin_frame();
+      backend->copy_buffer(*src, *dst, 256);          // recorded, then abandoned
+      backend->copy_buffer(*src, *small, 256);        // throws: small holds 16 bytes
+      recording.submit();
+      ADD_FAILURE() << backend->device().name << ": the bad copy did not throw";
+    } catch (const Error&) {
+    }
+    EXPECT_FALSE(backend->in_frame()) << backend->device().name;
+    std::vector<uint32_t> got(64);
+    backend->download(*dst, got.data(), 256);
+    if (backend == vulkan) EXPECT_EQ(got, zeros) << "the abandoned copy must not run";
+    Frame recording = backend->begin_frame();
+    backend->copy_buffer(*src, *dst, 256);
+    const auto times = recording.submit();
+    ASSERT_EQ(times.size(), 1u) << backend->device().name << ": the abandoned kernel leaked into the next frame";
+    backend->download(*dst, got.data(), 256);
+    EXPECT_EQ(got, data) << backend->device().name;
+  }
+}
+
+// submit_async returns while the device works; wait() gives the same times and results.
+TEST(BackendChecks, AsyncSubmitWaitsOnce) {
+  VKP_REQUIRE_VULKAN(vulkan);
+  for (Backend* backend : {&test::cpu_backend(), vulkan}) {
+    auto src = backend->create_buffer(1 << 20), dst = backend->create_buffer(1 << 20);
+    std::vector<uint32_t> data(1 << 18, 0x5A5A5A5Au);
+    backend->upload(*src, data.data(), 1 << 20);
+    Frame recording = backend->begin_frame();
+    backend->copy_buffer(*src, *dst, 1 << 20);
+    PendingFrame pending = recording.submit_async();
+    EXPECT_FALSE(backend->in_frame());
+    EXPECT_EQ(pending.wait().size(), 1u) << backend->device().name;
+    EXPECT_TRUE(pending.wait().empty()) << "a second wait has nothing left to give";
+    std::vector<uint32_t> got(data.size());
+    backend->download(*dst, got.data(), 1 << 20);
+    EXPECT_EQ(got, data) << backend->device().name;
+  }
+}
+
 TEST(BackendChecks, ShapesThatWouldOverflowAreRejected) {
   VKP_REQUIRE_VULKAN(vulkan);
   for (Backend* backend : {&test::cpu_backend(), vulkan}) {
     auto buf = backend->create_buffer(1024);
-    backend->begin_frame();
+    Frame recording = backend->begin_frame();
     EXPECT_THROW(backend->rect_histogram(*buf, {2147483647, 2147483647, 4}, *buf, 1, *buf), Error);
     EXPECT_THROW(backend->integral_histogram(*buf, *buf, {70000, 2, 1}), Error);
-    backend->submit();
+    recording.submit();
   }
   EXPECT_THROW((DepthBinning{64, 0.0f, 1e-39f}.validate()), Error) << "denormal width";
   EXPECT_THROW((DepthBinning{64, 3e38f, 1e37f}.validate()), Error) << "edges overflow";
@@ -205,12 +255,14 @@ TEST(BackendChecks, BuffersOfAnotherBackendAreRefused) {
   VKP_REQUIRE_VULKAN(vulkan);
   auto cpu_buf = test::cpu_backend().create_buffer(64);
   auto vk_buf = vulkan->create_buffer(64);
-  vulkan->begin_frame();
-  EXPECT_THROW(vulkan->copy_buffer(*cpu_buf, *vk_buf, 64), Error);
-  vulkan->submit();
-  test::cpu_backend().begin_frame();
+  {
+    Frame recording = vulkan->begin_frame();
+    EXPECT_THROW(vulkan->copy_buffer(*cpu_buf, *vk_buf, 64), Error);
+    recording.submit();
+  }
+  Frame recording = test::cpu_backend().begin_frame();
   EXPECT_THROW(test::cpu_backend().copy_buffer(*vk_buf, *cpu_buf, 64), Error);
-  test::cpu_backend().submit();
+  recording.submit();
 }
 
 TEST(VulkanRuntime, BadWorkGroupSizeIsAnError) {

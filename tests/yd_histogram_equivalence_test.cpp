@@ -31,9 +31,9 @@ std::vector<uint32_t> run_backend(Backend& backend, const std::vector<uint16_t>&
   hist.fill_payload(0x12345678u);  // the kernel must clear what it does not count
   backend.upload(*disp, disparity.data(), disparity.size() * sizeof(uint16_t));
   backend.upload(*lim, limits.data(), limits.size() * sizeof(int32_t));
-  backend.begin_frame();
+  Frame recording = backend.begin_frame();
   backend.yd_histogram(*disp, image, *lim, plane, hist.buffer());
-  backend.submit();
+  recording.submit();
   EXPECT_TRUE(hist.guard_intact()) << backend.device().name;
   return hist.download<uint32_t>();
 }
@@ -75,7 +75,7 @@ TEST(YdHistogram, RejectsMismatchedShapes) {
   auto hist = cpu.create_buffer(9 * 5 * 4);
   const YdPlaneShape plane = yd_plane_shape(5, 2, 4);
   EXPECT_THROW(cpu.yd_histogram(*disp, {5, 4}, *lim, plane, *hist), Error);  // outside a frame
-  cpu.begin_frame();
+  Frame recording = cpu.begin_frame();
   EXPECT_THROW(cpu.yd_histogram(*disp, {4, 5}, *lim, plane, *hist), Error);  // width != columns
   EXPECT_THROW(cpu.yd_histogram(*disp, {5, 5}, *lim, plane, *hist), Error);  // disparity too small
   auto small = cpu.create_buffer(9 * 4 * 4);
@@ -83,7 +83,7 @@ TEST(YdHistogram, RejectsMismatchedShapes) {
   YdPlaneShape odd = plane;
   odd.bins_per_pixel = 3;
   EXPECT_THROW(cpu.yd_histogram(*disp, {5, 4}, *lim, odd, *hist), Error);
-  cpu.submit();
+  recording.submit();
 }
 
 TEST(YdHistogramEquivalence, RandomMapsMatchCpuBitForBit) {

@@ -75,9 +75,9 @@ void BackgroundModel::learn(const cv::Mat& image) {
   p.alpha_bg_q12 = p.alpha_fg_q12 = static_cast<uint32_t>(
       std::lround(4096 * std::max(settings_.learning_rate, 1.0 / (learned_ + 1))));
   upload_image(image);
-  backend_.begin_frame();
+  Frame recording = backend_.begin_frame();
   backend_.background_update(*image_, *labels_, p, *state_);
-  backend_.submit();
+  recording.submit();
   ++learned_;
 }
 
@@ -143,9 +143,9 @@ BackgroundMasks BackgroundModel::finish() {
 
 BackgroundMasks BackgroundModel::apply(const cv::Mat& image) {
   check_image(image);  // before the frame opens, so a bad image leaves the backend as it was
-  backend_.begin_frame();
+  Frame recording = backend_.begin_frame();
   record(image);
-  backend_.submit();
+  recording.submit();
   return finish();
 }
 
@@ -166,10 +166,10 @@ void StereoBackground::learn(const cv::Mat& left, const cv::Mat& right) {
 StereoMasks StereoBackground::apply(const cv::Mat& left, const cv::Mat& right) {
   left_.check_image(left);
   right_.check_image(right);
-  backend_.begin_frame();
+  Frame recording = backend_.begin_frame();
   left_.record(left);
   right_.record(right);
-  times_ = backend_.submit();
+  times_ = recording.submit();
   StereoMasks m;
   m.left = left_.finish();
   m.right = right_.finish();

@@ -28,9 +28,9 @@ void DepthHistograms::record(const DepthFrame& f) {
 }
 
 std::vector<KernelTime> DepthHistograms::compute(const DepthFrame& frame) {
-  backend_.begin_frame();
+  Frame recording = backend_.begin_frame();
   record(frame);
-  return backend_.submit();
+  return recording.submit();
 }
 
 std::vector<uint32_t> DepthHistograms::download_integral() const {

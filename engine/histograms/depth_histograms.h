@@ -15,7 +15,7 @@ class DepthHistograms {
   DepthHistograms(Backend& backend, int width, int height, const DepthBinning& binning = {});
 
   // Records upload + depth_quantize + integral_histogram into the current frame; the caller
-  // owns begin_frame()/submit() so that later kernels can join the same submission.
+  // owns the Frame (Backend::begin_frame) so that later kernels can join the same submission.
   void record(const DepthFrame& frame);
   // Convenience: one frame of its own, returning the kernels' device times.
   std::vector<KernelTime> compute(const DepthFrame& frame);

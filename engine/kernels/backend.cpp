@@ -39,20 +39,64 @@ void Backend::upload(Buffer& dst, const void* src, size_t bytes, size_t offset) 
 
 void Backend::download(const Buffer& src, void* dst, size_t bytes, size_t offset) {
   require(!in_frame_, "download: called while a frame is being recorded (call submit first)");
+  finish_pending();
   check_range(src, bytes, offset, "download");
   run_download(src, dst, bytes, offset);
 }
 
-void Backend::begin_frame() {
+Frame Backend::begin_frame() {
   require(!in_frame_, "begin_frame: a frame is already being recorded");
-  in_frame_ = true;
+  finish_pending();
   run_begin_frame();
+  in_frame_ = true;
+  return Frame(*this);
 }
 
-std::vector<KernelTime> Backend::submit() {
-  require(in_frame_, "submit: no frame is being recorded (call begin_frame first)");
-  in_frame_ = false;
-  return run_submit();
+void Backend::finish_pending() {
+  if (!pending_) return;
+  pending_ = false;
+  run_wait();
+}
+
+Frame::~Frame() {
+  if (backend_ == nullptr) return;
+  backend_->in_frame_ = false;
+  backend_->run_abort_frame();
+}
+
+std::vector<KernelTime> Frame::submit() { return submit_async().wait(); }
+
+PendingFrame Frame::submit_async() {
+  require(backend_ != nullptr, "Frame::submit: the frame was already submitted");
+  Backend& b = *backend_;
+  backend_ = nullptr;
+  b.in_frame_ = false;
+  try {
+    b.run_submit();
+  } catch (...) {
+    b.run_abort_frame();
+    throw;
+  }
+  b.pending_ = true;
+  return PendingFrame(b);
+}
+
+PendingFrame::~PendingFrame() {
+  if (backend_ == nullptr) return;
+  try {
+    wait();
+  } catch (...) {
+    // A destructor must not throw; the device error shows again at the backend's next call.
+  }
+}
+
+std::vector<KernelTime> PendingFrame::wait() {
+  if (backend_ == nullptr) return {};
+  Backend& b = *backend_;
+  backend_ = nullptr;
+  if (!b.pending_) return {};
+  b.pending_ = false;
+  return b.run_wait();
 }
 
 void Backend::require_frame(const char* kernel) const {

@@ -1,10 +1,19 @@
 // The kernel set every detector is built from, behind one interface with two implementations:
 // CpuBackend (kernels_cpu/, the reference) and VulkanBackend (host/, the compute shaders).
 //
-// Buffers live on the backend's device. A frame's work is recorded between begin_frame() and
-// submit(): on Vulkan that is one command buffer in one queue submission, with the barriers
-// between kernels inserted for you; on the CPU each kernel runs when it is recorded. Upload the
-// inputs before recording the kernels that read them, and download results after submit().
+// Buffers live on the backend's device. A frame's work is recorded into the Frame that
+// begin_frame() returns and runs at its submit():
+//
+//   Frame f = backend.begin_frame();
+//   backend.depth_quantize(depth, bins, params);   // recorded into f
+//   std::vector<KernelTime> times = f.submit();     // or: PendingFrame p = f.submit_async(); ...; p.wait();
+//
+// On Vulkan a frame is one command buffer in one queue submission, with the barriers between
+// kernels inserted for you; on the CPU each kernel runs when it is recorded. Upload the inputs
+// before recording the kernels that read them, and download results after the frame completes.
+// A Frame destroyed unsubmitted (an exception between begin_frame and submit) drops what it
+// recorded and leaves the backend ready for the next frame. One frame at a time: begin_frame()
+// while a submitted frame is still running waits for it first.
 #pragma once
 #include <cstddef>
 #include <cstdint>
@@ -45,6 +54,45 @@ struct DepthQuantizeParams {
   DepthBinning binning;
 };
 
+class Backend;
+class PendingFrame;
+
+// The frame being recorded on a backend (see the top of this file). Move-only.
+class [[nodiscard]] Frame {
+ public:
+  Frame(Frame&& other) noexcept : backend_(other.backend_) { other.backend_ = nullptr; }
+  Frame& operator=(Frame&&) = delete;
+  Frame(const Frame&) = delete;
+  ~Frame();
+
+  // Runs the recorded work, waits for it, and returns each kernel's device time.
+  std::vector<KernelTime> submit();
+  // Starts the recorded work and returns at once; PendingFrame::wait() gives the times.
+  PendingFrame submit_async();
+
+ private:
+  friend class Backend;
+  explicit Frame(Backend& backend) : backend_(&backend) {}
+  Backend* backend_;
+};
+
+// A submitted frame still running on the device. Move-only; destroying it waits for the frame.
+class [[nodiscard]] PendingFrame {
+ public:
+  PendingFrame(PendingFrame&& other) noexcept : backend_(other.backend_) { other.backend_ = nullptr; }
+  PendingFrame& operator=(PendingFrame&&) = delete;
+  PendingFrame(const PendingFrame&) = delete;
+  ~PendingFrame();
+
+  // Waits for the frame and returns each kernel's device time (once; later calls return {}).
+  std::vector<KernelTime> wait();
+
+ private:
+  friend class Frame;
+  explicit PendingFrame(Backend& backend) : backend_(&backend) {}
+  Backend* backend_;
+};
+
 // Kernels are non-virtual: each checks its arguments once, here, and then hands them to the
 // implementation's run_* so that both backends reject the same bad calls with the same message.
 class Backend {
@@ -59,9 +107,8 @@ class Backend {
   // Device -> host; call outside a frame (after submit()).
   void download(const Buffer& src, void* dst, size_t bytes, size_t offset = 0);
 
-  void begin_frame();
-  // Runs the recorded work, waits for it, and returns each kernel's device time.
-  std::vector<KernelTime> submit();
+  // Opens the frame that the kernels called until its submit() record into.
+  Frame begin_frame();
   bool in_frame() const { return in_frame_; }
 
   // --- kernels (each documented at its CPU reference in kernels_cpu/) ---
@@ -165,7 +212,11 @@ class Backend {
   virtual void run_upload(Buffer& dst, const void* src, size_t bytes, size_t offset) = 0;
   virtual void run_download(const Buffer& src, void* dst, size_t bytes, size_t offset) = 0;
   virtual void run_begin_frame() = 0;
-  virtual std::vector<KernelTime> run_submit() = 0;
+  // Starts the recorded work; run_wait() waits for it and returns its times.
+  virtual void run_submit() = 0;
+  virtual std::vector<KernelTime> run_wait() = 0;
+  // Drops what the open frame recorded; must not throw.
+  virtual void run_abort_frame() noexcept = 0;
   virtual void run_depth_quantize(const Buffer& depth, Buffer& bins, const DepthQuantizeParams& params) = 0;
   virtual void run_integral_histogram(const Buffer& bins, Buffer& integral, const IntegralHistogramShape& shape) = 0;
   virtual void run_rect_histogram(const Buffer& integral, const IntegralHistogramShape& shape, const Buffer& rects,
@@ -205,8 +256,12 @@ class Backend {
                                          const YdPlaneShape& plane, Buffer& psi, Buffer& psi_hat) = 0;
 
  private:
+  friend class Frame;
+  friend class PendingFrame;
   void require_frame(const char* kernel) const;
+  void finish_pending();
   bool in_frame_ = false;
+  bool pending_ = false;  // a submitted frame whose PendingFrame has not waited yet
 };
 
 // Bytes the bins buffer of `pixels` pixels occupies: one byte each, rounded up to 4.

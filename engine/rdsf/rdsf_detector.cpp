@@ -120,14 +120,14 @@ std::vector<WindowScore> Detector::score(const DepthFrame& frame, const std::vec
   }
   std::vector<WindowCells> cells(windows.size());
   for (size_t i = 0; i < windows.size(); ++i) cells[i] = windows[i].cells;
-  backend_.begin_frame();
+  Frame recording = backend_.begin_frame();
   histograms_->record(frame);
   if (!cells.empty()) backend_.upload(*windows_, cells.data(), cells.size() * sizeof(WindowCells));
   backend_.rdsf_score(histograms_->integral(), histograms_->shape(), *windows_, *weak_,
                       {static_cast<int>(windows.size()), static_cast<int>(model_.weak.size()), model_.lut_bins,
                        options_.occlusion},
                       *scores_);
-  auto t = backend_.submit();
+  auto t = recording.submit();
   if (times) *times = std::move(t);
   std::vector<WindowScore> out(windows.size());
   if (!out.empty()) backend_.download(*scores_, out.data(), out.size() * sizeof(WindowScore));

@@ -41,7 +41,7 @@ DisparityMap BlockMatcher::compute(const GrayImage& left, const GrayImage& right
     if (!mask_) mask_ = backend_.create_buffer(gray_bytes(s.pixels()));
     upload_image(*mask_, *mask, "foreground mask");
   }
-  backend_.begin_frame();
+  Frame recording = backend_.begin_frame();
   if (params_.cost == MatchCost::Sad) {
     backend_.stereo_prefilter(*left_, *left_view_, s, params_.prefilter_cap);
     backend_.stereo_prefilter(*right_, *right_view_, s, params_.prefilter_cap);
@@ -59,7 +59,7 @@ DisparityMap BlockMatcher::compute(const GrayImage& left, const GrayImage& right
     backend_.block_match(*left_view_, *right_view_, nullptr, *right_map_, rp);
     backend_.disparity_lr_check(*left_map_, *right_map_, *checked_, s);
   }
-  times_ = backend_.submit();
+  times_ = recording.submit();
   DisparityMap out{s, std::vector<uint16_t>(disparity_bytes(s.pixels()) / 2)};
   backend_.download(lr_check_ ? *checked_ : *left_map_, out.values.data(), disparity_bytes(s.pixels()));
   out.values.resize(s.pixels());

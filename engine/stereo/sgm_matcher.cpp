@@ -53,7 +53,7 @@ DisparityMap SgmMatcher::match(const GrayImage& left, const GrayImage& right) {
   const GrayImage* views[2] = {&left, &right};
   for (int v = 0; v < 2; ++v) backend_.upload(*image_[v], views[v]->pixels.data(), shape_.pixels());
   const int D = params_.disparities;
-  backend_.begin_frame();
+  Frame recording = backend_.begin_frame();
   for (int v = 0; v < 2; ++v) backend_.census_transform(*image_[v], *census_[v], shape_);
   backend_.sgm_cost(*census_[0], *census_[1], *cost_, {shape_, D});
   backend_.sgm_aggregate(*cost_, *sum_, {shape_, D, params_.p1, params_.p2, params_.paths});
@@ -62,7 +62,7 @@ DisparityMap SgmMatcher::match(const GrayImage& left, const GrayImage& right) {
                       {shape_, D, params_.uniqueness});
   if (params_.lr_check)
     backend_.disparity_lr_check(*disparity_[0], *disparity_[1], *checked_, shape_, params_.lr_max_diff16);
-  times_ = backend_.submit();
+  times_ = recording.submit();
   DisparityMap map{shape_, std::vector<uint16_t>(shape_.pixels())};
   backend_.download(params_.lr_check ? *checked_ : *disparity_[0], map.values.data(), shape_.pixels() * 2);
   return map;

@@ -16,9 +16,9 @@ DepthFrame stereo_depth_frame(Backend& backend, const DisparityMap& disparity, c
   auto disp = backend.create_buffer(disparity_bytes(s.pixels()));
   auto depth = backend.create_buffer(s.pixels() * sizeof(float));
   backend.upload(*disp, words.data(), disparity_bytes(s.pixels()));
-  backend.begin_frame();
+  Frame recording = backend.begin_frame();
   backend.disparity_to_depth(*disp, *depth, {s, k.fx * rig.baseline_m});
-  backend.submit();
+  recording.submit();
   DepthFrame f;
   f.width = s.width;
   f.height = s.height;

@@ -32,10 +32,10 @@ std::vector<KernelTime> YdPlaneBuilder::run(std::span<const uint16_t> disparity)
                                                     " pixels, expected " + std::to_string(image_.pixels()));
   // The buffer is padded to a whole word; the pad value is never read as a pixel.
   backend_.upload(*disparity_, disparity.data(), disparity.size() * sizeof(uint16_t));
-  backend_.begin_frame();
+  Frame recording = backend_.begin_frame();
   backend_.yd_histogram(*disparity_, image_, *row_limits_, plane_, *histogram_);
   backend_.scale_adaptive_filter(*histogram_, *taps_, tap_words_, plane_, *psi_, *psi_hat_);
-  return backend_.submit();
+  return recording.submit();
 }
 
 YdPlane YdPlaneBuilder::build(std::span<const uint16_t> disparity) {

@@ -165,8 +165,9 @@ void CommandRecorder::copy(const DeviceBuffer& src, size_t src_offset, const Dev
 
 void CommandRecorder::keep_until_done(std::unique_ptr<DeviceBuffer> buffer) { keep_alive_.push_back(std::move(buffer)); }
 
-std::vector<KernelTime> CommandRecorder::submit_and_wait() {
-  if (!recording_) return {};
+void CommandRecorder::submit() {
+  if (in_flight_) wait();
+  if (!recording_) return;
   // Make every device write visible to the host reads that follow the fence.
   VkMemoryBarrier to_host{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
   to_host.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT | VK_ACCESS_TRANSFER_WRITE_BIT;
@@ -176,19 +177,54 @@ std::vector<KernelTime> CommandRecorder::submit_and_wait() {
   recording_ = false;
   written_.clear();
   read_.clear();
-  check(vkEndCommandBuffer(cmd_), "vkEndCommandBuffer");
-  VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
-  submit.commandBufferCount = 1;
-  submit.pCommandBuffers = &cmd_;
-  check(vkQueueSubmit(device_.queue(), 1, &submit, fence_), "vkQueueSubmit");
+  try {
+    check(vkEndCommandBuffer(cmd_), "vkEndCommandBuffer");
+    VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
+    submit.commandBufferCount = 1;
+    submit.pCommandBuffers = &cmd_;
+    check(vkQueueSubmit(device_.queue(), 1, &submit, fence_), "vkQueueSubmit");
+  } catch (...) {
+    reset();
+    throw;
+  }
+  in_flight_ = true;
+}
+
+std::vector<KernelTime> CommandRecorder::wait() {
+  if (!in_flight_) return {};
+  in_flight_ = false;
   const VkResult waited = vkWaitForFences(device_.handle(), 1, &fence_, VK_TRUE, UINT64_MAX);
   vkResetFences(device_.handle(), 1, &fence_);  // even on failure: the next submit needs an unsignalled fence
-  check(waited, "vkWaitForFences");
-  check(vkResetCommandBuffer(cmd_, 0), "vkResetCommandBuffer");
-  for (VkDescriptorPool p : descriptor_pools_) check(vkResetDescriptorPool(device_.handle(), p, 0), "vkResetDescriptorPool");
+  if (waited != VK_SUCCESS) {
+    reset();
+    check(waited, "vkWaitForFences");
+  }
+  std::vector<KernelTime> times = timestamps_.collect();
+  reset();
+  return times;
+}
+
+void CommandRecorder::abort() noexcept {
+  if (in_flight_) {
+    // The abandoned frame is not the one in flight; let that one finish before reusing its buffers.
+    vkWaitForFences(device_.handle(), 1, &fence_, VK_TRUE, UINT64_MAX);
+    vkResetFences(device_.handle(), 1, &fence_);
+    in_flight_ = false;
+  }
+  if (recording_) {
+    vkEndCommandBuffer(cmd_);
+    recording_ = false;
+  }
+  written_.clear();
+  read_.clear();
+  reset();
+}
+
+void CommandRecorder::reset() noexcept {
+  vkResetCommandBuffer(cmd_, 0);
+  for (VkDescriptorPool p : descriptor_pools_) vkResetDescriptorPool(device_.handle(), p, 0);
   current_pool_ = 0;
   keep_alive_.clear();
-  return timestamps_.collect();
 }
 
 }  // namespace vkp::vk

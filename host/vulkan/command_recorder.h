@@ -42,8 +42,17 @@ class CommandRecorder {
   void keep_until_done(std::unique_ptr<DeviceBuffer> buffer);
 
   bool has_work() const { return recording_; }
-  // Ends, submits and waits; returns the per-kernel device times. No-op when nothing recorded.
-  std::vector<KernelTime> submit_and_wait();
+  // Ends and submits what was recorded (no-op when nothing was); wait() then blocks on the
+  // fence and returns the per-kernel device times. submit() while a submission is still
+  // unwaited waits for it first.
+  void submit();
+  std::vector<KernelTime> wait();
+  std::vector<KernelTime> submit_and_wait() {
+    submit();
+    return wait();
+  }
+  // Drops what was recorded since the last submit (the frame was abandoned); never throws.
+  void abort() noexcept;
 
   // For tests: split dispatches at this many work groups instead of the device limit.
   void set_max_groups_for_testing(uint32_t groups) { max_groups_override_ = groups; }
@@ -54,6 +63,7 @@ class CommandRecorder {
   void create();
   void destroy();  // safe on a partly created recorder: vkDestroy* ignore null handles
   void open();
+  void reset() noexcept;  // command buffer, descriptor pools and staging buffers back to empty
   void track(std::span<const Binding> bindings);
   VkDescriptorSet allocate_set(VkDescriptorSetLayout layout);
 
@@ -65,6 +75,7 @@ class CommandRecorder {
   size_t current_pool_ = 0;
   TimestampQueries timestamps_;
   bool recording_ = false;
+  bool in_flight_ = false;  // submitted, fence not yet waited on
   std::unordered_set<VkBuffer> written_, read_;  // since the last barrier
   std::vector<std::unique_ptr<DeviceBuffer>> keep_alive_;
   uint32_t max_groups_override_ = 0;
