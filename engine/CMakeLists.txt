@@ -49,6 +49,6 @@ add_library(vkp_engine STATIC
   stereo/yd_params.cpp
   stereo/yd_plane.cpp
 )
-target_include_directories(vkp_engine PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+target_include_directories(vkp_engine PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
 target_link_libraries(vkp_engine PUBLIC opencv_core opencv_imgcodecs Eigen3::Eigen nlohmann_json::nlohmann_json
                                   PRIVATE liblzf::liblzf)
