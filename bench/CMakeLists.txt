@@ -9,7 +9,7 @@ add_executable(vkpeople_bench bench_main.cpp
   yd_plane_bench.cpp
 )
 target_compile_definitions(vkpeople_bench PRIVATE VKP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(vkpeople_bench PRIVATE vkp_vulkan vkp_sim vkp_eval benchmark::benchmark opencv_core opencv_imgproc opencv_calib3d opencv_video opencv_objdetect)
+target_link_libraries(vkpeople_bench PRIVATE vkpeople_lib vkp_sim vkp_eval benchmark::benchmark opencv_core opencv_imgproc opencv_calib3d opencv_video opencv_objdetect)
 
 # CI runs the smallest size once so a benchmark that no longer runs is caught; it asserts nothing
 # about speed (numbers go to docs/benchmarks.md from full runs).

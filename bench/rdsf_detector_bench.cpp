@@ -14,7 +14,7 @@
 
 #include "bench_support.h"
 #include "engine/core/error.h"
-#include "engine/io/frame_loader.h"
+#include <vkpeople/io.hpp>
 #include "engine/rdsf/rdsf_detector.h"
 #include "sim/dataset_writer.h"
 #include "sim/simulator.h"

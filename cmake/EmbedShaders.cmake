@@ -42,5 +42,5 @@ ${entries}  };
 }  // namespace vkp
 " @ONLY)
   add_library(${target} STATIC ${registry} ${headers})
-  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_BINARY_DIR} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_BINARY_DIR} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 endfunction()

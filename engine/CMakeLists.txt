@@ -6,6 +6,8 @@ add_library(vkp_engine STATIC
   background/background_params.cpp
   background/blob_filter.cpp
   core/detections.cpp
+  core/error.cpp
+  core/log.cpp
   core/timing_stats.cpp
   floor/depth_samples.cpp
   floor/floor_plane_estimator.cpp

@@ -1,3 +1,4 @@
+#include <vkpeople/io.hpp>
 #include "eval/disparity_metric.h"
 
 #include <cmath>

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "eval/average_precision.h"
-#include "engine/core/detections.h"
+#include <vkpeople/io.hpp>
 #include "eval/evaluation_frames.h"
 #include "eval/tracking_evaluation.h"
 

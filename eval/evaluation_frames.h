@@ -7,9 +7,9 @@
 
 #include <Eigen/Core>
 
-#include "engine/core/detections.h"
+#include <vkpeople/io.hpp>
 #include "eval/frame_matching.h"
-#include "engine/floor/floor_plane.h"
+#include <vkpeople/geometry.hpp>
 
 namespace vkp {
 

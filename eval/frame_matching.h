@@ -7,8 +7,8 @@
 
 #include <Eigen/Core>
 
-#include "engine/core/detections.h"
-#include "engine/floor/floor_plane.h"
+#include <vkpeople/io.hpp>
+#include <vkpeople/geometry.hpp>
 
 namespace vkp {
 

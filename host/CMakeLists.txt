@@ -17,6 +17,7 @@ add_library(vkp_vulkan STATIC
   vulkan_backend_stereo_bm.cpp
   vulkan_backend_stereo_sgm.cpp
   vulkan_backend_yd.cpp
+  vulkan_options.cpp
 )
 target_link_libraries(vkp_vulkan PUBLIC vkp_engine vkp_kernels_cpu vkp_shaders Vulkan::Vulkan)
 
@@ -34,4 +35,4 @@ add_executable(vkpeople
   cli/simulate_command.cpp
   cli/train_command.cpp
 )
-target_link_libraries(vkpeople PRIVATE vkp_vulkan vkp_sim vkp_train vkp_eval CLI11::CLI11 opencv_imgproc opencv_imgcodecs)
+target_link_libraries(vkpeople PRIVATE vkpeople_lib vkp_sim vkp_train vkp_eval CLI11::CLI11 opencv_imgproc opencv_imgcodecs)

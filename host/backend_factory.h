@@ -1,9 +1,11 @@
-// --backend auto|cpu|vulkan, as DESIGN.md says: auto takes the first Vulkan device and falls
-// back to the CPU with one line on stderr; vulkan without a device is an error.
+// Backend creation by name, for the vkpeople command, tests and benchmarks: BackendChoice is
+// what --backend and --device say, with the environment's VulkanOptions underneath.
 #pragma once
 #include <memory>
 #include <optional>
 #include <string>
+
+#include <vkpeople/backend.hpp>
 
 #include "engine/kernels/backend.h"
 
@@ -11,10 +13,11 @@ namespace vkp {
 
 struct BackendChoice {
   std::string name = "auto";    // auto | cpu | vulkan
-  std::optional<int> device;    // --device N
+  std::optional<int> device;    // a Vulkan device index
   bool validation = false;      // also on when $VKPEOPLE_VALIDATION=1
 };
 
+BackendKind backend_kind_from_string(const std::string& name);  // Error naming BackendChoice::name otherwise
 std::unique_ptr<Backend> make_backend(const BackendChoice& choice);
 
 }  // namespace vkp

@@ -6,6 +6,8 @@
 #include <optional>
 #include <string>
 
+#include <vkpeople/backend.hpp>
+
 #include "engine/kernels/backend.h"
 
 namespace vkp::vk {
@@ -22,13 +24,6 @@ struct PhysicalDeviceInfo;
 
 namespace vkp {
 
-struct VulkanOptions {
-  bool validation = false;         // Khronos validation layer; an error when it is not installed
-  std::optional<int> device;       // --device N; else $VKPEOPLE_DEVICE; else the best device
-  bool force_staging = false;      // device-local memory + staging even on unified memory (tests)
-  std::optional<std::filesystem::path> pipeline_cache;  // default: vk::PipelineCache::default_path
-  uint32_t local_size = 0;         // work-group size; 0 = chosen from the device
-};
 
 class VulkanBackend final : public Backend {
  public:
@@ -106,7 +101,5 @@ class VulkanBackend final : public Backend {
   uint32_t local_size_ = 64;
 };
 
-// The chosen device for a --device value / $VKPEOPLE_DEVICE ("" = not set).
-std::optional<int> device_from_environment();
 
 }  // namespace vkp

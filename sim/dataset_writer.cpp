@@ -11,8 +11,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "engine/core/error.h"
-#include "engine/io/camera_file.h"
-#include "engine/io/depth_png.h"
+#include <vkpeople/io.hpp>
 #include "engine/io/file_io.h"
 #include "sim/background_views.h"
 #include "sim/simulator.h"
@@ -61,10 +60,10 @@ json noise_json(const Scenario& s) {
 void check_out_dir(const fs::path& out) {
   std::error_code ec;
   if (!fs::exists(out, ec)) return;
-  require(fs::is_directory(out, ec), "--out: " + out.string() + " exists and is not a directory");
+  require(fs::is_directory(out, ec), "write_dataset out_dir: " + out.string() + " exists and is not a directory");
   const bool empty = fs::is_empty(out, ec);
   require(empty || fs::exists(out / "scenario.json", ec),
-          "--out: " + out.string() + " is not empty and holds no scenario.json; refusing to overwrite it");
+          "write_dataset out_dir: " + out.string() + " is not empty and holds no scenario.json; refusing to overwrite it");
 }
 
 fs::path sibling(const fs::path& out, const char* tag) {
@@ -160,12 +159,12 @@ void move_into_place(const fs::path& tmp, const fs::path& out) {
   if (fs::exists(out, ec)) {
     old = sibling(out, ".old-");
     fs::rename(out, old, ec);
-    require(!ec, "--out: cannot move the old dataset " + out.string() + " aside: " + ec.message());
+    require(!ec, "write_dataset out_dir: cannot move the old dataset " + out.string() + " aside: " + ec.message());
   }
   fs::rename(tmp, out, ec);
   if (ec) {
     if (!old.empty()) fs::rename(old, out);
-    throw Error("--out: cannot rename " + tmp.string() + " to " + out.string() + ": " + ec.message());
+    throw Error("write_dataset out_dir: cannot rename " + tmp.string() + " to " + out.string() + ": " + ec.message());
   }
   if (!old.empty()) fs::remove_all(old, ec);
 }
@@ -203,16 +202,16 @@ std::string scenario_json(const Scenario& s) {
 }
 
 void write_dataset(const Scenario& s, const std::string& out_dir, const WriteOptions& o) {
-  require(s.frames >= 1, "--frames: must be at least 1");
+  require(s.frames >= 1, "Scenario::frames: must be at least 1");
   fs::path out = fs::path(out_dir).lexically_normal();
   if (out.has_filename() == false) out = out.parent_path();
   check_out_dir(out);
   std::error_code ec;
   const fs::path parent = out.parent_path().empty() ? fs::path(".") : out.parent_path();
-  require(fs::is_directory(parent, ec), "--out: " + out.string() + ": no directory " + parent.string());
+  require(fs::is_directory(parent, ec), "write_dataset out_dir: " + out.string() + ": no directory " + parent.string());
   const fs::path tmp = sibling(out, ".tmp-");
   fs::create_directory(tmp, ec);
-  require(!ec, "--out: cannot create " + tmp.string() + ": " + ec.message());
+  require(!ec, "write_dataset out_dir: cannot create " + tmp.string() + ": " + ec.message());
   try {
     write_background(s, tmp);
     write_metadata(s, tmp, write_frames(s, tmp, o));

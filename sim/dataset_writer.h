@@ -5,7 +5,7 @@
 #include <functional>
 #include <string>
 
-#include "engine/floor/floor_plane.h"
+#include <vkpeople/geometry.hpp>
 #include "sim/scenarios.h"
 
 namespace vkp::sim {

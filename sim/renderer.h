@@ -7,8 +7,7 @@
 
 #include <Eigen/Core>
 
-#include "engine/geometry/camera.h"
-#include "engine/geometry/intrinsics.h"
+#include <vkpeople/geometry.hpp>
 #include "sim/scene.h"
 
 namespace vkp::sim {

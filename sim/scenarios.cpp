@@ -254,7 +254,7 @@ Scenario make_scenario(const std::string& name, uint64_t seed, int frames) {
   }
   std::string names;
   for (const auto& n : scenario_names()) names += (names.empty() ? "" : ", ") + n;
-  throw Error("--scenario: unknown scenario '" + name + "' (valid: " + names + ")");
+  throw Error("make_scenario name: unknown scenario '" + name + "' (valid: " + names + ")");
 }
 
 View depth_view(const Scenario& s) { return {s.setup.depth.intrinsics(), *s.setup.camera_to_world}; }

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/geometry/camera.h"
+#include <vkpeople/geometry.hpp>
 #include "sim/kinect_model.h"
 #include "sim/motion.h"
 #include "sim/renderer.h"

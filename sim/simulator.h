@@ -6,8 +6,8 @@
 
 #include <opencv2/core.hpp>
 
-#include "engine/core/depth_frame.h"
-#include "engine/core/detections.h"
+#include <vkpeople/frames.hpp>
+#include <vkpeople/io.hpp>
 #include "sim/renderer.h"
 #include "sim/scenarios.h"
 

@@ -4,7 +4,7 @@
 #pragma once
 #include <cstdint>
 
-#include "engine/core/depth_frame.h"
+#include <vkpeople/frames.hpp>
 
 namespace vkp {
 

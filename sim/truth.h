@@ -11,7 +11,7 @@
 
 #include <opencv2/core.hpp>
 
-#include "engine/core/detections.h"
+#include <vkpeople/io.hpp>
 #include "sim/renderer.h"
 #include "sim/scene.h"
 

@@ -24,6 +24,7 @@ add_executable(vkpeople_tests test_main.cpp test_support.cpp equivalence_support
   intrinsics_recovery_test.cpp
   mask_morphology_equivalence_test.cpp
   pcd_reader_test.cpp
+  public_api_test.cpp
   rdsf_detector_test.cpp
   rdsf_five_people_robustness_test.cpp
   rdsf_merge_test.cpp
@@ -53,7 +54,7 @@ add_executable(vkpeople_tests test_main.cpp test_support.cpp equivalence_support
   yd_mounds_test.cpp
   yd_params_test.cpp
 )
-target_link_libraries(vkpeople_tests PRIVATE vkp_vulkan vkp_sim vkp_train vkp_eval GTest::gtest liblzf::liblzf opencv_calib3d)
+target_link_libraries(vkpeople_tests PRIVATE vkpeople_lib vkp_sim vkp_train vkp_eval GTest::gtest liblzf::liblzf opencv_calib3d)
 target_compile_definitions(vkpeople_tests PRIVATE
   VKP_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
   VKP_BINARY_DIR="${CMAKE_BINARY_DIR}")
@@ -62,3 +63,11 @@ gtest_discover_tests(vkpeople_tests
   DISCOVERY_TIMEOUT 60
   PROPERTIES TIMEOUT 600)
 add_dependencies(vkpeople_tests vkpeople)  # the CLI tests run the built binary
+
+# The runtime library alone, through the public headers: proves it links without the
+# simulator, the trainers and the evaluator (cmake/RuntimeDependencies.cmake checks the same
+# at configure time).
+add_executable(vkpeople_runtime_tests runtime_only_test.cpp)
+target_link_libraries(vkpeople_runtime_tests PRIVATE vkpeople::vkpeople GTest::gtest_main)
+target_compile_definitions(vkpeople_runtime_tests PRIVATE VKP_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+gtest_discover_tests(vkpeople_runtime_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)

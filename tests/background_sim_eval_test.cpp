@@ -14,7 +14,7 @@
 #include "engine/background/background_model.h"
 #include "eval/mask_score.h"
 #include "sim/background_views.h"
-#include "engine/io/dataset.h"
+#include <vkpeople/io.hpp>
 #include "sim/dataset_writer.h"
 #include "sim/simulator.h"
 #include "test_support.h"

@@ -4,7 +4,7 @@
 #include <opencv2/core.hpp>
 
 #include "engine/core/error.h"
-#include "engine/io/camera_file.h"
+#include <vkpeople/io.hpp>
 #include "tests/synthetic_cloud.h"
 #include "tests/test_support.h"
 

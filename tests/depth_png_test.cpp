@@ -8,7 +8,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "engine/core/error.h"
-#include "engine/io/depth_png.h"
+#include <vkpeople/io.hpp>
 #include "tests/synthetic_cloud.h"
 #include "tests/test_support.h"
 

@@ -7,7 +7,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "engine/core/detections.h"
+#include <vkpeople/io.hpp>
 #include "test_support.h"
 
 namespace vkp {

@@ -2,7 +2,7 @@
 #pragma once
 #include <vector>
 
-#include "engine/core/detections.h"
+#include <vkpeople/io.hpp>
 
 namespace vkp::test {
 

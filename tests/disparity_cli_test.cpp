@@ -89,7 +89,7 @@ TEST(DisparityCli, BadInputGivesOneLineNamingIt) {
       {pair + " --max-disparity 16 --cost ncc", "--cost"},
       {pair + " --max-disparity 16 --method hog", "--method"},
       {pair + " --max-disparity 16 --method sgm --cost census", "--cost"},
-      {pair + " --max-disparity 18 --method sgm", "max disparity"},
+      {pair + " --max-disparity 18 --method sgm", "--max-disparity"},
       {pair + " --max-disparity 16 --background bg.yml", "--background"},
       {pair + " --max-disparity 16 --foreground " + (dir / "small.png").string(), "small.png"},
       {pair + " --max-disparity 16 --repeat 0", "--repeat"},

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "engine/kernels/backend.h"
-#include "engine/core/depth_frame.h"
+#include <vkpeople/frames.hpp>
 #include "engine/rdsf/rdsf_model.h"
 
 namespace vkp::test {

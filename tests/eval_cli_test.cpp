@@ -10,7 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
-#include "engine/core/detections.h"
+#include <vkpeople/io.hpp>
 #include "test_support.h"
 
 namespace vkp {

@@ -16,7 +16,7 @@
 #include "engine/core/error.h"
 #include "engine/floor/floor_plane_estimator.h"
 #include "engine/floor/floor_tracker.h"
-#include "engine/io/pcd_reader.h"
+#include <vkpeople/io.hpp>
 #include "tests/floor_test_frames.h"
 #include "tests/test_support.h"
 

@@ -13,10 +13,9 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include "engine/core/depth_frame.h"
+#include <vkpeople/frames.hpp>
 #include "engine/geometry/depth_noise.h"
-#include "engine/floor/floor_plane.h"
-#include "engine/geometry/intrinsics.h"
+#include <vkpeople/geometry.hpp>
 
 namespace vkp::test {
 

@@ -5,10 +5,8 @@
 #include <gtest/gtest.h>
 
 #include "engine/core/error.h"
-#include "engine/io/camera_file.h"
-#include "engine/io/depth_png.h"
-#include "engine/io/frame_loader.h"
-#include "engine/io/pcd_writer.h"
+#include <vkpeople/io.hpp>
+#include <vkpeople/log.hpp>
 #include "tests/synthetic_cloud.h"
 #include "tests/test_support.h"
 
@@ -30,15 +28,19 @@ TEST(FrameLoader, PcdWithoutCameraRecoversAndSaysSo) {
   const auto dir = test::temp_dir("loader_pcd");
   const std::string path = (dir / "scene.PCD").string();  // extension is case-insensitive
   write_pcd(path, test::synthetic_cloud(test::small_camera(), true), PcdEncoding::BinaryCompressed);
-  ::testing::internal::CaptureStderr();
+  std::string said;
+  set_log_callback([&](LogLevel level, std::string_view m) {
+    EXPECT_EQ(level, LogLevel::Info);
+    said += std::string(m) + "\n";
+  });
   const DepthFrame f = load_depth_frame(path, std::nullopt);
-  const std::string said = ::testing::internal::GetCapturedStderr();
+  set_log_callback({});
   ASSERT_TRUE(f.camera.has_value());
   EXPECT_NEAR(f.camera->fx, 52.5, 1e-3);
   EXPECT_NEAR(f.camera->cy, 23.5, 1e-3);
   EXPECT_EQ(f.source, path);
   EXPECT_TRUE(f.has_rgb());
-  EXPECT_EQ(said.rfind("vkpeople: " + path + " has no camera file; recovered fx=52.50 fy=52.50 cx=31.50 cy=23.50 from ", 0),
+  EXPECT_EQ(said.rfind(path + " has no camera file; recovered fx=52.50 fy=52.50 cx=31.50 cy=23.50 from ", 0),
             0u)
       << said;
   EXPECT_EQ(std::count(said.begin(), said.end(), '\n'), 1) << said;
@@ -73,7 +75,7 @@ TEST(FrameLoader, DepthPngNeedsCamera) {
   d.height = 48;
   d.depth_m.assign(64 * 48, 2.0f);
   write_depth_png(png, d);
-  EXPECT_EQ(load_error(png, std::nullopt), "depth PNG " + png + " needs --camera");
+  EXPECT_EQ(load_error(png, std::nullopt), png + ": a depth PNG needs a camera file (camera_path)");
   write_camera_file(cam, test::small_camera());
   const DepthFrame f = load_depth_frame(png, cam);
   ASSERT_TRUE(f.camera.has_value());

@@ -5,8 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "engine/geometry/camera.h"
-#include "engine/floor/floor_plane.h"
+#include <vkpeople/geometry.hpp>
 #include "engine/geometry/projection.h"
 
 namespace vkp {

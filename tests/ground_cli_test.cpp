@@ -8,9 +8,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "engine/core/depth_frame.h"
-#include "engine/io/camera_file.h"
-#include "engine/io/depth_png.h"
+#include <vkpeople/frames.hpp>
+#include <vkpeople/io.hpp>
 #include "tests/test_support.h"
 
 namespace vkp {

@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "engine/io/frame_loader.h"
+#include <vkpeople/io.hpp>
 #include "equivalence_support.h"
 #include "host/vulkan/buffer.h"
 #include "host/vulkan/command_recorder.h"

@@ -8,7 +8,7 @@
 
 #include "engine/core/error.h"
 #include "engine/geometry/intrinsics_recovery.h"
-#include "engine/io/pcd_reader.h"
+#include <vkpeople/io.hpp>
 #include "tests/synthetic_cloud.h"
 #include "tests/test_support.h"
 

@@ -10,8 +10,7 @@
 #include <lzf.h>
 
 #include "engine/core/error.h"
-#include "engine/io/pcd_reader.h"
-#include "engine/io/pcd_writer.h"
+#include <vkpeople/io.hpp>
 #include "tests/synthetic_cloud.h"
 #include "tests/test_support.h"
 

@@ -4,7 +4,7 @@
 
 #include <random>
 
-#include "engine/io/frame_loader.h"
+#include <vkpeople/io.hpp>
 #include "engine/rdsf/rdsf_detector.h"
 #include "sim/synthetic_depth.h"
 #include "equivalence_support.h"

@@ -19,8 +19,7 @@
 #include <vector>
 
 #include "engine/floor/floor_plane_estimator.h"
-#include "engine/io/frame_loader.h"
-#include "engine/io/pcd_reader.h"
+#include <vkpeople/io.hpp>
 #include "engine/rdsf/rdsf_detector.h"
 #include "host/model_paths.h"
 #include "tests/floor_test_frames.h"

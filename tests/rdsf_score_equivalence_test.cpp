@@ -9,7 +9,7 @@
 #include <random>
 
 #include "engine/histograms/depth_histograms.h"
-#include "engine/io/frame_loader.h"
+#include <vkpeople/io.hpp>
 #include "engine/rdsf/rdsf_model.h"
 #include "engine/rdsf/rdsf_rectangles.h"
 #include "engine/rdsf/rdsf_window.h"

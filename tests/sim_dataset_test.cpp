@@ -11,7 +11,7 @@
 
 #include "engine/core/error.h"
 #include "engine/io/file_io.h"
-#include "engine/io/dataset.h"
+#include <vkpeople/io.hpp>
 #include "sim/dataset_writer.h"
 #include "sim/scenarios.h"
 #include "test_support.h"
@@ -105,7 +105,7 @@ TEST(SimDataset, RefusesAFolderWithOtherFilesAndReplacesAnEarlierDataset) {
     write_dataset(make_scenario("office", 1, 1), dir.string(), o);
     FAIL() << "wrote into a folder that is not a dataset";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("--out"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("out_dir"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find(dir.string()), std::string::npos) << e.what();
   }
   EXPECT_EQ(read_file_bytes((dir / "notes.txt").string()), "mine");
@@ -130,7 +130,7 @@ TEST(SimDataset, UnknownScenarioListsTheValidNames) {
     FAIL();
   } catch (const Error& e) {
     const std::string m = e.what();
-    EXPECT_NE(m.find("--scenario"), std::string::npos);
+    EXPECT_NE(m.find("make_scenario name"), std::string::npos);
     for (const auto& n : scenario_names()) EXPECT_NE(m.find(n), std::string::npos) << m;
   }
 }

@@ -9,8 +9,8 @@
 #include <limits>
 #include <string>
 
-#include "engine/core/depth_frame.h"
-#include "engine/geometry/intrinsics.h"
+#include <vkpeople/frames.hpp>
+#include <vkpeople/geometry.hpp>
 
 namespace vkp::test {
 

@@ -52,7 +52,7 @@ TEST(VulkanDeviceChoice, HonoursTheRequestedIndexAndRejectsBadOnes) {
     vk::choose_device(devices, 7);
     FAIL() << "expected an error";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("--device 7"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("VulkanOptions::device_index 7"), std::string::npos) << e.what();
   }
   EXPECT_THROW(vk::choose_device({}, std::nullopt), Error);
 }
@@ -209,7 +209,9 @@ TEST(BackendChecks, ExceptionMidFrameLeavesTheBackendUsable) {
     EXPECT_FALSE(backend->in_frame()) << backend->device().name;
     std::vector<uint32_t> got(64);
     backend->download(*dst, got.data(), 256);
-    if (backend == vulkan) EXPECT_EQ(got, zeros) << "the abandoned copy must not run";
+    if (backend == vulkan) {
+      EXPECT_EQ(got, zeros) << "the abandoned copy must not run";
+    }
     Frame recording = backend->begin_frame();
     backend->copy_buffer(*src, *dst, 256);
     const auto times = recording.submit();

@@ -11,7 +11,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "engine/core/error.h"
-#include "engine/io/dataset.h"
+#include <vkpeople/io.hpp>
 #include "sim/dataset_writer.h"
 #include "sim/scenarios.h"
 #include "eval/disparity_metric.h"

@@ -1,6 +1,5 @@
-#include "engine/core/detections.h"
+#include <vkpeople/io.hpp>
 
-#include <iostream>
 
 #include <nlohmann/json.hpp>
 
@@ -13,7 +12,7 @@ namespace {
 
 using nlohmann::json;
 
-[[noreturn]] void fail(const std::string& name, const std::string& what) { throw Error(name + ": " + what); }
+[[noreturn]] void fail(const std::string& name, const std::string& what) { throw io_error(name + ": " + what); }
 
 double number(const json& j, const char* key, const std::string& where, const std::string& name) {
   if (!j.contains(key) || !j[key].is_number()) fail(name, where + "\"" + key + "\" must be a number");
@@ -143,10 +142,6 @@ std::string detections_to_json(const DetectionsFile& f, int indent) {
 
 void write_detections(const std::string& path, const DetectionsFile& f) {
   const std::string text = detections_to_json(f, 1) + "\n";
-  if (path == "-") {
-    std::cout << text;
-    return;
-  }
   replace_file_atomically(path, path + ".tmp", [&](const std::filesystem::path& tmp) { write_file_bytes(tmp, text); });
 }
 

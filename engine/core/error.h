@@ -1,18 +1,18 @@
-// The one exception type of vkpeople: a message that names what was wrong and where.
+// Error (include/vkpeople/error.hpp) and the one-line check the library writes its checks with.
 #pragma once
-#include <stdexcept>
 #include <string>
+
+#include <vkpeople/error.hpp>
 
 namespace vkp {
 
-class Error : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
-// Throws Error("context: what") when cond is false; keeps checks one line long.
-inline void require(bool cond, const std::string& what) {
-  if (!cond) throw Error(what);
+// Throws Error("context: what", code) when cond is false; keeps checks one line long.
+inline void require(bool cond, const std::string& what, ErrorCode code = ErrorCode::InvalidArgument) {
+  if (!cond) throw Error(what, code);
 }
+
+// The same for what a file says or fails to say: a missing, unreadable or malformed file.
+inline void require_io(bool cond, const std::string& what) { require(cond, what, ErrorCode::Io); }
+inline Error io_error(const std::string& what) { return Error(what, ErrorCode::Io); }
 
 }  // namespace vkp

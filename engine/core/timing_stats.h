@@ -2,13 +2,9 @@
 #pragma once
 #include <vector>
 
-namespace vkp {
+#include <vkpeople/detections.hpp>
 
-struct TimingStats {
-  double median = 0;
-  double p90 = 0;
-  int runs = 0;
-};
+namespace vkp {
 
 TimingStats timing_stats(std::vector<double> samples_ms);
 

@@ -6,8 +6,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "engine/geometry/camera.h"
-#include "engine/core/depth_frame.h"
+#include <vkpeople/geometry.hpp>
+#include <vkpeople/frames.hpp>
 
 namespace vkp {
 

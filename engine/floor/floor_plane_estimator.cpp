@@ -171,7 +171,7 @@ const Candidate* lowest_supported(const std::vector<Candidate>& c, const DepthSa
 }  // namespace
 
 PinholeCamera frame_camera(const DepthFrame& frame) {
-  require(frame.camera.has_value(), frame.source + ": no camera intrinsics for the floor plane (give --camera)");
+  require(frame.camera.has_value(), frame.source + ": no camera intrinsics for the floor plane (DepthFrame::camera)");
   return PinholeCamera(*frame.camera);
 }
 

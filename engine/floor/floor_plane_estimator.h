@@ -8,10 +8,9 @@
 #include <cstdint>
 #include <optional>
 
-#include "engine/geometry/camera.h"
-#include "engine/core/depth_frame.h"
+#include <vkpeople/geometry.hpp>
+#include <vkpeople/frames.hpp>
 #include "engine/floor/depth_samples.h"
-#include "engine/floor/floor_plane.h"
 #include "engine/floor/plane_band.h"
 
 namespace vkp {

@@ -4,7 +4,7 @@
 #pragma once
 #include <optional>
 
-#include "engine/core/depth_frame.h"
+#include <vkpeople/frames.hpp>
 #include "engine/floor/floor_plane_estimator.h"
 
 namespace vkp {

@@ -1,4 +1,4 @@
-#include "engine/geometry/camera.h"
+#include <vkpeople/geometry.hpp>
 
 namespace vkp {
 

@@ -3,8 +3,8 @@
 #pragma once
 #include <cstddef>
 
-#include "engine/core/depth_frame.h"
-#include "engine/geometry/intrinsics.h"
+#include <vkpeople/frames.hpp>
+#include <vkpeople/geometry.hpp>
 
 namespace vkp {
 

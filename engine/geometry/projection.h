@@ -7,8 +7,7 @@
 
 #include <Eigen/Core>
 
-#include "engine/geometry/camera.h"
-#include "engine/floor/floor_plane.h"
+#include <vkpeople/geometry.hpp>
 
 namespace vkp {
 

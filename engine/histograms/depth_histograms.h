@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "engine/kernels/backend.h"
-#include "engine/core/depth_frame.h"
+#include <vkpeople/frames.hpp>
 
 namespace vkp {
 

@@ -1,4 +1,4 @@
-#include "engine/io/camera_file.h"
+#include <vkpeople/io.hpp>
 
 #include <cmath>
 #include <filesystem>
@@ -16,7 +16,7 @@ namespace {
 
 constexpr int kMaxSide = 100'000;  // beyond any sensor; keeps width*height far from overflow
 
-[[noreturn]] void fail(const std::string& path, const std::string& what) { throw Error(path + ": " + what); }
+[[noreturn]] void fail(const std::string& path, const std::string& what) { throw io_error(path + ": " + what); }
 
 double real(const cv::FileNode& root, const char* key, const std::string& path) {
   const cv::FileNode n = root[key];

@@ -1,4 +1,4 @@
-#include "engine/io/dataset.h"
+#include <vkpeople/io.hpp>
 
 #include <cstdio>
 #include <filesystem>
@@ -6,7 +6,6 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/core/error.h"
-#include "engine/io/camera_file.h"
 #include "engine/io/file_io.h"
 
 namespace vkp {
@@ -16,7 +15,7 @@ using nlohmann::json;
 
 const std::string& SimFrameFiles::path(const std::string& kind) const {
   const auto it = files.find(kind);
-  require(it != files.end(), "frame " + std::to_string(index) + ": the dataset has no " + kind + " images");
+  require_io(it != files.end(), "frame " + std::to_string(index) + ": the dataset has no " + kind + " images");
   return it->second;
 }
 
@@ -32,13 +31,13 @@ json read_scenario(const fs::path& path) {
   try {
     j = json::parse(read_file_bytes(path.string()));
   } catch (const json::exception& e) {
-    throw Error(path.string() + ": not valid JSON (" + e.what() + ")");
+    throw io_error(path.string() + ": not valid JSON (" + e.what() + ")");
   }
   for (const char* key : {"scenario", "seed", "frames", "fps", "sensors", "frame_files"})
-    require(j.contains(key), path.string() + ": missing \"" + key + "\"");
-  require(j["frames"].is_number_integer() && j["frames"].get<int>() >= 1,
+    require_io(j.contains(key), path.string() + ": missing \"" + key + "\"");
+  require_io(j["frames"].is_number_integer() && j["frames"].get<int>() >= 1,
           path.string() + ": \"frames\" must be a positive integer");
-  require(j["frame_files"].is_array(), path.string() + ": \"frame_files\" must be an array");
+  require_io(j["frame_files"].is_array(), path.string() + ": \"frame_files\" must be an array");
   return j;
 }
 
@@ -52,9 +51,9 @@ std::string frame_name(int frame, const std::string& kind) {
 
 SimDataset open_dataset(const std::string& dir) {
   std::error_code ec;
-  require(fs::is_directory(dir, ec), dir + ": no such dataset folder");
+  require_io(fs::is_directory(dir, ec), dir + ": no such dataset folder");
   const fs::path root(dir);
-  require(fs::exists(root / "scenario.json", ec), dir + ": not a simulate dataset (no scenario.json)");
+  require_io(fs::exists(root / "scenario.json", ec), dir + ": not a simulate dataset (no scenario.json)");
   const json j = read_scenario(root / "scenario.json");
   SimDataset d;
   d.dir = dir;
@@ -64,12 +63,12 @@ SimDataset open_dataset(const std::string& dir) {
     d.fps = j["fps"].get<double>();
     d.sensors = j["sensors"].get<std::vector<std::string>>();
   } catch (const json::exception& e) {
-    throw Error((root / "scenario.json").string() + ": " + e.what());
+    throw io_error((root / "scenario.json").string() + ": " + e.what());
   }
   d.camera = read_camera_setup((root / "camera.yml").string());
   d.truth = read_detections((root / "truth.json").string());
   const int frames = j["frames"].get<int>();
-  require(static_cast<int>(d.truth.frames.size()) == frames,
+  require_io(static_cast<int>(d.truth.frames.size()) == frames,
           (root / "truth.json").string() + ": has " + std::to_string(d.truth.frames.size()) + " frames, scenario.json says " +
               std::to_string(frames));
   for (int i = 0; i < frames; ++i) {
@@ -77,16 +76,16 @@ SimDataset open_dataset(const std::string& dir) {
     f.index = i;
     for (const auto& kind : j["frame_files"]) {
       const fs::path p = root / frame_name(i, kind.get<std::string>());
-      require(fs::is_regular_file(p, ec), p.string() + ": missing from dataset " + dir);
+      require_io(fs::is_regular_file(p, ec), p.string() + ": missing from dataset " + dir);
       f.files[kind.get<std::string>()] = p.string();
     }
     d.frames.push_back(std::move(f));
   }
   if (j.contains("background_files")) {
-    require(j["background_files"].is_object(), (root / "scenario.json").string() + ": \"background_files\" must be an object");
+    require_io(j["background_files"].is_object(), (root / "scenario.json").string() + ": \"background_files\" must be an object");
     for (const auto& [kind, name] : j["background_files"].items()) {
       const fs::path p = root / name.get<std::string>();
-      require(fs::is_regular_file(p, ec), p.string() + ": missing from dataset " + dir);
+      require_io(fs::is_regular_file(p, ec), p.string() + ": missing from dataset " + dir);
       d.background[kind] = p.string();
     }
   }

@@ -1,4 +1,4 @@
-#include "engine/io/depth_png.h"
+#include <vkpeople/io.hpp>
 
 #include <cmath>
 #include <filesystem>
@@ -15,7 +15,7 @@ namespace vkp {
 
 namespace {
 
-[[noreturn]] void fail(const std::string& path, const std::string& what) { throw Error(path + ": " + what); }
+[[noreturn]] void fail(const std::string& path, const std::string& what) { throw io_error(path + ": " + what); }
 
 std::string size_text(int w, int h) { return std::to_string(w) + "x" + std::to_string(h); }
 

@@ -24,26 +24,26 @@ bool file_exists(const std::string& path) {
 std::string read_file_bytes(const std::string& path) {
   std::error_code ec;
   const auto status = fs::status(path, ec);
-  require(!ec || ec == std::errc::no_such_file_or_directory, path + ": cannot access: " + ec.message());
-  require(fs::exists(status), path + ": no such file");
-  require(fs::is_regular_file(status), path + ": not a regular file");
+  require_io(!ec || ec == std::errc::no_such_file_or_directory, path + ": cannot access: " + ec.message());
+  require_io(fs::exists(status), path + ": no such file");
+  require_io(fs::is_regular_file(status), path + ": not a regular file");
   const auto size = fs::file_size(path, ec);
-  require(!ec, path + ": cannot read: " + ec.message());
+  require_io(!ec, path + ": cannot read: " + ec.message());
   std::ifstream in(path, std::ios::binary);
-  require(in.is_open(), path + ": cannot open for reading");
+  require_io(in.is_open(), path + ": cannot open for reading");
   std::string bytes(size, '\0');
   in.read(bytes.data(), static_cast<std::streamsize>(size));
   // A file that shrank between file_size and read must not pass as complete.
-  require(static_cast<std::uintmax_t>(in.gcount()) == size, path + ": cannot read (short read)");
+  require_io(static_cast<std::uintmax_t>(in.gcount()) == size, path + ": cannot read (short read)");
   return bytes;
 }
 
 void write_file_bytes(const fs::path& path, const std::string& bytes) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  require(out.is_open(), path.string() + ": cannot open for writing");
+  require_io(out.is_open(), path.string() + ": cannot open for writing");
   out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
   out.close();
-  require(!out.fail(), path.string() + ": write failed");
+  require_io(!out.fail(), path.string() + ": write failed");
 }
 
 void replace_file_atomically(const fs::path& path, const fs::path& temp,
@@ -51,11 +51,11 @@ void replace_file_atomically(const fs::path& path, const fs::path& temp,
   std::error_code ec;
   // Said here in one line, rather than by whichever library fails to open the temp file.
   const fs::path dir = path.parent_path().empty() ? fs::path(".") : path.parent_path();
-  require(fs::is_directory(dir, ec), path.string() + ": cannot write: no directory " + dir.string());
+  require_io(fs::is_directory(dir, ec), path.string() + ": cannot write: no directory " + dir.string());
   try {
     write(temp);
     fs::rename(temp, path, ec);
-    require(!ec, path.string() + ": cannot replace with " + temp.string() + ": " + ec.message());
+    require_io(!ec, path.string() + ": cannot replace with " + temp.string() + ": " + ec.message());
   } catch (...) {
     fs::remove(temp, ec);
     throw;

@@ -1,4 +1,4 @@
-#include "engine/io/frame_source.h"
+#include <vkpeople/io.hpp>
 
 #include <glob.h>
 
@@ -7,8 +7,6 @@
 
 #include "engine/core/error.h"
 #include "engine/io/file_io.h"
-#include "engine/io/frame_loader.h"
-#include "engine/io/dataset.h"
 
 namespace vkp {
 
@@ -51,17 +49,16 @@ FrameSource::FrameSource(const std::string& input, const std::optional<std::stri
       paths_.push_back(f.path("depth"));
       numbers_.push_back(f.index);
     }
-    require(!paths_.empty(), input + ": the dataset has no depth frames (scenario " + d.scenario + ")");
+    require_io(!paths_.empty(), input + ": the dataset has no depth frames (scenario " + d.scenario + ")");
     if (!camera_) camera_ = (fs::path(input) / "camera.yml").string();
-    dataset_ = true;
   } else if (fs::is_directory(input, ec)) {
     paths_ = folder_frames(input);
-    require(!paths_.empty(), input + ": no .pcd or .png files in this folder");
+    require_io(!paths_.empty(), input + ": no .pcd or .png files in this folder");
   } else if (input.find_first_of("*?[") != std::string::npos) {
     paths_ = pattern_frames(input);
-    require(!paths_.empty(), input + ": the pattern matches no .pcd or .png file");
+    require_io(!paths_.empty(), input + ": the pattern matches no .pcd or .png file");
   } else {
-    require(file_exists(input), input + ": no such file");
+    require_io(file_exists(input), input + ": no such file");
     paths_ = {input};
   }
 }

@@ -16,9 +16,9 @@ void write_image_atomically(const std::string& path, const cv::Mat& img, const s
     try {
       ok = cv::imwrite(temp.string(), img);
     } catch (const cv::Exception& e) {
-      throw Error(failed + ": " + e.err);
+      throw io_error(failed + ": " + e.err);
     }
-    require(ok, failed);
+    require_io(ok, failed);
   });
 }
 

@@ -8,7 +8,7 @@ namespace vkp {
 
 // Encodes img in the format of path's extension into a temporary file beside path, then renames
 // it over path. Throws Error "<context><path>: cannot write the image[: why]", where context is
-// e.g. "--plot: " for an option's file; nothing is left at path or beside it on failure.
+// e.g. the name of the parameter that gave the path; nothing is left at path or beside it on failure.
 void write_image_atomically(const std::string& path, const cv::Mat& img, const std::string& context = "");
 
 }  // namespace vkp

@@ -46,7 +46,7 @@ class Parser {
   }
 
  private:
-  [[noreturn]] void fail(const std::string& what) const { throw Error(path_ + ": " + what); }
+  [[noreturn]] void fail(const std::string& what) const { throw io_error(path_ + ": " + what); }
 
   // Collects KEY -> values up to and including the DATA line; the data follows that line.
   void read_lines() {

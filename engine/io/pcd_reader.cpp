@@ -1,4 +1,4 @@
-#include "engine/io/pcd_reader.h"
+#include <vkpeople/io.hpp>
 
 #include <bit>
 #include <charconv>
@@ -24,7 +24,7 @@ struct Roles {
   const PcdField* color = nullptr;  // rgb or rgba, packed 0x(AA)RRGGBB in 32 bits
 };
 
-[[noreturn]] void fail(const std::string& path, const std::string& what) { throw Error(path + ": " + what); }
+[[noreturn]] void fail(const std::string& path, const std::string& what) { throw io_error(path + ": " + what); }
 
 std::string describe(const PcdField& f) {
   return std::string(1, f.type) + " " + std::to_string(f.size) + " " + std::to_string(f.count);

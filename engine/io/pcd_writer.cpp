@@ -1,4 +1,4 @@
-#include "engine/io/pcd_writer.h"
+#include <vkpeople/io.hpp>
 
 #include <charconv>
 #include <cstring>
@@ -14,12 +14,12 @@ namespace vkp {
 namespace {
 
 std::size_t checked_points(const OrganizedCloud& c, const std::string& path) {
-  require(c.width > 0 && c.height > 0, path + ": cannot write a " + std::to_string(c.width) + "x" +
+  require_io(c.width > 0 && c.height > 0, path + ": cannot write a " + std::to_string(c.width) + "x" +
                                            std::to_string(c.height) + " cloud");
   const std::size_t n = static_cast<std::size_t>(c.width) * static_cast<std::size_t>(c.height);
-  require(c.x.size() == n && c.y.size() == n && c.z.size() == n,
+  require_io(c.x.size() == n && c.y.size() == n && c.z.size() == n,
           path + ": cloud x/y/z sizes do not match " + std::to_string(c.width) + "x" + std::to_string(c.height));
-  require(c.rgb.empty() || c.rgb.size() == 3 * n, path + ": cloud rgb size does not match its points");
+  require_io(c.rgb.empty() || c.rgb.size() == 3 * n, path + ": cloud rgb size does not match its points");
   return n;
 }
 
@@ -93,13 +93,13 @@ std::string field_major_data(const OrganizedCloud& c, std::size_t n) {
 
 std::string compressed_data(const OrganizedCloud& c, std::size_t n, const std::string& path) {
   const std::string raw = field_major_data(c, n);
-  require(raw.size() < std::numeric_limits<std::uint32_t>::max() / 2,
+  require_io(raw.size() < std::numeric_limits<std::uint32_t>::max() / 2,
           path + ": cloud too large for binary_compressed (sizes are 32-bit)");
   // LZF's worst case grows incompressible data by about 1/32; leave room for it.
   std::string packed(raw.size() + raw.size() / 16 + 64, '\0');
   const unsigned size = lzf_compress(raw.data(), static_cast<unsigned>(raw.size()), packed.data(),
                                      static_cast<unsigned>(packed.size()));
-  require(size > 0, path + ": LZF compression failed");
+  require_io(size > 0, path + ": LZF compression failed");
   std::string out;
   append(out, static_cast<std::uint32_t>(size));
   append(out, static_cast<std::uint32_t>(raw.size()));
@@ -114,7 +114,7 @@ std::string encode(const OrganizedCloud& c, PcdEncoding e, const std::string& pa
     case PcdEncoding::Binary: return header(c, n, "binary") + binary_data(c, n);
     case PcdEncoding::BinaryCompressed: return header(c, n, "binary_compressed") + compressed_data(c, n, path);
   }
-  throw Error(path + ": unknown PCD encoding");
+  throw io_error(path + ": unknown PCD encoding");
 }
 
 }  // namespace

@@ -21,6 +21,8 @@
 #include <string>
 #include <vector>
 
+#include <vkpeople/detections.hpp>
+
 #include "engine/kernels/background_kernels.h"
 #include "engine/kernels/depth_binning.h"
 #include "engine/kernels/integral_histogram.h"
@@ -36,12 +38,6 @@ class Buffer {
  public:
   virtual ~Buffer() = default;
   virtual size_t size() const = 0;
-};
-
-// Device time of one kernel of the last submitted frame.
-struct KernelTime {
-  std::string kernel;
-  double ms = 0;
 };
 
 struct DeviceInfo {

@@ -4,19 +4,9 @@
 #include <cstddef>
 #include <cstdint>
 
+#include <vkpeople/frames.hpp>
+
 namespace vkp {
-
-// A row-major image of width x height pixels, tightly packed (no row padding).
-struct ImageShape {
-  int width = 0;
-  int height = 0;
-  size_t pixels() const { return static_cast<size_t>(width) * static_cast<size_t>(height); }
-  bool operator==(const ImageShape&) const = default;
-};
-
-// Disparity maps store round(kDisparityScale * d) as uint16, 0 = no match: the same numbers as
-// DESIGN.md's disparity PNG, so a map goes to a file without conversion.
-constexpr int kDisparityScale = 16;
 
 // Bytes of an 8-bit image (grey level, mask) in a buffer: one byte per pixel, padded to a whole
 // 32-bit word because shaders address buffers in words.

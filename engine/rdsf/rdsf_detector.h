@@ -9,11 +9,10 @@
 #include <Eigen/Core>
 
 #include "engine/kernels/backend.h"
-#include "engine/geometry/camera.h"
-#include "engine/core/depth_frame.h"
+#include <vkpeople/geometry.hpp>
+#include <vkpeople/frames.hpp>
 #include "engine/histograms/depth_histograms.h"
-#include "engine/core/detections.h"
-#include "engine/floor/floor_plane.h"
+#include <vkpeople/io.hpp>
 #include "engine/rdsf/rdsf_model.h"
 #include "engine/rdsf/rdsf_window.h"
 

@@ -17,7 +17,7 @@ using nlohmann::json;
 constexpr const char* kFormat = "vkpeople-rdsf";
 constexpr int kVersion = 1;
 
-[[noreturn]] void fail(const std::string& name, const std::string& what) { throw Error(name + ": " + what); }
+[[noreturn]] void fail(const std::string& name, const std::string& what) { throw io_error(name + ": " + what); }
 
 template <class T>
 T get(const json& j, const char* key, const std::string& name) {

@@ -4,7 +4,7 @@
 #pragma once
 #include <cstdint>
 
-#include "engine/geometry/camera.h"
+#include <vkpeople/geometry.hpp>
 #include "engine/rdsf/rdsf_model.h"
 #include "engine/rdsf/rdsf_rectangles.h"
 

@@ -9,9 +9,8 @@
 
 #include <Eigen/Core>
 
-#include "engine/geometry/camera.h"
-#include "engine/core/depth_frame.h"
-#include "engine/floor/floor_plane.h"
+#include <vkpeople/geometry.hpp>
+#include <vkpeople/frames.hpp>
 #include "engine/geometry/projection.h"
 
 namespace vkp::rdsf {

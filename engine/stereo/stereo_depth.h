@@ -2,8 +2,8 @@
 // disparity_to_depth kernel with the rig's fx * baseline (engine/geometry/camera.h StereoRig).
 #pragma once
 #include "engine/kernels/backend.h"
-#include "engine/geometry/camera.h"
-#include "engine/core/depth_frame.h"
+#include <vkpeople/geometry.hpp>
+#include <vkpeople/frames.hpp>
 #include "engine/stereo/stereo_image.h"
 
 namespace vkp {

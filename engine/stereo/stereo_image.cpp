@@ -1,3 +1,4 @@
+#include <vkpeople/io.hpp>
 #include "engine/stereo/stereo_image.h"
 
 #include <cstring>
@@ -14,7 +15,7 @@ namespace vkp {
 
 namespace {
 
-[[noreturn]] void fail(const std::string& path, const std::string& what) { throw Error(path + ": " + what); }
+[[noreturn]] void fail(const std::string& path, const std::string& what) { throw io_error(path + ": " + what); }
 
 std::string size_text(const ImageShape& s) { return std::to_string(s.width) + "x" + std::to_string(s.height); }
 
@@ -37,7 +38,7 @@ cv::Mat as_mat(const GrayImage& image) {
 }
 
 GrayImage to_gray_image(const cv::Mat& image) {
-  require(image.type() == CV_8UC1, "to_gray_image: expected an 8-bit single-channel image");
+  require_io(image.type() == CV_8UC1, "to_gray_image: expected an 8-bit single-channel image");
   GrayImage g{{image.cols, image.rows}, std::vector<uint8_t>(static_cast<size_t>(image.cols) * image.rows)};
   for (int y = 0; y < image.rows; ++y)
     std::memcpy(&g.pixels[static_cast<size_t>(y) * image.cols], image.ptr(y), image.cols);

@@ -4,8 +4,7 @@
 #pragma once
 #include <optional>
 
-#include "engine/geometry/camera.h"
-#include "engine/floor/floor_plane.h"
+#include <vkpeople/geometry.hpp>
 
 namespace vkp {
 

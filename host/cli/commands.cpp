@@ -1,6 +1,11 @@
 #include "host/cli/commands.h"
 
 #include <algorithm>
+#include <iostream>
+#include <utility>
+
+#include <vkpeople/io.hpp>
+#include <vkpeople/log.hpp>
 
 namespace vkp::cli {
 
@@ -24,6 +29,47 @@ std::vector<RegisteredCommand> registered_commands() {
 void add_backend_options(CLI::App* cmd, BackendChoice& choice) {
   cmd->add_option("--backend", choice.name, "auto | cpu | vulkan")->check(CLI::IsMember({"auto", "cpu", "vulkan"}));
   cmd->add_option("--device", choice.device, "Vulkan device index (see vkpeople info)")->check(CLI::NonNegativeNumber);
+}
+
+void write_detections_or_stdout(const std::string& path, const DetectionsFile& file) {
+  if (path == "-")
+    std::cout << detections_to_json(file, 1) << "\n";
+  else
+    write_detections(path, file);
+}
+
+std::string in_flag_terms(std::string message) {
+  // Longest names first where one contains another.
+  static const std::pair<const char*, const char*> kFlags[] = {
+      {" (set DetectorParams::floor)", "; give --ground a,b,c,d"},
+      {"(DepthFrame::camera)", "(give --camera)"},
+      {"(camera_path)", "(--camera)"},
+      {"DetectorParams::model_path", "--model"},
+      {"RdsfParams::grid_step_m", "--grid-step"},
+      {"StereoParams::max_disparity", "--max-disparity"},
+      {"StereoParams::block", "--block"},
+      {"StereoParams::foreground", "--foreground"},
+      {"StereoParams::background", "--background"},
+      {"BackendChoice::name", "--backend"},
+      {"VulkanOptions::device_index", "--device"},
+      {"VulkanOptions::local_size", "VKPEOPLE_LOCAL_SIZE"},
+      {"TrainOptions::held_out", "--held-out"},
+      {"TrainOptions::data", "--data"},
+      {"Scenario::frames", "--frames"},
+      {"write_dataset out_dir", "--out"},
+      {"make_scenario name", "--scenario"},
+  };
+  for (const auto& [field, flag] : kFlags)
+    for (size_t at = message.find(field); at != std::string::npos; at = message.find(field, at + 1))
+      message.replace(at, std::char_traits<char>::length(field), flag);
+  return message;
+}
+
+void log_to_stderr() {
+  set_log_callback([](LogLevel level, std::string_view message) {
+    if (level == LogLevel::Debug) return;
+    std::cerr << "vkpeople: " << in_flag_terms(std::string(message)) << "\n";
+  });
 }
 
 }  // namespace vkp::cli

@@ -9,6 +9,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include <vkpeople/detections.hpp>
+
 #include "host/backend_factory.h"
 
 namespace vkp::cli {
@@ -29,5 +31,15 @@ std::vector<RegisteredCommand> registered_commands();
 
 // --backend auto|cpu|vulkan and --device N, as every command that runs kernels takes them.
 void add_backend_options(CLI::App* cmd, BackendChoice& choice);
+
+// The detections file at path, or on stdout for "-".
+void write_detections_or_stdout(const std::string& path, const DetectionsFile& file);
+
+// A library message with the parameters it names (DetectorParams::model_path, ...) said as the
+// command-line flags that set them (--model, ...).
+std::string in_flag_terms(std::string message);
+
+// Sends the library's log to stderr as "vkpeople: MESSAGE" lines (debug messages are dropped).
+void log_to_stderr();
 
 }  // namespace vkp::cli

@@ -8,13 +8,12 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "engine/core/detections.h"
+#include <vkpeople/detector.hpp>
+
+#include <vkpeople/io.hpp>
 #include "engine/core/error.h"
-#include "engine/floor/floor_tracker.h"
 #include "engine/io/file_io.h"
 #include "engine/io/image_file.h"
-#include "engine/io/frame_source.h"
-#include "engine/rdsf/rdsf_detector.h"
 #include "engine/core/timing_stats.h"
 #include "host/backend_factory.h"
 #include "host/cli/commands.h"
@@ -92,68 +91,61 @@ void draw(const std::string& path, const DepthFrame& f, const std::vector<Detect
 }
 
 // Every scanned window with its score, one CSV row each: for looking at what the classifier saw.
-void write_windows(const std::string& path, const rdsf::FrameResult& r) {
+void write_windows(const std::string& path, const std::vector<ScoredWindow>& windows) {
   std::ostringstream csv;
   csv << "floor_x,floor_y,floor_z,vote_x,vote_y,vote_z,u,v,w,h,score,evaluated,rejected\n";
-  for (size_t i = 0; i < r.windows.size(); ++i) {
-    const auto& w = r.windows[i];
-    const auto& s = r.scores[i];
-    const auto& vote = r.votes[i];
-    csv << w.floor_point.x() << ',' << w.floor_point.y() << ',' << w.floor_point.z() << ',' << vote.x() << ','
-        << vote.y() << ',' << vote.z() << ',' << w.box.u << ','
-        << w.box.v << ',' << w.box.w << ',' << w.box.h << ',' << s.score << ',' << s.evaluated << ','
-        << s.rejected << '\n';
+  for (const ScoredWindow& w : windows) {
+    csv << w.floor_point.x() << ',' << w.floor_point.y() << ',' << w.floor_point.z() << ',' << w.vote.x() << ','
+        << w.vote.y() << ',' << w.vote.z() << ',' << w.box.u << ',' << w.box.v << ',' << w.box.w << ',' << w.box.h
+        << ',' << static_cast<float>(w.score) << ',' << w.evaluated << ',' << (w.rejected ? 1 : 0) << '\n';
   }
   const std::string text = csv.str();
   replace_file_atomically(path, path + ".tmp", [&](const std::filesystem::path& tmp) { write_file_bytes(tmp, text); });
 }
 
+DetectorParams detector_params(const DetectOptions& o, std::shared_ptr<Backend> backend) {
+  DetectorParams p;
+  p.backend = std::move(backend);
+  p.model_path = o.model.empty() ? default_model_path("rdsf.json") : o.model;
+  p.floor = parse_ground(o.ground);
+  p.keep_windows = !o.windows.empty();
+  p.rdsf.occlusion = !o.no_occlusion;
+  p.rdsf.grid_step_m = o.grid_step;
+  return p;
+}
+
 int run_detect(const DetectOptions& o) {
   require(o.method == "rdsf", "--method: only rdsf is built so far, got '" + o.method + "'");
-  const std::optional<FloorPlane> fixed_ground = parse_ground(o.ground);
-  const std::string model_path = o.model.empty() ? default_model_path("rdsf.json") : o.model;
-  rdsf::Model model = rdsf::read_model(model_path);
   const FrameSource source(o.input, o.camera);
-  auto backend = make_backend(o.backend);
-  rdsf::DetectorOptions dopt;
-  dopt.occlusion = !o.no_occlusion;
-  dopt.grid_step_m = o.grid_step;
-  rdsf::Detector detector(*backend, model, dopt);
-  FloorTracker tracker;
+  std::shared_ptr<Backend> backend = make_backend(o.backend);
+  auto detector = PeopleDetector::create(o.method, detector_params(o, backend));
 
   DetectionsFile out;
-  out.backend = backend->device().description;
+  out.backend = detector->backend().description;
   std::vector<double> ms;
   for (size_t i = 0; i < source.size(); ++i) {
-    const DepthFrame frame = source.load(i);
-    require(frame.camera.has_value(), source.path(i) + ": no camera (give --camera)");
-    const PinholeCamera camera(*frame.camera);
-    std::optional<FloorPlane> ground = fixed_ground;
-    if (!ground) {
-      const auto est = tracker.update(frame);
-      require(est.has_value(), source.path(i) + ": no floor plane found; give --ground a,b,c,d");
-      ground = est->plane;
-    }
-    rdsf::FrameResult r;
+    SensorFrame frame = SensorFrame::from_depth(source.load(i));
+    const DepthFrame& depth = *frame.depth;
+    Detections d;
     for (int k = 0; k < o.repeat; ++k) {
       const auto t0 = std::chrono::steady_clock::now();
-      r = detector.detect(frame, camera, *ground);
+      d = detector->detect(frame);
       ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
     }
     if (i == 0) {
-      out.camera = *frame.camera;
-      out.ground_plane = *ground;
+      out.camera = *depth.camera;
+      out.ground_plane = d.floor;
     }
-    out.frames.push_back({source.frame_number(i), std::filesystem::path(source.path(i)).filename().string(), r.detections});
-    if (!o.windows.empty()) write_windows(numbered(o.windows, source.frame_number(i), source.size() > 1), r);
-    if (!o.draw.empty()) draw(numbered(o.draw, source.frame_number(i), source.size() > 1), frame, r.detections);
+    out.frames.push_back({source.frame_number(i), std::filesystem::path(source.path(i)).filename().string(), d.people});
+    if (!o.windows.empty()) write_windows(numbered(o.windows, source.frame_number(i), source.size() > 1), d.windows);
+    if (!o.draw.empty()) draw(numbered(o.draw, source.frame_number(i), source.size() > 1), depth, d.people);
     double kernel_ms = 0;
-    for (const auto& k : r.kernel_times) kernel_ms += k.ms;
-    std::cerr << "vkpeople: " << source.path(i) << ": " << r.windows.size() << " windows, " << r.detections.size()
+    for (const auto& k : d.kernel_times) kernel_ms += k.ms;
+    std::cerr << "vkpeople: " << source.path(i) << ": " << d.windows_scanned << " windows, " << d.people.size()
               << " people, kernels " << kernel_ms << " ms\n";
   }
   out.timing_ms = timing_stats(ms);
-  write_detections(o.out, out);
+  write_detections_or_stdout(o.out, out);
   return 0;
 }
 

@@ -8,12 +8,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include <vkpeople/stereo.hpp>
+
+#include <vkpeople/io.hpp>
 #include "engine/core/error.h"
 #include "engine/io/file_io.h"
-#include "engine/stereo/block_matcher.h"
-#include "engine/stereo/sgm_matcher.h"
 #include "engine/stereo/stereo_image.h"
-#include "engine/stereo/subtraction_stereo.h"
 #include "engine/core/timing_stats.h"
 #include "host/backend_factory.h"
 #include "host/cli/commands.h"
@@ -36,18 +36,21 @@ struct DisparityOptions {
   bool json = false;
 };
 
-BlockMatchParams bm_params(const DisparityOptions& o, const ImageShape& shape) {
-  BlockMatchParams p = default_block_match_params(shape, o.max_disparity);
-  p.cost = match_cost_from_string(o.cost, "--cost");
-  if (o.block) {
-    require(*o.block >= 3 && *o.block <= kMaxBlock && *o.block % 2 == 1,
-            "--block: must be odd and in 3.." + std::to_string(kMaxBlock) + ", got " + std::to_string(*o.block));
-    p.block = *o.block;
-  }
+StereoParams stereo_params(const DisparityOptions& o, std::shared_ptr<Backend> backend) {
+  StereoParams p;
+  p.backend = std::move(backend);
+  p.max_disparity = o.max_disparity;
+  p.lr_check = o.lr_check;
+  if (o.block) p.block = *o.block;
+  p.cost = match_cost_from_string(o.cost, "--cost") == MatchCost::Census ? StereoCost::Census : StereoCost::Sad;
   return p;
 }
 
-// The left view's foreground mask, checked against the views' size.
+StereoMethod stereo_method(const DisparityOptions& o) {
+  if (!o.background.empty()) return StereoMethod::Subtraction;
+  return o.method == "sgm" ? StereoMethod::Sgm : StereoMethod::BlockMatching;
+}
+
 std::optional<GrayImage> read_mask(const std::string& path, const ImageShape& shape) {
   if (path.empty()) return std::nullopt;
   GrayImage m = read_gray_image(path);
@@ -89,56 +92,39 @@ int run_disparity(const DisparityOptions& o) {
   const StereoPair pair = read_stereo_pair(o.left, o.right);
   const std::optional<GrayImage> mask = read_mask(o.foreground, pair.left.shape);
   const std::optional<StereoPair> empty_views = read_background(o, pair.left.shape);
-  const BlockMatchParams params = bm_params(o, pair.left.shape);
   require(lower_extension(o.out) == ".png", o.out + ": disparity map must be written as .png");
 
-  auto backend = make_backend(o.backend);
-  std::optional<BlockMatcher> bm;
-  std::optional<SgmMatcher> sgm;
-  std::optional<SubtractionStereo> subtraction;
-  if (empty_views) {
-    subtraction.emplace(*backend, params, o.lr_check);
-    subtraction->learn(empty_views->left, empty_views->right);
-  } else if (o.method == "sgm") {
-    SgmParams sp;  // engine/stereo/sgm_matcher.h defaults
-    sp.disparities = o.max_disparity;
-    sp.lr_check = o.lr_check;
-    sgm.emplace(*backend, pair.left.shape, sp);
-  } else {
-    bm.emplace(*backend, params, o.lr_check);
-  }
+  StereoParams params = stereo_params(o, make_backend(o.backend));
+  params.foreground = mask;
+  params.background = empty_views;
+  auto matcher = StereoMatcher::create(stereo_method(o), params);
   DisparityMap map;
   std::vector<double> ms;
   for (int k = 0; k < o.repeat; ++k) {
     const auto t0 = std::chrono::steady_clock::now();
-    if (subtraction)
-      map = subtraction->compute(pair.left, pair.right).disparity;
-    else
-      map = sgm ? sgm->match(pair.left, pair.right) : bm->compute(pair.left, pair.right, mask ? &*mask : nullptr);
+    map = matcher->compute(pair.left, pair.right);
     ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
   }
   double kernel_ms = 0;
-  if (sgm || subtraction)
-    for (const auto& t : sgm ? sgm->last_times() : subtraction->last_times()) kernel_ms += t.ms;
-  else
-    kernel_ms = bm->last_device_ms();
+  for (const auto& t : matcher->last_times()) kernel_ms += t.ms;
   write_disparity_png(o.out, map);
   if (!o.json) return 0;
   const TimingStats t = timing_stats(ms);
+  const bool sgm = matcher->method() == StereoMethod::Sgm;
   const nlohmann::json j = {{"left", o.left},
                             {"right", o.right},
                             {"out", o.out},
                             {"width", map.shape.width},
                             {"height", map.shape.height},
                             {"method", o.method},
-                            {"cost", sgm ? std::string("census 9x7") : to_string(params.cost)},
+                            {"cost", sgm ? std::string("census 9x7") : o.cost},
                             {"block", sgm ? nlohmann::json(nullptr) : nlohmann::json(params.block)},
                             {"max_disparity", params.max_disparity},
                             {"lr_check", o.lr_check},
-                            {"foreground", !o.foreground.empty() || subtraction.has_value()},
+                            {"foreground", !o.foreground.empty() || !o.background.empty()},
                             {"background", !o.background.empty()},
                             {"valid_fraction", valid_fraction(map)},
-                            {"backend", backend->device().description},
+                            {"backend", matcher->backend().description},
                             {"kernel_ms", kernel_ms},
                             {"timing_ms", {{"median", t.median}, {"p90", t.p90}, {"runs", t.runs}}}};
   std::cout << j.dump(2) << "\n";
@@ -150,9 +136,9 @@ CommandRunner add_disparity_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("disparity", "disparity map of a rectified stereo pair, as a 16-bit PNG");
   cmd->add_option("--left", o->left, "left view (PNG/PPM/PGM; colour is converted to grey)")->required();
   cmd->add_option("--right", o->right, "right view, the same size")->required();
-  cmd->add_option("--max-disparity", o->max_disparity, "disparities searched: 0 .. N-1 pixels")
-      ->required()
-      ->check(CLI::Range(1, kMaxDisparities));
+  cmd->add_option("--max-disparity", o->max_disparity,
+                  "disparities searched: 0 .. N-1 pixels (bm: N <= 256; sgm: a multiple of 4, N <= 1024)")
+      ->required();
   cmd->add_option("--block", o->block, "window side, odd (default 11)");
   cmd->add_option("--method", o->method, "bm (block matching) or sgm (default bm)");
   cmd->add_option("--cost", o->cost, "bm window cost: sad (x-Sobel prefiltered) or census (default sad)");

@@ -5,7 +5,7 @@
 #include <iostream>
 #include <string>
 
-#include "engine/core/detections.h"
+#include <vkpeople/io.hpp>
 #include "engine/core/error.h"
 #include "eval/evaluation.h"
 #include "engine/io/file_io.h"

@@ -7,7 +7,7 @@
 
 #include "engine/core/error.h"
 #include "engine/floor/floor_plane_estimator.h"
-#include "engine/io/frame_loader.h"
+#include <vkpeople/io.hpp>
 #include "host/cli/commands.h"
 
 namespace vkp::cli {

@@ -11,7 +11,7 @@
 
 #include "engine/histograms/depth_histograms.h"
 #include "engine/core/error.h"
-#include "engine/io/frame_loader.h"
+#include <vkpeople/io.hpp>
 #include "sim/synthetic_depth.h"
 #include "engine/core/timing_stats.h"
 #include "host/backend_factory.h"

@@ -5,6 +5,8 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/core/error.h"
+#include <vkpeople/backend.hpp>
+
 #include "host/cli/commands.h"
 #include "host/vulkan/device.h"
 #include "host/vulkan/instance.h"
@@ -78,11 +80,14 @@ int run_info(const InfoOptions& o) {
   j["chosen"] = nullptr;
   std::optional<std::string> error;
   try {
-    const auto requested = o.device ? o.device : device_from_environment();
+    const VulkanOptions env = vulkan_options_from_environment();
+    const auto requested = o.device ? o.device : env.device_index;
     const auto& chosen = devices.at(vk::choose_device(devices, requested));
     j["chosen"] = chosen.index;
     j["chosen_name"] = chosen.name();
-    j["pipeline_cache"] = vk::PipelineCache::default_path(chosen).string();
+    j["pipeline_cache"] = !env.use_pipeline_cache             ? std::string()
+                          : !env.pipeline_cache_path.empty() ? env.pipeline_cache_path.string()
+                                                             : vk::PipelineCache::default_path(chosen).string();
   } catch (const Error& e) {
     error = e.what();
     j["error"] = e.what();
@@ -90,7 +95,7 @@ int run_info(const InfoOptions& o) {
   if (o.json) std::cout << j.dump(2) << "\n";
   else print_text(j);
   if (error) {
-    std::cerr << "vkpeople: " << *error << "\n";
+    std::cerr << "vkpeople: " << in_flag_terms(*error) << "\n";
     return 1;
   }
   return 0;

@@ -26,12 +26,13 @@ int main(int argc, char** argv) {
     std::cerr << "vkpeople: " << e.what() << " (see vkpeople --help)\n";
     return 2;
   }
+  vkp::cli::log_to_stderr();
   try {
     for (auto& [name, run] : runners)
       if (app.got_subcommand(name)) return run();
     return 2;
   } catch (const vkp::Error& e) {
-    std::cerr << "vkpeople: " << e.what() << "\n";
+    std::cerr << "vkpeople: " << vkp::cli::in_flag_terms(e.what()) << "\n";
     return 1;
   } catch (const std::exception& e) {
     std::cerr << "vkpeople: internal error: " << e.what() << "\n";

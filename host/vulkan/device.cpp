@@ -94,10 +94,10 @@ size_t choose_device(const std::vector<PhysicalDeviceInfo>& devices, std::option
     for (size_t i = 0; i < devices.size(); ++i) {
       if (devices[i].index != *requested) continue;
       require(devices[i].compute_family.has_value(),
-              "--device " + std::to_string(*requested) + ": " + devices[i].name() + " has no compute queue");
+              "VulkanOptions::device_index " + std::to_string(*requested) + ": " + devices[i].name() + " has no compute queue");
       return i;
     }
-    throw Error("--device " + std::to_string(*requested) + ": no such Vulkan device (found " +
+    throw Error("VulkanOptions::device_index " + std::to_string(*requested) + ": no such Vulkan device (found " +
                 std::to_string(devices.size()) + "; see vkpeople info)");
   }
   std::optional<size_t> best;

@@ -45,7 +45,8 @@ uint32_t MemoryAllocator::new_block(uint32_t type, VkDeviceSize size, bool dedic
   const auto& mem = device_.info().memory;
   const VkDeviceSize heap = mem.memoryHeaps[mem.memoryTypes[type].heapIndex].size;
   require(size <= heap, "Vulkan: " + std::to_string(size >> 20) + " MiB do not fit the device's " +
-                            std::to_string(heap >> 20) + " MiB memory heap on " + device_.info().name());
+                            std::to_string(heap >> 20) + " MiB memory heap on " + device_.info().name(),
+          ErrorCode::OutOfDeviceMemory);
   auto b = std::make_unique<Block>();
   VkMemoryAllocateInfo info{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
   info.allocationSize = size;

@@ -35,9 +35,23 @@ const char* result_name(VkResult r) {
   }
 }
 
+ErrorCode error_code(VkResult r) {
+  switch (r) {
+    case VK_ERROR_DEVICE_LOST: return ErrorCode::DeviceLost;
+    case VK_ERROR_OUT_OF_DEVICE_MEMORY: return ErrorCode::OutOfDeviceMemory;
+    case VK_ERROR_INCOMPATIBLE_DRIVER:
+    case VK_ERROR_INITIALIZATION_FAILED:
+    case VK_ERROR_LAYER_NOT_PRESENT:
+    case VK_ERROR_EXTENSION_NOT_PRESENT:
+    case VK_ERROR_FEATURE_NOT_PRESENT: return ErrorCode::Unsupported;
+    default: return ErrorCode::InvalidArgument;
+  }
+}
+
 void check(VkResult r, const std::string& what) {
   if (r == VK_SUCCESS) return;
-  throw Error("Vulkan: " + what + " failed: " + result_name(r) + " (" + std::to_string(static_cast<int>(r)) + ")");
+  throw Error("Vulkan: " + what + " failed: " + result_name(r) + " (" + std::to_string(static_cast<int>(r)) + ")",
+              error_code(r));
 }
 
 }  // namespace vkp::vk

@@ -6,8 +6,8 @@
 #pragma once
 #include <vector>
 
-#include "engine/core/detections.h"
-#include "engine/floor/floor_plane.h"
+#include <vkpeople/io.hpp>
+#include <vkpeople/geometry.hpp>
 #include "train/rdsf/rdsf_samples.h"
 
 namespace vkp::rdsf {

@@ -17,7 +17,7 @@
 
 #include <Eigen/Core>
 
-#include "engine/core/detections.h"
+#include <vkpeople/io.hpp>
 #include "engine/rdsf/rdsf_detector.h"
 
 namespace vkp::rdsf {

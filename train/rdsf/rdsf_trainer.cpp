@@ -76,7 +76,7 @@ void set_cascade(Model& m, const TrainingSet& set, const CascadeOptions& o) {
     for (int t = 0; t < weak; ++t) sums.push_back(std::min(plain[t], weighted[t]));
     ++positives;
   }
-  require(positives > 0, "--data: the calibration datasets hold no positive window");
+  require(positives > 0, "TrainOptions::data: the calibration datasets hold no positive window");
   const std::vector<float> r = rejection_thresholds(sums, positives, weak, o);
   for (int t = 0; t < weak; ++t) m.weak[t].reject_below = r[t];
 }
@@ -240,7 +240,7 @@ json clear_point(const HeldOut& h, int occ, double fp) {
 
 json evaluate(Backend& backend, Model& m, const std::vector<SimDataset>& held, const TrainOptions& o) {
   const HeldOut h = score_held_out(backend, m, held, o);
-  require(!h.pos[1].empty() && !h.neg[1].empty(), "--held-out: the datasets gave no positive or no negative windows");
+  require(!h.pos[1].empty() && !h.neg[1].empty(), "TrainOptions::held_out: the datasets gave no positive or no negative windows");
   const OperatingPoint with = at_false_positive_rate(h.pos[1], h.neg[1], o.target_fp);
   const OperatingPoint plain = at_false_positive_rate(h.pos[0], h.neg[0], o.target_fp);
   m.threshold = with.threshold;  // the detector scores with occlusion weighting by default
@@ -299,13 +299,13 @@ json samples_json(const Sets& s) {
 }  // namespace
 
 TrainResult train_rdsf(Backend& backend, const TrainOptions& o, std::ostream* log) {
-  require(!o.data.empty(), "--data: at least one dataset folder is required");
+  require(!o.data.empty(), "TrainOptions::data: at least one dataset folder is required");
   require(o.target_fp > 0 && o.target_fp < 1, "target false-positive rate must be in (0, 1)");
   require(o.mining_rounds >= 0 && o.mined_per_frame >= 1, "mining rounds must be >= 0 and mined per frame >= 1");
   require(o.calibration_every >= 2, "calibration frame interval must be at least 2");
   const auto start = Clock::now();
-  const auto data = open_datasets(o.data, "--data");
-  const auto held = open_datasets(o.held_out, "--held-out");
+  const auto data = open_datasets(o.data, "TrainOptions::data");
+  const auto held = open_datasets(o.held_out, "TrainOptions::held_out");
   Model model;
   model.lut_bins = o.boost.lut_bins;
   model.relative_bins = o.relative_bins;
@@ -315,7 +315,7 @@ TrainResult train_rdsf(Backend& backend, const TrainOptions& o, std::ostream* lo
   auto t = Clock::now();
   Sets sets = collect(backend, Detector(backend, model), data, o);
   require(sets.calibration.size() > 0 && sets.fit.size() > 0,
-          "--data: too few frames to keep every " + std::to_string(o.calibration_every) + "th for calibration");
+          "TrainOptions::data: too few frames to keep every " + std::to_string(o.calibration_every) + "th for calibration");
   report["phases"].push_back({{"phase", "samples"}, {"seconds", seconds_since(t)}, {"samples", samples_json(sets)}});
   say(log, "samples: " + samples_json(sets).dump());
 

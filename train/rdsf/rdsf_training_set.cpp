@@ -1,7 +1,7 @@
 #include "train/rdsf/rdsf_training_set.h"
 
 #include "engine/core/error.h"
-#include "engine/io/depth_png.h"
+#include <vkpeople/io.hpp>
 
 namespace vkp::rdsf {
 

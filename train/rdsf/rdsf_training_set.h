@@ -15,7 +15,7 @@
 #include "train/rdsf/rdsf_feature_table.h"
 #include "train/rdsf/rdsf_samples.h"
 #include "train/rdsf/real_adaboost.h"
-#include "engine/io/dataset.h"
+#include <vkpeople/io.hpp>
 
 namespace vkp::rdsf {
 

@@ -1,16 +1,25 @@
-// Camera geometry shared by every detector: pinhole intrinsics with optional OpenCV distortion,
-// rigid poses, a rectified stereo rig and a thermal camera registered to the depth/stereo frame.
-// Camera frame as OpenCV/PCL: x right, y down, z forward, metres.
+// Camera geometry: pinhole intrinsics with optional OpenCV distortion, rigid poses, a rectified
+// stereo rig, a thermal camera registered to the depth/stereo frame, and the floor plane. Camera
+// frame as OpenCV/PCL: x right, y down, z forward; lengths in metres, image positions in pixels.
 #pragma once
-#include <array>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
 #include <optional>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include "engine/geometry/intrinsics.h"
-
 namespace vkp {
+
+
+// Pinhole intrinsics of a camera: focal lengths and principal point in pixels, image size in
+// pixels (the camera file's fx fy cx cy width height). All zero until set.
+struct Intrinsics {
+  double fx = 0, fy = 0, cx = 0, cy = 0;
+  int width = 0, height = 0;
+};
+
 
 // OpenCV's radial-tangential model (k1, k2, p1, p2, k3), applied to normalised coordinates.
 struct Distortion {
@@ -83,6 +92,22 @@ struct CameraSetup {
 // An axis-aligned 3D box in the camera frame and its image box (u, v, w, h) when projected.
 struct ImageBox {
   double u = 0, v = 0, w = 0, h = 0;
+};
+
+
+// The floor plane a·x + b·y + c·z + d = 0 in the camera frame (metres), (a, b, c) the unit normal
+// pointing up, so that a·x + b·y + c·z + d is a point's height above the floor and d is the
+// camera's height (DESIGN.md; PCL writes the same plane with the opposite sign).
+struct FloorPlane {
+  Eigen::Vector4d coeffs{0, -1, 0, 1};  // level camera 1 m above the floor: up is -y
+
+  Eigen::Vector3d normal() const { return coeffs.head<3>(); }
+  double height_of(const Eigen::Vector3d& p) const { return coeffs.head<3>().dot(p) + coeffs[3]; }
+  double camera_height() const { return coeffs[3]; }
+  // Angle between the optical axis and the floor: 0 for a level camera, positive looking down.
+  double tilt_deg() const { return std::asin(std::clamp(coeffs[2], -1.0, 1.0)) * -180.0 / std::numbers::pi; }
+  // The point of the floor below p (p moved along the normal).
+  Eigen::Vector3d project(const Eigen::Vector3d& p) const { return p - height_of(p) * normal(); }
 };
 
 }  // namespace vkp

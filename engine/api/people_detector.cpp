@@ -1,0 +1,70 @@
+#include <map>
+#include <mutex>
+#include <utility>
+
+#include <vkpeople/detector.hpp>
+
+#include "engine/api/rdsf_people_detector.h"
+#include "engine/core/error.h"
+
+namespace vkp {
+
+namespace {
+
+struct Registry {
+  std::mutex mutex;
+  std::map<std::string, DetectorFactory> factories;
+};
+
+// The library's own detectors are listed here rather than registering themselves from static
+// initialisers, which a static library's linker drops when nothing else names their file.
+Registry& registry() {
+  static Registry r{{}, {{"rdsf", [](const DetectorParams& p) { return make_rdsf_detector(p); }}}};
+  return r;
+}
+
+std::string names_of(const std::map<std::string, DetectorFactory>& m) {
+  std::string out;
+  for (const auto& [name, factory] : m) out += (out.empty() ? "" : ", ") + name;
+  return out;
+}
+
+}  // namespace
+
+std::unique_ptr<PeopleDetector> PeopleDetector::create(const std::string& name, const DetectorParams& params) {
+  DetectorFactory factory;
+  {
+    std::lock_guard lock(registry().mutex);
+    const auto it = registry().factories.find(name);
+    require(it != registry().factories.end(), "PeopleDetector::create: no detector named '" + name +
+                                                  "' (registered: " + names_of(registry().factories) + ")");
+    factory = it->second;
+  }
+  return factory(params);
+}
+
+std::vector<std::string> PeopleDetector::registered() {
+  std::lock_guard lock(registry().mutex);
+  std::vector<std::string> out;
+  for (const auto& [name, factory] : registry().factories) out.push_back(name);
+  return out;
+}
+
+Detections PeopleDetector::detect(const SensorFrame& frame) {
+  std::string missing;
+  for (Sensor s : required_sensors())
+    if (!frame.has(s)) missing += (missing.empty() ? "" : ", ") + std::string(to_string(s));
+  require(missing.empty(), (frame.source.empty() ? std::string("SensorFrame") : frame.source) + ": the " + name() +
+                               " detector needs " + missing + " data, which the frame does not hold");
+  return run_detect(frame);
+}
+
+void register_detector(const std::string& name, DetectorFactory factory) {
+  require(!name.empty(), "register_detector: the name must not be empty");
+  require(static_cast<bool>(factory), "register_detector: " + name + ": the factory is empty");
+  std::lock_guard lock(registry().mutex);
+  require(registry().factories.emplace(name, std::move(factory)).second,
+          "register_detector: a detector named '" + name + "' is already registered");
+}
+
+}  // namespace vkp

@@ -1,0 +1,100 @@
+#include "engine/api/rdsf_people_detector.h"
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "engine/api/backend_choice.h"
+#include "engine/core/error.h"
+#include "engine/floor/floor_tracker.h"
+#include "engine/kernels/backend.h"
+#include "engine/rdsf/rdsf_detector.h"
+
+namespace vkp {
+
+namespace {
+
+std::filesystem::path model_file(const DetectorParams& p, const std::string& name) {
+  if (!p.model_path.empty()) return p.model_path;
+  require(!p.models_dir.empty(), "DetectorParams::model_path: not set, and no DetectorParams::models_dir to find " +
+                                     name + ".json in");
+  return p.models_dir / (name + ".json");
+}
+
+rdsf::Model load_model(const DetectorParams& p) {
+  const std::filesystem::path path = model_file(p, "rdsf");
+  try {
+    return rdsf::read_model(path.string());
+  } catch (const Error& e) {
+    throw Error("DetectorParams::model_path: " + std::string(e.what()), e.code());
+  }
+}
+
+rdsf::DetectorOptions options_of(const RdsfParams& p) {
+  require(p.grid_step_m >= 0.02 && p.grid_step_m <= 0.5,
+          "RdsfParams::grid_step_m: must be in 0.02..0.5 m, got " + std::to_string(p.grid_step_m));
+  rdsf::DetectorOptions o;
+  o.grid_step_m = p.grid_step_m;
+  o.occlusion = p.occlusion;
+  return o;
+}
+
+class RdsfPeopleDetector final : public PeopleDetector {
+ public:
+  explicit RdsfPeopleDetector(const DetectorParams& p)
+      : backend_(backend_or_default(p.backend)),
+        detector_(*backend_, load_model(p), options_of(p.rdsf)),
+        fixed_floor_(p.floor),
+        keep_windows_(p.keep_windows) {}
+
+  std::string name() const override { return "rdsf"; }
+  std::vector<Sensor> required_sensors() const override { return {Sensor::Depth}; }
+  BackendInfo backend() const override { return describe(*backend_); }
+  void reset() override { tracker_.reset(); }
+
+ protected:
+  Detections run_detect(const SensorFrame& frame) override {
+    const DepthFrame& depth = *frame.depth;
+    require(depth.camera.has_value(), depth.source + ": the depth frame has no camera intrinsics (DepthFrame::camera)");
+    const PinholeCamera camera(*depth.camera);
+    Detections out;
+    out.floor = floor_of(depth, out.floor_reused);
+    rdsf::FrameResult r = detector_.detect(depth, camera, out.floor);
+    out.people = std::move(r.detections);
+    out.kernel_times = std::move(r.kernel_times);
+    out.windows_scanned = r.windows.size();
+    if (keep_windows_) out.windows = scored_windows(r);
+    return out;
+  }
+
+ private:
+  FloorPlane floor_of(const DepthFrame& depth, bool& reused) {
+    if (fixed_floor_) return *fixed_floor_;
+    const auto est = tracker_.update(depth);
+    require(est.has_value(), depth.source + ": no floor plane found (set DetectorParams::floor)");
+    reused = tracker_.reused();
+    return est->plane;
+  }
+
+  static std::vector<ScoredWindow> scored_windows(const rdsf::FrameResult& r) {
+    std::vector<ScoredWindow> out(r.windows.size());
+    for (size_t i = 0; i < r.windows.size(); ++i)
+      out[i] = {r.windows[i].floor_point, r.votes[i], r.windows[i].box, r.scores[i].score,
+                static_cast<int>(r.scores[i].evaluated), r.scores[i].rejected != 0};
+    return out;
+  }
+
+  std::shared_ptr<Backend> backend_;
+  rdsf::Detector detector_;
+  std::optional<FloorPlane> fixed_floor_;
+  bool keep_windows_;
+  FloorTracker tracker_;
+};
+
+}  // namespace
+
+std::unique_ptr<PeopleDetector> make_rdsf_detector(const DetectorParams& params) {
+  return std::make_unique<RdsfPeopleDetector>(params);
+}
+
+}  // namespace vkp

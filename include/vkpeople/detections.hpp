@@ -1,0 +1,55 @@
+// People found in a frame, and the detections file of DESIGN.md that holds them (also the truth
+// file `vkpeople simulate` writes: truth adds id, visible and pose per person).
+#pragma once
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include <vkpeople/geometry.hpp>
+
+namespace vkp {
+
+// Device time of one kernel of a submitted frame, milliseconds (0 where the device has no timer).
+struct KernelTime {
+  std::string kernel;
+  double ms = 0;
+};
+
+// Medians and percentiles of repeated timings, milliseconds.
+struct TimingStats {
+  double median = 0;
+  double p90 = 0;
+  int runs = 0;
+};
+
+struct Detection {
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();  // body centre, camera frame, metres
+  double height = 0;                                 // body height, metres
+  ImageBox box;                                      // image box, pixels
+  double score = 0;                                  // the method's confidence (RDSF: the mode's mass)
+  std::string method;                                // the detector's registered name ("rdsf")
+  std::optional<int> track_id;
+  // Truth only:
+  std::optional<int> id;
+  std::optional<double> visible;  // fraction of the body visible, 0..1
+  std::string pose;               // "front", "walking", ... ("" when not known)
+};
+
+struct FrameDetections {
+  int frame = 0;
+  std::string source;
+  std::vector<Detection> detections;
+};
+
+// DESIGN.md's detections file; its members are named as the file's keys.
+struct DetectionsFile {
+  std::optional<Intrinsics> camera;
+  std::optional<FloorPlane> ground_plane;  // the floor plane the detections stand on
+  std::string backend;
+  std::optional<TimingStats> timing_ms;
+  std::vector<FrameDetections> frames;
+};
+
+}  // namespace vkp

@@ -1,0 +1,100 @@
+// One interface for every people detector. A detector is made by its registered name, owns its
+// model and its floor tracker, says which sensors it needs, and turns one SensorFrame into the
+// people in it.
+//
+//   auto detector = vkp::PeopleDetector::create("rdsf");          // the shipped model, best backend
+//   vkp::Detections d = detector->detect(vkp::SensorFrame::from_depth(vkp::load_depth_frame(path, {})));
+//   for (const vkp::Detection& p : d.people) ...                  // p.center: metres, camera frame
+#pragma once
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include <vkpeople/backend.hpp>
+#include <vkpeople/detections.hpp>
+#include <vkpeople/frames.hpp>
+#include <vkpeople/geometry.hpp>
+
+// Where the shipped models are: set by the CMake package (find_package(vkpeople)) to the
+// installed models, and in the source tree to its models/ folder.
+#ifndef VKPEOPLE_MODELS_DIR
+#define VKPEOPLE_MODELS_DIR ""
+#endif
+
+namespace vkp {
+
+// Seed 001's Relational Depth Similarity Features detector ("rdsf"; depth frames).
+struct RdsfParams {
+  double grid_step_m = 0.1;  // floor grid of the 3D raster scan, metres; 0.02..0.5
+  bool occlusion = true;     // occlusion-weighted scoring (seed 001 eq. 11); false: the plain sum (eq. 6)
+};
+
+struct DetectorParams {
+  // Where the kernels run; default (null): create_backend(BackendKind::Auto). Share one backend
+  // between detectors that run on the same device.
+  std::shared_ptr<Backend> backend;
+  // The model file; default (empty): models_dir / "<name>.json", the model the project trained.
+  std::filesystem::path model_path;
+  std::filesystem::path models_dir = VKPEOPLE_MODELS_DIR;
+  // A fixed floor plane; default: found in each frame by RANSAC and kept while it still holds.
+  std::optional<FloorPlane> floor;
+  // Detections::windows gets every scanned window with its score (for looking at what the
+  // classifier saw; costs a copy per window). Default off.
+  bool keep_windows = false;
+  RdsfParams rdsf;
+};
+
+// One scanned window, where the detector reports them (DetectorParams::keep_windows).
+struct ScoredWindow {
+  Eigen::Vector3d floor_point = Eigen::Vector3d::Zero();  // where it stands, camera frame, metres
+  Eigen::Vector3d vote = Eigen::Vector3d::Zero();         // where it voted (its floor point if it did not)
+  ImageBox box;                                           // the whole window's image box, pixels
+  double score = 0;                                       // the classifier's sum
+  int evaluated = 0;                                      // weak classifiers evaluated before the cascade stopped
+  bool rejected = false;                                  // stopped by the cascade
+};
+
+struct Detections {
+  std::vector<Detection> people;
+  FloorPlane floor;                       // the floor the people stand on in this frame
+  bool floor_reused = false;              // the tracker kept the previous frame's floor
+  size_t windows_scanned = 0;             // candidate windows the detector scored
+  std::vector<ScoredWindow> windows;      // DetectorParams::keep_windows only
+  std::vector<KernelTime> kernel_times;   // device time of each kernel of this frame
+};
+
+class PeopleDetector {
+ public:
+  virtual ~PeopleDetector() = default;
+
+  // The detector registered under `name` ("rdsf"; registered() lists them). Throws Error
+  // naming the field at fault (DetectorParams::model_path for a missing or malformed model).
+  static std::unique_ptr<PeopleDetector> create(const std::string& name, const DetectorParams& params = {});
+  static std::vector<std::string> registered();
+
+  // The people in the frame. Throws Error (ErrorCode::InvalidArgument) naming the sensors the
+  // frame lacks, or what else it lacks (the depth camera's intrinsics, a floor).
+  Detections detect(const SensorFrame& frame);
+
+  virtual std::string name() const = 0;
+  virtual std::vector<Sensor> required_sensors() const = 0;
+  // Where the kernels run.
+  virtual BackendInfo backend() const = 0;
+  // Forgets what was learned from earlier frames (the tracked floor): for a new stream.
+  virtual void reset() = 0;
+
+ protected:
+  virtual Detections run_detect(const SensorFrame& frame) = 0;
+};
+
+// Adds a detector under `name` for PeopleDetector::create (the library's own are registered
+// from the start); replacing a registered name is an Error.
+using DetectorFactory = std::function<std::unique_ptr<PeopleDetector>(const DetectorParams& params)>;
+void register_detector(const std::string& name, DetectorFactory factory);
+
+}  // namespace vkp

@@ -1,0 +1,142 @@
+// Readers and writers of the formats of DESIGN.md (docs/formats.md): camera files, organized PCD
+// clouds, 16-bit depth PNGs, stereo views, disparity PNGs, detections files, and the datasets
+// `vkpeople simulate` writes. Every reader throws Error (ErrorCode::Io for a missing, unreadable
+// or malformed file) naming the file and, where there is one, the key at fault; every writer
+// writes a temporary file beside the target and renames it, so no half-written file is left.
+#pragma once
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <vkpeople/detections.hpp>
+#include <vkpeople/frames.hpp>
+#include <vkpeople/geometry.hpp>
+
+namespace vkp {
+
+// --- Camera files ---
+// Camera files (OpenCV FileStorage YAML or JSON): fx fy cx cy width height, or camera_matrix.
+// Accepts top-level fx fy cx cy width height, or OpenCV's camera_matrix (3x3) with
+// image_width/image_height (or width/height). Throws Error naming the file and the key.
+Intrinsics read_camera_file(const std::string& path);
+
+// Writes fx fy cx cy width height (YAML or JSON by extension), atomically.
+void write_camera_file(const std::string& path, const Intrinsics& k);
+
+// The whole sensor head: the intrinsics above plus optional sections
+//   distortion: [k1, k2, p1, p2, k3]            (or OpenCV's distortion_coefficients matrix)
+//   stereo: { baseline: metres }                (a rectified pair; left = the top-level camera)
+//   thermal: { fx, fy, cx, cy, width, height, rotation: [9, row-major], translation: [3] }
+//            (p_thermal = rotation * p_depth + translation)
+//   camera_to_world: { rotation: [9], translation: [3] }
+// Throws Error naming the file and the section/key at fault.
+CameraSetup read_camera_setup(const std::string& path);
+void write_camera_setup(const std::string& path, const CameraSetup& setup);
+
+// --- Point clouds (PCD) ---
+// Reads organized PCD files (v0.7: ascii, binary, binary_compressed) into a cloud.
+// Fields x y z (type F, size 4) are required; rgb (F or U, size 4) or rgba (U, size 4) is
+// optional; any other field is skipped. Throws Error naming the file on anything truncated,
+// malformed or inconsistent (e.g. POINTS != WIDTH*HEIGHT, an unorganized cloud).
+OrganizedCloud read_pcd(const std::string& path);
+
+// The cloud's z as a depth frame (NaN where any coordinate is NaN or infinite, or z <= 0),
+// colour copied; no camera.
+DepthFrame depth_from_cloud(const OrganizedCloud& cloud);
+
+enum class PcdEncoding { Ascii, Binary, BinaryCompressed };
+
+// Writes FIELDS x y z [rgba] in the given encoding, atomically (temp file then rename).
+void write_pcd(const std::string& path, const OrganizedCloud& cloud, PcdEncoding encoding);
+
+// --- Depth PNGs ---
+// 16-bit depth PNGs in millimetres (0 = no reading), the sensors' native format.
+// Reads a single-channel 16-bit PNG; its size must match the camera's width and height.
+DepthFrame read_depth_png(const std::string& path, const Intrinsics& camera);
+
+// Writes depth (metres) as millimetres rounded, 0 for no reading or beyond 65.535 m; atomically.
+void write_depth_png(const std::string& path, const DepthFrame& frame);
+
+// --- Any depth input ---
+// A depth frame with its camera from one file. .pcd: read; the camera from camera_path if given,
+// else recovered from the points (said through the log callback, at Info). .png: needs
+// camera_path. Anything else: Error naming the file.
+DepthFrame load_depth_frame(const std::string& path, const std::optional<std::string>& camera_path);
+
+// A list of depth frames named by one path: a single .pcd or depth .png, a folder of them, a
+// shell pattern (frames/*.png), or a dataset folder made by `vkpeople simulate` (its depth
+// frames with its camera file).
+class FrameSource {
+ public:
+  // Throws Error naming `input` when it matches nothing loadable.
+  FrameSource(const std::string& input, const std::optional<std::string>& camera_path);
+
+  size_t size() const { return paths_.size(); }
+  const std::string& path(size_t i) const { return paths_.at(i); }
+  // Frame i with its camera; Error naming the file on bad input.
+  DepthFrame load(size_t i) const;
+  // Frame number to report: the dataset's own index, else the position in the list.
+  int frame_number(size_t i) const { return numbers_.empty() ? static_cast<int>(i) : numbers_.at(i); }
+
+ private:
+  std::vector<std::string> paths_;
+  std::vector<int> numbers_;
+  std::optional<std::string> camera_;
+};
+
+// --- Detections files (include/vkpeople/detections.hpp) ---
+// Throws Error naming the file and the offending key (with its frame index) on anything that
+// does not fit the format.
+DetectionsFile read_detections(const std::string& path);
+DetectionsFile parse_detections(const std::string& json_text, const std::string& name_for_errors);
+// Writes atomically (never a partial file).
+void write_detections(const std::string& path, const DetectionsFile& file);
+std::string detections_to_json(const DetectionsFile& file, int indent = -1);
+
+// --- Datasets written by `vkpeople simulate`: camera setup, truth, each frame's files by kind ---
+struct SimFrameFiles {
+  int index = 0;
+  std::map<std::string, std::string> files;  // kind ("depth", "color", "left", ...) -> full path
+
+  // The path of one kind; throws Error naming the frame and kind when the dataset has none.
+  const std::string& path(const std::string& kind) const;
+  bool has(const std::string& kind) const { return files.count(kind) != 0; }
+};
+
+struct SimDataset {
+  std::string dir;
+  std::string scenario;
+  unsigned long long seed = 0;
+  double fps = 0;
+  std::vector<std::string> sensors;
+  CameraSetup camera;
+  DetectionsFile truth;
+  std::vector<SimFrameFiles> frames;
+  // Person-free views (stereo scenarios): kind ("background_left", "background_right") -> path.
+  std::map<std::string, std::string> background;
+};
+
+// Throws Error naming the folder, or the file that is missing or malformed.
+SimDataset open_dataset(const std::string& dir);
+
+// Whether dir looks like a simulate dataset (has scenario.json): `detect` can tell it from a
+// folder of images.
+bool is_dataset_dir(const std::string& dir);
+
+// --- Stereo views and disparity maps ---
+// Reads PNG/PPM/PGM (anything OpenCV decodes) as 8-bit grey; colour is converted by OpenCV's
+// luminance weights, 16-bit images are rejected. Throws Error "path: ..." (missing, unreadable,
+// empty, wrong depth).
+GrayImage read_gray_image(const std::string& path);
+
+// Both views, checked to have the same size.
+StereoPair read_stereo_pair(const std::string& left_path, const std::string& right_path);
+
+// Writes the map as a single-channel 16-bit PNG, atomically (never a partial file).
+void write_disparity_png(const std::string& path, const DisparityMap& map);
+
+// Reads a 16-bit disparity PNG as write_disparity_png writes it.
+DisparityMap read_disparity_png(const std::string& path);
+
+}  // namespace vkp

@@ -1,0 +1,191 @@
+// The public API (include/vkpeople/) against the engine underneath: it must give the same
+// answers, name the field at fault, carry an ErrorCode, and speak only through the log callback.
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include <vkpeople/vkpeople.hpp>
+
+#include <vkpeople/io.hpp>
+#include "engine/rdsf/rdsf_detector.h"
+#include "engine/stereo/block_matcher.h"
+#include "engine/stereo/sgm_matcher.h"
+#include "host/model_paths.h"
+#include "kernels_cpu/cpu_backend.h"
+#include "test_support.h"
+
+namespace vkp {
+namespace {
+
+std::shared_ptr<Backend> cpu() { return create_backend(BackendKind::Cpu).backend; }
+
+template <class F>
+Error error_of(F&& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e;
+  }
+  ADD_FAILURE() << "no Error thrown";
+  return Error("none");
+}
+
+bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+TEST(PublicApi, CpuBackendIsWhatItSays) {
+  const CreatedBackend b = create_backend(BackendKind::Cpu);
+  ASSERT_NE(b.backend, nullptr);
+  EXPECT_EQ(b.info.kind, BackendKind::Cpu);
+  EXPECT_EQ(b.info.name, "cpu");
+  EXPECT_TRUE(b.info.fallback_reason.empty());
+  EXPECT_EQ(describe(*b.backend).description, b.info.description);
+}
+
+TEST(PublicApi, VulkanBackendWithAMissingDeviceIsAnErrorNotAFallback) {
+  VulkanOptions o;
+  o.device_index = 99;
+  const Error e = error_of([&] { create_backend(BackendKind::Vulkan, o); });
+  EXPECT_TRUE(contains(e.what(), "VulkanOptions::device_index")) << e.what();
+}
+
+TEST(PublicApi, AutoReportsWhatItChose) {
+  const CreatedBackend b = create_backend(BackendKind::Auto);
+  ASSERT_NE(b.backend, nullptr);
+  EXPECT_NE(b.info.kind, BackendKind::Auto);
+  EXPECT_EQ(b.info.kind == BackendKind::Cpu, !b.info.fallback_reason.empty() || b.info.name == "cpu");
+}
+
+TEST(PublicApi, DetectorsAreFoundByName) {
+  const auto names = PeopleDetector::registered();
+  EXPECT_NE(std::find(names.begin(), names.end(), "rdsf"), names.end());
+  const Error e = error_of([] { PeopleDetector::create("no-such-method", {.backend = cpu()}); });
+  EXPECT_TRUE(contains(e.what(), "no-such-method") && contains(e.what(), "rdsf")) << e.what();
+}
+
+TEST(PublicApi, MissingModelNamesTheField) {
+  DetectorParams p{.backend = cpu()};
+  p.model_path = "/nonexistent/rdsf.json";
+  const Error e = error_of([&] { PeopleDetector::create("rdsf", p); });
+  EXPECT_TRUE(contains(e.what(), "DetectorParams::model_path")) << e.what();
+  EXPECT_EQ(e.code(), ErrorCode::Io) << e.what();
+}
+
+TEST(PublicApi, RegisteredDetectorsCanBeAddedButNotReplaced) {
+  struct Fixed final : PeopleDetector {
+    std::string name() const override { return "fixed"; }
+    std::vector<Sensor> required_sensors() const override { return {Sensor::Thermal}; }
+    BackendInfo backend() const override { return {}; }
+    void reset() override {}
+    Detections run_detect(const SensorFrame&) override { return Detections{{Detection{}}}; }
+  };
+  register_detector("test-fixed", [](const DetectorParams&) { return std::make_unique<Fixed>(); });
+  auto d = PeopleDetector::create("test-fixed");
+  SensorFrame f;
+  f.source = "frame 3";
+  const Error missing = error_of([&] { d->detect(f); });
+  EXPECT_TRUE(contains(missing.what(), "frame 3") && contains(missing.what(), "needs thermal")) << missing.what();
+  f.thermal = ThermalImage{};
+  EXPECT_EQ(d->detect(f).people.size(), 1u);
+  EXPECT_THROW(register_detector("test-fixed", [](const DetectorParams&) { return std::make_unique<Fixed>(); }), Error);
+  EXPECT_THROW(register_detector("rdsf", [](const DetectorParams&) { return std::make_unique<Fixed>(); }), Error);
+}
+
+TEST(PublicApi, RdsfThroughTheApiEqualsTheEngine) {
+  VKP_REQUIRE_DATA(pcd, "five_people/five_people.pcd");
+  const DepthFrame depth = load_depth_frame(pcd.string(), std::nullopt);
+  DetectorParams p{.backend = cpu()};
+  p.model_path = default_model_path("rdsf.json");
+  p.keep_windows = true;
+  auto api = PeopleDetector::create("rdsf", p);
+  const Detections d = api->detect(SensorFrame::from_depth(depth));
+
+  CpuBackend engine_backend;
+  rdsf::Detector engine(engine_backend, rdsf::read_model(p.model_path.string()));
+  const rdsf::FrameResult r = engine.detect(depth, PinholeCamera(*depth.camera), d.floor);
+  ASSERT_EQ(d.people.size(), r.detections.size());
+  for (size_t i = 0; i < r.detections.size(); ++i) {
+    EXPECT_EQ(d.people[i].center, r.detections[i].center);
+    EXPECT_EQ(d.people[i].score, r.detections[i].score);
+  }
+  EXPECT_EQ(d.windows.size(), r.windows.size());
+  EXPECT_EQ(d.windows_scanned, r.windows.size());
+  EXPECT_EQ(d.people.size(), 5u);
+  EXPECT_FALSE(d.floor_reused);
+  EXPECT_TRUE(api->detect(SensorFrame::from_depth(depth)).floor_reused) << "the second frame keeps the floor";
+}
+
+TEST(PublicApi, DepthFrameWithoutCameraIsNamed) {
+  auto d = PeopleDetector::create("rdsf", {.backend = cpu(), .model_path = default_model_path("rdsf.json")});
+  DepthFrame f;
+  f.width = f.height = 4;
+  f.depth_m.assign(16, 1.0f);
+  f.source = "x.png";
+  const Error e = error_of([&] { d->detect(SensorFrame::from_depth(f)); });
+  EXPECT_TRUE(contains(e.what(), "x.png") && contains(e.what(), "DepthFrame::camera")) << e.what();
+}
+
+TEST(PublicApi, StereoMatchersEqualTheEngine) {
+  VKP_REQUIRE_DATA(left_path, "middlebury/teddy/im2.png");
+  const StereoPair pair = read_stereo_pair(left_path.string(), test::shared_data_file("middlebury/teddy/im6.png").string());
+  auto bm = StereoMatcher::create(StereoMethod::BlockMatching, {.backend = cpu(), .max_disparity = 64});
+  CpuBackend engine_backend;
+  BlockMatcher engine_bm(engine_backend, default_block_match_params(pair.left.shape, 64), false);
+  EXPECT_EQ(bm->compute(pair.left, pair.right).values, engine_bm.compute(pair.left, pair.right).values);
+  EXPECT_EQ(bm->method(), StereoMethod::BlockMatching);
+  EXPECT_FALSE(bm->last_times().empty());
+
+  auto sgm = StereoMatcher::create(StereoMethod::Sgm, {.backend = cpu(), .max_disparity = 64});
+  SgmParams sp;
+  sp.disparities = 64;
+  EXPECT_EQ(sgm->compute(pair.left, pair.right).values, compute_sgm(engine_backend, pair.left, pair.right, sp).values);
+}
+
+TEST(PublicApi, StereoParamsErrorsNameTheField) {
+  EXPECT_TRUE(contains(error_of([] { StereoMatcher::create(StereoMethod::Subtraction, {.backend = cpu()}); }).what(),
+                       "StereoParams::background"));
+  EXPECT_TRUE(contains(error_of([] { StereoMatcher::create(StereoMethod::Sgm, {.backend = cpu(), .max_disparity = 30}); }).what(),
+                       "StereoParams::max_disparity"));
+  EXPECT_TRUE(contains(error_of([] { StereoMatcher::create(StereoMethod::BlockMatching, {.backend = cpu(), .block = 4}); }).what(),
+                       "StereoParams::block"));
+  // SGM searches beyond block matching's 256 disparities.
+  EXPECT_NO_THROW(StereoMatcher::create(StereoMethod::Sgm, {.backend = cpu(), .max_disparity = 512}));
+}
+
+TEST(PublicApi, ReadersReportIoErrors) {
+  const Error e = error_of([] { read_pcd("/nonexistent/cloud.pcd"); });
+  EXPECT_EQ(e.code(), ErrorCode::Io);
+  EXPECT_TRUE(contains(e.what(), "/nonexistent/cloud.pcd")) << e.what();
+  EXPECT_EQ(error_of([] { read_camera_file("/nonexistent/cam.yml"); }).code(), ErrorCode::Io);
+}
+
+TEST(PublicApi, TheLibrarySpeaksThroughTheLogCallback) {
+  VKP_REQUIRE_DATA(pcd, "five_people/five_people.pcd");
+  std::vector<std::string> messages;
+  set_log_callback([&](LogLevel level, std::string_view m) {
+    if (level == LogLevel::Info) messages.emplace_back(m);
+  });
+  testing::internal::CaptureStderr();
+  load_depth_frame(pcd.string(), std::nullopt);
+  const std::string printed = testing::internal::GetCapturedStderr();
+  set_log_callback({});
+  EXPECT_TRUE(printed.empty()) << "the library printed: " << printed;
+  ASSERT_EQ(messages.size(), 1u);
+  EXPECT_TRUE(contains(messages[0], "recovered fx=")) << messages[0];
+}
+
+TEST(PublicApi, EnvironmentOptionsAreParsed) {
+  setenv("VKPEOPLE_LOCAL_SIZE", "128", 1);
+  setenv("VKPEOPLE_PIPELINE_CACHE", "off", 1);
+  const VulkanOptions o = vulkan_options_from_environment();
+  EXPECT_EQ(o.local_size, 128u);
+  EXPECT_FALSE(o.use_pipeline_cache);
+  setenv("VKPEOPLE_LOCAL_SIZE", "many", 1);
+  const Error e = error_of([] { vulkan_options_from_environment(); });
+  EXPECT_TRUE(contains(e.what(), "VKPEOPLE_LOCAL_SIZE")) << e.what();
+  unsetenv("VKPEOPLE_LOCAL_SIZE");
+  unsetenv("VKPEOPLE_PIPELINE_CACHE");
+}
+
+}  // namespace
+}  // namespace vkp
