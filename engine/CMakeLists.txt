@@ -27,6 +27,7 @@ add_library(vkp_engine STATIC
   io/pcd_header.cpp
   io/pcd_reader.cpp
   io/pcd_writer.cpp
+  io/sensor_images.cpp
   kernels/backend.cpp
   kernels/backend_background.cpp
   kernels/backend_stereo_bm.cpp

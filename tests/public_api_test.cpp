@@ -159,6 +159,21 @@ TEST(PublicApi, ReadersReportIoErrors) {
   EXPECT_EQ(error_of([] { read_camera_file("/nonexistent/cam.yml"); }).code(), ErrorCode::Io);
 }
 
+TEST(PublicApi, ThermalAndColourImagesAreRead) {
+  VKP_REQUIRE_DATA(view, "middlebury/teddy/im2.png");
+  const ColorImage c = read_color_image(view.string());
+  const GrayImage g = read_gray_image(view.string());
+  ASSERT_EQ(c.shape, g.shape);
+  EXPECT_EQ(c.rgb.size(), 3 * c.shape.pixels());
+  EXPECT_EQ(error_of([&] { read_thermal_image(view.string()); }).code(), ErrorCode::Io) << "three channels";
+  // Any single-channel 16-bit PNG reads as raw values: a real depth frame stands in for one here.
+  VKP_REQUIRE_DATA(png16, "real_depth_dev/uc3m_height01/depth.png");
+  const ThermalImage t = read_thermal_image(png16.string(), 0.01);
+  EXPECT_EQ(t.shape, (ImageShape{640, 480}));
+  EXPECT_TRUE(t.radiometric());
+  EXPECT_EQ(error_of([&] { read_thermal_image(png16.string(), -1.0); }).code(), ErrorCode::InvalidArgument);
+}
+
 TEST(PublicApi, TheLibrarySpeaksThroughTheLogCallback) {
   VKP_REQUIRE_DATA(pcd, "five_people/five_people.pcd");
   std::vector<std::string> messages;

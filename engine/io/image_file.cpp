@@ -9,6 +9,18 @@
 
 namespace vkp {
 
+cv::Mat read_image_file(const std::string& path, int flags) {
+  require_io(file_exists(path), path + ": no such file");
+  cv::Mat img;
+  try {
+    img = cv::imread(path, flags);
+  } catch (const cv::Exception& e) {
+    throw io_error(path + ": cannot read as an image: " + e.err);
+  }
+  require_io(!img.empty(), path + ": cannot read as an image (empty, truncated or not PNG/PPM/PGM)");
+  return img;
+}
+
 void write_image_atomically(const std::string& path, const cv::Mat& img, const std::string& context) {
   const std::string failed = context + path + ": cannot write the image";
   replace_file_atomically(path, temp_path_keeping_extension(path), [&](const std::filesystem::path& temp) {

@@ -1,4 +1,5 @@
-// Writing a picture or a 16-bit map with OpenCV without ever leaving half a file behind.
+// Images through OpenCV: reading with errors that name the file, and writing without ever
+// leaving half a file behind.
 #pragma once
 #include <string>
 
@@ -9,6 +10,10 @@ namespace vkp {
 // Encodes img in the format of path's extension into a temporary file beside path, then renames
 // it over path. Throws Error "<context><path>: cannot write the image[: why]", where context is
 // e.g. the name of the parameter that gave the path; nothing is left at path or beside it on failure.
+// cv::imread(path, flags), with Error (ErrorCode::Io) "path: ..." for a missing, unreadable or
+// empty file instead of an empty Mat.
+cv::Mat read_image_file(const std::string& path, int flags);
+
 void write_image_atomically(const std::string& path, const cv::Mat& img, const std::string& context = "");
 
 }  // namespace vkp

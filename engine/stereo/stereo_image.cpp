@@ -1,4 +1,3 @@
-#include <vkpeople/io.hpp>
 #include "engine/stereo/stereo_image.h"
 
 #include <cstring>
@@ -19,17 +18,6 @@ namespace {
 
 std::string size_text(const ImageShape& s) { return std::to_string(s.width) + "x" + std::to_string(s.height); }
 
-cv::Mat decode(const std::string& path, int flags) {
-  if (!file_exists(path)) fail(path, "no such file");
-  cv::Mat img;
-  try {
-    img = cv::imread(path, flags);
-  } catch (const cv::Exception& e) {
-    fail(path, "cannot read as an image: " + e.err);
-  }
-  if (img.empty()) fail(path, "cannot read as an image (empty, truncated or not PNG/PPM/PGM)");
-  return img;
-}
 
 }  // namespace
 
@@ -38,7 +26,7 @@ cv::Mat as_mat(const GrayImage& image) {
 }
 
 GrayImage to_gray_image(const cv::Mat& image) {
-  require_io(image.type() == CV_8UC1, "to_gray_image: expected an 8-bit single-channel image");
+  require(image.type() == CV_8UC1, "to_gray_image: expected an 8-bit single-channel image");
   GrayImage g{{image.cols, image.rows}, std::vector<uint8_t>(static_cast<size_t>(image.cols) * image.rows)};
   for (int y = 0; y < image.rows; ++y)
     std::memcpy(&g.pixels[static_cast<size_t>(y) * image.cols], image.ptr(y), image.cols);
@@ -47,10 +35,10 @@ GrayImage to_gray_image(const cv::Mat& image) {
 
 GrayImage read_gray_image(const std::string& path) {
   // Read unchanged first so that a 16-bit file is an error rather than silently scaled down.
-  const cv::Mat raw = decode(path, cv::IMREAD_UNCHANGED);
+  const cv::Mat raw = read_image_file(path, cv::IMREAD_UNCHANGED);
   if (raw.depth() != CV_8U)
     fail(path, "stereo view must be 8-bit (grey or colour), is " + std::to_string(raw.elemSize1() * 8) + "-bit");
-  const cv::Mat grey = raw.channels() == 1 ? raw : decode(path, cv::IMREAD_GRAYSCALE);
+  const cv::Mat grey = raw.channels() == 1 ? raw : read_image_file(path, cv::IMREAD_GRAYSCALE);
   GrayImage out;
   out.shape = {grey.cols, grey.rows};
   out.pixels.resize(out.shape.pixels());
@@ -77,7 +65,7 @@ void write_disparity_png(const std::string& path, const DisparityMap& map) {
 }
 
 DisparityMap read_disparity_png(const std::string& path) {
-  const cv::Mat img = decode(path, cv::IMREAD_UNCHANGED);
+  const cv::Mat img = read_image_file(path, cv::IMREAD_UNCHANGED);
   if (img.type() != CV_16UC1) fail(path, "disparity PNG must be 16-bit single-channel");
   DisparityMap out;
   out.shape = {img.cols, img.rows};

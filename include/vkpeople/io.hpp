@@ -139,4 +139,12 @@ void write_disparity_png(const std::string& path, const DisparityMap& map);
 // Reads a 16-bit disparity PNG as write_disparity_png writes it.
 DisparityMap read_disparity_png(const std::string& path);
 
+// --- Thermal and colour images ---
+// A single-channel 8- or 16-bit image (PNG, ...) as raw values with their kelvin scale
+// (ThermalImage::kelvin_per_unit: 0.01 for the simulator's kelvin x 100 PNGs, 0 for a camera
+// that gives intensity only, such as LLVIP's infrared frames).
+ThermalImage read_thermal_image(const std::string& path, double kelvin_per_unit = 0);
+// Any image OpenCV decodes, as RGB.
+ColorImage read_color_image(const std::string& path);
+
 }  // namespace vkp
