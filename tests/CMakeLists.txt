@@ -1,7 +1,7 @@
 # One GoogleTest binary; ctest sees each test on its own (gtest_discover_tests).
 find_package(GTest REQUIRED)
 include(GoogleTest)
-add_executable(vkpeople_tests test_main.cpp test_support.cpp equivalence_support.cpp
+add_executable(vkpeople_tests test_main.cpp test_support.cpp equivalence_support.cpp equivalence_harness.cpp
   assignment_test.cpp
   background_equivalence_test.cpp
   background_model_test.cpp
@@ -14,6 +14,7 @@ add_executable(vkpeople_tests test_main.cpp test_support.cpp equivalence_support
   detect_cli_test.cpp
   disparity_cli_test.cpp
   disparity_metric_test.cpp
+  equivalence_harness_test.cpp
   eval_cli_test.cpp
   evaluation_test.cpp
   floor_plane_test.cpp
