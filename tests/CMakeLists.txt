@@ -11,6 +11,7 @@ add_executable(vkpeople_tests test_main.cpp test_support.cpp equivalence_support
   census_transform_equivalence_test.cpp
   cli_test.cpp
   depth_png_test.cpp
+  depth_quantize_equivalence_test.cpp
   detect_cli_test.cpp
   disparity_cli_test.cpp
   disparity_metric_test.cpp

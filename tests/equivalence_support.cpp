@@ -3,6 +3,7 @@
 #include <limits>
 
 #include "engine/rdsf/rdsf_rectangles.h"
+#include "kernels_cpu/depth_quantize.h"
 
 namespace vkp::test {
 
@@ -28,6 +29,13 @@ DepthFrame random_depth_frame(int width, int height, uint64_t seed, const DepthB
     else z = depth(rng);
   }
   return f;
+}
+
+std::vector<uint8_t> reference_depth_bins(const DepthFrame& frame, const DepthBinning& binning) {
+  const std::vector<float> edges = binning.edges();
+  std::vector<uint8_t> bins(depth_bins_bytes(frame.depth_m.size()), DepthBinning::kNoBin);
+  for (size_t i = 0; i < frame.depth_m.size(); ++i) bins[i] = cpu::depth_bin_reference(frame.depth_m[i], edges);
+  return bins;
 }
 
 rdsf::Model random_rdsf_model(int weak, uint64_t seed, float lo, float hi, bool cascade) {
@@ -65,26 +73,6 @@ bool GuardedBuffer::guard_intact() const {
   for (uint32_t w : guard)
     if (w != kSentinel) return false;
   return true;
-}
-
-HistogramRun run_histograms(Backend& backend, const DepthFrame& frame, const DepthBinning& binning) {
-  const size_t pixels = frame.depth_m.size();
-  const IntegralHistogramShape shape{frame.width, frame.height, binning.bins};
-  auto depth = backend.create_buffer(pixels * sizeof(float));
-  GuardedBuffer bins(backend, depth_bins_bytes(pixels));
-  GuardedBuffer integral(backend, shape.bytes());
-  bins.fill_payload(0x5A5A5A5Au);
-  integral.fill_payload(0xA5A5A5A5u);
-  backend.upload(*depth, frame.depth_m.data(), pixels * sizeof(float));
-  Frame recording = backend.begin_frame();
-  backend.depth_quantize(*depth, bins.buffer(), {static_cast<int>(pixels), binning});
-  backend.integral_histogram(bins.buffer(), integral.buffer(), shape);
-  recording.submit();
-  HistogramRun run;
-  run.bins = bins.download<uint8_t>();
-  run.integral = integral.download<uint32_t>();
-  run.guards_intact = bins.guard_intact() && integral.guard_intact();
-  return run;
 }
 
 }  // namespace vkp::test

@@ -15,6 +15,9 @@ namespace vkp::test {
 // Depths uniform over [-1, 9] m with holes (NaN, 0, +-inf, denormals) and exact bin edges.
 DepthFrame random_depth_frame(int width, int height, uint64_t seed, const DepthBinning& binning = {});
 
+// depth_quantize's output by the plain rule (kernels_cpu's depth_bin_reference), padding included.
+std::vector<uint8_t> reference_depth_bins(const DepthFrame& frame, const DepthBinning& binning);
+
 // An RDSF model of `weak` weak classifiers on random rectangle pairs with LUT values uniform in
 // [lo, hi]; with `cascade`, every 7th has a rejection threshold that some windows fall below.
 rdsf::Model random_rdsf_model(int weak, uint64_t seed, float lo, float hi, bool cascade);
@@ -44,13 +47,5 @@ class GuardedBuffer {
   size_t bytes_;
   std::unique_ptr<Buffer> buffer_;
 };
-
-// Runs upload + quantise + integral on one backend into guarded buffers; returns the integral.
-struct HistogramRun {
-  std::vector<uint8_t> bins;
-  std::vector<uint32_t> integral;
-  bool guards_intact = false;
-};
-HistogramRun run_histograms(Backend& backend, const DepthFrame& frame, const DepthBinning& binning);
 
 }  // namespace vkp::test

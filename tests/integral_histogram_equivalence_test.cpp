@@ -1,94 +1,127 @@
-// CPU reference vs CPU backend vs Vulkan for depth_quantize + integral_histogram: bit for bit.
+// integral_histogram (the rows and columns shaders): both backends against kernels_cpu's plain
+// reference, bit for bit: the kernel alone on quantised bins, and after depth_quantize in the
+// same submission as a frame records them; on the real frame, on the staging path that discrete
+// GPUs take, and with dispatches split into many parts.
 #include <gtest/gtest.h>
 
 #include <string>
 
 #include "engine/io/frame_loader.h"
+#include "equivalence_harness.h"
 #include "equivalence_support.h"
 #include "host/vulkan/buffer.h"
 #include "host/vulkan/command_recorder.h"
 #include "host/vulkan_backend.h"
-#include "kernels_cpu/depth_quantize.h"
 #include "kernels_cpu/integral_histogram.h"
 #include "test_support.h"
 
 namespace vkp {
 namespace {
 
-struct Size {
+struct HistogramCase {
   int width, height;
+  uint64_t seed;
+  DepthBinning binning;
 };
 
-// Shown in ctest's test names instead of the raw bytes of the parameter.
-void PrintTo(const Size& s, std::ostream* os) { *os << s.width << "x" << s.height; }
-
-std::string size_name(const testing::TestParamInfo<Size>& p) {
-  return std::to_string(p.param.width) + "x" + std::to_string(p.param.height);
+std::string case_name(const HistogramCase& c) {
+  return std::to_string(c.width) + "x" + std::to_string(c.height) + "_seed" + std::to_string(c.seed) + "_" +
+         std::to_string(c.binning.bins) + "bins";
 }
 
-// The plain definitions of both kernels, straight from kernels_cpu's references.
-test::HistogramRun reference(const DepthFrame& f, const DepthBinning& binning) {
-  test::HistogramRun r;
-  const std::vector<float> edges = binning.edges();
-  r.bins.assign(depth_bins_bytes(f.depth_m.size()), DepthBinning::kNoBin);
-  for (size_t i = 0; i < f.depth_m.size(); ++i) r.bins[i] = cpu::depth_bin_reference(f.depth_m[i], edges);
+void PrintTo(const HistogramCase& c, std::ostream* os) { *os << case_name(c); }
+
+std::vector<uint32_t> reference_integral(const std::vector<uint8_t>& bins, const IntegralHistogramShape& shape) {
+  std::vector<uint32_t> integral(shape.words());
+  cpu::integral_histogram_reference(bins, shape, integral);
+  return integral;
+}
+
+// The kernel alone, on bins uploaded from the host.
+test::KernelCase integral_case(const std::vector<uint8_t>& bins, const IntegralHistogramShape& shape) {
+  test::KernelCase c;
+  c.kernel = "integral_histogram";
+  c.input("bins", bins).output("integral", shape.bytes(), test::Element::kU32);
+  c.record = [shape](Backend& b, test::KernelBuffers& buf, int) {
+    b.integral_histogram(buf.in("bins"), buf.out("integral"), shape);
+  };
+  return c;
+}
+
+// depth_quantize then integral_histogram in one frame: the barrier between them matters too.
+test::KernelCase chain_case(const DepthFrame& f, const DepthBinning& binning) {
   const IntegralHistogramShape shape{f.width, f.height, binning.bins};
-  r.integral.resize(shape.words());
-  cpu::integral_histogram_reference(r.bins, shape, r.integral);
-  r.guards_intact = true;
-  return r;
+  const int pixels = static_cast<int>(f.depth_m.size());
+  test::KernelCase c;
+  c.kernel = "depth_quantize + integral_histogram";
+  c.input("depth", f.depth_m)
+      .output("bins", depth_bins_bytes(f.depth_m.size()), test::Element::kU8)
+      .output("integral", shape.bytes(), test::Element::kU32);
+  c.record = [=](Backend& b, test::KernelBuffers& buf, int) {
+    b.depth_quantize(buf.in("depth"), buf.out("bins"), {pixels, binning});
+    b.integral_histogram(buf.out("bins"), buf.out("integral"), shape);
+  };
+  return c;
 }
 
-void expect_same(const test::HistogramRun& want, const test::HistogramRun& got, const std::string& what) {
-  EXPECT_TRUE(got.guards_intact) << what << ": a kernel wrote past its output";
-  ASSERT_EQ(want.bins.size(), got.bins.size()) << what;
-  size_t bad_bins = 0, bad_cells = 0;
-  for (size_t i = 0; i < want.bins.size(); ++i) bad_bins += want.bins[i] != got.bins[i];
-  ASSERT_EQ(want.integral.size(), got.integral.size()) << what;
-  for (size_t i = 0; i < want.integral.size(); ++i) bad_cells += want.integral[i] != got.integral[i];
-  EXPECT_EQ(bad_bins, 0u) << what << ": bins differ";
-  EXPECT_EQ(bad_cells, 0u) << what << ": integral words differ";
+test::KernelRun chain_reference(const test::KernelCase& c, const DepthFrame& f, const DepthBinning& binning) {
+  test::KernelRun want = test::reference_run(c);
+  const auto bins = test::reference_depth_bins(f, binning);
+  want.set(c, "bins", bins);
+  want.set(c, "integral", reference_integral(bins, {f.width, f.height, binning.bins}));
+  return want;
 }
 
-class IntegralHistogramEquivalence : public testing::TestWithParam<Size> {};
+class IntegralHistogramEquivalence : public testing::TestWithParam<HistogramCase> {};
 
-TEST_P(IntegralHistogramEquivalence, RandomDepthsMatchBitForBit) {
+TEST_P(IntegralHistogramEquivalence, FromBinsMatchesTheReference) {
   VKP_REQUIRE_VULKAN(vulkan);
-  const DepthBinning binning;
-  for (uint64_t seed : {1u, 2u}) {
-    const DepthFrame f = test::random_depth_frame(GetParam().width, GetParam().height, seed, binning);
-    const auto want = reference(f, binning);
-    expect_same(want, test::run_histograms(test::cpu_backend(), f, binning), "cpu backend");
-    expect_same(want, test::run_histograms(*vulkan, f, binning), "vulkan backend");
-  }
+  const HistogramCase& p = GetParam();
+  const DepthFrame f = test::random_depth_frame(p.width, p.height, p.seed, p.binning);
+  const IntegralHistogramShape shape{p.width, p.height, p.binning.bins};
+  const auto bins = test::reference_depth_bins(f, p.binning);
+  const test::KernelCase c = integral_case(bins, shape);
+  const test::Equivalence e = test::expect_equivalent(*vulkan, c);
+  test::KernelRun want = test::reference_run(c);
+  want.set(c, "integral", reference_integral(bins, shape));
+  EXPECT_TRUE(test::outputs_match(c, want, e.cpu));
 }
 
-TEST_P(IntegralHistogramEquivalence, OtherBinningsMatchBitForBit) {
+TEST_P(IntegralHistogramEquivalence, AfterDepthQuantizeMatchesTheReference) {
   VKP_REQUIRE_VULKAN(vulkan);
-  for (const DepthBinning binning : {DepthBinning{1, 0.0f, 8.0f}, DepthBinning{16, 0.5f, 0.25f},
-                                     DepthBinning{DepthBinning::kMaxBins, 0.0f, 0.1f}}) {
-    const DepthFrame f = test::random_depth_frame(GetParam().width, GetParam().height, 7, binning);
-    const auto want = reference(f, binning);
-    const std::string what = std::to_string(binning.bins) + " bins";
-    expect_same(want, test::run_histograms(test::cpu_backend(), f, binning), "cpu backend, " + what);
-    expect_same(want, test::run_histograms(*vulkan, f, binning), "vulkan backend, " + what);
-  }
+  const HistogramCase& p = GetParam();
+  const DepthFrame f = test::random_depth_frame(p.width, p.height, p.seed, p.binning);
+  const test::KernelCase c = chain_case(f, p.binning);
+  const test::Equivalence e = test::expect_equivalent(*vulkan, c);
+  EXPECT_TRUE(test::outputs_match(c, chain_reference(c, f, p.binning), e.cpu));
 }
 
-INSTANTIATE_TEST_SUITE_P(Sizes, IntegralHistogramEquivalence,
-                         testing::Values(Size{1, 1}, Size{7, 5}, Size{176, 144}, Size{320, 240}, Size{640, 480}),
-                         size_name);
+std::vector<HistogramCase> histogram_cases() {
+  std::vector<HistogramCase> out;
+  const std::pair<int, int> sizes[] = {{1, 1}, {7, 5}, {176, 144}, {320, 240}, {640, 480}};
+  for (auto [w, h] : sizes) {
+    for (uint64_t seed : {1u, 2u}) out.push_back({w, h, seed, {}});
+    for (const DepthBinning binning : {DepthBinning{1, 0.0f, 8.0f}, DepthBinning{16, 0.5f, 0.25f},
+                                       DepthBinning{DepthBinning::kMaxBins, 0.0f, 0.1f}})
+      out.push_back({w, h, 7, binning});
+  }
+  return out;
+}
+
+INSTANTIATE_TEST_SUITE_P(Sizes, IntegralHistogramEquivalence, testing::ValuesIn(histogram_cases()),
+                         [](const testing::TestParamInfo<HistogramCase>& p) { return case_name(p.param); });
 
 TEST(IntegralHistogramEquivalenceReal, FivePeopleMatchesBitForBit) {
   VKP_REQUIRE_DATA(pcd, "five_people/five_people.pcd");
   VKP_REQUIRE_VULKAN(vulkan);
   const DepthFrame f = load_depth_frame(pcd.string(), std::nullopt);
   const DepthBinning binning;
-  const auto want = reference(f, binning);
-  expect_same(want, test::run_histograms(test::cpu_backend(), f, binning), "cpu backend");
-  expect_same(want, test::run_histograms(*vulkan, f, binning), "vulkan backend");
+  const test::KernelCase c = chain_case(f, binning);
+  const test::KernelRun want = chain_reference(c, f, binning);
+  const test::Equivalence e = test::expect_equivalent(*vulkan, c);
+  EXPECT_TRUE(test::outputs_match(c, want, e.cpu));
   // A sanity check on the real frame itself: people at 1.9-2.9 m, the far wall beyond 4.5 m.
-  const auto& last = want.integral;
+  const auto last = want.get<uint32_t>(c, "integral");
   const size_t total = last.size() - binning.bins;
   EXPECT_GT(last[total + 6] + last[total + 7] + last[total + 8] + last[total + 9], 100000u) << "1.8-3.0 m bins";
   uint32_t far = 0;
@@ -108,7 +141,8 @@ TEST(IntegralHistogramEquivalenceStaging, StagedUploadsAndReadbacksMatch) {
   ASSERT_EQ(dynamic_cast<vk::DeviceBuffer&>(*probe).mapped(), nullptr) << "device buffers must not be mapped";
   const DepthBinning binning;
   const DepthFrame f = test::random_depth_frame(320, 240, 11, binning);
-  expect_same(reference(f, binning), test::run_histograms(staged, f, binning), "staged vulkan backend");
+  const test::KernelCase c = chain_case(f, binning);
+  EXPECT_TRUE(test::outputs_match(c, chain_reference(c, f, binning), test::run_case(staged, c, test::kVulkanFill)));
 }
 
 // Dispatches split into many vkCmdDispatch calls (as past maxComputeWorkGroupCount) still cover
@@ -116,12 +150,13 @@ TEST(IntegralHistogramEquivalenceStaging, StagedUploadsAndReadbacksMatch) {
 TEST(IntegralHistogramEquivalenceSplit, SplitDispatchesMatch) {
   VKP_REQUIRE_VULKAN(vulkan);
   auto& vk = dynamic_cast<VulkanBackend&>(*vulkan);
-  vk.recorder().set_max_groups_for_testing(3);
   const DepthBinning binning;
   const DepthFrame f = test::random_depth_frame(176, 144, 5, binning);
-  const auto got = test::run_histograms(vk, f, binning);
+  const test::KernelCase c = chain_case(f, binning);
+  vk.recorder().set_max_groups_for_testing(3);
+  const test::KernelRun got = test::run_case(vk, c, test::kVulkanFill);
   vk.recorder().set_max_groups_for_testing(0);
-  expect_same(reference(f, binning), got, "vulkan backend, 3 groups per dispatch");
+  EXPECT_TRUE(test::outputs_match(c, chain_reference(c, f, binning), got));
 }
 
 }  // namespace
