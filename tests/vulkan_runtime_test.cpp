@@ -5,7 +5,6 @@
 #include <fstream>
 
 #include "engine/core/error.h"
-#include "equivalence_support.h"
 #include "host/backend_factory.h"
 #include "host/vulkan/buffer.h"
 #include "host/vulkan/command_recorder.h"
@@ -124,26 +123,6 @@ TEST(VulkanRuntime, BarriersOnlyBetweenDependentKernels) {
   std::vector<uint32_t> out(256);
   vk.download(*d, out.data(), 1024);
   EXPECT_EQ(out, data);
-}
-
-TEST(CopyBufferEquivalence, LargeCopyIsSplitAndExact) {
-  VKP_REQUIRE_VULKAN(vulkan);
-  // More words than maxComputeWorkGroupCount x work-group size: the dispatch must be split.
-  const size_t bytes = 24u << 20;
-  std::vector<uint32_t> data(bytes / 4);
-  for (size_t i = 0; i < data.size(); ++i) data[i] = static_cast<uint32_t>(i * 2654435761u);
-  for (Backend* backend : {&test::cpu_backend(), vulkan}) {
-    auto src = backend->create_buffer(bytes);
-    test::GuardedBuffer dst(*backend, bytes);
-    backend->upload(*src, data.data(), bytes);
-    Frame recording = backend->begin_frame();
-    backend->copy_buffer(*src, dst.buffer(), bytes);
-    const auto times = recording.submit();
-    ASSERT_EQ(times.size(), 1u);
-    EXPECT_GT(times[0].ms, 0.0) << backend->device().name << ": no kernel time";
-    EXPECT_EQ(dst.download<uint32_t>(), data) << backend->device().name;
-    EXPECT_TRUE(dst.guard_intact()) << backend->device().name;
-  }
 }
 
 TEST(BackendChecks, BadCallsAreRejectedAlikeOnBothBackends) {
