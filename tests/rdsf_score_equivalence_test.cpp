@@ -14,6 +14,7 @@
 #include "engine/rdsf/rdsf_rectangles.h"
 #include "engine/rdsf/rdsf_window.h"
 #include "sim/synthetic_depth.h"
+#include "equivalence_harness.h"
 #include "equivalence_support.h"
 #include "kernels_cpu/rdsf_score.h"
 #include "test_support.h"
@@ -55,7 +56,7 @@ rdsf::Model random_model(int weak, uint64_t seed, bool cascade) {
 
 std::vector<rdsf::WindowCells> random_windows(int n, int width, int height, const rdsf::Model& m, uint64_t seed) {
   std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> u(-40, width), v(-40, height), w(4, width * 0.6), z(0.8, 7.0);
+  std::uniform_real_distribution<double> u(-40, width), v(-40, height), w(4, std::max(8.0, width * 0.6)), z(0.8, 7.0);
   std::vector<rdsf::WindowCells> out;
   for (int i = 0; i < n; ++i) {
     const double ww = w(rng);
@@ -83,56 +84,111 @@ std::vector<rdsf::WindowScore> score(Backend& be, const DepthFrame& f, const std
   return out.download<rdsf::WindowScore>();
 }
 
-void expect_equivalent(const std::vector<rdsf::WindowScore>& cpu, const std::vector<rdsf::WindowScore>& gpu) {
-  ASSERT_EQ(cpu.size(), gpu.size());
-  for (size_t i = 0; i < cpu.size(); ++i) {
-    EXPECT_NEAR(cpu[i].score, gpu[i].score, 1e-4) << "window " << i;
-    EXPECT_EQ(cpu[i].evaluated, gpu[i].evaluated) << "window " << i;
-    EXPECT_EQ(cpu[i].rejected, gpu[i].rejected) << "window " << i;
-  }
+// The detector's chain in one frame: quantise, integrate, score. Scores within 1e-4 (the shader
+// sums in another order where the work group splits the weak classifiers); the counts of weak
+// classifiers evaluated and the cascade's decisions exactly.
+test::KernelCase score_case(const DepthFrame& f, const std::vector<rdsf::WindowCells>& windows, const rdsf::Model& m,
+                            bool occlusion) {
+  const IntegralHistogramShape shape{f.width, f.height, m.binning.bins};
+  const int pixels = static_cast<int>(f.depth_m.size());
+  const rdsf::ScoreParams params{static_cast<int>(windows.size()), static_cast<int>(m.weak.size()), m.lut_bins, occlusion};
+  const DepthBinning binning = m.binning;
+  test::KernelCase c;
+  c.kernel = "rdsf_score";
+  c.input("depth", f.depth_m)
+      .input("windows", windows)
+      .input("weak", rdsf::pack_weak_classifiers(m))
+      .output("bins", depth_bins_bytes(f.depth_m.size()), test::Element::kU8)
+      .output("integral", shape.bytes(), test::Element::kU32)
+      .output("scores", windows.size() * sizeof(rdsf::WindowScore),
+              {test::Element::kF32, test::Element::kU32, test::Element::kU32, test::Element::kU32},
+              test::Tolerance::absolute(1e-4));
+  c.record = [=](Backend& b, test::KernelBuffers& buf, int) {
+    b.depth_quantize(buf.in("depth"), buf.out("bins"), {pixels, binning});
+    b.integral_histogram(buf.out("bins"), buf.out("integral"), shape);
+    b.rdsf_score(buf.out("integral"), shape, buf.in("windows"), buf.in("weak"), params, buf.out("scores"));
+  };
+  return c;
 }
 
-class RdsfScoreEquivalence : public testing::TestWithParam<bool> {};  // occlusion on/off
+struct ScoreCase {
+  int width, height;
+  bool occlusion, cascade;
+  int relative;  // Model::relative_bins
+};
+
+std::string case_name(const ScoreCase& c) {
+  return std::to_string(c.width) + "x" + std::to_string(c.height) + (c.occlusion ? "_Weighted" : "_Plain") +
+         (c.cascade ? "_Cascade" : "_NoCascade") + "_Rel" + std::to_string(c.relative);
+}
+
+void PrintTo(const ScoreCase& c, std::ostream* os) { *os << case_name(c); }
+
+class RdsfScoreEquivalence : public testing::TestWithParam<ScoreCase> {};
 
 TEST_P(RdsfScoreEquivalence, RandomModelsAndWindowsOnAGeneratedFrame) {
   VKP_REQUIRE_VULKAN(vulkan);
-  const DepthFrame f = synthetic_depth_frame(320, 240, 3);
-  for (const bool cascade : {false, true})
-  for (const int relative : {0, 4}) {
-    SCOPED_TRACE(std::string(cascade ? "soft cascade" : "no cascade") + ", relative bins " + std::to_string(relative));
-    // 150 weak classifiers: more than one block of any work-group size up to 128.
-    rdsf::Model m = random_model(150, 5, cascade);
-    m.relative_bins = relative;
-    const auto windows = random_windows(300, f.width, f.height, m, 9);
-    const auto cpu = score(test::cpu_backend(), f, windows, m, GetParam());
-    expect_equivalent(cpu, score(*vulkan, f, windows, m, GetParam()));
-    if (cascade) {
-      int rejected = 0;
-      for (const auto& s : cpu) rejected += s.rejected;
-      EXPECT_GT(rejected, 0) << "the test model must make the cascade reject some windows";
-      EXPECT_LT(rejected, 300);
-    }
+  const ScoreCase& p = GetParam();
+  const DepthFrame f = synthetic_depth_frame(p.width, p.height, 3);
+  // 150 weak classifiers: more than one block of any work-group size up to 128.
+  rdsf::Model m = random_model(150, 5, p.cascade);
+  m.relative_bins = p.relative;
+  const int n = 300;
+  const auto windows = random_windows(n, f.width, f.height, m, 9);
+  const test::KernelCase c = score_case(f, windows, m, p.occlusion);
+  const auto cpu = test::expect_equivalent(*vulkan, c).cpu.get<rdsf::WindowScore>(c, "scores");
+  if (p.cascade && p.width >= 320) {
+    int rejected = 0;
+    for (const auto& s : cpu) rejected += s.rejected;
+    EXPECT_GT(rejected, 0) << "the test model must make the cascade reject some windows";
+    EXPECT_LT(rejected, n);
   }
 }
 
-TEST_P(RdsfScoreEquivalence, FivePeopleFrame) {
+std::vector<ScoreCase> score_cases() {
+  std::vector<ScoreCase> out;
+  for (const bool occlusion : {false, true})
+    for (const bool cascade : {false, true})
+      for (const int relative : {0, 4}) out.push_back({320, 240, occlusion, cascade, relative});
+  // Frames smaller than most windows: nearly every cell is clipped.
+  out.push_back({1, 1, true, true, 4});
+  out.push_back({37, 29, true, true, 0});
+  return out;
+}
+
+INSTANTIATE_TEST_SUITE_P(Cases, RdsfScoreEquivalence, testing::ValuesIn(score_cases()),
+                         [](const testing::TestParamInfo<ScoreCase>& p) { return case_name(p.param); });
+
+struct RealCase {
+  bool occlusion;
+  int relative;
+};
+
+class RdsfScoreEquivalenceFivePeople : public testing::TestWithParam<RealCase> {};
+
+TEST_P(RdsfScoreEquivalenceFivePeople, BothShaderPathsMatchCpu) {
   VKP_REQUIRE_DATA(pcd, "five_people/five_people.pcd");
   VKP_REQUIRE_VULKAN(vulkan);
   const DepthFrame f = load_depth_frame(pcd.string(), std::nullopt);
-  for (const int relative : {0, 5}) {
-    SCOPED_TRACE("relative bins " + std::to_string(relative));
-    rdsf::Model m = random_model(64, 7, true);
-    m.relative_bins = relative;
-    const auto windows = random_windows(200, f.width, f.height, m, 11);
-    const auto cpu = score(test::cpu_backend(), f, windows, m, GetParam());
-    expect_equivalent(cpu, score(*vulkan, f, windows, m, GetParam()));  // corner lattice in shared memory
-    // The shader's other path, corners read from the frame's integral (devices whose shared memory
-    // cannot hold the lattice).
-    setenv("VKPEOPLE_RDSF_NO_LATTICE", "1", 1);
-    expect_equivalent(cpu, score(*vulkan, f, windows, m, GetParam()));
-    unsetenv("VKPEOPLE_RDSF_NO_LATTICE");
-  }
+  rdsf::Model m = random_model(64, 7, true);
+  m.relative_bins = GetParam().relative;
+  const auto windows = random_windows(200, f.width, f.height, m, 11);
+  const test::KernelCase c = score_case(f, windows, m, GetParam().occlusion);
+  const test::Equivalence e = test::expect_equivalent(*vulkan, c);  // corner lattice in shared memory
+  // The shader's other path, corners read from the frame's integral (devices whose shared memory
+  // cannot hold the lattice).
+  setenv("VKPEOPLE_RDSF_NO_LATTICE", "1", 1);
+  const test::KernelRun no_lattice = test::run_case(*vulkan, c, test::kVulkanFill);
+  unsetenv("VKPEOPLE_RDSF_NO_LATTICE");
+  EXPECT_TRUE(test::outputs_match(c, e.cpu, no_lattice)) << "without the lattice";
 }
+
+INSTANTIATE_TEST_SUITE_P(Cases, RdsfScoreEquivalenceFivePeople,
+                         testing::Values(RealCase{false, 0}, RealCase{false, 5}, RealCase{true, 0}, RealCase{true, 5}),
+                         [](const testing::TestParamInfo<RealCase>& p) {
+                           return std::string(p.param.occlusion ? "Weighted" : "Plain") + "_Rel" +
+                                  std::to_string(p.param.relative);
+                         });
 
 // An 80 x 160 frame of a wall 4 m away, with the part from (x0, y0) to the far corner at `depth`.
 DepthFrame wall_with_patch(float depth, int x0, int y0) {
@@ -166,9 +222,6 @@ TEST(RdsfScore, RelativeHistogramsDropBinsFarFromTheWindow) {
     EXPECT_NEAR(score(test::cpu_backend(), f, windows, m, false)[0].score, expected, 1e-5) << relative;
   }
 }
-
-INSTANTIATE_TEST_SUITE_P(Occlusion, RdsfScoreEquivalence, testing::Bool(),
-                         [](const testing::TestParamInfo<bool>& p) { return p.param ? "Weighted" : "Plain"; });
 
 // A flat wall 4 m away with a box 1 m in front of the window's lower half: occlusion rate by hand.
 TEST(RdsfScore, OcclusionRateWeightsTheWeakClassifier) {

@@ -2,8 +2,10 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <string>
 
 #include "engine/core/error.h"
+#include "equivalence_harness.h"
 #include "equivalence_support.h"
 #include "kernels_cpu/depth_quantize.h"
 #include "kernels_cpu/integral_histogram.h"
@@ -39,7 +41,7 @@ struct Fixture {
   std::vector<uint32_t> integral;
   IntegralHistogramShape shape;
 
-  Fixture(int w, int h) : frame(test::random_depth_frame(w, h, 3)), shape{w, h, 25} {
+  Fixture(int w, int h, uint64_t seed = 3) : frame(test::random_depth_frame(w, h, seed)), shape{w, h, 25} {
     bins.resize(depth_bins_bytes(frame.depth_m.size()));
     cpu::depth_quantize(frame.depth_m, binning, bins);
     integral.resize(shape.words());
@@ -83,55 +85,73 @@ TEST(RectHistogram, CountsOfAWholeFrameFillPastUint16) {
   EXPECT_EQ(c[6], 307200u);
 }
 
-TEST(RectHistogramEquivalence, BackendsMatchBruteForce) {
-  VKP_REQUIRE_VULKAN(vulkan);
-  Fixture fx(176, 144);
-  const auto rects = random_rects(176, 144, 500, 21);
-  for (Backend* backend : {&test::cpu_backend(), vulkan}) {
-    auto integral = backend->create_buffer(fx.shape.bytes());
-    auto rect_buf = backend->create_buffer(rects.size() * sizeof(PixelRect));
-    test::GuardedBuffer counts(*backend, rects.size() * 25 * sizeof(uint32_t));
-    backend->upload(*integral, fx.integral.data(), fx.shape.bytes());
-    backend->upload(*rect_buf, rects.data(), rects.size() * sizeof(PixelRect));
-    Frame recording = backend->begin_frame();
-    backend->rect_histogram(*integral, fx.shape, *rect_buf, static_cast<int>(rects.size()), counts.buffer());
-    recording.submit();
-    const auto got = counts.download<uint32_t>();
-    EXPECT_TRUE(counts.guard_intact()) << backend->device().name;
-    for (size_t r = 0; r < rects.size(); ++r) {
-      const auto want = brute_force(fx.bins, 176, cpu::clip_rect(rects[r], fx.shape), 25);
-      ASSERT_EQ(std::vector<uint32_t>(got.begin() + r * 25, got.begin() + (r + 1) * 25), want)
-          << backend->device().name << " rectangle " << r;
-    }
-  }
+struct RectCase {
+  int width, height;
+  int rects;
+  uint64_t seed;
+};
+
+std::string case_name(const RectCase& c) {
+  return std::to_string(c.width) + "x" + std::to_string(c.height) + "_" + std::to_string(c.rects) + "rects_seed" +
+         std::to_string(c.seed);
 }
 
+void PrintTo(const RectCase& c, std::ostream* os) { *os << case_name(c); }
+
+class RectHistogramEquivalence : public testing::TestWithParam<RectCase> {};
+
+// The kernel alone on a host-built integral: rectangles inverted, empty, outside or straddling
+// the image are clipped alike, and every count equals counting the pixels.
+TEST_P(RectHistogramEquivalence, BackendsMatchBruteForce) {
+  VKP_REQUIRE_VULKAN(vulkan);
+  const RectCase& p = GetParam();
+  Fixture fx(p.width, p.height, p.seed);
+  const auto rects = random_rects(p.width, p.height, p.rects, p.seed + 18);
+  const int count = static_cast<int>(rects.size());
+  test::KernelCase c;
+  c.kernel = "rect_histogram";
+  c.input("integral", fx.integral).input("rects", rects).output("counts", rects.size() * 25 * 4, test::Element::kU32);
+  c.record = [&](Backend& b, test::KernelBuffers& buf, int) {
+    b.rect_histogram(buf.in("integral"), fx.shape, buf.in("rects"), count, buf.out("counts"));
+  };
+  const test::Equivalence e = test::expect_equivalent(*vulkan, c);
+  test::KernelRun want = test::reference_run(c, "brute force");
+  std::vector<uint32_t> counts;
+  for (const PixelRect& r : rects) {
+    const auto one = brute_force(fx.bins, p.width, cpu::clip_rect(r, fx.shape), 25);
+    counts.insert(counts.end(), one.begin(), one.end());
+  }
+  want.set(c, "counts", counts);
+  EXPECT_TRUE(test::outputs_match(c, want, e.cpu));
+}
+
+INSTANTIATE_TEST_SUITE_P(Sizes, RectHistogramEquivalence,
+                         testing::Values(RectCase{1, 1, 3, 1}, RectCase{7, 5, 40, 2}, RectCase{97, 61, 300, 3},
+                                         RectCase{176, 144, 500, 3}, RectCase{640, 480, 2000, 4}),
+                         [](const testing::TestParamInfo<RectCase>& p) { return case_name(p.param); });
+
 // The whole stage in one submission: quantise, integrate, query, as a detector records it.
-TEST(RectHistogramEquivalence, OneSubmissionChainMatchesCpu) {
+TEST(RectHistogramEquivalenceChain, OneSubmissionMatchesCpu) {
   VKP_REQUIRE_VULKAN(vulkan);
   const DepthFrame f = test::random_depth_frame(320, 240, 4);
   const IntegralHistogramShape shape{320, 240, 25};
   const auto rects = random_rects(320, 240, 64, 8);
-  std::vector<std::vector<uint32_t>> results;
-  for (Backend* backend : {&test::cpu_backend(), vulkan}) {
-    auto depth = backend->create_buffer(f.depth_m.size() * sizeof(float));
-    auto bins = backend->create_buffer(depth_bins_bytes(f.depth_m.size()));
-    auto integral = backend->create_buffer(shape.bytes());
-    auto rect_buf = backend->create_buffer(rects.size() * sizeof(PixelRect));
-    auto counts = backend->create_buffer(rects.size() * 25 * sizeof(uint32_t));
-    backend->upload(*depth, f.depth_m.data(), f.depth_m.size() * sizeof(float));
-    backend->upload(*rect_buf, rects.data(), rects.size() * sizeof(PixelRect));
-    Frame recording = backend->begin_frame();
-    backend->depth_quantize(*depth, *bins, {static_cast<int>(f.depth_m.size()), DepthBinning{}});
-    backend->integral_histogram(*bins, *integral, shape);
-    backend->rect_histogram(*integral, shape, *rect_buf, static_cast<int>(rects.size()), *counts);
-    const auto times = recording.submit();
-    EXPECT_GE(times.size(), 3u);
-    std::vector<uint32_t> out(rects.size() * 25);
-    backend->download(*counts, out.data(), out.size() * 4);
-    results.push_back(out);
-  }
-  EXPECT_EQ(results[0], results[1]);
+  const int count = static_cast<int>(rects.size());
+  test::KernelCase c;
+  c.kernel = "depth_quantize + integral_histogram + rect_histogram";
+  c.input("depth", f.depth_m)
+      .input("rects", rects)
+      .output("bins", depth_bins_bytes(f.depth_m.size()), test::Element::kU8)
+      .output("integral", shape.bytes(), test::Element::kU32)
+      .output("counts", rects.size() * 25 * 4, test::Element::kU32);
+  c.record = [&](Backend& b, test::KernelBuffers& buf, int) {
+    b.depth_quantize(buf.in("depth"), buf.out("bins"), {static_cast<int>(f.depth_m.size()), DepthBinning{}});
+    b.integral_histogram(buf.out("bins"), buf.out("integral"), shape);
+    b.rect_histogram(buf.out("integral"), shape, buf.in("rects"), count, buf.out("counts"));
+  };
+  const test::Equivalence e = test::expect_equivalent(*vulkan, c);
+  EXPECT_GE(e.cpu.times.size(), 3u);
+  EXPECT_GE(e.vulkan.times.size(), 3u);
 }
 
 }  // namespace
