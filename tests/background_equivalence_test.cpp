@@ -3,14 +3,16 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <optional>
 #include <random>
+#include <string>
 
 #include <opencv2/imgcodecs.hpp>
 
 #include "engine/background/background_params.h"
 #include "engine/kernels/backend.h"
 #include "engine/core/error.h"
-#include "equivalence_support.h"
+#include "equivalence_harness.h"
 #include "kernels_cpu/background_classify.h"
 #include "kernels_cpu/background_update.h"
 #include "test_support.h"
@@ -72,57 +74,101 @@ Inputs random_inputs(int w, int h, int channels, uint64_t seed) {
   return in;
 }
 
-struct KernelRun {
-  std::vector<uint8_t> labels;
-  std::vector<uint32_t> state;
-  bool guards_intact = false;
+struct BackgroundCase {
+  int width, height, channels;
+  uint64_t seed;
 };
 
-// classify -> update, `frames` times over the same image (the state keeps learning), in one
-// submission per frame; returns the last labels and the final state.
-KernelRun run(Backend& backend, const Inputs& in, int frames) {
+std::string case_name(const BackgroundCase& c) {
+  return std::to_string(c.width) + "x" + std::to_string(c.height) + (c.channels == 1 ? "_grey" : "_colour") +
+         "_seed" + std::to_string(c.seed);
+}
+
+void PrintTo(const BackgroundCase& c, std::ostream* os) { *os << case_name(c); }
+
+// The sizes of the random suites: 1x1, single rows and columns, odd sizes, and one of whole words.
+std::vector<BackgroundCase> background_cases() {
+  std::vector<BackgroundCase> out;
+  for (auto [w, h] : {std::pair{1, 1}, {3, 1}, {1, 5}, {7, 5}, {33, 17}, {64, 48}})
+    out.push_back({w, h, 1, static_cast<uint64_t>(11 + w * h)});
+  for (auto [w, h] : {std::pair{1, 1}, {5, 3}, {31, 19}, {64, 48}})
+    out.push_back({w, h, 3, static_cast<uint64_t>(23 + w * h)});
+  return out;
+}
+
+std::string background_case_name(const testing::TestParamInfo<BackgroundCase>& p) { return case_name(p.param); }
+
+// classify alone: labels from a given state.
+test::KernelCase classify_case(const Inputs& in) {
   const auto& p = in.params;
-  const size_t n = p.shape.pixels();
-  auto image = backend.create_buffer(in.image.size());
-  backend.upload(*image, in.image.data(), in.image.size());
-  test::GuardedBuffer state(backend, in.state.size() * sizeof(uint32_t));
-  test::GuardedBuffer labels(backend, gray_bytes(n));
-  backend.upload(state.buffer(), in.state.data(), state.bytes());
-  labels.fill_payload(0x5A5A5A5Au);
-  for (int f = 0; f < frames; ++f) {
-    Frame recording = backend.begin_frame();
-    backend.background_classify(*image, state.buffer(), p, labels.buffer());
-    backend.background_update(*image, labels.buffer(), p, state.buffer());
-    recording.submit();
-  }
-  return {labels.download<uint8_t>(), state.download<uint32_t>(), labels.guard_intact() && state.guard_intact()};
+  test::KernelCase c;
+  c.kernel = "background_classify";
+  c.input("image", in.image).input("state", in.state).output("labels", gray_bytes(p.shape.pixels()), test::Element::kU8);
+  c.record = [p](Backend& b, test::KernelBuffers& buf, int) {
+    b.background_classify(buf.in("image"), buf.in("state"), p, buf.out("labels"));
+  };
+  return c;
 }
 
-void expect_same(const Inputs& in, int frames) {
+// classify -> update, `frames` times over the same image (the state keeps learning), in one
+// submission per frame: the last labels and the final state.
+test::KernelCase learning_case(const Inputs& in, int frames) {
+  const auto& p = in.params;
+  test::KernelCase c;
+  c.kernel = "background_classify + background_update, " + std::to_string(frames) + " frames";
+  c.frames = frames;
+  c.input("image", in.image)
+      .in_place("state", in.state, test::Element::kU32)
+      .output("labels", gray_bytes(p.shape.pixels()), test::Element::kU8);
+  c.record = [p](Backend& b, test::KernelBuffers& buf, int) {
+    b.background_classify(buf.in("image"), buf.out("state"), p, buf.out("labels"));
+    b.background_update(buf.in("image"), buf.out("labels"), p, buf.out("state"));
+  };
+  return c;
+}
+
+class BackgroundClassifyEquivalence : public testing::TestWithParam<BackgroundCase> {};
+
+TEST_P(BackgroundClassifyEquivalence, RandomInputsBitForBit) {
   VKP_REQUIRE_VULKAN(vk);
-  const KernelRun cpu = run(test::cpu_backend(), in, frames);
-  const KernelRun gpu = run(*vk, in, frames);
-  EXPECT_TRUE(cpu.guards_intact);
-  EXPECT_TRUE(gpu.guards_intact);
-  EXPECT_EQ(cpu.labels, gpu.labels);
-  EXPECT_EQ(cpu.state, gpu.state);
+  const BackgroundCase& p = GetParam();
+  test::expect_equivalent(*vk, classify_case(random_inputs(p.width, p.height, p.channels, p.seed)));
 }
 
-TEST(BackgroundEquivalence, RandomGreySizes) {
-  for (auto [w, h] : {std::pair{1, 1}, {3, 1}, {1, 5}, {7, 5}, {33, 17}, {64, 48}}) {
-    SCOPED_TRACE(std::to_string(w) + "x" + std::to_string(h));
-    expect_same(random_inputs(w, h, 1, 11 + w * h), 3);
-  }
+INSTANTIATE_TEST_SUITE_P(Sizes, BackgroundClassifyEquivalence, testing::ValuesIn(background_cases()),
+                         background_case_name);
+
+class BackgroundUpdateEquivalence : public testing::TestWithParam<BackgroundCase> {};
+
+TEST_P(BackgroundUpdateEquivalence, ThreeLearningFramesBitForBit) {
+  VKP_REQUIRE_VULKAN(vk);
+  const BackgroundCase& p = GetParam();
+  test::expect_equivalent(*vk, learning_case(random_inputs(p.width, p.height, p.channels, p.seed), 3));
 }
 
-TEST(BackgroundEquivalence, RandomColourSizes) {
-  for (auto [w, h] : {std::pair{1, 1}, {5, 3}, {31, 19}, {64, 48}}) {
-    SCOPED_TRACE(std::to_string(w) + "x" + std::to_string(h));
-    expect_same(random_inputs(w, h, 3, 23 + w * h), 3);
-  }
+INSTANTIATE_TEST_SUITE_P(Sizes, BackgroundUpdateEquivalence, testing::ValuesIn(background_cases()),
+                         background_case_name);
+
+TEST(BackgroundUpdateEquivalenceExtreme, ExtremeParameters) {
+  // The largest k the overflow check allows, no floor, learning at the maximum rate 0.5, and a
+  // shadow test that accepts any ratio: the fixed-point products at their bounds.
+  VKP_REQUIRE_VULKAN(vk);
+  Inputs in = random_inputs(29, 23, 1, 77);
+  auto& p = in.params;
+  p.k2_q8 = static_cast<uint32_t>(0xffffffffu / p.var_max_q8);
+  p.floor2_q8 = 0;
+  p.alpha_bg_q12 = 2048;
+  p.alpha_fg_q12 = 2048;
+  p.shadow_lo_q8 = 0;
+  p.shadow_hi_q8 = 0xffffffffu;
+  p.shadow_spread_q8 = 0xffffffffu;
+  test::expect_equivalent(*vk, learning_case(in, 4));
+  p.k2_q8 = 0;  // every changed pixel is outside
+  p.alpha_fg_q12 = 0;
+  test::expect_equivalent(*vk, learning_case(in, 2));
 }
 
-TEST(BackgroundEquivalence, RandomInputsHitEveryLabel) {
+TEST(BackgroundKernels, RandomInputsHitEveryLabel) {
   // The random inputs are only a test if they reach all three outcomes, on both input kinds.
   for (int channels : {1, 3}) {
     const Inputs in = random_inputs(64, 48, channels, 5);
@@ -135,25 +181,7 @@ TEST(BackgroundEquivalence, RandomInputsHitEveryLabel) {
   }
 }
 
-TEST(BackgroundEquivalence, ExtremeParameters) {
-  // The largest k the overflow check allows, no floor, learning at the maximum rate 0.5, and a
-  // shadow test that accepts any ratio: the fixed-point products at their bounds.
-  Inputs in = random_inputs(29, 23, 1, 77);
-  auto& p = in.params;
-  p.k2_q8 = static_cast<uint32_t>(0xffffffffu / p.var_max_q8);
-  p.floor2_q8 = 0;
-  p.alpha_bg_q12 = 2048;
-  p.alpha_fg_q12 = 2048;
-  p.shadow_lo_q8 = 0;
-  p.shadow_hi_q8 = 0xffffffffu;
-  p.shadow_spread_q8 = 0xffffffffu;
-  expect_same(in, 4);
-  p.k2_q8 = 0;  // every changed pixel is outside
-  p.alpha_fg_q12 = 0;
-  expect_same(in, 2);
-}
-
-TEST(BackgroundEquivalence, UpdateMovesTowardsTheImageAndKeepsVarianceBounds) {
+TEST(BackgroundKernels, UpdateMovesTowardsTheImageAndKeepsVarianceBounds) {
   // Reference semantics: with alpha = 0.5 the mean halves its distance to the image each frame
   // and the variance stays within [var_min, var_max].
   Inputs in = random_inputs(16, 8, 1, 3);
@@ -169,28 +197,50 @@ TEST(BackgroundEquivalence, UpdateMovesTowardsTheImageAndKeepsVarianceBounds) {
   }
 }
 
-TEST(BackgroundEquivalence, RealMiddleburyViews) {
-  // Tsukuba's view 3 as the background and view 4 (the camera moved: everything shifts by its
-  // disparity) as the frame, grey and colour: real texture, real edges.
-  VKP_REQUIRE_DATA(bg_path, "middlebury/tsukuba/scene1.row3.col3.ppm");
-  VKP_REQUIRE_DATA(frame_path, "middlebury/tsukuba/scene1.row3.col4.ppm");
-  for (int channels : {1, 3}) {
-    const int mode = channels == 1 ? cv::IMREAD_GRAYSCALE : cv::IMREAD_COLOR;
-    const cv::Mat bg = cv::imread(bg_path.string(), mode), frame = cv::imread(frame_path.string(), mode);
-    ASSERT_FALSE(bg.empty());
-    Inputs in;
-    in.params = kernel_params(BackgroundParams{}, {bg.cols, bg.rows}, channels);
-    const size_t values = bg.total() * channels;
-    in.image.assign(background_image_bytes(bg.total(), channels), 0);
-    std::copy(frame.data, frame.data + values, in.image.begin());
-    in.state.resize(values * kBackgroundStateWords);
-    cpu::background_initial_state({bg.data, values}, values, 16 * 256, in.state);
-    SCOPED_TRACE("channels " + std::to_string(channels));
-    expect_same(in, 2);
-  }
+// Tsukuba's view 3 as the background and view 4 (the camera moved: everything shifts by its
+// disparity) as the frame, grey and colour: real texture, real edges. Empty when the data is absent.
+std::optional<Inputs> middlebury_inputs(int channels) {
+  const auto bg_path = test::shared_data_file("middlebury/tsukuba/scene1.row3.col3.ppm");
+  const auto frame_path = test::shared_data_file("middlebury/tsukuba/scene1.row3.col4.ppm");
+  if (bg_path.empty() || frame_path.empty()) return std::nullopt;
+  const int mode = channels == 1 ? cv::IMREAD_GRAYSCALE : cv::IMREAD_COLOR;
+  const cv::Mat bg = cv::imread(bg_path.string(), mode), frame = cv::imread(frame_path.string(), mode);
+  require(!bg.empty() && !frame.empty(), bg_path.string() + ": not readable");
+  Inputs in;
+  in.params = kernel_params(BackgroundParams{}, {bg.cols, bg.rows}, channels);
+  const size_t values = bg.total() * channels;
+  in.image.assign(background_image_bytes(bg.total(), channels), 0);
+  std::copy(frame.data, frame.data + values, in.image.begin());
+  in.state.resize(values * kBackgroundStateWords);
+  cpu::background_initial_state({bg.data, values}, values, 16 * 256, in.state);
+  return in;
 }
 
-TEST(BackgroundEquivalence, RejectsBadArguments) {
+std::string channels_name(const testing::TestParamInfo<int>& p) { return p.param == 1 ? "grey" : "colour"; }
+
+class BackgroundClassifyEquivalenceReal : public testing::TestWithParam<int> {};  // channels
+
+TEST_P(BackgroundClassifyEquivalenceReal, MiddleburyViewsBitForBit) {
+  VKP_REQUIRE_DATA(background, "middlebury/tsukuba/scene1.row3.col3.ppm");
+  VKP_REQUIRE_DATA(frame, "middlebury/tsukuba/scene1.row3.col4.ppm");
+  VKP_REQUIRE_VULKAN(vk);
+  test::expect_equivalent(*vk, classify_case(*middlebury_inputs(GetParam())));
+}
+
+INSTANTIATE_TEST_SUITE_P(Channels, BackgroundClassifyEquivalenceReal, testing::Values(1, 3), channels_name);
+
+class BackgroundUpdateEquivalenceReal : public testing::TestWithParam<int> {};  // channels
+
+TEST_P(BackgroundUpdateEquivalenceReal, MiddleburyViewsTwoFramesBitForBit) {
+  VKP_REQUIRE_DATA(background, "middlebury/tsukuba/scene1.row3.col3.ppm");
+  VKP_REQUIRE_DATA(frame, "middlebury/tsukuba/scene1.row3.col4.ppm");
+  VKP_REQUIRE_VULKAN(vk);
+  test::expect_equivalent(*vk, learning_case(*middlebury_inputs(GetParam()), 2));
+}
+
+INSTANTIATE_TEST_SUITE_P(Channels, BackgroundUpdateEquivalenceReal, testing::Values(1, 3), channels_name);
+
+TEST(BackgroundKernels, RejectsBadArguments) {
   Backend& b = test::cpu_backend();
   const BackgroundKernelParams p = kernel_params(BackgroundParams{}, {8, 8}, 1);
   auto image = b.create_buffer(64), state = b.create_buffer(background_state_bytes(64, 1)),
