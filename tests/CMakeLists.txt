@@ -25,6 +25,7 @@ add_executable(vkpeople_tests test_main.cpp test_support.cpp equivalence_support
   ground_cli_test.cpp
   integral_histogram_equivalence_test.cpp
   intrinsics_recovery_test.cpp
+  mask_despeckle_equivalence_test.cpp
   mask_morphology_equivalence_test.cpp
   pcd_reader_test.cpp
   rdsf_detector_test.cpp

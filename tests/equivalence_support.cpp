@@ -2,6 +2,7 @@
 
 #include <limits>
 
+#include "engine/kernels/background_kernels.h"
 #include "engine/rdsf/rdsf_rectangles.h"
 #include "kernels_cpu/depth_quantize.h"
 
@@ -53,6 +54,20 @@ rdsf::Model random_rdsf_model(int weak, uint64_t seed, float lo, float hi, bool 
     if (cascade && t % 7 == 6) w.reject_below = -0.2f * static_cast<float>(t) / 7.0f - 0.5f;
     m.weak.push_back(std::move(w));
   }
+  return m;
+}
+
+std::vector<uint8_t> random_label_mask(int w, int h, double density, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<uint8_t> m(gray_bytes(static_cast<size_t>(w) * h), 0);
+  std::vector<double> block((w / 5 + 1) * (h / 5 + 1));
+  for (auto& b : block) b = u(rng);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const bool on = (block[(y / 5) * (w / 5 + 1) + x / 5] < density) != (u(rng) < 0.05);
+      m[static_cast<size_t>(y) * w + x] = on ? kLabelForeground : (u(rng) < 0.2 ? kLabelShadow : 0);
+    }
   return m;
 }
 

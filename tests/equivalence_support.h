@@ -22,6 +22,10 @@ std::vector<uint8_t> reference_depth_bins(const DepthFrame& frame, const DepthBi
 // [lo, hi]; with `cascade`, every 7th has a rejection threshold that some windows fall below.
 rdsf::Model random_rdsf_model(int weak, uint64_t seed, float lo, float hi, bool cascade);
 
+// A w x h mask (gray_bytes) of blocky kLabelForeground regions, so that opening and closing
+// have structure to work on, with isolated specks, and kLabelShadow bytes that must count as unset.
+std::vector<uint8_t> random_label_mask(int w, int h, double density, uint64_t seed);
+
 // A device buffer of `bytes` followed by a guard of sentinel words; check_guard() fails the
 // test if a kernel wrote past `bytes`.
 class GuardedBuffer {

@@ -3,35 +3,19 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <random>
+#include <string>
 
 #include <opencv2/imgcodecs.hpp>
 
 #include "engine/kernels/backend.h"
 #include "engine/core/error.h"
+#include "equivalence_harness.h"
 #include "equivalence_support.h"
-#include "kernels_cpu/mask_despeckle.h"
 #include "kernels_cpu/mask_morphology.h"
 #include "test_support.h"
 
 namespace vkp {
 namespace {
-
-// Blocky random masks (so that opening and closing have structure to work on) with isolated
-// specks, and shadow bytes that must count as unset.
-std::vector<uint8_t> random_mask(int w, int h, double density, uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> u(0, 1);
-  std::vector<uint8_t> m(gray_bytes(static_cast<size_t>(w) * h), 0);
-  std::vector<double> block((w / 5 + 1) * (h / 5 + 1));
-  for (auto& b : block) b = u(rng);
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      const bool on = (block[(y / 5) * (w / 5 + 1) + x / 5] < density) != (u(rng) < 0.05);
-      m[static_cast<size_t>(y) * w + x] = on ? kLabelForeground : (u(rng) < 0.2 ? kLabelShadow : 0);
-    }
-  return m;
-}
 
 std::vector<uint8_t> brute_force(const std::vector<uint8_t>& src, const MorphologyParams& p) {
   const int w = p.shape.width, h = p.shape.height;
@@ -52,20 +36,13 @@ std::vector<uint8_t> brute_force(const std::vector<uint8_t>& src, const Morpholo
   return out;
 }
 
-struct MorphologyRun {
-  std::vector<uint8_t> out;
-  bool guard_intact = false;
-};
-
-MorphologyRun run(Backend& backend, const std::vector<uint8_t>& mask, const MorphologyParams& p) {
-  auto src = backend.create_buffer(mask.size());
-  backend.upload(*src, mask.data(), mask.size());
-  test::GuardedBuffer dst(backend, mask.size());
-  dst.fill_payload(0x5A5A5A5Au);
-  Frame recording = backend.begin_frame();
-  backend.mask_morphology(*src, p, dst.buffer());
-  recording.submit();
-  return {dst.download<uint8_t>(), dst.guard_intact()};
+test::KernelCase morphology_case(const std::vector<uint8_t>& mask, const MorphologyParams& p) {
+  test::KernelCase c;
+  c.kernel = std::string("mask_morphology ") + (p.op == MorphologyOp::kErode ? "erode" : "dilate") + " radius " +
+             std::to_string(p.radius) + (p.axis == MorphologyAxis::kRows ? " rows" : " columns");
+  c.input("src", mask).output("dst", mask.size(), test::Element::kU8);
+  c.record = [p](Backend& b, test::KernelBuffers& buf, int) { b.mask_morphology(buf.in("src"), p, buf.out("dst")); };
+  return c;
 }
 
 TEST(MaskMorphology, RowsThenColumnsIsTheSquareOperation) {
@@ -73,7 +50,7 @@ TEST(MaskMorphology, RowsThenColumnsIsTheSquareOperation) {
   for (auto [w, h] : {std::pair{1, 1}, {9, 4}, {4, 9}, {37, 23}})
     for (int r : {1, 2, 4})
       for (auto op : {MorphologyOp::kErode, MorphologyOp::kDilate}) {
-        const auto mask = random_mask(w, h, 0.5, w * 31 + r);
+        const auto mask = test::random_label_mask(w, h, 0.5, w * 31 + r);
         std::vector<uint8_t> rows(mask.size()), got(mask.size());
         cpu::mask_morphology(mask, {{w, h}, op, r, MorphologyAxis::kRows}, rows);
         cpu::mask_morphology(rows, {{w, h}, op, r, MorphologyAxis::kColumns}, got);
@@ -86,7 +63,7 @@ TEST(MaskMorphology, PrefixSumPassesMatchTheWindowVisitingReference) {
     for (int r : {1, 3, 7})
       for (auto op : {MorphologyOp::kErode, MorphologyOp::kDilate})
         for (auto axis : {MorphologyAxis::kRows, MorphologyAxis::kColumns}) {
-          const auto mask = random_mask(w, h, 0.4, w * 13 + h + r);
+          const auto mask = test::random_label_mask(w, h, 0.4, w * 13 + h + r);
           const MorphologyParams p{{w, h}, op, r, axis};
           std::vector<uint8_t> fast(mask.size(), 1), ref(mask.size(), 2);
           cpu::mask_morphology(mask, p, fast);
@@ -95,27 +72,41 @@ TEST(MaskMorphology, PrefixSumPassesMatchTheWindowVisitingReference) {
         }
 }
 
-TEST(MaskMorphologyEquivalence, RandomMasks) {
-  VKP_REQUIRE_VULKAN(vk);
-  // Widths that are whole words (4, 8, 64, 80) take the shader's word-parallel path, the others
-  // its byte-by-byte one; both must agree with the reference.
-  for (auto [w, h] : {std::pair{1, 1}, {2, 3}, {5, 1}, {4, 1}, {8, 3}, {37, 23}, {64, 9}, {80, 61}})
-    for (int r : {1, 2, 7})
-      for (auto op : {MorphologyOp::kErode, MorphologyOp::kDilate})
-        for (auto axis : {MorphologyAxis::kRows, MorphologyAxis::kColumns}) {
-          SCOPED_TRACE(std::to_string(w) + "x" + std::to_string(h) + " r" + std::to_string(r) + " axis " +
-                       std::to_string(int(axis)));
-          const auto mask = random_mask(w, h, axis == MorphologyAxis::kRows ? 0.1 : 0.6, w * 7 + h + r);
-          const MorphologyParams p{{w, h}, op, r, axis};
-          const MorphologyRun cpu = run(test::cpu_backend(), mask, p);
-          const MorphologyRun gpu = run(*vk, mask, p);
-          EXPECT_TRUE(cpu.guard_intact);
-          EXPECT_TRUE(gpu.guard_intact);
-          EXPECT_EQ(cpu.out, gpu.out);
-        }
+struct MaskCase {
+  int width, height;
+  uint64_t seed;
+};
+
+std::string case_name(const MaskCase& c) {
+  return std::to_string(c.width) + "x" + std::to_string(c.height) + "_seed" + std::to_string(c.seed);
 }
 
-TEST(MaskMorphologyEquivalence, RealImageThresholded) {
+void PrintTo(const MaskCase& c, std::ostream* os) { *os << case_name(c); }
+
+class MaskMorphologyEquivalence : public testing::TestWithParam<MaskCase> {};
+
+// Every radius class (1, 2, the maximum 7), both operations and both axes on each mask; the
+// failure message names the combination.
+TEST_P(MaskMorphologyEquivalence, RandomMasksBitForBit) {
+  VKP_REQUIRE_VULKAN(vk);
+  const auto [w, h, seed] = GetParam();
+  for (int r : {1, 2, 7})
+    for (auto op : {MorphologyOp::kErode, MorphologyOp::kDilate})
+      for (auto axis : {MorphologyAxis::kRows, MorphologyAxis::kColumns}) {
+        const auto mask = test::random_label_mask(w, h, axis == MorphologyAxis::kRows ? 0.1 : 0.6, seed + r);
+        test::expect_equivalent(*vk, morphology_case(mask, {{w, h}, op, r, axis}));
+      }
+}
+
+// Widths that are whole words (4, 8, 64, 80) take the shader's word-parallel path, the others
+// its byte-by-byte one; both must agree with the reference.
+INSTANTIATE_TEST_SUITE_P(Sizes, MaskMorphologyEquivalence,
+                         testing::Values(MaskCase{1, 1, 8}, MaskCase{2, 3, 17}, MaskCase{5, 1, 36}, MaskCase{4, 1, 29},
+                                         MaskCase{8, 3, 59}, MaskCase{37, 23, 282}, MaskCase{64, 9, 457},
+                                         MaskCase{80, 61, 621}),
+                         [](const testing::TestParamInfo<MaskCase>& p) { return case_name(p.param); });
+
+TEST(MaskMorphologyEquivalenceReal, TeddyThresholded) {
   // Teddy's bright pixels as a mask: real shapes, 450x375.
   VKP_REQUIRE_DATA(path, "middlebury/teddy/im2.png");
   VKP_REQUIRE_VULKAN(vk);
@@ -125,49 +116,8 @@ TEST(MaskMorphologyEquivalence, RealImageThresholded) {
   for (size_t i = 0; i < grey.total(); ++i) mask[i] = grey.data[i] > 120 ? kLabelForeground : 0;
   for (auto op : {MorphologyOp::kErode, MorphologyOp::kDilate})
     for (auto axis : {MorphologyAxis::kRows, MorphologyAxis::kColumns}) {
-      const MorphologyParams p{{grey.cols, grey.rows}, op, 2, axis};
-      const MorphologyRun cpu = run(test::cpu_backend(), mask, p);
-      EXPECT_EQ(cpu.out, run(*vk, mask, p).out);
-      EXPECT_NE(cpu.out, mask);  // the operation changed something
-    }
-}
-
-TEST(MaskDespeckle, KeepsLinesAndRemovesSpecks) {
-  // A 1-px diagonal line (2 neighbours inside, 1 at its ends), an isolated pixel, a 2-px pair.
-  std::vector<uint8_t> m(gray_bytes(12 * 8), 0);
-  for (int i = 1; i < 7; ++i) m[i * 12 + i] = kLabelForeground;
-  m[2 * 12 + 10] = kLabelForeground;
-  m[6 * 12 + 9] = m[6 * 12 + 10] = kLabelForeground;
-  std::vector<uint8_t> out(m.size());
-  cpu::mask_despeckle(m, {{12, 8}, 2}, out);
-  for (int i = 2; i < 6; ++i) EXPECT_EQ(out[i * 12 + i], kLabelForeground) << i;
-  EXPECT_EQ(out[1 * 12 + 1], 0);  // line ends have one neighbour
-  EXPECT_EQ(out[2 * 12 + 10], 0);
-  EXPECT_EQ(out[6 * 12 + 9], 0);
-  cpu::mask_despeckle(m, {{12, 8}, 1}, out);
-  EXPECT_EQ(out[1 * 12 + 1], kLabelForeground);
-  EXPECT_EQ(out[6 * 12 + 9], kLabelForeground);
-  EXPECT_EQ(out[2 * 12 + 10], 0);
-}
-
-TEST(MaskDespeckleEquivalence, RandomMasks) {
-  VKP_REQUIRE_VULKAN(vk);
-  for (auto [w, h] : {std::pair{1, 1}, {2, 3}, {5, 1}, {37, 23}, {64, 9}})
-    for (int n : {1, 2, 5, 8}) {
-      SCOPED_TRACE(std::to_string(w) + "x" + std::to_string(h) + " n" + std::to_string(n));
-      const auto mask = random_mask(w, h, 0.4, w * 5 + h + n);
-      auto run_on = [&](Backend& b) {
-        auto src = b.create_buffer(mask.size());
-        b.upload(*src, mask.data(), mask.size());
-        test::GuardedBuffer dst(b, mask.size());
-        dst.fill_payload(0x5A5A5A5Au);
-        Frame recording = b.begin_frame();
-        b.mask_despeckle(*src, {{w, h}, n}, dst.buffer());
-        recording.submit();
-        EXPECT_TRUE(dst.guard_intact());
-        return dst.download<uint8_t>();
-      };
-      EXPECT_EQ(run_on(test::cpu_backend()), run_on(*vk));
+      const test::KernelCase c = morphology_case(mask, {{grey.cols, grey.rows}, op, 2, axis});
+      EXPECT_NE(test::expect_equivalent(*vk, c).cpu.get<uint8_t>(c, "dst"), mask);  // the operation changed something
     }
 }
 
@@ -181,10 +131,6 @@ TEST(MaskMorphology, RejectsBadArguments) {
   EXPECT_THROW(b.mask_morphology(*small, {{8, 8}, MorphologyOp::kDilate, 1}, *c), Error);
   EXPECT_THROW(b.mask_morphology(*a, {{8, 8}, static_cast<MorphologyOp>(2), 1}, *c), Error);
   EXPECT_THROW(b.mask_morphology(*a, {{8, 8}, MorphologyOp::kErode, 1, static_cast<MorphologyAxis>(2)}, *c), Error);
-  EXPECT_THROW(b.mask_despeckle(*a, {{8, 8}, 0}, *c), Error);
-  EXPECT_THROW(b.mask_despeckle(*a, {{8, 8}, 9}, *c), Error);
-  EXPECT_THROW(b.mask_despeckle(*a, {{8, 8}, 2}, *a), Error);
-  EXPECT_THROW(b.mask_despeckle(*small, {{8, 8}, 2}, *c), Error);
   recording.submit();
 }
 
