@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <random>
+#include <string>
 #include <vector>
 
 #include <opencv2/imgcodecs.hpp>
@@ -11,7 +12,7 @@
 #include "engine/kernels/backend.h"
 #include "engine/core/error.h"
 #include "engine/kernels/census.h"
-#include "equivalence_support.h"
+#include "equivalence_harness.h"
 #include "kernels_cpu/census_transform.h"
 #include "test_support.h"
 
@@ -33,17 +34,12 @@ std::vector<uint32_t> cpu_codes(const std::vector<uint8_t>& img, const ImageShap
   return codes;
 }
 
-std::vector<uint32_t> backend_codes(Backend& backend, const std::vector<uint8_t>& img, const ImageShape& s,
-                                    bool* guard_intact) {
-  auto image = backend.create_buffer(gray_bytes(s.pixels()));
-  test::GuardedBuffer codes(backend, census_bytes(s.pixels()));
-  codes.fill_payload(0x5a5a5a5au);
-  backend.upload(*image, img.data(), gray_bytes(s.pixels()));
-  Frame recording = backend.begin_frame();
-  backend.census_transform(*image, codes.buffer(), s);
-  recording.submit();
-  *guard_intact = codes.guard_intact();
-  return codes.download<uint32_t>();
+test::KernelCase census_case(const std::vector<uint8_t>& img, const ImageShape& s) {
+  test::KernelCase c;
+  c.kernel = "census_transform";
+  c.input("image", img, gray_bytes(s.pixels())).output("codes", census_bytes(s.pixels()), test::Element::kU32);
+  c.record = [s](Backend& b, test::KernelBuffers& buf, int) { b.census_transform(buf.in("image"), buf.out("codes"), s); };
+  return c;
 }
 
 TEST(CensusTransform, BitsFollowTheDocumentedWindowOrder) {
@@ -88,35 +84,52 @@ TEST(CensusTransform, RejectsBadArguments) {
   recording.submit();
 }
 
-TEST(CensusTransformEquivalence, RandomImagesBitForBit) {
+struct CensusCase {
+  ImageShape shape;
+  uint64_t seed;  // of the first image; one more for each grey-level count
+};
+
+std::string case_name(const CensusCase& c) {
+  return std::to_string(c.shape.width) + "x" + std::to_string(c.shape.height) + "_seed" + std::to_string(c.seed);
+}
+
+void PrintTo(const CensusCase& c, std::ostream* os) { *os << case_name(c); }
+
+class CensusTransformEquivalence : public testing::TestWithParam<CensusCase> {};
+
+// Two, five and 256 grey levels on each image: with few levels equal neighbours are common.
+TEST_P(CensusTransformEquivalence, RandomImagesBitForBit) {
   VKP_REQUIRE_VULKAN(vulkan);
-  const ImageShape shapes[] = {{1, 1}, {3, 2}, {2, 9}, {17, 5}, {61, 43}, {160, 120}};
-  uint64_t seed = 1;
-  for (const ImageShape& s : shapes) {
-    for (int levels : {2, 5, 256}) {
-      const auto img = random_image(s, seed++, levels);
-      const auto want = cpu_codes(img, s);
-      bool intact = false;
-      EXPECT_EQ(backend_codes(test::cpu_backend(), img, s, &intact), want);
-      EXPECT_TRUE(intact);
-      EXPECT_EQ(backend_codes(*vulkan, img, s, &intact), want) << s.width << "x" << s.height << " levels " << levels;
-      EXPECT_TRUE(intact) << s.width << "x" << s.height;
-    }
+  const CensusCase& p = GetParam();
+  uint64_t seed = p.seed;
+  for (int levels : {2, 5, 256}) {
+    const auto img = random_image(p.shape, seed++, levels);
+    test::KernelCase c = census_case(img, p.shape);
+    c.kernel += ", " + std::to_string(levels) + " grey levels";
+    const test::Equivalence e = test::expect_equivalent(*vulkan, c);
+    test::KernelRun want = test::reference_run(c, "cpu::census_transform");
+    want.set(c, "codes", cpu_codes(img, p.shape));
+    EXPECT_TRUE(test::outputs_match(c, want, e.cpu));
   }
 }
 
-TEST(CensusTransformEquivalence, MiddleburyTsukubaBitForBit) {
-  VKP_REQUIRE_VULKAN(vulkan);
+INSTANTIATE_TEST_SUITE_P(Sizes, CensusTransformEquivalence,
+                         testing::Values(CensusCase{{1, 1}, 1}, CensusCase{{3, 2}, 4}, CensusCase{{2, 9}, 7},
+                                         CensusCase{{17, 5}, 10}, CensusCase{{61, 43}, 13},
+                                         CensusCase{{160, 120}, 16}),
+                         [](const testing::TestParamInfo<CensusCase>& p) { return case_name(p.param); });
+
+TEST(CensusTransformEquivalenceReal, MiddleburyTsukubaBitForBit) {
   VKP_REQUIRE_DATA(path, "middlebury/tsukuba/scene1.row3.col3.ppm");
+  VKP_REQUIRE_VULKAN(vulkan);
   const cv::Mat grey = cv::imread(path.string(), cv::IMREAD_GRAYSCALE);
   ASSERT_FALSE(grey.empty()) << path;
   const ImageShape s{grey.cols, grey.rows};
   std::vector<uint8_t> img(gray_bytes(s.pixels()), 0);
   for (int y = 0; y < s.height; ++y) std::copy_n(grey.ptr<uint8_t>(y), s.width, img.data() + y * s.width);
-  const auto want = cpu_codes(img, s);
-  bool intact = false;
-  EXPECT_EQ(backend_codes(*vulkan, img, s, &intact), want);
-  EXPECT_TRUE(intact);
+  const test::KernelCase c = census_case(img, s);
+  const auto want = test::expect_equivalent(*vulkan, c).cpu.get<uint32_t>(c, "codes");
+  EXPECT_EQ(want, cpu_codes(img, s));
   // A textured scene: most codes are neither all-darker nor none-darker.
   size_t mixed = 0;
   for (size_t p = 0; p < s.pixels(); ++p) mixed += (want[2 * p] | want[2 * p + 1]) != 0 && want[2 * p] != ~0u;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <bit>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "engine/kernels/backend.h"
@@ -12,7 +13,7 @@
 #include "engine/kernels/census.h"
 #include "engine/stereo/sgm_matcher.h"
 #include "engine/stereo/stereo_image.h"
-#include "equivalence_support.h"
+#include "equivalence_harness.h"
 #include "kernels_cpu/census_transform.h"
 #include "kernels_cpu/sgm_aggregate.h"
 #include "kernels_cpu/sgm_cost.h"
@@ -191,81 +192,137 @@ TEST(SgmKernels, RejectBadArguments) {
   EXPECT_THROW(matcher.match(other, other), Error);
 }
 
-// Every stage's output on one backend, in guarded buffers.
-struct SgmRun {
-  std::vector<uint8_t> cost;
-  std::vector<uint16_t> sum, left, right;
-  bool guards_intact = false;
+struct SgmCase {
+  ImageShape shape;
+  int disparities;
+  uint64_t seed;
 };
 
-SgmRun run_kernels(Backend& b, const StereoPair& pair, const SgmAggregateParams& p, int uniqueness) {
+std::string case_name(const SgmCase& c) {
+  return std::to_string(c.shape.width) + "x" + std::to_string(c.shape.height) + "_D" + std::to_string(c.disparities) +
+         "_seed" + std::to_string(c.seed);
+}
+
+void PrintTo(const SgmCase& c, std::ostream* os) { *os << case_name(c); }
+
+// 1x1, odd sizes, and the smallest and largest disparity counts a work group splits differently.
+const SgmCase kSgmCases[] = {{{1, 1}, 4, 40}, {{5, 3}, 8, 41}, {{37, 21}, 16, 42}, {{64, 48}, 32, 43}};
+
+std::string sgm_case_name(const testing::TestParamInfo<SgmCase>& p) { return case_name(p.param); }
+
+std::vector<uint16_t> sum_of(const std::vector<uint8_t>& cost, const SgmAggregateParams& p) {
+  std::vector<uint16_t> sum(cost.size());
+  cpu::sgm_aggregate(cost, p, sum);
+  return sum;
+}
+
+class SgmCostEquivalence : public testing::TestWithParam<SgmCase> {};
+
+TEST_P(SgmCostEquivalence, CensusCodesToCostBitForBit) {
+  VKP_REQUIRE_VULKAN(vulkan);
+  const SgmCase& p = GetParam();
+  const StereoPair pair = random_pair(p.shape, p.disparities, p.seed);
+  const SgmCostParams params{p.shape, p.disparities};
+  test::KernelCase c;
+  c.kernel = "sgm_cost";
+  c.input("census left", census_of(pair.left))
+      .input("census right", census_of(pair.right))
+      .output("cost", sgm_cost_bytes(p.shape.pixels(), p.disparities), test::Element::kU8);
+  c.record = [params](Backend& b, test::KernelBuffers& buf, int) {
+    b.sgm_cost(buf.in("census left"), buf.in("census right"), buf.out("cost"), params);
+  };
+  const test::Equivalence e = test::expect_equivalent(*vulkan, c);
+  EXPECT_EQ(e.cpu.get<uint8_t>(c, "cost"), cost_of(pair, p.disparities));
+}
+
+INSTANTIATE_TEST_SUITE_P(Sizes, SgmCostEquivalence, testing::ValuesIn(kSgmCases), sgm_case_name);
+
+class SgmAggregateEquivalence : public testing::TestWithParam<SgmCase> {};
+
+// 4 and 8 paths on each case; the message names the count.
+TEST_P(SgmAggregateEquivalence, CostToSumBitForBit) {
+  VKP_REQUIRE_VULKAN(vulkan);
+  const SgmCase& p = GetParam();
+  const auto cost = cost_of(random_pair(p.shape, p.disparities, p.seed), p.disparities);
+  for (int paths : {4, 8}) {
+    const SgmAggregateParams params{p.shape, p.disparities, 9, 110, paths};
+    test::KernelCase c;
+    c.kernel = "sgm_aggregate " + std::to_string(paths) + " paths";
+    c.input("cost", cost).output("sum", sgm_sum_bytes(p.shape.pixels(), p.disparities), test::Element::kU16);
+    c.record = [params](Backend& b, test::KernelBuffers& buf, int) { b.sgm_aggregate(buf.in("cost"), buf.out("sum"), params); };
+    const test::Equivalence e = test::expect_equivalent(*vulkan, c);
+    EXPECT_EQ(e.cpu.get<uint16_t>(c, "sum"), sum_of(cost, params)) << paths << " paths";
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Sizes, SgmAggregateEquivalence, testing::ValuesIn(kSgmCases), sgm_case_name);
+
+class SgmSelectEquivalence : public testing::TestWithParam<SgmCase> {};
+
+// Both maps, then the left map alone (no right buffer): the same left map either way.
+TEST_P(SgmSelectEquivalence, SumToMapsBitForBit) {
+  VKP_REQUIRE_VULKAN(vulkan);
+  const SgmCase& p = GetParam();
+  const auto cost = cost_of(random_pair(p.shape, p.disparities, p.seed), p.disparities);
+  const auto sum = sum_of(cost, {p.shape, p.disparities, 30, 100, 8});
+  const SgmSelectParams params{p.shape, p.disparities, 10};
+  const size_t map_bytes = disparity_bytes(p.shape.pixels());
+  test::KernelCase both;
+  both.kernel = "sgm_select, both maps";
+  both.input("sum", sum).output("left", map_bytes, test::Element::kU16).output("right", map_bytes, test::Element::kU16);
+  both.record = [params](Backend& b, test::KernelBuffers& buf, int) {
+    b.sgm_select(buf.in("sum"), buf.out("left"), &buf.out("right"), params);
+  };
+  const test::Equivalence with_right = test::expect_equivalent(*vulkan, both);
+  test::KernelCase left_only;
+  left_only.kernel = "sgm_select, left map alone";
+  left_only.input("sum", sum).output("left", map_bytes, test::Element::kU16);
+  left_only.record = [params](Backend& b, test::KernelBuffers& buf, int) {
+    b.sgm_select(buf.in("sum"), buf.out("left"), nullptr, params);
+  };
+  const test::Equivalence alone = test::expect_equivalent(*vulkan, left_only);
+  EXPECT_EQ(alone.cpu.get<uint16_t>(left_only, "left"), with_right.cpu.get<uint16_t>(both, "left"));
+}
+
+INSTANTIATE_TEST_SUITE_P(Sizes, SgmSelectEquivalence, testing::ValuesIn(kSgmCases), sgm_case_name);
+
+// Images to both maps in one frame: census, cost, aggregation, selection, with every
+// intermediate volume compared too.
+test::KernelCase pipeline_case(const StereoPair& pair, const SgmAggregateParams& p, int uniqueness) {
   const ImageShape s = pair.left.shape;
   const size_t n = s.pixels();
-  std::unique_ptr<Buffer> image[2], census[2];
-  const GrayImage* views[2] = {&pair.left, &pair.right};
-  for (int v = 0; v < 2; ++v) {
-    image[v] = b.create_buffer(gray_bytes(n));
-    census[v] = b.create_buffer(census_bytes(n));
-    b.upload(*image[v], views[v]->pixels.data(), n);
-  }
-  test::GuardedBuffer cost(b, sgm_cost_bytes(n, p.disparities)), sum(b, sgm_sum_bytes(n, p.disparities)),
-      left(b, disparity_bytes(n)), right(b, disparity_bytes(n));
-  for (auto* g : {&cost, &sum, &left, &right}) g->fill_payload(0xa5a5a5a5u);
-  Frame recording = b.begin_frame();
-  for (int v = 0; v < 2; ++v) b.census_transform(*image[v], *census[v], s);
-  b.sgm_cost(*census[0], *census[1], cost.buffer(), {s, p.disparities});
-  b.sgm_aggregate(cost.buffer(), sum.buffer(), p);
-  b.sgm_select(sum.buffer(), left.buffer(), &right.buffer(), {s, p.disparities, uniqueness});
-  recording.submit();
-  SgmRun run{cost.download<uint8_t>(), sum.download<uint16_t>(), left.download<uint16_t>(), right.download<uint16_t>()};
-  run.guards_intact = cost.guard_intact() && sum.guard_intact() && left.guard_intact() && right.guard_intact();
-  return run;
+  test::KernelCase c;
+  c.kernel = "census_transform + sgm_cost + sgm_aggregate (" + std::to_string(p.paths) + " paths) + sgm_select";
+  c.input("left image", pair.left.pixels, gray_bytes(n))
+      .input("right image", pair.right.pixels, gray_bytes(n))
+      .output("census left", census_bytes(n), test::Element::kU32)
+      .output("census right", census_bytes(n), test::Element::kU32)
+      .output("cost", sgm_cost_bytes(n, p.disparities), test::Element::kU8)
+      .output("sum", sgm_sum_bytes(n, p.disparities), test::Element::kU16)
+      .output("left", disparity_bytes(n), test::Element::kU16)
+      .output("right", disparity_bytes(n), test::Element::kU16);
+  c.record = [p, s, uniqueness](Backend& b, test::KernelBuffers& buf, int) {
+    b.census_transform(buf.in("left image"), buf.out("census left"), s);
+    b.census_transform(buf.in("right image"), buf.out("census right"), s);
+    b.sgm_cost(buf.out("census left"), buf.out("census right"), buf.out("cost"), {s, p.disparities});
+    b.sgm_aggregate(buf.out("cost"), buf.out("sum"), p);
+    b.sgm_select(buf.out("sum"), buf.out("left"), &buf.out("right"), {s, p.disparities, uniqueness});
+  };
+  return c;
 }
 
-TEST(SgmEquivalence, RandomPairsBitForBit) {
+class SgmPipelineEquivalence : public testing::TestWithParam<SgmCase> {};
+
+TEST_P(SgmPipelineEquivalence, RandomPairsBitForBit) {
   VKP_REQUIRE_VULKAN(vulkan);
-  const struct {
-    ImageShape shape;
-    int D;
-  } cases[] = {{{1, 1}, 4}, {{5, 3}, 8}, {{37, 21}, 16}, {{64, 48}, 32}};
-  uint64_t seed = 40;
-  for (const auto& c : cases) {
-    const StereoPair pair = random_pair(c.shape, c.D, seed++);
-    for (int paths : {4, 8}) {
-      const SgmAggregateParams p{c.shape, c.D, 9, 110, paths};
-      const SgmRun want = run_kernels(test::cpu_backend(), pair, p, 10);
-      const SgmRun got = run_kernels(*vulkan, pair, p, 10);
-      const std::string what = std::to_string(c.shape.width) + "x" + std::to_string(c.shape.height) + " D " +
-                               std::to_string(c.D) + " paths " + std::to_string(paths);
-      EXPECT_TRUE(want.guards_intact && got.guards_intact) << what;
-      EXPECT_EQ(got.cost, want.cost) << what;
-      EXPECT_EQ(got.sum, want.sum) << what;
-      EXPECT_EQ(got.left, want.left) << what;
-      EXPECT_EQ(got.right, want.right) << what;
-    }
-  }
+  const SgmCase& p = GetParam();
+  const StereoPair pair = random_pair(p.shape, p.disparities, p.seed);
+  for (int paths : {4, 8}) test::expect_equivalent(*vulkan, pipeline_case(pair, {p.shape, p.disparities, 9, 110, paths}, 10));
 }
 
-TEST(SgmEquivalence, LeftMapAloneIsTheSame) {
-  VKP_REQUIRE_VULKAN(vulkan);
-  const ImageShape s{33, 17};
-  const StereoPair pair = random_pair(s, 16, 90);
-  const SgmAggregateParams p{s, 16, 30, 100, 8};
-  const SgmRun both = run_kernels(test::cpu_backend(), pair, p, 10);
-  for (Backend* b : {&test::cpu_backend(), vulkan}) {
-    const SgmRun run = run_kernels(*b, pair, p, 10);  // for the sums
-    auto sum = b->create_buffer(sgm_sum_bytes(s.pixels(), 16));
-    test::GuardedBuffer left(*b, disparity_bytes(s.pixels()));
-    b->upload(*sum, run.sum.data(), sgm_sum_bytes(s.pixels(), 16));
-    Frame recording = b->begin_frame();
-    b->sgm_select(*sum, left.buffer(), nullptr, {s, 16, 10});
-    recording.submit();
-    EXPECT_EQ(left.download<uint16_t>(), both.left) << b->device().name;
-    EXPECT_TRUE(left.guard_intact()) << b->device().name;
-  }
-}
+INSTANTIATE_TEST_SUITE_P(Sizes, SgmPipelineEquivalence, testing::ValuesIn(kSgmCases), sgm_case_name);
 
-TEST(SgmEquivalence, MiddleburyTsukubaMatcherBitForBit) {
+TEST(SgmPipelineEquivalenceReal, MiddleburyTsukubaMatcherBitForBit) {
   VKP_REQUIRE_VULKAN(vulkan);
   VKP_REQUIRE_DATA(left_path, "middlebury/tsukuba/scene1.row3.col3.ppm");
   VKP_REQUIRE_DATA(right_path, "middlebury/tsukuba/scene1.row3.col4.ppm");
