@@ -15,7 +15,9 @@ add_executable(vkpeople_tests test_main.cpp test_support.cpp equivalence_support
   depth_quantize_equivalence_test.cpp
   detect_cli_test.cpp
   disparity_cli_test.cpp
+  disparity_lr_check_equivalence_test.cpp
   disparity_metric_test.cpp
+  disparity_to_depth_equivalence_test.cpp
   equivalence_harness_test.cpp
   eval_cli_test.cpp
   evaluation_test.cpp
@@ -49,6 +51,7 @@ add_executable(vkpeople_tests test_main.cpp test_support.cpp equivalence_support
   sim_truth_test.cpp
   stereo_bm_accuracy_test.cpp
   stereo_middlebury_equivalence_test.cpp
+  stereo_prefilter_equivalence_test.cpp
   stereo_unseen_pairs_test.cpp
   subtraction_stereo_test.cpp
   tracking_evaluation_test.cpp

@@ -15,37 +15,15 @@
 #include "engine/kernels/census.h"
 #include "eval/disparity_metric.h"
 #include "engine/stereo/stereo_depth.h"
+#include "equivalence_harness.h"
 #include "equivalence_support.h"
 #include "kernels_cpu/block_match.h"
 #include "kernels_cpu/census_transform.h"
-#include "kernels_cpu/disparity_lr_check.h"
-#include "kernels_cpu/disparity_to_depth.h"
 #include "kernels_cpu/stereo_prefilter.h"
 #include "test_support.h"
 
 namespace vkp {
 namespace {
-
-// A textured left view and a right view shifted by a disparity that steps across the image,
-// with noise and a few saturated pixels: matches exist, ties and flat patches happen.
-StereoPair random_pair(int w, int h, uint64_t seed, int max_shift) {
-  std::mt19937_64 rng(seed);
-  std::uniform_int_distribution<int> level(0, 255), noise(-3, 3), coin(0, 40);
-  StereoPair p{{{w, h}, std::vector<uint8_t>(static_cast<size_t>(w) * h)}, {{w, h}, {}}};
-  for (auto& v : p.left.pixels) v = static_cast<uint8_t>(coin(rng) == 0 ? 255 * (level(rng) & 1) : level(rng) / 4 * 4);
-  // Flat patch: ties everywhere in it.
-  for (int y = 0; y < h / 3; ++y)
-    for (int x = 0; x < w / 4; ++x) p.left.pixels[static_cast<size_t>(y) * w + x] = 90;
-  p.right.pixels.resize(p.left.pixels.size());
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      const int d = max_shift * (x * 3 / std::max(w, 1)) / 3;
-      const int xs = std::min(x + d, w - 1);
-      p.right.pixels[static_cast<size_t>(y) * w + x] =
-          static_cast<uint8_t>(std::clamp(p.left.pixels[static_cast<size_t>(y) * w + xs] + noise(rng), 0, 255));
-    }
-  return p;
-}
 
 GrayImage random_mask(const ImageShape& s, uint64_t seed) {
   std::mt19937_64 rng(seed);
@@ -114,7 +92,7 @@ std::vector<Case> cases() {
 }
 
 std::vector<uint16_t> run_cpu(const Case& c, bool reference, uint64_t seed) {
-  const StereoPair pair = random_pair(c.w, c.h, seed, c.p.max_disparity);
+  const StereoPair pair = test::random_stepped_pair(c.w, c.h, seed, c.p.max_disparity);
   const Views v = cpu_views(pair, c.p.prefilter_cap);
   const GrayImage m = random_mask(c.p.shape, seed + 1);
   std::vector<uint16_t> out(disparity_bytes(c.p.shape.pixels()) / 2, 0xABCD);
@@ -131,6 +109,41 @@ std::string describe(const Case& c) {
          std::to_string(c.p.max_disparity) + " block=" + std::to_string(c.p.block) +
          (c.p.right_view ? " right" : " left") + (c.mask ? " masked" : "") +
          " u=" + std::to_string(c.p.uniqueness_percent) + " tex=" + std::to_string(c.p.texture_threshold);
+}
+
+// The views padded to whole words, as the kernels read them.
+std::vector<uint8_t> padded(const std::vector<uint8_t>& pixels) {
+  std::vector<uint8_t> v(gray_bytes(pixels.size()), 0);
+  std::copy(pixels.begin(), pixels.end(), v.begin());
+  return v;
+}
+
+// Both views prefiltered (Sad) or census-transformed (Census), then block_match, in one frame:
+// the views are outputs too, compared as the map is.
+test::KernelCase block_match_case(const StereoPair& pair, const GrayImage* mask, const BlockMatchParams& p) {
+  const ImageShape s = p.shape;
+  const size_t view_bytes = p.cost == MatchCost::Sad ? gray_bytes(s.pixels()) : census_bytes(s.pixels());
+  const test::Element view = p.cost == MatchCost::Sad ? test::Element::kU8 : test::Element::kU32;
+  test::KernelCase c;
+  c.kernel = "block_match";
+  c.input("left", padded(pair.left.pixels))
+      .input("right", padded(pair.right.pixels))
+      .input("mask", mask != nullptr ? padded(mask->pixels) : std::vector<uint8_t>(gray_bytes(s.pixels()), 0))
+      .output("left view", view_bytes, view)
+      .output("right view", view_bytes, view)
+      .output("disparity", disparity_bytes(s.pixels()), test::Element::kU16);
+  const bool masked = mask != nullptr;
+  c.record = [p, s, masked](Backend& b, test::KernelBuffers& buf, int) {
+    if (p.cost == MatchCost::Sad) {
+      b.stereo_prefilter(buf.in("left"), buf.out("left view"), s, p.prefilter_cap);
+      b.stereo_prefilter(buf.in("right"), buf.out("right view"), s, p.prefilter_cap);
+    } else {
+      b.census_transform(buf.in("left"), buf.out("left view"), s);
+      b.census_transform(buf.in("right"), buf.out("right view"), s);
+    }
+    b.block_match(buf.out("left view"), buf.out("right view"), masked ? &buf.in("mask") : nullptr, buf.out("disparity"), p);
+  };
+  return c;
 }
 
 TEST(BlockMatch, FastMatcherEqualsTheReference) {
@@ -179,51 +192,30 @@ TEST(BlockMatch, PickDisparityRules) {
   EXPECT_EQ(cpu::pick_disparity(skewed, 0, p), 2 * 16);
 }
 
-// One backend's map for a case: views uploaded, prefilter or census, block_match into a guarded buffer.
-std::vector<uint16_t> run_backend(Backend& b, const StereoPair& pair, const GrayImage* mask, const BlockMatchParams& p,
-                                  bool* guards) {
-  const ImageShape s = p.shape;
-  auto pad = [&](const std::vector<uint8_t>& px) {
-    std::vector<uint8_t> v(gray_bytes(s.pixels()), 0);
-    std::copy(px.begin(), px.end(), v.begin());
-    return v;
-  };
-  const size_t view_bytes = p.cost == MatchCost::Sad ? gray_bytes(s.pixels()) : census_bytes(s.pixels());
-  auto l = b.create_buffer(gray_bytes(s.pixels())), r = b.create_buffer(gray_bytes(s.pixels()));
-  auto m = b.create_buffer(gray_bytes(s.pixels()));
-  test::GuardedBuffer lv(b, view_bytes), rv(b, view_bytes), out(b, disparity_bytes(s.pixels()));
-  out.fill_payload(0x12345678u);
-  b.upload(*l, pad(pair.left.pixels).data(), gray_bytes(s.pixels()));
-  b.upload(*r, pad(pair.right.pixels).data(), gray_bytes(s.pixels()));
-  if (mask != nullptr) b.upload(*m, pad(mask->pixels).data(), gray_bytes(s.pixels()));
-  Frame recording = b.begin_frame();
-  if (p.cost == MatchCost::Sad) {
-    b.stereo_prefilter(*l, lv.buffer(), s, p.prefilter_cap);
-    b.stereo_prefilter(*r, rv.buffer(), s, p.prefilter_cap);
-  } else {
-    b.census_transform(*l, lv.buffer(), s);
-    b.census_transform(*r, rv.buffer(), s);
-  }
-  b.block_match(lv.buffer(), rv.buffer(), mask != nullptr ? m.get() : nullptr, out.buffer(), p);
-  recording.submit();
-  *guards = lv.guard_intact() && rv.guard_intact() && out.guard_intact();
-  return out.download<uint16_t>();
+std::string case_name(const Case& c) {
+  return std::to_string(c.w) + "x" + std::to_string(c.h) + "_" + to_string(c.p.cost) + "_D" +
+         std::to_string(c.p.max_disparity) + "_block" + std::to_string(c.p.block) +
+         (c.p.right_view ? "_right" : "_left") + (c.mask ? "_masked" : "");
 }
 
-TEST(BlockMatchEquivalence, ShaderEqualsCpuOnRandomPairs) {
+void PrintTo(const Case& c, std::ostream* os) { *os << describe(c); }
+
+class BlockMatchEquivalence : public testing::TestWithParam<Case> {};
+
+TEST_P(BlockMatchEquivalence, ShaderEqualsCpuOnRandomPairs) {
   VKP_REQUIRE_VULKAN(vk);
-  for (const Case& c : cases()) {
-    const StereoPair pair = random_pair(c.w, c.h, 21, c.p.max_disparity);
-    const GrayImage mask = random_mask(c.p.shape, 22);
-    bool cpu_guard = false, vk_guard = false;
-    const auto want = run_backend(test::cpu_backend(), pair, c.mask ? &mask : nullptr, c.p, &cpu_guard);
-    const auto got = run_backend(*vk, pair, c.mask ? &mask : nullptr, c.p, &vk_guard);
-    EXPECT_EQ(got, want) << describe(c);
-    EXPECT_TRUE(cpu_guard && vk_guard) << describe(c) << ": a kernel wrote past its output";
-  }
+  const Case& c = GetParam();
+  const StereoPair pair = test::random_stepped_pair(c.w, c.h, 21, c.p.max_disparity);
+  const GrayImage mask = random_mask(c.p.shape, 22);
+  test::KernelCase k = block_match_case(pair, c.mask ? &mask : nullptr, c.p);
+  k.kernel += " " + describe(c);
+  test::expect_equivalent(*vk, k);
 }
 
-TEST(BlockMatchEquivalence, ShaderEqualsCpuOnTsukuba) {
+INSTANTIATE_TEST_SUITE_P(Cases, BlockMatchEquivalence, testing::ValuesIn(cases()),
+                         [](const testing::TestParamInfo<Case>& p) { return case_name(p.param); });
+
+TEST(BlockMatchEquivalenceReal, ShaderEqualsCpuOnTsukuba) {
   VKP_REQUIRE_DATA(file, "middlebury/tsukuba/scene1.row3.col3.ppm");
   VKP_REQUIRE_VULKAN(vk);
   const MiddleburyPair t = load_middlebury_pair(test::shared_data_dir().string(), "tsukuba");
@@ -231,115 +223,10 @@ TEST(BlockMatchEquivalence, ShaderEqualsCpuOnTsukuba) {
   for (MatchCost cost : {MatchCost::Sad, MatchCost::Census}) {
     BlockMatchParams p = default_block_match_params(t.views.left.shape, t.max_disparity);
     p.cost = cost;
-    bool g1 = false, g2 = false;
     const bool masked = cost == MatchCost::Census;
-    const auto want = run_backend(test::cpu_backend(), t.views, masked ? &mask : nullptr, p, &g1);
-    const auto got = run_backend(*vk, t.views, masked ? &mask : nullptr, p, &g2);
-    EXPECT_EQ(got, want) << to_string(cost);
-    EXPECT_TRUE(g1 && g2);
-  }
-}
-
-TEST(StereoPrefilterEquivalence, ShaderEqualsCpuAndTheSobelByHand) {
-  // Hand case: a vertical step 0 | 100 gives Sx = 4 * 100 at the edge, capped.
-  const ImageShape s{4, 3};
-  std::vector<uint8_t> img = {0, 0, 100, 100, 0, 0, 100, 100, 0, 0, 100, 100}, f(12);
-  cpu::stereo_prefilter(img, s, 31, f);
-  EXPECT_EQ(f[1], 62);  // clamp(400) + 31
-  EXPECT_EQ(f[0], 31);  // clamped x-1 = x: Sx = 0
-  EXPECT_EQ(f[3], 31);
-  VKP_REQUIRE_VULKAN(vk);
-  for (const ImageShape sh : {ImageShape{1, 1}, ImageShape{5, 3}, ImageShape{67, 31}}) {
-    for (int cap : {1, 15, 31}) {
-      const StereoPair pair = random_pair(sh.width, sh.height, 7, 4);
-      std::vector<uint8_t> results[2];
-      int i = 0;
-      for (Backend* b : {&test::cpu_backend(), vk}) {
-        auto in = b->create_buffer(gray_bytes(sh.pixels()));
-        std::vector<uint8_t> padded(gray_bytes(sh.pixels()), 0);
-        std::copy(pair.left.pixels.begin(), pair.left.pixels.end(), padded.begin());
-        b->upload(*in, padded.data(), padded.size());
-        test::GuardedBuffer out(*b, gray_bytes(sh.pixels()));
-        out.fill_payload(0x77777777u);
-        Frame recording = b->begin_frame();
-        b->stereo_prefilter(*in, out.buffer(), sh, cap);
-        recording.submit();
-        EXPECT_TRUE(out.guard_intact());
-        results[i++] = out.download<uint8_t>();
-      }
-      EXPECT_EQ(results[1], results[0]) << sh.width << "x" << sh.height << " cap " << cap;
-    }
-  }
-}
-
-std::vector<uint16_t> random_map(const ImageShape& s, int max16, uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  std::vector<uint16_t> m(disparity_bytes(s.pixels()) / 2, 0);
-  for (size_t i = 0; i < s.pixels(); ++i) m[i] = rng() % 5 == 0 ? 0 : static_cast<uint16_t>(rng() % (max16 + 1));
-  return m;
-}
-
-TEST(DisparityLrCheck, KeepsOnlyMatchesThatComeBack) {
-  const ImageShape s{8, 1};
-  //                      x: 0   1   2   3    4   5   6    7
-  std::vector<uint16_t> left = {16, 40, 0, 32, 40, 41, 120, 47};
-  std::vector<uint16_t> right = {30, 0, 24, 40, 58, 40, 0, 0};
-  std::vector<uint16_t> out(8, 9);
-  cpu::disparity_lr_check(left, right, s, 16, out);
-  // x0: xr = -1 -> 0. x1: v = 40 -> xr = 1 - 3 = -2 -> 0. x2: no match. x3: xr = 1, r = 0 -> 0.
-  // x4: xr = 4 - 3 = 1 -> r = 0 -> 0. x5: (41 + 8) / 16 = 3, xr = 2, r = 24, |41 - 24| = 17 > 16 -> 0.
-  // x6: xr = 6 - 8 < 0 -> 0. x7: (47 + 8) / 16 = 3, xr = 4, r = 58, |47 - 58| = 11 -> kept.
-  EXPECT_EQ(out, (std::vector<uint16_t>{0, 0, 0, 0, 0, 0, 0, 47}));
-}
-
-TEST(DisparityLrCheckEquivalence, ShaderEqualsCpu) {
-  VKP_REQUIRE_VULKAN(vk);
-  for (const ImageShape s : {ImageShape{1, 1}, ImageShape{3, 3}, ImageShape{101, 37}}) {
-    const auto left = random_map(s, 40 * 16, 1), right = random_map(s, 40 * 16, 2);
-    std::vector<uint16_t> results[2];
-    int i = 0;
-    for (Backend* b : {&test::cpu_backend(), vk}) {
-      auto l = b->create_buffer(disparity_bytes(s.pixels())), r = b->create_buffer(disparity_bytes(s.pixels()));
-      b->upload(*l, left.data(), disparity_bytes(s.pixels()));
-      b->upload(*r, right.data(), disparity_bytes(s.pixels()));
-      test::GuardedBuffer out(*b, disparity_bytes(s.pixels()));
-      out.fill_payload(0x31313131u);
-      Frame recording = b->begin_frame();
-      b->disparity_lr_check(*l, *r, out.buffer(), s, 24);
-      recording.submit();
-      EXPECT_TRUE(out.guard_intact());
-      results[i++] = out.download<uint16_t>();
-    }
-    EXPECT_EQ(results[1], results[0]) << s.width << "x" << s.height;
-  }
-}
-
-TEST(DisparityToDepthEquivalence, ShaderAgreesWithCpuWithinThreeUlp) {
-  // A rig of fx = 700 px and a 0.12 m baseline; every disparity from 0 up in steps of 509/16 px.
-  const ImageShape s{129, 3};
-  std::vector<uint16_t> disp(disparity_bytes(s.pixels()) / 2, 0);
-  for (size_t i = 0; i < s.pixels(); ++i) disp[i] = static_cast<uint16_t>(i * 509 % 65536);
-  const DisparityToDepthParams p{s, 700.0 * 0.12};
-  std::vector<float> want(s.pixels());
-  cpu::disparity_to_depth(disp, p, want);
-  EXPECT_EQ(want[0], 0.0f);
-  EXPECT_NEAR(want[1], 84.0 * 16 / 509, 1e-4);
-  VKP_REQUIRE_VULKAN(vk);
-  auto d = vk->create_buffer(disparity_bytes(s.pixels()));
-  vk->upload(*d, disp.data(), disparity_bytes(s.pixels()));
-  test::GuardedBuffer out(*vk, s.pixels() * sizeof(float));
-  Frame recording = vk->begin_frame();
-  vk->disparity_to_depth(*d, out.buffer(), p);
-  recording.submit();
-  EXPECT_TRUE(out.guard_intact());
-  const auto got = out.download<float>();
-  // Vulkan promises 2.5 ulp for a float divide; the multiply on the host is exact (x16).
-  for (size_t i = 0; i < s.pixels(); ++i) {
-    if (want[i] == 0) {
-      EXPECT_EQ(got[i], 0.0f) << i;
-      continue;
-    }
-    EXPECT_NEAR(got[i], want[i], 3.0f * (std::nextafter(want[i], INFINITY) - want[i])) << i;
+    test::KernelCase c = block_match_case(t.views, masked ? &mask : nullptr, p);
+    c.kernel += std::string(" tsukuba ") + to_string(cost);
+    test::expect_equivalent(*vk, c);
   }
 }
 

@@ -1,5 +1,6 @@
 #include "equivalence_support.h"
 
+#include <algorithm>
 #include <limits>
 
 #include "engine/kernels/background_kernels.h"
@@ -69,6 +70,25 @@ std::vector<uint8_t> random_label_mask(int w, int h, double density, uint64_t se
       m[static_cast<size_t>(y) * w + x] = on ? kLabelForeground : (u(rng) < 0.2 ? kLabelShadow : 0);
     }
   return m;
+}
+
+StereoPair random_stepped_pair(int w, int h, uint64_t seed, int max_shift) {
+  std::mt19937_64 rng(seed);
+  std::uniform_int_distribution<int> level(0, 255), noise(-3, 3), coin(0, 40);
+  StereoPair p{{{w, h}, std::vector<uint8_t>(static_cast<size_t>(w) * h)}, {{w, h}, {}}};
+  for (auto& v : p.left.pixels) v = static_cast<uint8_t>(coin(rng) == 0 ? 255 * (level(rng) & 1) : level(rng) / 4 * 4);
+  // Flat patch: ties everywhere in it.
+  for (int y = 0; y < h / 3; ++y)
+    for (int x = 0; x < w / 4; ++x) p.left.pixels[static_cast<size_t>(y) * w + x] = 90;
+  p.right.pixels.resize(p.left.pixels.size());
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const int d = max_shift * (x * 3 / std::max(w, 1)) / 3;
+      const int xs = std::min(x + d, w - 1);
+      p.right.pixels[static_cast<size_t>(y) * w + x] =
+          static_cast<uint8_t>(std::clamp(p.left.pixels[static_cast<size_t>(y) * w + xs] + noise(rng), 0, 255));
+    }
+  return p;
 }
 
 GuardedBuffer::GuardedBuffer(Backend& backend, size_t bytes)

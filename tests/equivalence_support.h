@@ -9,6 +9,7 @@
 #include "engine/kernels/backend.h"
 #include "engine/core/depth_frame.h"
 #include "engine/rdsf/rdsf_model.h"
+#include "engine/stereo/stereo_image.h"
 
 namespace vkp::test {
 
@@ -25,6 +26,11 @@ rdsf::Model random_rdsf_model(int weak, uint64_t seed, float lo, float hi, bool 
 // A w x h mask (gray_bytes) of blocky kLabelForeground regions, so that opening and closing
 // have structure to work on, with isolated specks, and kLabelShadow bytes that must count as unset.
 std::vector<uint8_t> random_label_mask(int w, int h, double density, uint64_t seed);
+
+// A textured left view and a right view shifted by a disparity that steps across the image
+// (0, max_shift / 3, 2 max_shift / 3 by thirds), with noise and a few saturated pixels: matches
+// exist, ties and flat patches happen.
+StereoPair random_stepped_pair(int w, int h, uint64_t seed, int max_shift);
 
 // A device buffer of `bytes` followed by a guard of sentinel words; check_guard() fails the
 // test if a kernel wrote past `bytes`.
