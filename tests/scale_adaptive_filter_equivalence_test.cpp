@@ -12,12 +12,12 @@
 #include <array>
 #include <bit>
 #include <cmath>
-#include <cstdio>
+#include <string>
 
 #include "engine/stereo/yd_params.h"
 #include "engine/stereo/yd_plane.h"
 #include "engine/kernels/yd_plane_layout.h"
-#include "equivalence_support.h"
+#include "equivalence_harness.h"
 #include "kernels_cpu/scale_adaptive_filter.h"
 #include "kernels_cpu/yd_histogram.h"
 #include "test_support.h"
@@ -32,20 +32,30 @@ struct Filtered {
   std::vector<float> psi, psi_hat;
 };
 
-Filtered run_backend(Backend& backend, const std::vector<uint32_t>& histogram, const ScaleAdaptiveTaps& taps,
-                     const YdPlaneShape& plane) {
-  auto hist = backend.create_buffer(plane.bytes());
-  auto table = backend.create_buffer(taps.words.size() * 4);
-  test::GuardedBuffer psi(backend, plane.bytes()), psi_hat(backend, plane.bytes());
-  psi.fill_payload(0x7fc00000u);  // NaN: a cell left unwritten cannot pass
-  psi_hat.fill_payload(0x7fc00000u);
-  backend.upload(*hist, histogram.data(), plane.bytes());
-  backend.upload(*table, taps.words.data(), taps.words.size() * 4);
-  Frame recording = backend.begin_frame();
-  backend.scale_adaptive_filter(*hist, *table, taps.words.size(), plane, psi.buffer(), psi_hat.buffer());
-  recording.submit();
-  EXPECT_TRUE(psi.guard_intact() && psi_hat.guard_intact()) << backend.device().name;
-  return {psi.download<float>(), psi_hat.download<float>()};
+// Both passes in one frame, psi and psi_hat compared within `tolerance`.
+test::KernelCase filter_case(const std::vector<uint32_t>& histogram, const ScaleAdaptiveTaps& taps,
+                             const YdPlaneShape& plane, test::Tolerance tolerance) {
+  const size_t tap_words = taps.words.size();
+  test::KernelCase c;
+  c.kernel = "scale_adaptive_filter";
+  c.input("histogram", histogram)
+      .input("taps", taps.words)
+      .output("psi", plane.bytes(), test::Element::kF32, tolerance)
+      .output("psi_hat", plane.bytes(), test::Element::kF32, tolerance);
+  c.record = [tap_words, plane](Backend& b, test::KernelBuffers& buf, int) {
+    b.scale_adaptive_filter(buf.in("histogram"), buf.in("taps"), tap_words, plane, buf.out("psi"), buf.out("psi_hat"));
+  };
+  return c;
+}
+
+// Both backends against the plain CPU passes.
+void expect_equivalent(Backend& vulkan, const test::KernelCase& c, const Filtered& want) {
+  const test::Equivalence e = test::expect_equivalent(vulkan, c);
+  test::KernelRun reference = test::reference_run(c, "cpu::scale_adaptive_filter_depth + _columns");
+  reference.set(c, "psi", want.psi);
+  reference.set(c, "psi_hat", want.psi_hat);
+  EXPECT_TRUE(test::outputs_match(c, reference, e.cpu));
+  EXPECT_TRUE(test::outputs_match(c, reference, e.vulkan));
 }
 
 Filtered run_cpu_kernels(const std::vector<uint32_t>& histogram, const ScaleAdaptiveTaps& taps,
@@ -143,30 +153,41 @@ TEST(ScaleAdaptiveFilter, RejectsBadArguments) {
   recording.submit();
 }
 
-TEST(ScaleAdaptiveFilterEquivalence, RandomPlanesMatchCpu) {
-  VKP_REQUIRE_VULKAN(vulkan);
-  const struct { int w, h, bpp; double max_d; } cases[] = {{1, 1, 4, 6}, {9, 7, 1, 10}, {97, 61, 4, 40}, {320, 240, 16, 24}};
-  uint64_t seed = 11;
-  for (const auto& c : cases) {
-    const ImageShape image{c.w, c.h};
-    const YdParams params = test::yd_test_params(image);
-    const YdPlaneShape plane = yd_plane_shape(c.w, c.max_d, c.bpp);
-    const auto h = histogram_of(test::random_disparity(image, c.max_d, seed++), image, params, plane);
-    const ScaleAdaptiveTaps taps = scale_adaptive_taps(params, plane);
-    const Filtered want = run_cpu_kernels(h, taps, plane);
-    for (Backend* backend : {&test::cpu_backend(), vulkan}) {
-      const Filtered got = run_backend(*backend, h, taps, plane);
-      std::printf("%s %dx%d: worst relative difference psi %.3g, psi_hat %.3g\n", backend->device().name.c_str(), c.w,
-                  c.h, worst_relative(got.psi, want.psi), worst_relative(got.psi_hat, want.psi_hat));
-      EXPECT_LE(worst_relative(got.psi, want.psi), kRelTolerance) << backend->device().name << " " << c.w;
-      EXPECT_LE(worst_relative(got.psi_hat, want.psi_hat), kRelTolerance) << backend->device().name << " " << c.w;
-    }
-  }
+struct FilterCase {
+  int w, h, bins_per_pixel;
+  double max_disparity;
+  uint64_t seed;
+};
+
+std::string case_name(const FilterCase& c) {
+  return std::to_string(c.w) + "x" + std::to_string(c.h) + "_bpp" + std::to_string(c.bins_per_pixel) + "_D" +
+         std::to_string(static_cast<int>(c.max_disparity)) + "_seed" + std::to_string(c.seed);
 }
+
+void PrintTo(const FilterCase& c, std::ostream* os) { *os << case_name(c); }
+
+class ScaleAdaptiveFilterEquivalence : public testing::TestWithParam<FilterCase> {};
+
+TEST_P(ScaleAdaptiveFilterEquivalence, RandomPlanesMatchCpu) {
+  VKP_REQUIRE_VULKAN(vulkan);
+  const FilterCase& c = GetParam();
+  const ImageShape image{c.w, c.h};
+  const YdParams params = test::yd_test_params(image);
+  const YdPlaneShape plane = yd_plane_shape(c.w, c.max_disparity, c.bins_per_pixel);
+  const auto h = histogram_of(test::random_disparity(image, c.max_disparity, c.seed), image, params, plane);
+  const ScaleAdaptiveTaps taps = scale_adaptive_taps(params, plane);
+  expect_equivalent(*vulkan, filter_case(h, taps, plane, test::Tolerance::relative(kRelTolerance)),
+                    run_cpu_kernels(h, taps, plane));
+}
+
+INSTANTIATE_TEST_SUITE_P(Sizes, ScaleAdaptiveFilterEquivalence,
+                         testing::Values(FilterCase{1, 1, 4, 6, 11}, FilterCase{9, 7, 1, 10, 12},
+                                         FilterCase{97, 61, 4, 40, 13}, FilterCase{320, 240, 16, 24, 14}),
+                         [](const testing::TestParamInfo<FilterCase>& p) { return case_name(p.param); });
 
 // A corrupt table (random words) must not make the shader read out of bounds, and both sides
 // read the same words for it.
-TEST(ScaleAdaptiveFilterEquivalence, CorruptTableStaysInBoundsAndAgrees) {
+TEST(ScaleAdaptiveFilterEquivalenceCorrupt, CorruptTableStaysInBoundsAndAgrees) {
   VKP_REQUIRE_VULKAN(vulkan);
   const YdPlaneShape plane = yd_plane_shape(33, 6, 4);
   std::mt19937_64 rng(17);
@@ -176,18 +197,13 @@ TEST(ScaleAdaptiveFilterEquivalence, CorruptTableStaysInBoundsAndAgrees) {
   taps.words.resize(plane.bins * 4 + 40);
   for (auto& w : taps.words) w = static_cast<uint32_t>(rng() % 5 == 0 ? rng() : rng() % 64);  // small and wild
   for (auto& w : taps.words) if (rng() % 3 == 0) w = std::bit_cast<uint32_t>(0.5f);
-  const Filtered want = run_cpu_kernels(h, taps, plane);
-  const Filtered got = run_backend(*vulkan, h, taps, plane);
-  // Wild weights can be NaN or huge: compare bits.
-  for (size_t i = 0; i < want.psi_hat.size(); ++i) {
-    const bool same = std::bit_cast<uint32_t>(got.psi_hat[i]) == std::bit_cast<uint32_t>(want.psi_hat[i]) ||
-                      std::abs(got.psi_hat[i] - want.psi_hat[i]) <= kRelTolerance * std::max(1.0f, std::abs(want.psi_hat[i])) ||
-                      (std::isnan(got.psi_hat[i]) && std::isnan(want.psi_hat[i]));
-    ASSERT_TRUE(same) << i << ": " << got.psi_hat[i] << " vs " << want.psi_hat[i];
-  }
+  // Wild weights can be NaN or huge: any NaN matches any NaN.
+  test::Tolerance wild = test::Tolerance::relative(kRelTolerance);
+  wild.any_nan_matches = true;
+  expect_equivalent(*vulkan, filter_case(h, taps, plane, wild), run_cpu_kernels(h, taps, plane));
 }
 
-TEST(ScaleAdaptiveFilterEquivalence, MiddleburyTeddyTruthMatchesCpu) {
+TEST(ScaleAdaptiveFilterEquivalenceReal, MiddleburyTeddyTruthMatchesCpu) {
   VKP_REQUIRE_DATA(teddy_dir, "middlebury/teddy");
   VKP_REQUIRE_VULKAN(vulkan);
   ImageShape image;
@@ -196,13 +212,12 @@ TEST(ScaleAdaptiveFilterEquivalence, MiddleburyTeddyTruthMatchesCpu) {
   const YdPlaneShape plane = yd_plane_shape(image.width, 64, 4);
   const auto h = histogram_of(d, image, params, plane);
   const ScaleAdaptiveTaps taps = scale_adaptive_taps(params, plane);
-  const Filtered want = run_cpu_kernels(h, taps, plane);
-  const Filtered got = run_backend(*vulkan, h, taps, plane);
-  EXPECT_LE(worst_relative(got.psi_hat, want.psi_hat), kRelTolerance);
+  expect_equivalent(*vulkan, filter_case(h, taps, plane, test::Tolerance::relative(kRelTolerance)),
+                    run_cpu_kernels(h, taps, plane));
 }
 
 // The whole engine entry on simulated frames: same Psi-hat from both backends.
-TEST(ScaleAdaptiveFilterEquivalence, SimulatedRobotFramesMatchCpu) {
+TEST(ScaleAdaptiveFilterEquivalenceSim, SimulatedRobotFramesMatchCpu) {
   VKP_REQUIRE_VULKAN(vulkan);
   const SimDataset& ds = test::robot_thermal_dataset();
   const YdParams params = yd_params_from_rig(*ds.camera.stereo, ds.truth.ground_plane);

@@ -3,10 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <numeric>
+#include <string>
 
 #include "engine/core/error.h"
 #include "engine/kernels/yd_plane_layout.h"
-#include "equivalence_support.h"
+#include "equivalence_harness.h"
 #include "kernels_cpu/yd_histogram.h"
 #include "test_support.h"
 #include "yd_test_inputs.h"
@@ -23,19 +24,18 @@ std::vector<int32_t> random_limits(int bins, int height, uint64_t seed) {
   return l;
 }
 
-std::vector<uint32_t> run_backend(Backend& backend, const std::vector<uint16_t>& disparity, const ImageShape& image,
-                                  const std::vector<int32_t>& limits, const YdPlaneShape& plane) {
-  auto disp = backend.create_buffer(disparity_bytes(image.pixels()));
-  auto lim = backend.create_buffer(limits.size() * sizeof(int32_t));
-  test::GuardedBuffer hist(backend, plane.bytes());
-  hist.fill_payload(0x12345678u);  // the kernel must clear what it does not count
-  backend.upload(*disp, disparity.data(), disparity.size() * sizeof(uint16_t));
-  backend.upload(*lim, limits.data(), limits.size() * sizeof(int32_t));
-  Frame recording = backend.begin_frame();
-  backend.yd_histogram(*disp, image, *lim, plane, hist.buffer());
-  recording.submit();
-  EXPECT_TRUE(hist.guard_intact()) << backend.device().name;
-  return hist.download<uint32_t>();
+// The kernel must clear what it does not count: the outputs start from the fill patterns.
+test::KernelCase yd_case(const std::vector<uint16_t>& disparity, const ImageShape& image,
+                         const std::vector<int32_t>& limits, const YdPlaneShape& plane) {
+  test::KernelCase c;
+  c.kernel = "yd_histogram";
+  c.input("disparity", disparity, disparity_bytes(image.pixels()))
+      .input("row limits", limits)
+      .output("histogram", plane.bytes(), test::Element::kU32);
+  c.record = [image, plane](Backend& b, test::KernelBuffers& buf, int) {
+    b.yd_histogram(buf.in("disparity"), image, buf.in("row limits"), plane, buf.out("histogram"));
+  };
+  return c;
 }
 
 std::vector<uint32_t> run_cpu_kernel(const std::vector<uint16_t>& disparity, const ImageShape& image,
@@ -86,23 +86,46 @@ TEST(YdHistogram, RejectsMismatchedShapes) {
   recording.submit();
 }
 
-TEST(YdHistogramEquivalence, RandomMapsMatchCpuBitForBit) {
-  VKP_REQUIRE_VULKAN(vulkan);
-  const struct { int w, h, bpp; double max_d; } cases[] = {
-      {1, 1, 4, 8}, {7, 5, 1, 8}, {97, 61, 4, 40}, {160, 120, 16, 20}, {321, 240, 8, 64}};
-  uint64_t seed = 1;
-  for (const auto& c : cases) {
-    const ImageShape image{c.w, c.h};
-    const YdPlaneShape plane = yd_plane_shape(c.w, c.max_d, c.bpp);
-    const auto d = test::random_disparity(image, c.max_d, seed);
-    const auto limits = random_limits(plane.bins, c.h, seed++);
-    const auto want = run_cpu_kernel(d, image, limits, plane);
-    EXPECT_EQ(run_backend(test::cpu_backend(), d, image, limits, plane), want) << c.w << "x" << c.h;
-    EXPECT_EQ(run_backend(*vulkan, d, image, limits, plane), want) << c.w << "x" << c.h;
-  }
+// Both backends, and the CPU backend against the plain kernel.
+void expect_equivalent(Backend& vulkan, const std::vector<uint16_t>& d, const ImageShape& image,
+                       const std::vector<int32_t>& limits, const YdPlaneShape& plane) {
+  const test::KernelCase c = yd_case(d, image, limits, plane);
+  const test::Equivalence e = test::expect_equivalent(vulkan, c);
+  test::KernelRun want = test::reference_run(c, "cpu::yd_histogram");
+  want.set(c, "histogram", run_cpu_kernel(d, image, limits, plane));
+  EXPECT_TRUE(test::outputs_match(c, want, e.cpu));
 }
 
-TEST(YdHistogramEquivalence, MiddleburyTeddyTruthMatchesCpu) {
+struct YdCase {
+  int w, h, bins_per_pixel;
+  double max_disparity;
+  uint64_t seed;
+};
+
+std::string case_name(const YdCase& c) {
+  return std::to_string(c.w) + "x" + std::to_string(c.h) + "_bpp" + std::to_string(c.bins_per_pixel) + "_D" +
+         std::to_string(static_cast<int>(c.max_disparity)) + "_seed" + std::to_string(c.seed);
+}
+
+void PrintTo(const YdCase& c, std::ostream* os) { *os << case_name(c); }
+
+class YdHistogramEquivalence : public testing::TestWithParam<YdCase> {};
+
+TEST_P(YdHistogramEquivalence, RandomMapsMatchCpuBitForBit) {
+  VKP_REQUIRE_VULKAN(vulkan);
+  const YdCase& c = GetParam();
+  const ImageShape image{c.w, c.h};
+  const YdPlaneShape plane = yd_plane_shape(c.w, c.max_disparity, c.bins_per_pixel);
+  expect_equivalent(*vulkan, test::random_disparity(image, c.max_disparity, c.seed), image,
+                    random_limits(plane.bins, c.h, c.seed), plane);
+}
+
+INSTANTIATE_TEST_SUITE_P(Sizes, YdHistogramEquivalence,
+                         testing::Values(YdCase{1, 1, 4, 8, 1}, YdCase{7, 5, 1, 8, 2}, YdCase{97, 61, 4, 40, 3},
+                                         YdCase{160, 120, 16, 20, 4}, YdCase{321, 240, 8, 64, 5}),
+                         [](const testing::TestParamInfo<YdCase>& p) { return case_name(p.param); });
+
+TEST(YdHistogramEquivalenceReal, MiddleburyTeddyTruthMatchesCpu) {
   VKP_REQUIRE_DATA(teddy_dir, "middlebury/teddy");
   VKP_REQUIRE_VULKAN(vulkan);
   ImageShape image;
@@ -111,10 +134,10 @@ TEST(YdHistogramEquivalence, MiddleburyTeddyTruthMatchesCpu) {
   const auto limits = yd_row_limits(test::yd_test_params(image), plane);
   const auto want = run_cpu_kernel(d, image, limits, plane);
   EXPECT_GT(std::accumulate(want.begin(), want.end(), uint64_t{0}), image.pixels() / 2);
-  EXPECT_EQ(run_backend(*vulkan, d, image, limits, plane), want);
+  expect_equivalent(*vulkan, d, image, limits, plane);
 }
 
-TEST(YdHistogramEquivalence, SimulatedRobotFramesMatchCpu) {
+TEST(YdHistogramEquivalenceSim, SimulatedRobotFramesMatchCpu) {
   VKP_REQUIRE_VULKAN(vulkan);
   const SimDataset& ds = test::robot_thermal_dataset();
   const YdParams params = yd_params_from_rig(*ds.camera.stereo, ds.truth.ground_plane);
@@ -123,7 +146,8 @@ TEST(YdHistogramEquivalence, SimulatedRobotFramesMatchCpu) {
     const auto d = test::read_disparity_png(ds.frames[f].path("disparity"), image);
     const YdPlaneShape plane = yd_plane_shape(image.width, 96, 4);
     const auto limits = yd_row_limits(params, plane);
-    EXPECT_EQ(run_backend(*vulkan, d, image, limits, plane), run_cpu_kernel(d, image, limits, plane)) << f;
+    SCOPED_TRACE("frame " + std::to_string(f));
+    expect_equivalent(*vulkan, d, image, limits, plane);
   }
 }
 
