@@ -27,6 +27,7 @@ add_executable(vkpeople_tests test_main.cpp test_support.cpp equivalence_support
   ground_cli_test.cpp
   integral_histogram_equivalence_test.cpp
   intrinsics_recovery_test.cpp
+  kernel_suites_test.cpp
   mask_despeckle_equivalence_test.cpp
   mask_morphology_equivalence_test.cpp
   pcd_reader_test.cpp
@@ -62,6 +63,7 @@ add_executable(vkpeople_tests test_main.cpp test_support.cpp equivalence_support
 )
 target_link_libraries(vkpeople_tests PRIVATE vkp_vulkan vkp_sim vkp_train vkp_eval GTest::gtest liblzf::liblzf opencv_calib3d)
 target_compile_definitions(vkpeople_tests PRIVATE
+  VKP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   VKP_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
   VKP_BINARY_DIR="${CMAKE_BINARY_DIR}")
 gtest_discover_tests(vkpeople_tests
