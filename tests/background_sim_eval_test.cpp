@@ -76,8 +76,7 @@ void check(const std::string& scenario, const Floors& floors) {
     EXPECT_GE(s->precision(), floors.precision);
     EXPECT_GE(s->recall(), floors.recall);
   }
-  Backend* vk = test::vulkan_backend();
-  if (vk == nullptr) GTEST_SKIP() << "no Vulkan device: " << test::vulkan_unavailable_reason();
+  VKP_REQUIRE_VULKAN(vk);
   const SequenceScore gpu = evaluate(*vk, scenario);
   report(scenario, "vulkan", gpu);
   ASSERT_EQ(cpu.masks.size(), gpu.masks.size());

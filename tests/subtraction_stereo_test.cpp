@@ -126,8 +126,7 @@ void check(const std::string& name, double min_coverage, double max_median_error
     EXPECT_EQ(outside, 0u) << "frame " << k << ": disparities outside the foreground";
   }
 
-  Backend* vk = test::vulkan_backend();
-  if (vk == nullptr) GTEST_SKIP() << "no Vulkan device: " << test::vulkan_unavailable_reason();
+  VKP_REQUIRE_VULKAN(vk);
   const Run gpu = run(*vk, s);
   for (size_t k = 0; k < cpu.maps.size(); ++k) {
     EXPECT_EQ(cpu.masks[k].pixels, gpu.masks[k].pixels) << "frame " << k << ": masks differ between backends";
