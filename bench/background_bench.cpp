@@ -22,6 +22,9 @@ namespace {
 using Clock = std::chrono::steady_clock;
 constexpr int kW = 640, kH = 480, kFrames = 8;
 
+// The people of frame k: three bright boxes.
+cv::Rect person(int p, size_t k) { return cv::Rect(60 + 150 * p + 8 * static_cast<int>(k), 100 + 40 * p, 50, 140); }
+
 // A textured background and frames with three bright "people" moving over it, with noise
 // sigma 2: the model does the work of a real sequence (some foreground, mostly background).
 struct Sequence {
@@ -41,7 +44,7 @@ const Sequence& sequence() {
     std::normal_distribution<double> noise(0, 2);
     for (int k = 0; k < kFrames; ++k) {
       cv::Mat f = q.background.clone();
-      for (int p = 0; p < 3; ++p) f(cv::Rect(60 + 150 * p + 8 * k, 100 + 40 * p, 50, 140)).setTo(210 - 30 * p);
+      for (int p = 0; p < 3; ++p) f(person(p, k)).setTo(210 - 30 * p);
       for (int i = 0; i < kW * kH; ++i)
         f.data[i] = cv::saturate_cast<uint8_t>(f.data[i] + noise(rng));
       q.frames.push_back(f);
@@ -51,16 +54,32 @@ const Sequence& sequence() {
   return s;
 }
 
+// A mask of frame k against where the people are: most of them foreground, little else; empty
+// when it passes.
+std::string check_mask(const cv::Mat& foreground, size_t k, double inside_min, double outside_max) {
+  cv::Mat people = cv::Mat::zeros(kH, kW, CV_8UC1);
+  for (int p = 0; p < 3; ++p) people(person(p, k)).setTo(255);
+  const double on = cv::countNonZero(foreground & people), off = cv::countNonZero(foreground & ~people);
+  const double inside = on / cv::countNonZero(people), outside = off / (kW * kH - cv::countNonZero(people));
+  if (inside < inside_min || outside > outside_max)
+    return "the mask holds " + std::to_string(inside) + " of the people and " + std::to_string(outside) +
+           " of the rest";
+  return "";
+}
+
 void BM_Background(benchmark::State& state, const std::string& label) {
-  BenchBackend* b = find_backend(label);
-  if (b == nullptr) {
-    state.SkipWithError("backend not available");
-    return;
-  }
+  BenchBackend* b = require_backend(state, label);
+  if (b == nullptr) return;
   const Sequence& s = sequence();
   BackgroundModel model(*b->backend, {kW, kH}, 1);
   model.learn(s.background);
-  model.apply(s.frames[0]);  // warm-up: pipelines, page faults
+  const BackgroundMasks first = model.apply(s.frames[0]);  // warm-up: pipelines, page faults
+  BackgroundModel reference(*find_backend("cpu")->backend, {kW, kH}, 1);
+  reference.learn(s.background);
+  if (cv::countNonZero(first.foreground != reference.apply(s.frames[0]).foreground) != 0 ||
+      model.state() != reference.state())
+    return fail(state, "mask or state differs from the CPU backend's");
+  if (const std::string wrong = check_mask(first.foreground, 0, 0.75, 0.01); !wrong.empty()) return fail(state, wrong);
   double device_ms = 0;
   std::map<std::string, double> per_kernel;  // device ms per kernel name, summed over the run
   size_t k = 0;
@@ -83,6 +102,17 @@ void BM_Background(benchmark::State& state, const std::string& label) {
 
 void BM_OpenCvMog2(benchmark::State& state, bool clean) {
   const Sequence& s = sequence();
+  {
+    // A peer must find the people, checked on a subtractor of its own: MOG2 learns the moving
+    // boxes into its background within a few frames, and after one learned view calls them
+    // shadows, so it is checked as it works best, 20 views learned, on the first frame.
+    auto fresh = cv::createBackgroundSubtractorMOG2(500, 16, true);
+    cv::Mat first;
+    for (int i = 0; i < 20; ++i) fresh->apply(s.background, first);
+    fresh->apply(s.frames[0], first);
+    if (const std::string wrong = check_mask(first == 255, 0, 0.75, 0.01); !wrong.empty())
+      return fail(state, "MOG2: " + wrong);
+  }
   auto mog = cv::createBackgroundSubtractorMOG2(500, 16, true);
   cv::Mat mask;
   mog->apply(s.background, mask);
@@ -101,14 +131,12 @@ void BM_OpenCvMog2(benchmark::State& state, bool clean) {
 }
 
 const bool registered = [] {
+  const Timing timing{5, 0.1};
   for (const char* label : {"cpu", "vulkan"})
-    benchmark::RegisterBenchmark(("Background/" + std::string(label) + "/640x480").c_str(), BM_Background,
-                                 std::string(label))
-        ->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true)->MinTime(0.1)->UseRealTime();
-  benchmark::RegisterBenchmark("Background/opencv_mog2/640x480", BM_OpenCvMog2, false)
-      ->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true)->MinTime(0.1)->UseRealTime();
-  benchmark::RegisterBenchmark("Background/opencv_mog2_close/640x480", BM_OpenCvMog2, true)
-      ->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true)->MinTime(0.1)->UseRealTime();
+    add_benchmark("Background/" + std::string(label) + "/640x480",
+                  [=](benchmark::State& st) { BM_Background(st, label); }, timing);
+  add_benchmark("Background/opencv_mog2/640x480", [](benchmark::State& st) { BM_OpenCvMog2(st, false); }, timing);
+  add_benchmark("Background/opencv_mog2_close/640x480", [](benchmark::State& st) { BM_OpenCvMog2(st, true); }, timing);
   return true;
 }();
 

@@ -10,6 +10,7 @@
 #include "engine/histograms/depth_histograms.h"
 #include "sim/synthetic_depth.h"
 #include "kernels_cpu/depth_quantize.h"
+#include "kernels_cpu/integral_histogram.h"
 
 namespace vkp::bench {
 namespace {
@@ -34,15 +35,25 @@ void set_rates(benchmark::State& state, const BenchBackend& b, double bytes_per_
   state.counters["frac_of_copy"] = bytes_per_frame * frames / seconds / (b.copy_gbps * 1e9);
 }
 
+// The stage's result as kernels_cpu's plain references compute it.
+std::vector<uint32_t> reference_integral(const DepthFrame& frame, const DepthBinning& binning) {
+  const std::vector<float> edges = binning.edges();
+  std::vector<uint8_t> bins(depth_bins_bytes(frame.depth_m.size()), DepthBinning::kNoBin);
+  for (size_t i = 0; i < frame.depth_m.size(); ++i) bins[i] = cpu::depth_bin_reference(frame.depth_m[i], edges);
+  const IntegralHistogramShape shape{frame.width, frame.height, binning.bins};
+  std::vector<uint32_t> integral(shape.words());
+  cpu::integral_histogram_reference(bins, shape, integral);
+  return integral;
+}
+
 void BM_IntegralHistogram(benchmark::State& state, const std::string& label, int w, int h) {
-  BenchBackend* b = find_backend(label);
-  if (b == nullptr) {
-    state.SkipWithError("backend not available");
-    return;
-  }
+  BenchBackend* b = require_backend(state, label);
+  if (b == nullptr) return;
   const DepthFrame frame = synthetic_depth_frame(w, h, 1);
   DepthHistograms hist(*b->backend, w, h);
   hist.compute(frame);  // warm-up: pipelines, page faults
+  if (hist.download_integral() != reference_integral(frame, DepthBinning{}))
+    return fail(state, "the integral histogram differs from kernels_cpu's reference");
   double device_ms = 0;
   const auto t0 = Clock::now();
   for (auto _ : state)
@@ -51,15 +62,21 @@ void BM_IntegralHistogram(benchmark::State& state, const std::string& label, int
 }
 
 void BM_CopyBuffer(benchmark::State& state, const std::string& label) {
-  BenchBackend* b = find_backend(label);
-  if (b == nullptr) {
-    state.SkipWithError("backend not available");
-    return;
-  }
+  BenchBackend* b = require_backend(state, label);
+  if (b == nullptr) return;
   const size_t bytes = 32u << 20;
   auto src = b->backend->create_buffer(bytes), dst = b->backend->create_buffer(bytes);
-  std::vector<uint32_t> data(bytes / 4, 7u);
+  std::vector<uint32_t> data(bytes / 4);
+  for (size_t i = 0; i < data.size(); ++i) data[i] = static_cast<uint32_t>(i * 2654435761u);
   b->backend->upload(*src, data.data(), bytes);
+  {
+    Frame recording = b->backend->begin_frame();
+    b->backend->copy_buffer(*src, *dst, bytes);
+    recording.submit();
+    std::vector<uint32_t> copied(data.size());
+    b->backend->download(*dst, copied.data(), bytes);
+    if (copied != data) return fail(state, "the copy differs from its source");
+  }
   double device_ms = 0;
   const auto t0 = Clock::now();
   for (auto _ : state) {
@@ -88,6 +105,14 @@ void BM_OpenCvIntegralHistogram(benchmark::State& state, int w, int h) {
     benchmark::DoNotOptimize(sums[0].data);
   }
   set_rates(state, *cpu, minimal_bytes(w, h, 25), 0.0, Clock::now() - t0);
+  // Checked after timing (the loop leaves the last result): the peer must count what we count.
+  const std::vector<uint32_t> want = reference_integral(frame, binning);
+  const IntegralHistogramShape shape{w, h, binning.bins};
+  for (int b = 0; b < binning.bins; ++b)
+    for (int y = 0; y <= h; ++y)
+      for (int x = 0; x <= w; ++x)
+        if (static_cast<uint32_t>(sums[b].at<int32_t>(y, x)) != want[shape.cell_offset(x, y) + b])
+          return fail(state, "the OpenCV peer's integral differs from kernels_cpu's reference");
 }
 
 struct Size {
@@ -98,18 +123,13 @@ constexpr Size kSizes[] = {{176, 144}, {320, 240}, {640, 480}};
 const bool registered = [] {
   for (const char* label : {"cpu", "vulkan"}) {
     for (Size s : kSizes)
-      benchmark::RegisterBenchmark(("IntegralHistogram/" + std::string(label) + "/" + std::to_string(s.w) + "x" +
-                                    std::to_string(s.h)).c_str(),
-                                   BM_IntegralHistogram, std::string(label), s.w, s.h)
-          ->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true)->MinTime(0.05)->UseRealTime();
-    benchmark::RegisterBenchmark(("CopyBuffer/" + std::string(label) + "/32MiB").c_str(), BM_CopyBuffer,
-                                 std::string(label))
-        ->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true)->MinTime(0.05)->UseRealTime();
+      add_benchmark("IntegralHistogram/" + std::string(label) + "/" + std::to_string(s.w) + "x" + std::to_string(s.h),
+                    [=](benchmark::State& st) { BM_IntegralHistogram(st, label, s.w, s.h); });
+    add_benchmark("CopyBuffer/" + std::string(label) + "/32MiB", [=](benchmark::State& st) { BM_CopyBuffer(st, label); });
   }
   for (Size s : kSizes)
-    benchmark::RegisterBenchmark(("IntegralHistogram/opencv/" + std::to_string(s.w) + "x" + std::to_string(s.h)).c_str(),
-                                 BM_OpenCvIntegralHistogram, s.w, s.h)
-        ->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true)->MinTime(0.05)->UseRealTime();
+    add_benchmark("IntegralHistogram/opencv/" + std::to_string(s.w) + "x" + std::to_string(s.h),
+                  [=](benchmark::State& st) { BM_OpenCvIntegralHistogram(st, s.w, s.h); });
   return true;
 }();
 

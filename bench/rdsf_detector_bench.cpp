@@ -6,6 +6,7 @@
 // cv::HOGDescriptor::getDefaultPeopleDetector, detectMultiScale with its defaults) on the same
 // frame's colour image; PCL itself is not built here.
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 
 #include <benchmark/benchmark.h>
@@ -43,21 +44,40 @@ BenchFrame corridor() {
   return {r.depth, sim::ground_plane_of(s)};
 }
 
+// What the shipped model finds in each frame (tests/detect_cli_test.cpp asserts the five).
+size_t expected_people(const std::string& which) { return which == "five_people" ? 5 : 2; }
+
+// The result against the CPU backend's (the same windows, scores within 1e-4, the same
+// detections) and the people the frame holds; empty when it passes.
+std::string check_detections(const rdsf::FrameResult& r, const rdsf::FrameResult& cpu, const std::string& which) {
+  if (r.windows.empty() || r.scores.size() != r.windows.size()) return "no windows scored";
+  if (r.windows.size() != cpu.windows.size()) return "other windows than the CPU backend's";
+  for (size_t i = 0; i < r.scores.size(); ++i)
+    if (std::abs(r.scores[i].score - cpu.scores[i].score) > 1e-4f || r.scores[i].evaluated != cpu.scores[i].evaluated)
+      return "window " + std::to_string(i) + " scores differently from the CPU backend";
+  if (r.detections.size() != cpu.detections.size()) return "other detections than the CPU backend's";
+  for (size_t i = 0; i < r.detections.size(); ++i)
+    if ((r.detections[i].center - cpu.detections[i].center).norm() > 1e-3)
+      return "detection " + std::to_string(i) + " is elsewhere than the CPU backend's";
+  if (r.detections.size() != expected_people(which))
+    return std::to_string(r.detections.size()) + " people found, " + std::to_string(expected_people(which)) + " expected";
+  return "";
+}
+
 void BM_RdsfDetect(benchmark::State& state, const std::string& label, const std::string& which) {
-  BenchBackend* b = find_backend(label);
+  BenchBackend* b = require_backend(state, label);
+  if (b == nullptr) return;
   const std::string model_path = default_model_path("rdsf.json");
-  if (b == nullptr || !std::filesystem::exists(model_path)) {
-    state.SkipWithError(b == nullptr ? "backend not available" : "models/rdsf.json not found");
-    return;
-  }
+  if (!std::filesystem::exists(model_path)) return fail(state, "models/rdsf.json not found");
   std::optional<BenchFrame> f = which == "five_people" ? five_people() : std::optional<BenchFrame>(corridor());
-  if (!f) {
-    state.SkipWithError("../shared/data/five_people absent");
-    return;
-  }
-  rdsf::Detector det(*b->backend, rdsf::read_model(model_path));
+  if (!f) return skip(state, "../shared/data/five_people absent");
+  const rdsf::Model model = rdsf::read_model(model_path);
+  rdsf::Detector det(*b->backend, model);
   const PinholeCamera camera(*f->frame.camera);
   rdsf::FrameResult r = det.detect(f->frame, camera, f->ground);  // warm-up
+  rdsf::Detector reference(*find_backend("cpu")->backend, model);
+  if (const std::string wrong = check_detections(r, reference.detect(f->frame, camera, f->ground), which); !wrong.empty())
+    return fail(state, wrong);
   double windows = 0, evaluated = 0, people = 0;
   const auto t0 = std::chrono::steady_clock::now();
   for (auto _ : state) {
@@ -77,10 +97,7 @@ void BM_RdsfDetect(benchmark::State& state, const std::string& label, const std:
 
 void BM_OpenCvHogPeople(benchmark::State& state) {
   std::optional<BenchFrame> f = five_people();
-  if (!f || !f->frame.has_rgb()) {
-    state.SkipWithError("../shared/data/five_people absent");
-    return;
-  }
+  if (!f || !f->frame.has_rgb()) return skip(state, "../shared/data/five_people absent");
   const cv::Mat rgb(f->frame.height, f->frame.width, CV_8UC3, f->frame.rgb.data());
   cv::Mat bgr;
   cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
@@ -93,16 +110,16 @@ void BM_OpenCvHogPeople(benchmark::State& state) {
   }
   state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["people"] = static_cast<double>(found.size());
+  // Checked after timing (the loop leaves the last result): a peer that finds nobody is no peer.
+  if (found.empty()) fail(state, "OpenCV's HOG found nobody in five_people");
 }
-BENCHMARK(BM_OpenCvHogPeople)->Name("RdsfDetect/opencv_hog_peer/five_people_colour")->Unit(benchmark::kMillisecond)
-    ->Repetitions(5)->ReportAggregatesOnly(true)->MinTime(0.05)->UseRealTime();
 
 const bool registered = [] {
   for (const char* label : {"cpu", "vulkan"})
-    for (const char* which : {"five_people", "corridor"})
-      benchmark::RegisterBenchmark(("RdsfDetect/" + std::string(label) + "/" + which).c_str(), BM_RdsfDetect,
-                                   std::string(label), std::string(which))
-          ->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true)->MinTime(0.05)->UseRealTime();
+    for (const char* which : {"corridor", "five_people"})  // the smaller frame first: the smoke run's
+      add_benchmark("RdsfDetect/" + std::string(label) + "/" + which,
+                    [=](benchmark::State& st) { BM_RdsfDetect(st, label, which); });
+  add_benchmark("RdsfDetect/opencv_hog_peer/five_people_colour", BM_OpenCvHogPeople);
   return true;
 }();
 

@@ -1,6 +1,7 @@
 // Rectangle queries on both backends, and the layout question behind them: the same queries
 // on a bin-interleaved integral (what vkpeople uses) and on a planar one (one image per bin).
 #include <random>
+#include <span>
 
 #include <benchmark/benchmark.h>
 
@@ -45,6 +46,19 @@ const Data& data() {
   return d;
 }
 
+// The queries' counts as the engine's host view reads them, corner by corner: what every
+// layout and backend must give.
+const std::vector<uint32_t>& expected_counts() {
+  static const std::vector<uint32_t> counts = [] {
+    const Data& d = data();
+    const IntegralHistogramView view(d.shape, d.interleaved);
+    std::vector<uint32_t> c(static_cast<size_t>(kRects) * kBins);
+    for (size_t r = 0; r < d.rects.size(); ++r) view.rect_counts(d.rects[r], std::span<uint32_t>(c).subspan(r * kBins, kBins));
+    return c;
+  }();
+  return counts;
+}
+
 void BM_RectQueryInterleaved(benchmark::State& state) {
   const Data& d = data();
   std::vector<uint32_t> counts(static_cast<size_t>(kRects) * kBins);
@@ -53,6 +67,7 @@ void BM_RectQueryInterleaved(benchmark::State& state) {
     benchmark::DoNotOptimize(counts.data());
   }
   state.SetItemsProcessed(state.iterations() * kRects);
+  if (counts != expected_counts()) fail(state, "interleaved counts differ from the host view's");
 }
 
 void BM_RectQueryPlanar(benchmark::State& state) {
@@ -71,14 +86,12 @@ void BM_RectQueryPlanar(benchmark::State& state) {
     benchmark::DoNotOptimize(counts.data());
   }
   state.SetItemsProcessed(state.iterations() * kRects);
+  if (counts != expected_counts()) fail(state, "planar counts differ from the host view's");
 }
 
 void BM_RectHistogramBackend(benchmark::State& state, const std::string& label) {
-  BenchBackend* b = find_backend(label);
-  if (b == nullptr) {
-    state.SkipWithError("backend not available");
-    return;
-  }
+  BenchBackend* b = require_backend(state, label);
+  if (b == nullptr) return;
   const Data& d = data();
   Backend& be = *b->backend;
   auto integral = be.create_buffer(d.shape.bytes());
@@ -86,6 +99,14 @@ void BM_RectHistogramBackend(benchmark::State& state, const std::string& label) 
   auto counts = be.create_buffer(d.rects.size() * kBins * sizeof(uint32_t));
   be.upload(*integral, d.interleaved.data(), d.shape.bytes());
   be.upload(*rects, d.rects.data(), d.rects.size() * sizeof(PixelRect));
+  {
+    Frame recording = be.begin_frame();
+    be.rect_histogram(*integral, d.shape, *rects, kRects, *counts);
+    recording.submit();
+    std::vector<uint32_t> got(expected_counts().size());
+    be.download(*counts, got.data(), got.size() * sizeof(uint32_t));
+    if (got != expected_counts()) return fail(state, "rect_histogram's counts differ from the host view's");
+  }
   double device_ms = 0;
   for (auto _ : state) {
     Frame recording = be.begin_frame();
@@ -97,14 +118,11 @@ void BM_RectHistogramBackend(benchmark::State& state, const std::string& label) 
 }
 
 const bool registered = [] {
-  benchmark::RegisterBenchmark("RectQueryLayout/interleaved/20000rects", BM_RectQueryInterleaved)
-      ->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true)->MinTime(0.05)->UseRealTime();
-  benchmark::RegisterBenchmark("RectQueryLayout/planar/20000rects", BM_RectQueryPlanar)
-      ->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true)->MinTime(0.05)->UseRealTime();
+  add_benchmark("RectQueryLayout/interleaved/20000rects", BM_RectQueryInterleaved);
+  add_benchmark("RectQueryLayout/planar/20000rects", BM_RectQueryPlanar);
   for (const char* label : {"cpu", "vulkan"})
-    benchmark::RegisterBenchmark(("RectHistogram/" + std::string(label) + "/20000rects").c_str(),
-                                 BM_RectHistogramBackend, std::string(label))
-        ->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true)->MinTime(0.05)->UseRealTime();
+    add_benchmark("RectHistogram/" + std::string(label) + "/20000rects",
+                  [=](benchmark::State& st) { BM_RectHistogramBackend(st, label); });
   return true;
 }();
 

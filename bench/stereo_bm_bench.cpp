@@ -1,6 +1,7 @@
 // Block matching at 640x480 (Teddy resized, so the disparities are real) with 64 and 128
 // disparities: full frame and foreground-only at 5%, 20% and 50% of the pixels, on each
 // backend, with OpenCV's StereoBM on the same pair and the same window in the same run.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <random>
@@ -68,17 +69,34 @@ GrayImage foreground_mask(double fraction) {
   return m;
 }
 
-void BM_BlockMatch(benchmark::State& state, const std::string& label, int disparities, double fraction) {
-  BenchBackend* b = find_backend(label);
-  const Pair* pair = teddy_640();
-  if (b == nullptr || pair == nullptr) {
-    state.SkipWithError(b == nullptr ? "backend not available" : "shared/data/middlebury/teddy not found");
-    return;
+// The map against the CPU backend's, bit for bit, and what any map of Teddy must be: mostly
+// matched in the foreground (or the whole frame), nothing outside it; empty when it passes.
+std::string check_map(const DisparityMap& d, const DisparityMap& cpu, const GrayImage* mask) {
+  if (d.values != cpu.values) return "the map differs from the CPU backend's";
+  size_t inside = 0, on = 0, outside = 0;
+  for (size_t i = 0; i < d.values.size(); ++i) {
+    const bool fg = mask == nullptr || mask->pixels[i] != 0;
+    inside += fg;
+    on += fg && d.values[i] != 0;
+    outside += !fg && d.values[i] != 0;
   }
+  if (outside > 0) return std::to_string(outside) + " disparities outside the mask";
+  if (2 * on < inside) return "fewer than half the pixels matched";
+  return "";
+}
+
+void BM_BlockMatch(benchmark::State& state, const std::string& label, int disparities, double fraction) {
+  BenchBackend* b = require_backend(state, label);
+  if (b == nullptr) return;
+  const Pair* pair = teddy_640();
+  if (pair == nullptr) return skip(state, "shared/data/middlebury/teddy not found");
   const GrayImage mask = foreground_mask(fraction);
-  BlockMatcher matcher(*b->backend, default_block_match_params({kWidth, kHeight}, disparities), false);
+  const BlockMatchParams params = default_block_match_params({kWidth, kHeight}, disparities);
+  BlockMatcher matcher(*b->backend, params, false);
   const GrayImage* m = fraction > 0 ? &mask : nullptr;
-  matcher.compute(pair->gl, pair->gr, m);  // warm-up: pipelines, page faults
+  const DisparityMap first = matcher.compute(pair->gl, pair->gr, m);  // warm-up: pipelines, page faults
+  const DisparityMap cpu = BlockMatcher(*find_backend("cpu")->backend, params, false).compute(pair->gl, pair->gr, m);
+  if (const std::string wrong = check_map(first, cpu, m); !wrong.empty()) return fail(state, wrong);
   double device_ms = 0;
   const auto t0 = Clock::now();
   for (auto _ : state) {
@@ -95,13 +113,12 @@ void BM_BlockMatch(benchmark::State& state, const std::string& label, int dispar
 // The peer: OpenCV's StereoBM (its own threads) with our window size, on the same pair.
 void BM_OpenCvStereoBM(benchmark::State& state, int disparities) {
   const Pair* pair = teddy_640();
-  if (pair == nullptr) {
-    state.SkipWithError("shared/data/middlebury/teddy not found");
-    return;
-  }
+  if (pair == nullptr) return skip(state, "shared/data/middlebury/teddy not found");
   const auto bm = cv::StereoBM::create(disparities, default_block_match_params({kWidth, kHeight}, 64).block);
   cv::Mat disp;
   bm->compute(pair->left, pair->right, disp);
+  if (2 * cv::countNonZero(disp >= 0) < disp.rows * disp.cols)
+    return fail(state, "OpenCV's StereoBM matched fewer than half the pixels");
   for (auto _ : state) {
     bm->compute(pair->left, pair->right, disp);
     benchmark::DoNotOptimize(disp.data);
@@ -116,18 +133,12 @@ const bool registered = [] {
     for (const char* label : {"cpu", "vulkan"})
       for (double f : {0.0, 0.05, 0.20, 0.50}) {
         const std::string mode = f == 0 ? "full" : "fg" + std::to_string(static_cast<int>(std::lround(f * 100)));
-        auto* b = benchmark::RegisterBenchmark(
-            ("StereoBM/" + std::string(label) + "/640x480/d" + ds + "/" + mode).c_str(), BM_BlockMatch,
-            std::string(label), d, f);
-        b->Unit(benchmark::kMillisecond)->ReportAggregatesOnly(true)->UseRealTime();
         // A frame takes seconds on lavapipe: one iteration per repetition there keeps a run in minutes.
-        if (std::string(label) == "vulkan")
-          b->Repetitions(3)->Iterations(1);
-        else
-          b->Repetitions(5)->MinTime(0.05);
+        const Timing timing = std::string(label) == "vulkan" ? Timing{3, 0, 1} : Timing{};
+        add_benchmark("StereoBM/" + std::string(label) + "/640x480/d" + ds + "/" + mode,
+                      [=](benchmark::State& st) { BM_BlockMatch(st, label, d, f); }, timing);
       }
-    benchmark::RegisterBenchmark(("StereoBM/opencv/640x480/d" + ds + "/full").c_str(), BM_OpenCvStereoBM, d)
-        ->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true)->MinTime(0.05)->UseRealTime();
+    add_benchmark("StereoBM/opencv/640x480/d" + ds + "/full", [=](benchmark::State& st) { BM_OpenCvStereoBM(st, d); });
   }
   return true;
 }();

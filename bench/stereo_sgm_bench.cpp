@@ -58,24 +58,24 @@ const StereoPair& bench_pair() {
   return pair;
 }
 
+long matched(const cv::Mat& opencv_disparity) { return cv::countNonZero(opencv_disparity >= 0); }
+
 void BM_Sgm(benchmark::State& state, const std::string& label, int disparities, int paths) {
-  BenchBackend* b = find_backend(label);
-  if (b == nullptr) {
-    state.SkipWithError("backend not available");
-    return;
-  }
+  BenchBackend* b = require_backend(state, label);
+  if (b == nullptr) return;
   SgmParams params;
   params.disparities = disparities;
   params.paths = paths;
   const StereoPair& pair = bench_pair();
   SgmMatcher matcher(*b->backend, pair.left.shape, params);
-  // Warm-up (pipelines, page faults), and a check that what is timed is a real map.
+  // Warm-up (pipelines, page faults), and a check that what is timed is a real map, the CPU
+  // backend's bit for bit.
   const DisparityMap first = matcher.match(pair.left, pair.right);
   const auto matched = std::count_if(first.values.begin(), first.values.end(), [](uint16_t v) { return v != 0; });
-  if (matched < static_cast<long>(first.values.size() / 2)) {
-    state.SkipWithError("fewer than half the pixels matched: not a disparity map worth timing");
-    return;
-  }
+  if (matched < static_cast<long>(first.values.size() / 2))
+    return fail(state, "fewer than half the pixels matched: not a disparity map worth timing");
+  if (label != "cpu" && compute_sgm(*find_backend("cpu")->backend, pair.left, pair.right, params).values != first.values)
+    return fail(state, "the map differs from the CPU backend's");
   double device_ms = 0;
   std::map<std::string, double> kernel_ms;  // where the time goes, kernel by kernel
   const auto t0 = Clock::now();
@@ -100,6 +100,8 @@ void BM_OpenCvSgbm(benchmark::State& state, int disparities) {
   const int block = 3;
   auto sgbm = cv::StereoSGBM::create(0, disparities, block, 24 * block * block, 96 * block * block);
   cv::Mat disp;
+  sgbm->compute(left, right, disp);
+  if (2 * matched(disp) < disp.rows * disp.cols) return fail(state, "OpenCV's SGBM matched fewer than half the pixels");
   const auto t0 = Clock::now();
   for (auto _ : state) {
     sgbm->compute(left, right, disp);
@@ -115,12 +117,9 @@ const bool registered = [] {
     const std::string size = "640x480/d" + std::to_string(d);
     for (const char* label : {"cpu", "vulkan"})
       for (int paths : {4, 8})
-        benchmark::RegisterBenchmark(
-            ("StereoSgm/" + std::string(label) + "/" + size + "/paths" + std::to_string(paths)).c_str(), BM_Sgm,
-            std::string(label), d, paths)
-            ->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true)->MinTime(0.05)->UseRealTime();
-    benchmark::RegisterBenchmark(("StereoSgm/opencv_sgbm/" + size).c_str(), BM_OpenCvSgbm, d)
-        ->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true)->MinTime(0.05)->UseRealTime();
+        add_benchmark("StereoSgm/" + std::string(label) + "/" + size + "/paths" + std::to_string(paths),
+                      [=](benchmark::State& st) { BM_Sgm(st, label, d, paths); });
+    add_benchmark("StereoSgm/opencv_sgbm/" + size, [=](benchmark::State& st) { BM_OpenCvSgbm(st, d); });
   }
   return true;
 }();

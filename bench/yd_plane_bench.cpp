@@ -2,9 +2,11 @@
 // each backend, against an OpenCV equivalent of the same result: cv::calcHist over (bin, column)
 // with the row-limit mask, then the per-bin filters as cv::scaleAdd (depth taps) and cv::filter2D
 // (column taps). OpenCV has no Y-D plane of its own, so the peer is this composition.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <numeric>
 #include <string>
 
 #include <benchmark/benchmark.h>
@@ -50,16 +52,36 @@ std::vector<uint16_t> synthetic_disparity(const YdParams& p, int w, int h) {
   return d;
 }
 
-void BM_YdPlane(benchmark::State& state, const std::string& label, int w, int h) {
-  BenchBackend* b = find_backend(label);
-  if (b == nullptr) {
-    state.SkipWithError("backend not available");
-    return;
+// A plane against the CPU backend's (counts exact, Psi-hat within tests/'s 1e-5 relative), and
+// what the room's plane must hold: counts, finite non-negative Psi-hat, a peak; empty when it passes.
+std::string check_plane(const YdPlane& plane, const std::vector<uint32_t>& histogram, const YdPlane& cpu_plane,
+                        const std::vector<uint32_t>& cpu_histogram) {
+  if (histogram != cpu_histogram) return "the Y-D histogram differs from the CPU backend's";
+  for (size_t i = 0; i < plane.psi_hat.size(); ++i)
+    if (!(std::abs(plane.psi_hat[i] - cpu_plane.psi_hat[i]) <= 1e-5f * std::max(1.0f, std::abs(cpu_plane.psi_hat[i]))))
+      return "Psi-hat differs from the CPU backend's at cell " + std::to_string(i);
+  if (std::accumulate(histogram.begin(), histogram.end(), uint64_t{0}) == 0) return "an empty Y-D histogram";
+  float peak = 0;
+  for (float v : plane.psi_hat) {
+    if (!std::isfinite(v) || v < 0) return "a Psi-hat cell is negative or not finite";
+    peak = std::max(peak, v);
   }
+  return peak > 0 ? "" : "a flat Psi-hat";
+}
+
+void BM_YdPlane(benchmark::State& state, const std::string& label, int w, int h) {
+  BenchBackend* b = require_backend(state, label);
+  if (b == nullptr) return;
   const YdParams params = rig_params(w, h);
   const auto disparity = synthetic_disparity(params, w, h);
   YdPlaneBuilder builder(*b->backend, {w, h}, params, yd_plane_shape(w, 64, 4));
-  builder.run(disparity);  // warm-up: pipelines, page faults
+  // Warm-up (pipelines, page faults) and the check of what is timed.
+  const YdPlane plane = builder.build(disparity);
+  YdPlaneBuilder reference(*find_backend("cpu")->backend, {w, h}, params, yd_plane_shape(w, 64, 4));
+  const YdPlane cpu_plane = reference.build(disparity);
+  if (const std::string wrong = check_plane(plane, builder.download_histogram(), cpu_plane, reference.download_histogram());
+      !wrong.empty())
+    return fail(state, wrong);
   double device_ms = 0;
   std::map<std::string, double> per_kernel;
   for (auto _ : state)
@@ -119,10 +141,8 @@ void BM_OpenCvYdPlane(benchmark::State& state, int w, int h) {
   // Checked after timing (the loop leaves the last result): the peer must compute the same plane.
   const YdPlane want = YdPlaneBuilder(*find_backend("cpu")->backend, {w, h}, params, plane).build(disparity);
   for (size_t i = 0; i < want.psi_hat.size(); ++i)
-    if (std::abs(psi_hat.ptr<float>()[i] - want.psi_hat[i]) > 1e-3f * std::max(1.0f, want.psi_hat[i])) {
-      state.SkipWithError("the OpenCV peer's plane differs from the kernels'");
-      return;
-    }
+    if (!(std::abs(psi_hat.ptr<float>()[i] - want.psi_hat[i]) <= 1e-3f * std::max(1.0f, want.psi_hat[i])))
+      return fail(state, "the OpenCV peer's plane differs from the kernels'");
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) * w * h);
 }
 
@@ -133,11 +153,9 @@ const bool registered = [] {
   for (Size s : {Size{176, 144}, Size{640, 480}}) {
     const std::string size = std::to_string(s.w) + "x" + std::to_string(s.h);
     for (const char* label : {"cpu", "vulkan"})
-      benchmark::RegisterBenchmark(("YdPlane/" + std::string(label) + "/" + size).c_str(), BM_YdPlane,
-                                   std::string(label), s.w, s.h)
-          ->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true)->MinTime(0.05)->UseRealTime();
-    benchmark::RegisterBenchmark(("YdPlane/opencv/" + size).c_str(), BM_OpenCvYdPlane, s.w, s.h)
-        ->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true)->MinTime(0.05)->UseRealTime();
+      add_benchmark("YdPlane/" + std::string(label) + "/" + size,
+                    [=](benchmark::State& st) { BM_YdPlane(st, label, s.w, s.h); });
+    add_benchmark("YdPlane/opencv/" + size, [=](benchmark::State& st) { BM_OpenCvYdPlane(st, s.w, s.h); });
   }
   return true;
 }();
