@@ -13,8 +13,15 @@ target_link_libraries(vkpeople_bench PRIVATE vkp_vulkan vkp_sim vkp_eval benchma
 
 # CI runs each benchmark's smallest case once (--smoke), so that a benchmark that no longer runs
 # or computes a wrong result fails the build; it asserts nothing about speed (numbers go to
-# docs/benchmarks.md from full runs).
+# docs/benchmarks.md from full runs). The second test reads the smoke run's JSON and fails unless
+# it reported every benchmark the program registers (every Family/label), so a benchmark that is
+# dropped from the smoke run, or a run cut short, cannot pass unseen.
 if(VKPEOPLE_BUILD_TESTS)
-  add_test(NAME BenchSmoke COMMAND vkpeople_bench --smoke)
-  set_tests_properties(BenchSmoke PROPERTIES TIMEOUT 300)
+  set(smoke_json ${CMAKE_CURRENT_BINARY_DIR}/bench_smoke.json)
+  add_test(NAME BenchSmoke COMMAND vkpeople_bench --smoke --benchmark_out=${smoke_json} --benchmark_out_format=json)
+  set_tests_properties(BenchSmoke PROPERTIES FIXTURES_SETUP bench_smoke TIMEOUT 300)
+  add_test(NAME BenchSmokeRunsEveryBenchmark
+    COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:vkpeople_bench> -DRUN=${smoke_json}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/smoke_lists_every_benchmark.cmake)
+  set_tests_properties(BenchSmokeRunsEveryBenchmark PROPERTIES FIXTURES_REQUIRED bench_smoke TIMEOUT 120)
 endif()

@@ -1,0 +1,60 @@
+# cmake -DBENCH=<vkpeople_bench> -DRUN=<smoke run's JSON> -P smoke_lists_every_benchmark.cmake
+#
+# Fails unless the smoke run reported a run of every Family/label that vkpeople_bench registers
+# (its --benchmark_list_tests of the full set). The JSON is removed after reading, so a later
+# check never passes on an earlier run's file.
+
+cmake_minimum_required(VERSION 3.19)  # string(JSON)
+
+function(group_of name out)
+  string(REGEX MATCH "^[^/]+/[^/]+" group "${name}")
+  set(${out} "${group}" PARENT_SCOPE)
+endfunction()
+
+execute_process(COMMAND ${BENCH} --benchmark_list_tests=true OUTPUT_VARIABLE listing RESULT_VARIABLE rc
+                ERROR_VARIABLE errors)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "${BENCH} --benchmark_list_tests failed (${rc}): ${errors}")
+endif()
+string(REPLACE "\n" ";" names "${listing}")
+set(registered)
+foreach(name IN LISTS names)
+  if(name STREQUAL "")
+    continue()
+  endif()
+  group_of("${name}" group)
+  list(APPEND registered "${group}")
+endforeach()
+list(REMOVE_DUPLICATES registered)
+list(LENGTH registered count)
+if(count EQUAL 0)
+  message(FATAL_ERROR "${BENCH} lists no benchmarks")
+endif()
+
+if(NOT EXISTS "${RUN}")
+  message(FATAL_ERROR "${RUN} not found: the smoke run (ctest -R BenchSmoke) wrote no results")
+endif()
+file(READ "${RUN}" json)
+file(REMOVE "${RUN}")
+string(JSON runs LENGTH "${json}" benchmarks)
+set(reported)
+if(runs GREATER 0)
+  math(EXPR last "${runs} - 1")
+  foreach(i RANGE ${last})
+    string(JSON name GET "${json}" benchmarks ${i} name)
+    group_of("${name}" group)
+    list(APPEND reported "${group}")
+  endforeach()
+endif()
+
+set(missing)
+foreach(group IN LISTS registered)
+  if(NOT group IN_LIST reported)
+    list(APPEND missing "${group}")
+  endif()
+endforeach()
+if(missing)
+  list(JOIN missing ", " text)
+  message(FATAL_ERROR "the smoke run reported no run of: ${text}")
+endif()
+message(STATUS "the smoke run reported all ${count} benchmarks (Family/label) of ${BENCH}; ${runs} runs")
