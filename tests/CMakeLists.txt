@@ -1,7 +1,7 @@
 # One GoogleTest binary; ctest sees each test on its own (gtest_discover_tests).
 find_package(GTest REQUIRED)
 include(GoogleTest)
-add_executable(vkpeople_tests test_main.cpp test_support.cpp equivalence_support.cpp
+add_executable(vkpeople_tests test_main.cpp test_support.cpp equivalence_support.cpp equivalence_harness.cpp
   assignment_test.cpp
   background_equivalence_test.cpp
   background_model_test.cpp
@@ -10,10 +10,15 @@ add_executable(vkpeople_tests test_main.cpp test_support.cpp equivalence_support
   camera_file_test.cpp
   census_transform_equivalence_test.cpp
   cli_test.cpp
+  copy_buffer_equivalence_test.cpp
   depth_png_test.cpp
+  depth_quantize_equivalence_test.cpp
   detect_cli_test.cpp
   disparity_cli_test.cpp
+  disparity_lr_check_equivalence_test.cpp
   disparity_metric_test.cpp
+  disparity_to_depth_equivalence_test.cpp
+  equivalence_harness_test.cpp
   eval_cli_test.cpp
   evaluation_test.cpp
   floor_plane_test.cpp
@@ -22,6 +27,8 @@ add_executable(vkpeople_tests test_main.cpp test_support.cpp equivalence_support
   ground_cli_test.cpp
   integral_histogram_equivalence_test.cpp
   intrinsics_recovery_test.cpp
+  kernel_suites_test.cpp
+  mask_despeckle_equivalence_test.cpp
   mask_morphology_equivalence_test.cpp
   pcd_reader_test.cpp
   public_api_test.cpp
@@ -46,6 +53,7 @@ add_executable(vkpeople_tests test_main.cpp test_support.cpp equivalence_support
   sim_truth_test.cpp
   stereo_bm_accuracy_test.cpp
   stereo_middlebury_equivalence_test.cpp
+  stereo_prefilter_equivalence_test.cpp
   stereo_unseen_pairs_test.cpp
   subtraction_stereo_test.cpp
   tracking_evaluation_test.cpp
@@ -56,6 +64,7 @@ add_executable(vkpeople_tests test_main.cpp test_support.cpp equivalence_support
 )
 target_link_libraries(vkpeople_tests PRIVATE vkpeople_lib vkp_sim vkp_train vkp_eval GTest::gtest liblzf::liblzf opencv_calib3d)
 target_compile_definitions(vkpeople_tests PRIVATE
+  VKP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   VKP_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
   VKP_BINARY_DIR="${CMAKE_BINARY_DIR}")
 gtest_discover_tests(vkpeople_tests

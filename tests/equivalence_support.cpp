@@ -1,8 +1,11 @@
 #include "equivalence_support.h"
 
+#include <algorithm>
 #include <limits>
 
+#include "engine/kernels/background_kernels.h"
 #include "engine/rdsf/rdsf_rectangles.h"
+#include "kernels_cpu/depth_quantize.h"
 
 namespace vkp::test {
 
@@ -30,6 +33,13 @@ DepthFrame random_depth_frame(int width, int height, uint64_t seed, const DepthB
   return f;
 }
 
+std::vector<uint8_t> reference_depth_bins(const DepthFrame& frame, const DepthBinning& binning) {
+  const std::vector<float> edges = binning.edges();
+  std::vector<uint8_t> bins(depth_bins_bytes(frame.depth_m.size()), DepthBinning::kNoBin);
+  for (size_t i = 0; i < frame.depth_m.size(); ++i) bins[i] = cpu::depth_bin_reference(frame.depth_m[i], edges);
+  return bins;
+}
+
 rdsf::Model random_rdsf_model(int weak, uint64_t seed, float lo, float hi, bool cascade) {
   std::mt19937_64 rng(seed);
   std::uniform_int_distribution<int> rect(0, rdsf::kRectangles - 1);
@@ -46,6 +56,39 @@ rdsf::Model random_rdsf_model(int weak, uint64_t seed, float lo, float hi, bool 
     m.weak.push_back(std::move(w));
   }
   return m;
+}
+
+std::vector<uint8_t> random_label_mask(int w, int h, double density, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<uint8_t> m(gray_bytes(static_cast<size_t>(w) * h), 0);
+  std::vector<double> block((w / 5 + 1) * (h / 5 + 1));
+  for (auto& b : block) b = u(rng);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const bool on = (block[(y / 5) * (w / 5 + 1) + x / 5] < density) != (u(rng) < 0.05);
+      m[static_cast<size_t>(y) * w + x] = on ? kLabelForeground : (u(rng) < 0.2 ? kLabelShadow : 0);
+    }
+  return m;
+}
+
+StereoPair random_stepped_pair(int w, int h, uint64_t seed, int max_shift) {
+  std::mt19937_64 rng(seed);
+  std::uniform_int_distribution<int> level(0, 255), noise(-3, 3), coin(0, 40);
+  StereoPair p{{{w, h}, std::vector<uint8_t>(static_cast<size_t>(w) * h)}, {{w, h}, {}}};
+  for (auto& v : p.left.pixels) v = static_cast<uint8_t>(coin(rng) == 0 ? 255 * (level(rng) & 1) : level(rng) / 4 * 4);
+  // Flat patch: ties everywhere in it.
+  for (int y = 0; y < h / 3; ++y)
+    for (int x = 0; x < w / 4; ++x) p.left.pixels[static_cast<size_t>(y) * w + x] = 90;
+  p.right.pixels.resize(p.left.pixels.size());
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const int d = max_shift * (x * 3 / std::max(w, 1)) / 3;
+      const int xs = std::min(x + d, w - 1);
+      p.right.pixels[static_cast<size_t>(y) * w + x] =
+          static_cast<uint8_t>(std::clamp(p.left.pixels[static_cast<size_t>(y) * w + xs] + noise(rng), 0, 255));
+    }
+  return p;
 }
 
 GuardedBuffer::GuardedBuffer(Backend& backend, size_t bytes)
@@ -65,26 +108,6 @@ bool GuardedBuffer::guard_intact() const {
   for (uint32_t w : guard)
     if (w != kSentinel) return false;
   return true;
-}
-
-HistogramRun run_histograms(Backend& backend, const DepthFrame& frame, const DepthBinning& binning) {
-  const size_t pixels = frame.depth_m.size();
-  const IntegralHistogramShape shape{frame.width, frame.height, binning.bins};
-  auto depth = backend.create_buffer(pixels * sizeof(float));
-  GuardedBuffer bins(backend, depth_bins_bytes(pixels));
-  GuardedBuffer integral(backend, shape.bytes());
-  bins.fill_payload(0x5A5A5A5Au);
-  integral.fill_payload(0xA5A5A5A5u);
-  backend.upload(*depth, frame.depth_m.data(), pixels * sizeof(float));
-  Frame recording = backend.begin_frame();
-  backend.depth_quantize(*depth, bins.buffer(), {static_cast<int>(pixels), binning});
-  backend.integral_histogram(bins.buffer(), integral.buffer(), shape);
-  recording.submit();
-  HistogramRun run;
-  run.bins = bins.download<uint8_t>();
-  run.integral = integral.download<uint32_t>();
-  run.guards_intact = bins.guard_intact() && integral.guard_intact();
-  return run;
 }
 
 }  // namespace vkp::test
