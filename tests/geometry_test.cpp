@@ -184,7 +184,9 @@ TEST(Geometry, FartherWindowIsSmallerAndStandsOnItsFloorPoint) {
       for (int i = 0; i <= 1000; ++i) lowest = std::max(lowest, cam.project(c[0] + (c[1] - c[0]) * (i / 1000.0))->y());
       EXPECT_NEAR(lowest, box->v + box->h, 0.02);
       // Near the picture's bottom the bow is real (0.3 px), so sampling the edge matters there.
-      if (ahead == 2.5) EXPECT_GT(lowest, std::max(l.y(), r.y()) + 0.1);
+      if (ahead == 2.5) {
+        EXPECT_GT(lowest, std::max(l.y(), r.y()) + 0.1);
+      }
     }
   }
 }
