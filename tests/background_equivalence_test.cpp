@@ -135,7 +135,11 @@ TEST_P(BackgroundClassifyEquivalence, RandomInputsBitForBit) {
   test::expect_equivalent(*vk, classify_case(random_inputs(p.width, p.height, p.channels, p.seed)));
 }
 
-INSTANTIATE_TEST_SUITE_P(Sizes, BackgroundClassifyEquivalence, testing::ValuesIn(background_cases()),
+// Every size's labels are compared again after three frames of learning
+// (BackgroundUpdateEquivalence), so classify alone needs only the size classes.
+INSTANTIATE_TEST_SUITE_P(Sizes, BackgroundClassifyEquivalence,
+                         testing::Values(BackgroundCase{1, 1, 1, 12}, BackgroundCase{33, 17, 1, 572},
+                                         BackgroundCase{1, 1, 3, 24}, BackgroundCase{31, 19, 3, 612}),
                          background_case_name);
 
 class BackgroundUpdateEquivalence : public testing::TestWithParam<BackgroundCase> {};

@@ -192,28 +192,42 @@ TEST(BlockMatch, PickDisparityRules) {
   EXPECT_EQ(cpu::pick_disparity(skewed, 0, p), 2 * 16);
 }
 
-std::string case_name(const Case& c) {
-  return std::to_string(c.w) + "x" + std::to_string(c.h) + "_" + to_string(c.p.cost) + "_D" +
-         std::to_string(c.p.max_disparity) + "_block" + std::to_string(c.p.block) +
-         (c.p.right_view ? "_right" : "_left") + (c.mask ? "_masked" : "");
+// A row of the table: one size and cost, whose left-view and right-view cases (each with its own
+// disparity range, block, uniqueness, texture threshold, cap and mask) run in turn.
+struct MatchRow {
+  ImageShape shape;
+  MatchCost cost;
+};
+
+std::string row_name(const MatchRow& r) {
+  return std::to_string(r.shape.width) + "x" + std::to_string(r.shape.height) + "_" + to_string(r.cost);
 }
 
-void PrintTo(const Case& c, std::ostream* os) { *os << describe(c); }
+void PrintTo(const MatchRow& r, std::ostream* os) { *os << row_name(r); }
 
-class BlockMatchEquivalence : public testing::TestWithParam<Case> {};
+std::vector<MatchRow> rows() {
+  std::vector<MatchRow> out;
+  for (const Case& c : cases())
+    if (!c.p.right_view) out.push_back({c.p.shape, c.p.cost});
+  return out;
+}
+
+class BlockMatchEquivalence : public testing::TestWithParam<MatchRow> {};
 
 TEST_P(BlockMatchEquivalence, ShaderEqualsCpuOnRandomPairs) {
   VKP_REQUIRE_VULKAN(vk);
-  const Case& c = GetParam();
-  const StereoPair pair = test::random_stepped_pair(c.w, c.h, 21, c.p.max_disparity);
-  const GrayImage mask = random_mask(c.p.shape, 22);
-  test::KernelCase k = block_match_case(pair, c.mask ? &mask : nullptr, c.p);
-  k.kernel += " " + describe(c);
-  test::expect_equivalent(*vk, k);
+  for (const Case& c : cases()) {
+    if (c.p.shape != GetParam().shape || c.p.cost != GetParam().cost) continue;
+    const StereoPair pair = test::random_stepped_pair(c.w, c.h, 21, c.p.max_disparity);
+    const GrayImage mask = random_mask(c.p.shape, 22);
+    test::KernelCase k = block_match_case(pair, c.mask ? &mask : nullptr, c.p);
+    k.kernel += " " + describe(c);
+    test::expect_equivalent(*vk, k);
+  }
 }
 
-INSTANTIATE_TEST_SUITE_P(Cases, BlockMatchEquivalence, testing::ValuesIn(cases()),
-                         [](const testing::TestParamInfo<Case>& p) { return case_name(p.param); });
+INSTANTIATE_TEST_SUITE_P(Cases, BlockMatchEquivalence, testing::ValuesIn(rows()),
+                         [](const testing::TestParamInfo<MatchRow>& p) { return row_name(p.param); });
 
 TEST(BlockMatchEquivalenceReal, ShaderEqualsCpuOnTsukuba) {
   VKP_REQUIRE_DATA(file, "middlebury/tsukuba/scene1.row3.col3.ppm");

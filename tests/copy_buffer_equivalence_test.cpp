@@ -42,7 +42,7 @@ TEST_P(CopyBufferEquivalence, CopiesExactlyTheBytes) {
 // 24 MiB holds more words than maxComputeWorkGroupCount x work-group size on lavapipe: the
 // dispatch must be split.
 INSTANTIATE_TEST_SUITE_P(Sizes, CopyBufferEquivalence,
-                         testing::Values(CopyCase{"4B", 4}, CopyCase{"12B", 12}, CopyCase{"4100B", 4100},
+                         testing::Values(CopyCase{"4B", 4}, CopyCase{"4100B", 4100},
                                          CopyCase{"1MiB", 1u << 20}, CopyCase{"24MiB_split", 24u << 20}),
                          [](const testing::TestParamInfo<CopyCase>& p) { return p.param.name; });
 

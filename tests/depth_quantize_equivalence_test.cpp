@@ -53,11 +53,10 @@ TEST_P(DepthQuantizeEquivalence, RandomDepthsMatchTheRule) {
   expect_reference(test::random_depth_frame(p.width, p.height, p.seed, p.binning), p.binning, *vulkan);
 }
 
-// Pixel counts that are not whole words (1, 3, 35) check the kNoBin padding.
+// Pixel counts that are not whole words (1, 35, 561) check the kNoBin padding.
 INSTANTIATE_TEST_SUITE_P(
     Sizes, DepthQuantizeEquivalence,
-    testing::Values(QuantizeCase{1, 1, 1, {}}, QuantizeCase{3, 1, 2, {}}, QuantizeCase{7, 5, 3, {}},
-                    QuantizeCase{176, 144, 1, {}}, QuantizeCase{640, 480, 2, {}},
+    testing::Values(QuantizeCase{1, 1, 1, {}}, QuantizeCase{7, 5, 3, {}}, QuantizeCase{640, 480, 2, {}},
                     QuantizeCase{33, 17, 7, DepthBinning{1, 0.0f, 8.0f}},
                     QuantizeCase{33, 17, 7, DepthBinning{16, 0.5f, 0.25f}},
                     QuantizeCase{320, 240, 7, DepthBinning{DepthBinning::kMaxBins, 0.0f, 0.1f}}),

@@ -1,7 +1,7 @@
 // integral_histogram (the rows and columns shaders): both backends against kernels_cpu's plain
-// reference, bit for bit: the kernel alone on quantised bins, and after depth_quantize in the
-// same submission as a frame records them; on the real frame, on the staging path that discrete
-// GPUs take, and with dispatches split into many parts.
+// reference, bit for bit, after depth_quantize in the same submission as a frame records them
+// (both outputs compared, so the kernel is checked on bins known to be right); on the real
+// frame, on the staging path that discrete GPUs take, and with dispatches split into many parts.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -18,15 +18,22 @@
 namespace vkp {
 namespace {
 
+// A size and seed with the default binning, or (other_binnings) with each of three binnings
+// that stress the rule: one bin, 16 from 0.5 m, the maximum 64.
 struct HistogramCase {
   int width, height;
   uint64_t seed;
-  DepthBinning binning;
+  bool other_binnings;
 };
 
+std::vector<DepthBinning> binnings(const HistogramCase& c) {
+  if (!c.other_binnings) return {DepthBinning{}};
+  return {DepthBinning{1, 0.0f, 8.0f}, DepthBinning{16, 0.5f, 0.25f}, DepthBinning{DepthBinning::kMaxBins, 0.0f, 0.1f}};
+}
+
 std::string case_name(const HistogramCase& c) {
-  return std::to_string(c.width) + "x" + std::to_string(c.height) + "_seed" + std::to_string(c.seed) + "_" +
-         std::to_string(c.binning.bins) + "bins";
+  return std::to_string(c.width) + "x" + std::to_string(c.height) + "_seed" + std::to_string(c.seed) +
+         (c.other_binnings ? "_1_16_64bins" : "_25bins");
 }
 
 void PrintTo(const HistogramCase& c, std::ostream* os) { *os << case_name(c); }
@@ -35,17 +42,6 @@ std::vector<uint32_t> reference_integral(const std::vector<uint8_t>& bins, const
   std::vector<uint32_t> integral(shape.words());
   cpu::integral_histogram_reference(bins, shape, integral);
   return integral;
-}
-
-// The kernel alone, on bins uploaded from the host.
-test::KernelCase integral_case(const std::vector<uint8_t>& bins, const IntegralHistogramShape& shape) {
-  test::KernelCase c;
-  c.kernel = "integral_histogram";
-  c.input("bins", bins).output("integral", shape.bytes(), test::Element::kU32);
-  c.record = [shape](Backend& b, test::KernelBuffers& buf, int) {
-    b.integral_histogram(buf.in("bins"), buf.out("integral"), shape);
-  };
-  return c;
 }
 
 // depth_quantize then integral_histogram in one frame: the barrier between them matters too.
@@ -74,36 +70,24 @@ test::KernelRun chain_reference(const test::KernelCase& c, const DepthFrame& f, 
 
 class IntegralHistogramEquivalence : public testing::TestWithParam<HistogramCase> {};
 
-TEST_P(IntegralHistogramEquivalence, FromBinsMatchesTheReference) {
-  VKP_REQUIRE_VULKAN(vulkan);
-  const HistogramCase& p = GetParam();
-  const DepthFrame f = test::random_depth_frame(p.width, p.height, p.seed, p.binning);
-  const IntegralHistogramShape shape{p.width, p.height, p.binning.bins};
-  const auto bins = test::reference_depth_bins(f, p.binning);
-  const test::KernelCase c = integral_case(bins, shape);
-  const test::Equivalence e = test::expect_equivalent(*vulkan, c);
-  test::KernelRun want = test::reference_run(c);
-  want.set(c, "integral", reference_integral(bins, shape));
-  EXPECT_TRUE(test::outputs_match(c, want, e.cpu));
-}
-
 TEST_P(IntegralHistogramEquivalence, AfterDepthQuantizeMatchesTheReference) {
   VKP_REQUIRE_VULKAN(vulkan);
   const HistogramCase& p = GetParam();
-  const DepthFrame f = test::random_depth_frame(p.width, p.height, p.seed, p.binning);
-  const test::KernelCase c = chain_case(f, p.binning);
-  const test::Equivalence e = test::expect_equivalent(*vulkan, c);
-  EXPECT_TRUE(test::outputs_match(c, chain_reference(c, f, p.binning), e.cpu));
+  for (const DepthBinning& binning : binnings(p)) {
+    const DepthFrame f = test::random_depth_frame(p.width, p.height, p.seed, binning);
+    test::KernelCase c = chain_case(f, binning);
+    c.kernel += ", " + std::to_string(binning.bins) + " bins";
+    const test::Equivalence e = test::expect_equivalent(*vulkan, c);
+    EXPECT_TRUE(test::outputs_match(c, chain_reference(c, f, binning), e.cpu));
+  }
 }
 
 std::vector<HistogramCase> histogram_cases() {
   std::vector<HistogramCase> out;
   const std::pair<int, int> sizes[] = {{1, 1}, {7, 5}, {176, 144}, {320, 240}, {640, 480}};
   for (auto [w, h] : sizes) {
-    for (uint64_t seed : {1u, 2u}) out.push_back({w, h, seed, {}});
-    for (const DepthBinning binning : {DepthBinning{1, 0.0f, 8.0f}, DepthBinning{16, 0.5f, 0.25f},
-                                       DepthBinning{DepthBinning::kMaxBins, 0.0f, 0.1f}})
-      out.push_back({w, h, 7, binning});
+    for (uint64_t seed : {1u, 2u}) out.push_back({w, h, seed, false});
+    out.push_back({w, h, 7, true});
   }
   return out;
 }

@@ -114,81 +114,78 @@ test::KernelCase score_case(const DepthFrame& f, const std::vector<rdsf::WindowC
 struct ScoreCase {
   int width, height;
   bool occlusion, cascade;
-  int relative;  // Model::relative_bins
 };
 
 std::string case_name(const ScoreCase& c) {
   return std::to_string(c.width) + "x" + std::to_string(c.height) + (c.occlusion ? "_Weighted" : "_Plain") +
-         (c.cascade ? "_Cascade" : "_NoCascade") + "_Rel" + std::to_string(c.relative);
+         (c.cascade ? "_Cascade" : "_NoCascade");
 }
 
 void PrintTo(const ScoreCase& c, std::ostream* os) { *os << case_name(c); }
 
 class RdsfScoreEquivalence : public testing::TestWithParam<ScoreCase> {};
 
+// Absolute histograms and relative ones (4 bins each side of the window's depth) on each case.
 TEST_P(RdsfScoreEquivalence, RandomModelsAndWindowsOnAGeneratedFrame) {
   VKP_REQUIRE_VULKAN(vulkan);
   const ScoreCase& p = GetParam();
   const DepthFrame f = synthetic_depth_frame(p.width, p.height, 3);
-  // 150 weak classifiers: more than one block of any work-group size up to 128.
-  rdsf::Model m = random_model(150, 5, p.cascade);
-  m.relative_bins = p.relative;
-  const int n = 300;
-  const auto windows = random_windows(n, f.width, f.height, m, 9);
-  const test::KernelCase c = score_case(f, windows, m, p.occlusion);
-  const auto cpu = test::expect_equivalent(*vulkan, c).cpu.get<rdsf::WindowScore>(c, "scores");
-  if (p.cascade && p.width >= 320) {
-    int rejected = 0;
-    for (const auto& s : cpu) rejected += s.rejected;
-    EXPECT_GT(rejected, 0) << "the test model must make the cascade reject some windows";
-    EXPECT_LT(rejected, n);
+  for (const int relative : {0, 4}) {
+    // 150 weak classifiers: more than one block of any work-group size up to 128.
+    rdsf::Model m = random_model(150, 5, p.cascade);
+    m.relative_bins = relative;
+    const int n = 300;
+    const auto windows = random_windows(n, f.width, f.height, m, 9);
+    test::KernelCase c = score_case(f, windows, m, p.occlusion);
+    c.kernel += ", relative bins " + std::to_string(relative);
+    const auto cpu = test::expect_equivalent(*vulkan, c).cpu.get<rdsf::WindowScore>(c, "scores");
+    if (p.cascade && p.width >= 320) {
+      int rejected = 0;
+      for (const auto& s : cpu) rejected += s.rejected;
+      EXPECT_GT(rejected, 0) << "the test model must make the cascade reject some windows";
+      EXPECT_LT(rejected, n);
+    }
   }
 }
 
 std::vector<ScoreCase> score_cases() {
   std::vector<ScoreCase> out;
   for (const bool occlusion : {false, true})
-    for (const bool cascade : {false, true})
-      for (const int relative : {0, 4}) out.push_back({320, 240, occlusion, cascade, relative});
+    for (const bool cascade : {false, true}) out.push_back({320, 240, occlusion, cascade});
   // Frames smaller than most windows: nearly every cell is clipped.
-  out.push_back({1, 1, true, true, 4});
-  out.push_back({37, 29, true, true, 0});
+  out.push_back({1, 1, true, true});
+  out.push_back({37, 29, true, true});
   return out;
 }
 
 INSTANTIATE_TEST_SUITE_P(Cases, RdsfScoreEquivalence, testing::ValuesIn(score_cases()),
                          [](const testing::TestParamInfo<ScoreCase>& p) { return case_name(p.param); });
 
-struct RealCase {
-  bool occlusion;
-  int relative;
-};
+class RdsfScoreEquivalenceFivePeople : public testing::TestWithParam<bool> {};  // occlusion
 
-class RdsfScoreEquivalenceFivePeople : public testing::TestWithParam<RealCase> {};
-
+// Relative bins 0 and 5 on each, both shader paths on each.
 TEST_P(RdsfScoreEquivalenceFivePeople, BothShaderPathsMatchCpu) {
   VKP_REQUIRE_DATA(pcd, "five_people/five_people.pcd");
   VKP_REQUIRE_VULKAN(vulkan);
   const DepthFrame f = load_depth_frame(pcd.string(), std::nullopt);
-  rdsf::Model m = random_model(64, 7, true);
-  m.relative_bins = GetParam().relative;
-  const auto windows = random_windows(200, f.width, f.height, m, 11);
-  const test::KernelCase c = score_case(f, windows, m, GetParam().occlusion);
-  const test::Equivalence e = test::expect_equivalent(*vulkan, c);  // corner lattice in shared memory
-  // The shader's other path, corners read from the frame's integral (devices whose shared memory
-  // cannot hold the lattice).
-  setenv("VKPEOPLE_RDSF_NO_LATTICE", "1", 1);
-  const test::KernelRun no_lattice = test::run_case(*vulkan, c, test::kVulkanFill);
-  unsetenv("VKPEOPLE_RDSF_NO_LATTICE");
-  EXPECT_TRUE(test::outputs_match(c, e.cpu, no_lattice)) << "without the lattice";
+  for (const int relative : {0, 5}) {
+    rdsf::Model m = random_model(64, 7, true);
+    m.relative_bins = relative;
+    const auto windows = random_windows(200, f.width, f.height, m, 11);
+    test::KernelCase c = score_case(f, windows, m, GetParam());
+    c.kernel += ", relative bins " + std::to_string(relative);
+    const test::Equivalence e = test::expect_equivalent(*vulkan, c);  // corner lattice in shared memory
+    // The shader's other path, corners read from the frame's integral (devices whose shared memory
+    // cannot hold the lattice).
+    setenv("VKPEOPLE_RDSF_NO_LATTICE", "1", 1);
+    const test::KernelRun no_lattice = test::run_case(*vulkan, c, test::kVulkanFill);
+    unsetenv("VKPEOPLE_RDSF_NO_LATTICE");
+    EXPECT_TRUE(test::outputs_match(c, e.cpu, no_lattice)) << "without the lattice";
+  }
 }
 
-INSTANTIATE_TEST_SUITE_P(Cases, RdsfScoreEquivalenceFivePeople,
-                         testing::Values(RealCase{false, 0}, RealCase{false, 5}, RealCase{true, 0}, RealCase{true, 5}),
-                         [](const testing::TestParamInfo<RealCase>& p) {
-                           return std::string(p.param.occlusion ? "Weighted" : "Plain") + "_Rel" +
-                                  std::to_string(p.param.relative);
-                         });
+INSTANTIATE_TEST_SUITE_P(Occlusion, RdsfScoreEquivalenceFivePeople, testing::Bool(),
+                         [](const testing::TestParamInfo<bool>& p) { return p.param ? "Weighted" : "Plain"; });
 
 // An 80 x 160 frame of a wall 4 m away, with the part from (x0, y0) to the far corner at `depth`.
 DepthFrame wall_with_patch(float depth, int x0, int y0) {
