@@ -3,7 +3,6 @@
 #include "host/vulkan/command_recorder.h"
 #include "host/vulkan_backend.h"
 #include "host/vulkan_backend_support.h"
-#include "kernels_cpu/sgm_aggregate.h"
 
 namespace vkp {
 
@@ -56,8 +55,8 @@ void VulkanBackend::run_sgm_aggregate(const Buffer& cost, Buffer& sum, const Sgm
   const vk::Binding b[] = {{&dev(cost), vk::Access::Read}, {&dev(sum), vk::Access::ReadWrite}};
   const auto& pipe = pipeline({"sgm_aggregate", 2, sizeof(AggregatePush), {u32(p.disparities)}});
   for (int i = 0; i < p.paths; ++i) {
-    const cpu::SgmDirection r = cpu::kSgmDirections[i];
-    const AggregatePush push{0,      u32(cpu::sgm_line_count(r, p.shape)), u32(p.shape.width), u32(p.shape.height),
+    const SgmDirection r = kSgmDirections[i];
+    const AggregatePush push{0,      u32(sgm_line_count(r, p.shape)), u32(p.shape.width), u32(p.shape.height),
                              u32(p.p1), u32(p.p2), r.dx, r.dy, i == 0 ? 0u : 1u};
     recorder_->dispatch(pipe, b, bytes_of(push), push.count, "sgm_aggregate");
   }

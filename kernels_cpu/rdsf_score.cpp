@@ -11,6 +11,7 @@
 #include "engine/kernels/depth_binning.h"
 #include "engine/core/error.h"
 #include "engine/rdsf/rdsf_model.h"
+#include "engine/rdsf/rdsf_rectangles.h"
 #include "kernels_cpu/rect_histogram.h"
 
 namespace vkp::cpu {

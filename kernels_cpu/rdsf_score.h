@@ -7,7 +7,8 @@
 #include <span>
 
 #include "engine/kernels/integral_histogram.h"
-#include "engine/rdsf/rdsf_window.h"
+#include "engine/kernels/rdsf_kernels.h"
+#include "engine/rdsf/rdsf_model.h"  // the packed model and lut_value, which define the scores
 
 namespace vkp::cpu {
 

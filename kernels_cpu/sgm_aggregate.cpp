@@ -7,22 +7,6 @@
 
 namespace vkp::cpu {
 
-int sgm_line_count(const SgmDirection& r, const ImageShape& s) {
-  if (r.dy == 0) return s.height;
-  if (r.dx == 0) return s.width;
-  return s.width + s.height - 1;
-}
-
-SgmPoint sgm_line_start(const SgmDirection& r, const ImageShape& s, int line) {
-  const int first_x = r.dx >= 0 ? 0 : s.width - 1;
-  const int first_y = r.dy >= 0 ? 0 : s.height - 1;
-  if (r.dy == 0) return {first_x, line};
-  if (r.dx == 0) return {line, first_y};
-  if (line < s.width) return {line, first_y};
-  const int j = line - s.width;  // 0 .. H-2: the first column, first row excluded
-  return {first_x, r.dy > 0 ? j + 1 : j};
-}
-
 namespace {
 
 // Above any path cost (<= 62 + kSgmMaxP2) and still clear of int16 overflow after + P1.

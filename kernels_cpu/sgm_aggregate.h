@@ -7,22 +7,14 @@
 
 namespace vkp::cpu {
 
-// A path direction r = (dx, dy): each pixel p takes its path cost from p - r.
-struct SgmDirection {
-  int dx, dy;
-};
-// The order the paths are summed in; the first `paths` (4 or 8) are used. Integer sums do not
-// depend on the order, but a fixed one keeps the backends' passes the same.
-constexpr SgmDirection kSgmDirections[8] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {1, 1}, {-1, 1}, {1, -1}, {-1, -1}};
-
-// The scanlines of one direction: every pixel lies on exactly one, which starts where p - r
-// leaves the image. Horizontal: one per row; vertical: one per column; diagonal: one per pixel
-// of the first row the direction enters (W), then one per further pixel of the first column (H-1).
-int sgm_line_count(const SgmDirection& r, const ImageShape& shape);
-struct SgmPoint {
-  int x, y;
-};
-SgmPoint sgm_line_start(const SgmDirection& r, const ImageShape& shape, int line);
+// The path directions and their scanlines are shared with the shader, so they are defined with
+// the kernel's parameters (engine/kernels/sgm_volumes.h); the reference's users still reach
+// them as cpu::.
+using vkp::kSgmDirections;
+using vkp::sgm_line_count;
+using vkp::sgm_line_start;
+using vkp::SgmDirection;
+using vkp::SgmPoint;
 
 // Along each path, L_r(p, d) = C(p, d) + min(L_r(p-r, d), L_r(p-r, d-1) + P1, L_r(p-r, d+1) + P1,
 // min_k L_r(p-r, k) + P2) - min_k L_r(p-r, k), with L_r = C at a path's first pixel; then

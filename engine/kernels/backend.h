@@ -22,12 +22,13 @@
 #include <vector>
 
 #include "engine/kernels/background_kernels.h"
-#include "engine/kernels/depth_binning.h"
-#include "engine/kernels/integral_histogram.h"
-#include "engine/rdsf/rdsf_window.h"
-#include "engine/kernels/sgm_volumes.h"
 #include "engine/kernels/block_matching.h"
+#include "engine/kernels/census.h"
+#include "engine/kernels/depth_binning.h"
 #include "engine/kernels/image_layout.h"
+#include "engine/kernels/integral_histogram.h"
+#include "engine/kernels/rdsf_kernels.h"
+#include "engine/kernels/sgm_volumes.h"
 #include "engine/kernels/yd_plane_layout.h"
 
 namespace vkp {
@@ -47,11 +48,6 @@ struct KernelTime {
 struct DeviceInfo {
   std::string name;         // "cpu" or the Vulkan device name
   std::string description;  // what goes in outputs' "backend" field
-};
-
-struct DepthQuantizeParams {
-  int pixels = 0;           // depth buffer holds this many floats (metres)
-  DepthBinning binning;
 };
 
 class Backend;
@@ -263,8 +259,5 @@ class Backend {
   bool in_frame_ = false;
   bool pending_ = false;  // a submitted frame whose PendingFrame has not waited yet
 };
-
-// Bytes the bins buffer of `pixels` pixels occupies: one byte each, rounded up to 4.
-inline size_t depth_bins_bytes(size_t pixels) { return (pixels + 3) / 4 * 4; }
 
 }  // namespace vkp

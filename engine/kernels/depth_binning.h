@@ -1,5 +1,7 @@
-// How depths fall into histogram bins: seed 001 uses 25 bins of 0.3 m over 0-7.5 m.
+// How depths fall into histogram bins (seed 001 uses 25 bins of 0.3 m over 0-7.5 m), and the
+// depth_quantize kernel's parameters and output layout (engine/kernels/backend.h).
 #pragma once
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -20,5 +22,13 @@ struct DepthBinning {
   std::vector<float> edges() const;
   void validate() const;  // throws Error on bins outside [1, kMaxBins] or a non-positive width
 };
+
+struct DepthQuantizeParams {
+  int pixels = 0;           // depth buffer holds this many floats (metres)
+  DepthBinning binning;
+};
+
+// Bytes the bins buffer of `pixels` pixels occupies: one byte each, rounded up to 4.
+inline size_t depth_bins_bytes(size_t pixels) { return (pixels + 3) / 4 * 4; }
 
 }  // namespace vkp

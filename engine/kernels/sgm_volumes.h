@@ -1,5 +1,6 @@
 // The volumes semi-global matching passes between its kernels (engine/kernels/backend.h, section
-// "stereo: census transform and semi-global matching"), and the kernels' parameters.
+// "stereo: census transform and semi-global matching"), the kernels' parameters, and the paths
+// sgm_aggregate runs along.
 //
 // Both volumes are indexed (y * width + x) * disparities + d, d = 0 .. disparities-1, where d
 // is the left-view disparity: left pixel (x, y) against right pixel (x - d, y).
@@ -35,6 +36,36 @@ struct SgmAggregateParams {
   int p2 = 100;     // penalty of a larger change; p1 <= p2 <= kSgmMaxP2
   int paths = 8;    // 4 (horizontal and vertical) or 8 (and the diagonals)
 };
+
+// A path direction r = (dx, dy): each pixel p takes its path cost from p - r.
+struct SgmDirection {
+  int dx, dy;
+};
+// The order the paths are summed in; the first `paths` (4 or 8) are used. Integer sums do not
+// depend on the order, but a fixed one keeps the backends' passes the same.
+constexpr SgmDirection kSgmDirections[8] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {1, 1}, {-1, 1}, {1, -1}, {-1, -1}};
+
+// The scanlines of one direction: every pixel lies on exactly one, which starts where p - r
+// leaves the image. Horizontal: one per row; vertical: one per column; diagonal: one per pixel
+// of the first row the direction enters (W), then one per further pixel of the first column (H-1).
+// Each backend runs one invocation per line, so the count is part of the kernel's contract.
+inline int sgm_line_count(const SgmDirection& r, const ImageShape& s) {
+  if (r.dy == 0) return s.height;
+  if (r.dx == 0) return s.width;
+  return s.width + s.height - 1;
+}
+struct SgmPoint {
+  int x, y;
+};
+inline SgmPoint sgm_line_start(const SgmDirection& r, const ImageShape& s, int line) {
+  const int first_x = r.dx >= 0 ? 0 : s.width - 1;
+  const int first_y = r.dy >= 0 ? 0 : s.height - 1;
+  if (r.dy == 0) return {first_x, line};
+  if (r.dx == 0) return {line, first_y};
+  if (line < s.width) return {line, first_y};
+  const int j = line - s.width;  // 0 .. H-2: the first column, first row excluded
+  return {first_x, r.dy > 0 ? j + 1 : j};
+}
 
 struct SgmSelectParams {
   ImageShape shape;

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "engine/kernels/depth_binning.h"
+#include "engine/kernels/rdsf_kernels.h"  // packed_stride
 
 namespace vkp::rdsf {
 
@@ -56,8 +57,7 @@ Model read_model(const std::string& path);
 void write_model(const std::string& path, const Model& model);
 
 // The flat layout the kernels read: per weak classifier [rect_a, rect_b, reject_below bits,
-// lut[0..lut_bins)] as 32-bit words.
+// lut[0..lut_bins)] as 32-bit words, packed_stride(lut_bins) per weak classifier.
 std::vector<uint32_t> pack_weak_classifiers(const Model& model);
-inline int packed_stride(int lut_bins) { return 3 + lut_bins; }
 
 }  // namespace vkp::rdsf

@@ -6,10 +6,10 @@
 #include <utility>
 #include <vector>
 
+#include "engine/kernels/rdsf_kernels.h"  // kCellsX, kCellsY
+
 namespace vkp::rdsf {
 
-constexpr int kCellsX = 8;   // seed 001: 64x128 px window = 8x16 cells of 8x8 px
-constexpr int kCellsY = 16;
 constexpr int kRectangles = 492;
 constexpr int kPairs = kRectangles * (kRectangles - 1) / 2;  // 120,786
 
