@@ -18,42 +18,7 @@ class CpuBackend final : public Backend {
   void run_submit() override;
   std::vector<KernelTime> run_wait() override;
   void run_abort_frame() noexcept override;
-  void run_depth_quantize(const Buffer& depth, Buffer& bins, const DepthQuantizeParams& params) override;
-  void run_integral_histogram(const Buffer& bins, Buffer& integral, const IntegralHistogramShape& shape) override;
-  void run_rect_histogram(const Buffer& integral, const IntegralHistogramShape& shape, const Buffer& rects, int count,
-                          Buffer& counts) override;
-  void run_rdsf_score(const Buffer& integral, const IntegralHistogramShape& shape, const Buffer& windows,
-                      const Buffer& weak, const rdsf::ScoreParams& params, Buffer& scores) override;
-  void run_copy_buffer(const Buffer& src, Buffer& dst, size_t bytes) override;
-
-  // --- stereo: census transform and semi-global matching ---
-  void run_census_transform(const Buffer& image, Buffer& codes, const ImageShape& shape) override;
-  void run_sgm_cost(const Buffer& census_left, const Buffer& census_right, Buffer& cost,
-                    const SgmCostParams& params) override;
-  void run_sgm_aggregate(const Buffer& cost, Buffer& sum, const SgmAggregateParams& params) override;
-  void run_sgm_select(const Buffer& sum, Buffer& left, Buffer* right, const SgmSelectParams& params) override;
-
-  // --- stereo: block matching, left-right check, disparity to depth ---
-  void run_stereo_prefilter(const Buffer& image, Buffer& filtered, const ImageShape& shape, int cap) override;
-  void run_block_match(const Buffer& left, const Buffer& right, const Buffer* mask, Buffer& disparity,
-                       const BlockMatchParams& params) override;
-  void run_disparity_lr_check(const Buffer& left, const Buffer& right, Buffer& out, const ImageShape& shape,
-                              int max_diff16) override;
-  void run_disparity_to_depth(const Buffer& disparity, Buffer& depth, const DisparityToDepthParams& params) override;
-
-  // --- background model and foreground masks ---
-  void run_background_classify(const Buffer& image, const Buffer& state, const BackgroundKernelParams& p,
-                               Buffer& labels) override;
-  void run_background_update(const Buffer& image, const Buffer& labels, const BackgroundKernelParams& p,
-                             Buffer& state) override;
-  void run_mask_morphology(const Buffer& src, const MorphologyParams& p, Buffer& dst) override;
-  void run_mask_despeckle(const Buffer& src, const DespeckleParams& p, Buffer& dst) override;
-
-  // --- Y-D plane and scale-adaptive filter ---
-  void run_yd_histogram(const Buffer& disparity, const ImageShape& image, const Buffer& row_limits,
-                        const YdPlaneShape& plane, Buffer& histogram) override;
-  void run_scale_adaptive_filter(const Buffer& histogram, const Buffer& taps, size_t tap_words,
-                                 const YdPlaneShape& plane, Buffer& psi, Buffer& psi_hat) override;
+  VKP_KERNELS(VKP_KERNEL_RUN_OVERRIDE)
 
  private:
   // Runs one kernel now and records its wall time under its name.

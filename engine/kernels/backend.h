@@ -27,6 +27,7 @@
 #include "engine/kernels/depth_binning.h"
 #include "engine/kernels/image_layout.h"
 #include "engine/kernels/integral_histogram.h"
+#include "engine/kernels/kernel_list.h"
 #include "engine/kernels/rdsf_kernels.h"
 #include "engine/kernels/sgm_volumes.h"
 #include "engine/kernels/yd_plane_layout.h"
@@ -213,43 +214,9 @@ class Backend {
   virtual std::vector<KernelTime> run_wait() = 0;
   // Drops what the open frame recorded; must not throw.
   virtual void run_abort_frame() noexcept = 0;
-  virtual void run_depth_quantize(const Buffer& depth, Buffer& bins, const DepthQuantizeParams& params) = 0;
-  virtual void run_integral_histogram(const Buffer& bins, Buffer& integral, const IntegralHistogramShape& shape) = 0;
-  virtual void run_rect_histogram(const Buffer& integral, const IntegralHistogramShape& shape, const Buffer& rects,
-                                  int count, Buffer& counts) = 0;
-  virtual void run_rdsf_score(const Buffer& integral, const IntegralHistogramShape& shape, const Buffer& windows,
-                              const Buffer& weak, const rdsf::ScoreParams& params, Buffer& scores) = 0;
-  virtual void run_copy_buffer(const Buffer& src, Buffer& dst, size_t bytes) = 0;
-
-  // --- stereo: census transform and semi-global matching ---
-  virtual void run_census_transform(const Buffer& image, Buffer& codes, const ImageShape& shape) = 0;
-  virtual void run_sgm_cost(const Buffer& census_left, const Buffer& census_right, Buffer& cost,
-                            const SgmCostParams& params) = 0;
-  virtual void run_sgm_aggregate(const Buffer& cost, Buffer& sum, const SgmAggregateParams& params) = 0;
-  virtual void run_sgm_select(const Buffer& sum, Buffer& left, Buffer* right, const SgmSelectParams& params) = 0;
-
-  // --- stereo: block matching, left-right check, disparity to depth ---
-  virtual void run_stereo_prefilter(const Buffer& image, Buffer& filtered, const ImageShape& shape, int cap) = 0;
-  virtual void run_block_match(const Buffer& left, const Buffer& right, const Buffer* mask, Buffer& disparity,
-                               const BlockMatchParams& params) = 0;
-  virtual void run_disparity_lr_check(const Buffer& left, const Buffer& right, Buffer& out, const ImageShape& shape,
-                                      int max_diff16) = 0;
-  virtual void run_disparity_to_depth(const Buffer& disparity, Buffer& depth,
-                                      const DisparityToDepthParams& params) = 0;
-
-  // --- background model and foreground masks ---
-  virtual void run_background_classify(const Buffer& image, const Buffer& state, const BackgroundKernelParams& p,
-                                       Buffer& labels) = 0;
-  virtual void run_background_update(const Buffer& image, const Buffer& labels, const BackgroundKernelParams& p,
-                                     Buffer& state) = 0;
-  virtual void run_mask_morphology(const Buffer& src, const MorphologyParams& p, Buffer& dst) = 0;
-  virtual void run_mask_despeckle(const Buffer& src, const DespeckleParams& p, Buffer& dst) = 0;
-
-  // --- Y-D plane and scale-adaptive filter ---
-  virtual void run_yd_histogram(const Buffer& disparity, const ImageShape& image, const Buffer& row_limits,
-                                const YdPlaneShape& plane, Buffer& histogram) = 0;
-  virtual void run_scale_adaptive_filter(const Buffer& histogram, const Buffer& taps, size_t tap_words,
-                                         const YdPlaneShape& plane, Buffer& psi, Buffer& psi_hat) = 0;
+  // One pure virtual run_<kernel> per kernel of engine/kernels/kernel_list.h, called by the
+  // public method of the same name once its arguments are checked.
+  VKP_KERNELS(VKP_KERNEL_RUN_PURE)
 
  private:
   friend class Frame;
