@@ -18,7 +18,6 @@
 
 namespace vkp {
 
-using vk_internal::bytes_of;
 using vk_internal::dev;
 
 namespace {
@@ -134,13 +133,16 @@ std::vector<KernelTime> VulkanBackend::run_wait() { return recorder_->wait(); }
 
 void VulkanBackend::run_abort_frame() noexcept { recorder_->abort(); }
 
+void VulkanBackend::dispatch_bytes(ShaderId shader, std::span<const vk::Binding> bindings,
+                                   std::span<const std::byte> push, uint32_t invocations,
+                                   std::vector<uint32_t> specialization) {
+  const vk::PipelineDesc desc{shader, static_cast<uint32_t>(bindings.size()), static_cast<uint32_t>(push.size()),
+                              std::move(specialization)};
+  recorder_->dispatch(pipeline(desc), bindings, push, invocations);
+}
+
 const vk::ComputePipeline& VulkanBackend::pipeline(const vk::PipelineDesc& desc) {
-  std::string key = desc.shader;
-  for (uint32_t v : desc.specialization) {
-    key += '/';
-    key += std::to_string(v);
-  }
-  auto& slot = pipelines_[key];
+  auto& slot = pipelines_[desc];
   if (!slot) slot = std::make_unique<vk::ComputePipeline>(*device_, cache_->handle(), desc, local_size_);
   return *slot;
 }
@@ -160,20 +162,17 @@ void VulkanBackend::run_depth_quantize(const Buffer& depth, Buffer& bins, const 
                           static_cast<uint32_t>(p.binning.bins), 1.0f / p.binning.bin_m};
   const vk::Binding b[] = {{&dev(depth), vk::Access::Read}, {&dev(bins), vk::Access::Write},
                            {&edge_buf, vk::Access::Read}};
-  recorder_->dispatch(pipeline({"depth_quantize", 3, sizeof(QuantizePush), {}}), b, bytes_of(push), push.count,
-                      "depth_quantize");
+  dispatch(ShaderId::depth_quantize, b, push);
 }
 
 void VulkanBackend::run_integral_histogram(const Buffer& bins, Buffer& integral, const IntegralHistogramShape& s) {
   const auto w = static_cast<uint32_t>(s.width), h = static_cast<uint32_t>(s.height), nb = static_cast<uint32_t>(s.bins);
   const GridPush rows{0, (h + 1) * nb, w, h, nb};
   const vk::Binding rb[] = {{&dev(bins), vk::Access::Read}, {&dev(integral), vk::Access::Write}};
-  recorder_->dispatch(pipeline({"integral_histogram_rows", 2, sizeof(GridPush), {}}), rb, bytes_of(rows), rows.count,
-                      "integral_histogram_rows");
+  dispatch(ShaderId::integral_histogram_rows, rb, rows);
   const GridPush cols{0, (w + 1) * nb, w, h, nb};
   const vk::Binding cb[] = {{&dev(integral), vk::Access::ReadWrite}};
-  recorder_->dispatch(pipeline({"integral_histogram_cols", 1, sizeof(GridPush), {}}), cb, bytes_of(cols), cols.count,
-                      "integral_histogram_cols");
+  dispatch(ShaderId::integral_histogram_cols, cb, cols);
 }
 
 void VulkanBackend::run_rect_histogram(const Buffer& integral, const IntegralHistogramShape& s, const Buffer& rects,
@@ -182,8 +181,7 @@ void VulkanBackend::run_rect_histogram(const Buffer& integral, const IntegralHis
                       static_cast<uint32_t>(s.height), static_cast<uint32_t>(s.bins)};
   const vk::Binding b[] = {{&dev(integral), vk::Access::Read}, {&dev(rects), vk::Access::Read},
                            {&dev(counts), vk::Access::Write}};
-  recorder_->dispatch(pipeline({"rect_histogram", 3, sizeof(GridPush), {}}), b, bytes_of(push), push.count,
-                      "rect_histogram");
+  dispatch(ShaderId::rect_histogram, b, push);
 }
 
 void VulkanBackend::run_rdsf_score(const Buffer& integral, const IntegralHistogramShape& s, const Buffer& windows,
@@ -215,9 +213,7 @@ void VulkanBackend::run_rdsf_score(const Buffer& integral, const IntegralHistogr
   const bool lattice =
       (lattice_words + local_size_ + 4) * sizeof(uint32_t) <= device_->limits().maxComputeSharedMemorySize &&
       !std::getenv("VKPEOPLE_RDSF_NO_LATTICE");
-  recorder_->dispatch(
-      pipeline({"rdsf_score", 5, sizeof(RdsfPush), {lattice ? 1u : 0u, lattice ? lattice_words : 1u}}), b,
-      bytes_of(push), push.count, "rdsf_score");
+  dispatch(ShaderId::rdsf_score, b, push, {lattice ? 1u : 0u, lattice ? lattice_words : 1u});
 }
 
 void VulkanBackend::run_copy_buffer(const Buffer& src, Buffer& dst, size_t bytes) {
@@ -225,7 +221,7 @@ void VulkanBackend::run_copy_buffer(const Buffer& src, Buffer& dst, size_t bytes
   const CopyPush push{0, vec4s + static_cast<uint32_t>(bytes % 16) / 4, vec4s};
   const vk::Binding b[] = {{&dev(src), vk::Access::Read}, {&dev(dst), vk::Access::Write},
                            {&dev(src), vk::Access::Read}, {&dev(dst), vk::Access::Write}};
-  recorder_->dispatch(pipeline({"copy_buffer", 4, sizeof(CopyPush), {}}), b, bytes_of(push), push.count, "copy_buffer");
+  dispatch(ShaderId::copy_buffer, b, push);
 }
 
 }  // namespace vkp

@@ -4,9 +4,15 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
+#include <vector>
 
 #include "engine/kernels/backend.h"
+
+namespace vkp {
+enum class ShaderId : uint32_t;  // shaders/shader_registry.h, generated
+}  // namespace vkp
 
 namespace vkp::vk {
 class Instance;
@@ -17,6 +23,7 @@ class ComputePipeline;
 class CommandRecorder;
 class DeviceBuffer;
 struct PipelineDesc;
+struct Binding;
 struct PhysicalDeviceInfo;
 }  // namespace vkp::vk
 
@@ -56,6 +63,14 @@ class VulkanBackend final : public Backend {
   VKP_KERNELS(VKP_KERNEL_RUN_OVERRIDE)
 
  private:
+  // Records `shader` over push.count invocations with bindings[i] at binding i; its pipeline is
+  // the one for this many bindings, sizeof(Push) and these specialisation constants (constant_id
+  // 1, 2, ...). Defined in host/vulkan_backend_support.h.
+  template <class Push>
+  void dispatch(ShaderId shader, std::span<const vk::Binding> bindings, const Push& push,
+                std::vector<uint32_t> specialization = {});
+  void dispatch_bytes(ShaderId shader, std::span<const vk::Binding> bindings, std::span<const std::byte> push,
+                      uint32_t invocations, std::vector<uint32_t> specialization);
   const vk::ComputePipeline& pipeline(const vk::PipelineDesc& desc);
   // A host-visible buffer holding `bytes` of `data`, alive until the frame completes.
   const vk::DeviceBuffer& constants(const void* data, size_t bytes);
@@ -65,7 +80,7 @@ class VulkanBackend final : public Backend {
   std::unique_ptr<vk::MemoryAllocator> allocator_;
   std::unique_ptr<vk::PipelineCache> cache_;
   std::unique_ptr<vk::CommandRecorder> recorder_;
-  std::map<std::string, std::unique_ptr<vk::ComputePipeline>> pipelines_;
+  std::map<vk::PipelineDesc, std::unique_ptr<vk::ComputePipeline>> pipelines_;
   std::unique_ptr<Buffer> rdsf_rects_;  // the 492 rectangles as rdsf_score reads them, made once
   bool staging_ = false;
   uint32_t local_size_ = 64;

@@ -9,7 +9,6 @@
 
 namespace vkp {
 
-using vk_internal::bytes_of;
 using vk_internal::dev;
 
 namespace {
@@ -51,8 +50,7 @@ void VulkanBackend::run_background_classify(const Buffer& image, const Buffer& s
   const BackgroundPush push = background_push(p, static_cast<uint32_t>(gray_bytes(p.shape.pixels()) / 4));
   const vk::Binding b[] = {{&dev(image), vk::Access::Read}, {&dev(state), vk::Access::Read},
                            {&dev(labels), vk::Access::Write}};
-  recorder_->dispatch(pipeline({"background_classify", 3, sizeof(BackgroundPush), {}}), b, bytes_of(push), push.count,
-                      "background_classify");
+  dispatch(ShaderId::background_classify, b, push);
 }
 
 void VulkanBackend::run_background_update(const Buffer& image, const Buffer& labels, const BackgroundKernelParams& p,
@@ -60,8 +58,7 @@ void VulkanBackend::run_background_update(const Buffer& image, const Buffer& lab
   const BackgroundPush push = background_push(p, static_cast<uint32_t>(p.shape.pixels()));
   const vk::Binding b[] = {{&dev(image), vk::Access::Read}, {&dev(labels), vk::Access::Read},
                            {&dev(state), vk::Access::ReadWrite}};
-  recorder_->dispatch(pipeline({"background_update", 3, sizeof(BackgroundPush), {}}), b, bytes_of(push), push.count,
-                      "background_update");
+  dispatch(ShaderId::background_update, b, push);
 }
 
 void VulkanBackend::run_mask_morphology(const Buffer& src, const MorphologyParams& p, Buffer& dst) {
@@ -73,8 +70,7 @@ void VulkanBackend::run_mask_morphology(const Buffer& src, const MorphologyParam
                             static_cast<uint32_t>(p.radius),
                             p.axis == MorphologyAxis::kColumns ? 1u : 0u};
   const vk::Binding b[] = {{&dev(src), vk::Access::Read}, {&dev(dst), vk::Access::Write}};
-  recorder_->dispatch(pipeline({"mask_morphology", 2, sizeof(MorphologyPush), {}}), b, bytes_of(push), push.count,
-                      "mask_morphology");
+  dispatch(ShaderId::mask_morphology, b, push);
 }
 
 void VulkanBackend::run_mask_despeckle(const Buffer& src, const DespeckleParams& p, Buffer& dst) {
@@ -82,8 +78,7 @@ void VulkanBackend::run_mask_despeckle(const Buffer& src, const DespeckleParams&
                            static_cast<uint32_t>(p.shape.width), static_cast<uint32_t>(p.shape.height),
                            static_cast<uint32_t>(p.min_neighbours)};
   const vk::Binding b[] = {{&dev(src), vk::Access::Read}, {&dev(dst), vk::Access::Write}};
-  recorder_->dispatch(pipeline({"mask_despeckle", 2, sizeof(DespecklePush), {}}), b, bytes_of(push), push.count,
-                      "mask_despeckle");
+  dispatch(ShaderId::mask_despeckle, b, push);
 }
 
 }  // namespace vkp

@@ -8,7 +8,6 @@
 
 namespace vkp {
 
-using vk_internal::bytes_of;
 using vk_internal::dev;
 
 namespace {
@@ -38,8 +37,7 @@ uint32_t u32(int v) { return static_cast<uint32_t>(v); }
 void VulkanBackend::run_stereo_prefilter(const Buffer& image, Buffer& filtered, const ImageShape& s, int cap) {
   const PrefilterPush push{0, static_cast<uint32_t>(gray_bytes(s.pixels()) / 4), u32(s.width), u32(s.height), cap};
   const vk::Binding b[] = {{&dev(image), vk::Access::Read}, {&dev(filtered), vk::Access::Write}};
-  recorder_->dispatch(pipeline({"stereo_prefilter", 2, sizeof(PrefilterPush), {}}), b, bytes_of(push), push.count,
-                      "stereo_prefilter");
+  dispatch(ShaderId::stereo_prefilter, b, push);
 }
 
 void VulkanBackend::run_block_match(const Buffer& left, const Buffer& right, const Buffer* mask, Buffer& disparity,
@@ -68,8 +66,7 @@ void VulkanBackend::run_block_match(const Buffer& left, const Buffer& right, con
                            {&dev(disparity), vk::Access::ReadWrite}};  // atomics on half words
   // The cost and the view select the pipeline (specialisation constants 1 and 2).
   const uint32_t census = p.cost == MatchCost::Census ? 1u : 0u, right_view = p.right_view ? 1u : 0u;
-  recorder_->dispatch(pipeline({"block_match", 4, sizeof(BlockMatchPush), {census, right_view}}), b, bytes_of(push),
-                      push.count, "block_match");
+  dispatch(ShaderId::block_match, b, push, {census, right_view});
 }
 
 void VulkanBackend::run_disparity_lr_check(const Buffer& left, const Buffer& right, Buffer& out, const ImageShape& s,
@@ -78,16 +75,14 @@ void VulkanBackend::run_disparity_lr_check(const Buffer& left, const Buffer& rig
                          max_diff16};
   const vk::Binding b[] = {{&dev(left), vk::Access::Read}, {&dev(right), vk::Access::Read},
                            {&dev(out), vk::Access::Write}};
-  recorder_->dispatch(pipeline({"disparity_lr_check", 3, sizeof(LrCheckPush), {}}), b, bytes_of(push), push.count,
-                      "disparity_lr_check");
+  dispatch(ShaderId::disparity_lr_check, b, push);
 }
 
 void VulkanBackend::run_disparity_to_depth(const Buffer& disparity, Buffer& depth, const DisparityToDepthParams& p) {
   const ToDepthPush push{0, static_cast<uint32_t>(p.shape.pixels()),
                          static_cast<float>(p.fx_baseline) * static_cast<float>(kDisparityScale)};
   const vk::Binding b[] = {{&dev(disparity), vk::Access::Read}, {&dev(depth), vk::Access::Write}};
-  recorder_->dispatch(pipeline({"disparity_to_depth", 2, sizeof(ToDepthPush), {}}), b, bytes_of(push), push.count,
-                      "disparity_to_depth");
+  dispatch(ShaderId::disparity_to_depth, b, push);
 }
 
 }  // namespace vkp

@@ -6,7 +6,6 @@
 
 namespace vkp {
 
-using vk_internal::bytes_of;
 using vk_internal::dev;
 
 namespace {
@@ -35,8 +34,7 @@ void VulkanBackend::run_census_transform(const Buffer& image, Buffer& codes, con
   const CensusPush push{0, static_cast<uint32_t>(shape.pixels()), static_cast<uint32_t>(shape.width),
                         static_cast<uint32_t>(shape.height)};
   const vk::Binding b[] = {{&dev(image), vk::Access::Read}, {&dev(codes), vk::Access::Write}};
-  recorder_->dispatch(pipeline({"census_transform", 2, sizeof(CensusPush), {}}), b, bytes_of(push), push.count,
-                      "census_transform");
+  dispatch(ShaderId::census_transform, b, push);
 }
 
 void VulkanBackend::run_sgm_cost(const Buffer& census_left, const Buffer& census_right, Buffer& cost,
@@ -46,19 +44,18 @@ void VulkanBackend::run_sgm_cost(const Buffer& census_left, const Buffer& census
   const vk::Binding b[] = {{&dev(census_left), vk::Access::Read},
                            {&dev(census_right), vk::Access::Read},
                            {&dev(cost), vk::Access::Write}};
-  recorder_->dispatch(pipeline({"sgm_cost", 3, sizeof(CostPush), {}}), b, bytes_of(push), push.count, "sgm_cost");
+  dispatch(ShaderId::sgm_cost, b, push);
 }
 
 // One dispatch per direction; the recorder puts a barrier between them because each reads and
 // writes the sum volume.
 void VulkanBackend::run_sgm_aggregate(const Buffer& cost, Buffer& sum, const SgmAggregateParams& p) {
   const vk::Binding b[] = {{&dev(cost), vk::Access::Read}, {&dev(sum), vk::Access::ReadWrite}};
-  const auto& pipe = pipeline({"sgm_aggregate", 2, sizeof(AggregatePush), {u32(p.disparities)}});
   for (int i = 0; i < p.paths; ++i) {
     const SgmDirection r = kSgmDirections[i];
     const AggregatePush push{0,      u32(sgm_line_count(r, p.shape)), u32(p.shape.width), u32(p.shape.height),
                              u32(p.p1), u32(p.p2), r.dx, r.dy, i == 0 ? 0u : 1u};
-    recorder_->dispatch(pipe, b, bytes_of(push), push.count, "sgm_aggregate");
+    dispatch(ShaderId::sgm_aggregate, b, push, {u32(p.disparities)});
   }
 }
 
@@ -70,8 +67,7 @@ void VulkanBackend::run_sgm_select(const Buffer& sum, Buffer& left, Buffer* righ
                         u32(p.uniqueness), words};
   const vk::Binding b[] = {{&dev(sum), vk::Access::Read}, {&dev(left), vk::Access::Write},
                            {&dev(right ? *right : left), vk::Access::Write}};
-  recorder_->dispatch(pipeline({"sgm_select", 3, sizeof(SelectPush), {}}), b, bytes_of(push), push.count,
-                      "sgm_select");
+  dispatch(ShaderId::sgm_select, b, push);
 }
 
 }  // namespace vkp

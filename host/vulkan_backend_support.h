@@ -1,5 +1,5 @@
-// What every host/vulkan_backend*.cpp shares: a push-constant block as bytes and the Vulkan
-// buffer behind a Buffer. Internal to host/ (the kernel families each define their
+// What every host/vulkan_backend*.cpp shares: a push-constant block as bytes, the Vulkan buffer
+// behind a Buffer, and VulkanBackend::dispatch. Internal to host/ (the kernel families each define their
 // VulkanBackend::run_* overrides in their own vulkan_backend_<family>.cpp).
 #pragma once
 #include <cstddef>
@@ -8,6 +8,9 @@
 #include "engine/kernels/backend.h"
 #include "engine/core/error.h"
 #include "host/vulkan/buffer.h"
+#include "host/vulkan/command_recorder.h"
+#include "host/vulkan_backend.h"
+#include "shaders/shader_registry.h"
 
 namespace vkp::vk_internal {
 
@@ -23,3 +26,13 @@ inline const vk::DeviceBuffer& dev(const Buffer& b) {
 }
 
 }  // namespace vkp::vk_internal
+
+namespace vkp {
+
+template <class Push>
+void VulkanBackend::dispatch(ShaderId shader, std::span<const vk::Binding> bindings, const Push& push,
+                             std::vector<uint32_t> specialization) {
+  dispatch_bytes(shader, bindings, vk_internal::bytes_of(push), push.count, std::move(specialization));
+}
+
+}  // namespace vkp

@@ -6,7 +6,6 @@
 
 namespace vkp {
 
-using vk_internal::bytes_of;
 using vk_internal::dev;
 
 namespace {
@@ -29,8 +28,7 @@ void VulkanBackend::run_yd_histogram(const Buffer& disparity, const ImageShape& 
   const vk::Binding b[] = {{&dev(disparity), vk::Access::Read},
                            {&dev(row_limits), vk::Access::Read},
                            {&dev(histogram), vk::Access::ReadWrite}};
-  recorder_->dispatch(pipeline({"yd_histogram", 3, sizeof(YdHistogramPush), {}}), b, bytes_of(push), push.count,
-                      "yd_histogram");
+  dispatch(ShaderId::yd_histogram, b, push);
 }
 
 void VulkanBackend::run_scale_adaptive_filter(const Buffer& histogram, const Buffer& taps, size_t tap_words,
@@ -39,13 +37,11 @@ void VulkanBackend::run_scale_adaptive_filter(const Buffer& histogram, const Buf
                           static_cast<uint32_t>(plane.bins), static_cast<uint32_t>(tap_words)};
   const vk::Binding depth[] = {{&dev(histogram), vk::Access::Read}, {&dev(taps), vk::Access::Read},
                                {&dev(psi), vk::Access::Write}};
-  recorder_->dispatch(pipeline({"scale_adaptive_filter_depth", 3, sizeof(YdFilterPush), {}}), depth, bytes_of(push),
-                      push.count, "scale_adaptive_filter_depth");
+  dispatch(ShaderId::scale_adaptive_filter_depth, depth, push);
   // The recorder puts the barrier between the passes: this one reads what the first wrote.
   const vk::Binding columns[] = {{&dev(psi), vk::Access::Read}, {&dev(taps), vk::Access::Read},
                                  {&dev(psi_hat), vk::Access::Write}};
-  recorder_->dispatch(pipeline({"scale_adaptive_filter_columns", 3, sizeof(YdFilterPush), {}}), columns,
-                      bytes_of(push), push.count, "scale_adaptive_filter_columns");
+  dispatch(ShaderId::scale_adaptive_filter_columns, columns, push);
 }
 
 }  // namespace vkp

@@ -1,5 +1,5 @@
 # One compute shader per kernel; the file name is the kernel's name everywhere
-# (kernels_cpu/<name>.cpp, tests/, bench/).
+# (kernels_cpu/<name>.cpp, tests/, bench/) and, without .comp, its ShaderId enumerator.
 vkp_embed_shaders(vkp_shaders
   copy_buffer.comp
   depth_quantize.comp

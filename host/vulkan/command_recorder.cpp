@@ -107,8 +107,9 @@ VkDescriptorSet CommandRecorder::allocate_set(VkDescriptorSetLayout layout) {
 }
 
 void CommandRecorder::dispatch(const ComputePipeline& pipeline, std::span<const Binding> bindings,
-                               std::span<const std::byte> push, uint32_t invocations, const std::string& label) {
+                               std::span<const std::byte> push, uint32_t invocations) {
   const PipelineDesc& desc = pipeline.desc();
+  const std::string label(shader_name(desc.shader));
   require(bindings.size() == desc.storage_buffers, "dispatch " + label + ": expected " +
                                                        std::to_string(desc.storage_buffers) + " buffers, got " +
                                                        std::to_string(bindings.size()));

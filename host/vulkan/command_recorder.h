@@ -34,9 +34,10 @@ class CommandRecorder {
   CommandRecorder& operator=(const CommandRecorder&) = delete;
 
   // bindings[i] goes to binding i; push starts with the 8-byte {base, count} header, whose
-  // `count` the caller fills and whose `base` this sets per split dispatch.
+  // `count` the caller fills and whose `base` this sets per split dispatch. Timed under the
+  // shader's name.
   void dispatch(const ComputePipeline& pipeline, std::span<const Binding> bindings, std::span<const std::byte> push,
-                uint32_t invocations, const std::string& label);
+                uint32_t invocations);
   void copy(const DeviceBuffer& src, size_t src_offset, const DeviceBuffer& dst, size_t dst_offset, size_t bytes);
   // Keeps a staging buffer alive until the submission that uses it has finished.
   void keep_until_done(std::unique_ptr<DeviceBuffer> buffer);

@@ -2,7 +2,6 @@
 
 #include "engine/core/error.h"
 #include "host/vulkan/vk_check.h"
-#include "shaders/shader_registry.h"
 
 namespace vkp::vk {
 
@@ -21,15 +20,16 @@ void ComputePipeline::create(VkPipelineCache cache) {
   const PipelineDesc& desc = desc_;
   const Device& device = device_;
   const VkDevice dev = device.handle();
+  const std::string name(shader_name(desc.shader));
   const auto spirv = shader_spirv(desc.shader);
   require(desc.push_constant_bytes <= device.limits().maxPushConstantsSize,
-          "shader " + desc.shader + ": push constants exceed the device's " +
+          "shader " + name + ": push constants exceed the device's " +
               std::to_string(device.limits().maxPushConstantsSize) + " bytes");
 
   VkShaderModuleCreateInfo module{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
   module.codeSize = spirv.size_bytes();
   module.pCode = spirv.data();
-  check(vkCreateShaderModule(dev, &module, nullptr, &module_), "vkCreateShaderModule for " + desc.shader);
+  check(vkCreateShaderModule(dev, &module, nullptr, &module_), "vkCreateShaderModule for " + name);
 
   std::vector<VkDescriptorSetLayoutBinding> bindings(desc.storage_buffers);
   for (uint32_t i = 0; i < desc.storage_buffers; ++i)
@@ -37,7 +37,7 @@ void ComputePipeline::create(VkPipelineCache cache) {
   VkDescriptorSetLayoutCreateInfo set{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
   set.bindingCount = desc.storage_buffers;
   set.pBindings = bindings.data();
-  check(vkCreateDescriptorSetLayout(dev, &set, nullptr, &set_layout_), "vkCreateDescriptorSetLayout for " + desc.shader);
+  check(vkCreateDescriptorSetLayout(dev, &set, nullptr, &set_layout_), "vkCreateDescriptorSetLayout for " + name);
 
   const VkPushConstantRange push{VK_SHADER_STAGE_COMPUTE_BIT, 0, desc.push_constant_bytes};
   VkPipelineLayoutCreateInfo layout{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
@@ -45,7 +45,7 @@ void ComputePipeline::create(VkPipelineCache cache) {
   layout.pSetLayouts = &set_layout_;
   layout.pushConstantRangeCount = desc.push_constant_bytes ? 1 : 0;
   layout.pPushConstantRanges = &push;
-  check(vkCreatePipelineLayout(dev, &layout, nullptr, &layout_), "vkCreatePipelineLayout for " + desc.shader);
+  check(vkCreatePipelineLayout(dev, &layout, nullptr, &layout_), "vkCreatePipelineLayout for " + name);
 
   std::vector<uint32_t> values{local_size_};
   values.insert(values.end(), desc.specialization.begin(), desc.specialization.end());
@@ -60,7 +60,7 @@ void ComputePipeline::create(VkPipelineCache cache) {
   info.stage.pName = "main";
   info.stage.pSpecializationInfo = &spec;
   info.layout = layout_;
-  check(vkCreateComputePipelines(dev, cache, 1, &info, nullptr, &pipeline_), "vkCreateComputePipelines for " + desc.shader);
+  check(vkCreateComputePipelines(dev, cache, 1, &info, nullptr, &pipeline_), "vkCreateComputePipelines for " + name);
 }
 
 ComputePipeline::~ComputePipeline() { destroy(); }

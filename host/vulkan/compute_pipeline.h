@@ -8,14 +8,18 @@
 #include <vulkan/vulkan.h>
 
 #include "host/vulkan/device.h"
+#include "shaders/shader_registry.h"
 
 namespace vkp::vk {
 
 struct PipelineDesc {
-  std::string shader;               // shaders/<shader>.comp
+  ShaderId shader{};
   uint32_t storage_buffers = 0;     // bindings 0 .. storage_buffers-1 of set 0
   uint32_t push_constant_bytes = 0; // starts with the {base, count} header of shaders/common.glsl
   std::vector<uint32_t> specialization;  // constant_id 1, 2, ...; id 0 is the work-group size
+
+  // Pipelines are cached by the whole desc: two descs that differ in anything get two pipelines.
+  auto operator<=>(const PipelineDesc&) const = default;
 };
 
 class ComputePipeline {
