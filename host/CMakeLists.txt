@@ -10,6 +10,7 @@ add_library(vkp_vulkan STATIC
   vulkan/instance.cpp
   vulkan/memory_allocator.cpp
   vulkan/pipeline_cache.cpp
+  vulkan/spirv_reflect.cpp
   vulkan/timestamp_queries.cpp
   vulkan/vk_check.cpp
   vulkan_backend.cpp

@@ -13,7 +13,8 @@ using vk_internal::dev;
 
 namespace {
 
-// Mirrors shaders/background_push.glsl.
+// shaders/background_push.glsl's block; its size is checked against the SPIR-V as every push
+// struct's is (vk::check_pipeline_desc).
 struct BackgroundPush {
   uint32_t base, count, width, height, channels, k2, floor2, shadow_lo, shadow_hi, shadow_spread, shadow_min_mean,
       alpha_bg, alpha_fg, var_min, var_max;

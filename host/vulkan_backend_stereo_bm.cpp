@@ -12,7 +12,8 @@ using vk_internal::dev;
 
 namespace {
 
-// Push-constant blocks, mirrored from the shaders; each starts with {base, count}.
+// The shaders' push-constant blocks, each starting with {base, count}; a pipeline is made only
+// when its struct's size is the one the shader's SPIR-V declares (vk::check_pipeline_desc).
 struct PrefilterPush {
   uint32_t base, count, width, height;
   int32_t cap;

@@ -39,6 +39,7 @@ add_executable(vkpeople_tests test_main.cpp test_support.cpp equivalence_support
   sgm_accuracy_test.cpp
   sgm_cli_test.cpp
   sgm_equivalence_test.cpp
+  shader_interface_test.cpp
   sim_dataset_test.cpp
   sim_geometry_test.cpp
   sim_noise_test.cpp

@@ -108,13 +108,15 @@ VkDescriptorSet CommandRecorder::allocate_set(VkDescriptorSetLayout layout) {
 
 void CommandRecorder::dispatch(const ComputePipeline& pipeline, std::span<const Binding> bindings,
                                std::span<const std::byte> push, uint32_t invocations) {
-  const PipelineDesc& desc = pipeline.desc();
-  const std::string label(shader_name(desc.shader));
-  require(bindings.size() == desc.storage_buffers, "dispatch " + label + ": expected " +
-                                                       std::to_string(desc.storage_buffers) + " buffers, got " +
-                                                       std::to_string(bindings.size()));
-  require(push.size() == desc.push_constant_bytes && push.size() >= 8,
-          "dispatch " + label + ": push constants must be " + std::to_string(desc.push_constant_bytes) + " bytes");
+  // The pipeline's shader says what it reads: as many buffers as it binds, a push block of its size.
+  const ShaderInterface& shader = pipeline.shader_interface();
+  const std::string label(shader_name(pipeline.desc().shader));
+  require(bindings.size() == shader.storage_buffers.size(),
+          "dispatch " + label + ": shader " + label + " binds " + std::to_string(shader.storage_buffers.size()) +
+              " storage buffers, got " + std::to_string(bindings.size()));
+  require(push.size() == shader.push_constant_bytes,
+          "dispatch " + label + ": shader " + label + "'s push-constant block is " +
+              std::to_string(shader.push_constant_bytes) + " bytes, got " + std::to_string(push.size()));
   for (const Binding& b : bindings)
     require(b.buffer->size() <= device_.limits().maxStorageBufferRange,
             "dispatch " + label + ": a " + std::to_string(b.buffer->size() >> 20) + " MiB buffer exceeds " +

@@ -5,6 +5,35 @@
 
 namespace vkp::vk {
 
+void check_shader_interface(const ShaderInterface& shader, const PipelineDesc& desc) {
+  const std::string name(shader_name(desc.shader));
+  const auto& buffers = shader.storage_buffers;
+  for (size_t i = 0; i < buffers.size(); ++i) {
+    if (buffers[i] == i) continue;
+    std::string found;
+    for (uint32_t b : buffers) found += (found.empty() ? "" : ", ") + std::to_string(b);
+    throw Error("shader " + name + ": storage buffers must sit at bindings 0..N-1 of set 0, found " + found);
+  }
+  require(shader.other_descriptors == 0, "shader " + name + ": declares " + std::to_string(shader.other_descriptors) +
+                                             " descriptor(s) other than storage buffers of set 0, which the host "
+                                             "never binds");
+  require(buffers.size() == desc.storage_buffers,
+          "shader " + name + ": binds " + std::to_string(buffers.size()) + " storage buffers but the host passes " +
+              std::to_string(desc.storage_buffers));
+  require(shader.push_constant_bytes >= 8, "shader " + name + ": its push-constant block of " +
+                                               std::to_string(shader.push_constant_bytes) +
+                                               " bytes lacks the {base, count} header of shaders/common.glsl");
+  require(shader.push_constant_bytes == desc.push_constant_bytes,
+          "shader " + name + ": its push-constant block is " + std::to_string(shader.push_constant_bytes) +
+              " bytes but the host's push struct is " + std::to_string(desc.push_constant_bytes));
+}
+
+ShaderInterface check_pipeline_desc(const PipelineDesc& desc) {
+  ShaderInterface shader = reflect_shader_interface(shader_spirv(desc.shader), std::string(shader_name(desc.shader)));
+  check_shader_interface(shader, desc);
+  return shader;
+}
+
 ComputePipeline::ComputePipeline(const Device& device, VkPipelineCache cache, const PipelineDesc& desc,
                                  uint32_t local_size)
     : device_(device), desc_(desc), local_size_(local_size) {
@@ -22,6 +51,7 @@ void ComputePipeline::create(VkPipelineCache cache) {
   const VkDevice dev = device.handle();
   const std::string name(shader_name(desc.shader));
   const auto spirv = shader_spirv(desc.shader);
+  interface_ = check_pipeline_desc(desc);
   require(desc.push_constant_bytes <= device.limits().maxPushConstantsSize,
           "shader " + name + ": push constants exceed the device's " +
               std::to_string(device.limits().maxPushConstantsSize) + " bytes");

@@ -1,5 +1,6 @@
 // One compute shader made ready to dispatch: its module, descriptor-set layout (N storage
 // buffers at bindings 0..N-1), push-constant range and pipeline, specialised for the device.
+// The host's side of the interface (PipelineDesc) is checked against the shader's SPIR-V first.
 #pragma once
 #include <cstdint>
 #include <string>
@@ -8,6 +9,7 @@
 #include <vulkan/vulkan.h>
 
 #include "host/vulkan/device.h"
+#include "host/vulkan/spirv_reflect.h"
 #include "shaders/shader_registry.h"
 
 namespace vkp::vk {
@@ -22,6 +24,13 @@ struct PipelineDesc {
   auto operator<=>(const PipelineDesc&) const = default;
 };
 
+// Throws Error naming the shader and both numbers unless `shader` declares exactly the storage
+// buffers 0..desc.storage_buffers-1 of set 0, no other descriptor, and a push-constant block of
+// desc.push_constant_bytes.
+void check_shader_interface(const ShaderInterface& shader, const PipelineDesc& desc);
+// desc.shader's interface, reflected from its embedded SPIR-V and checked against desc.
+ShaderInterface check_pipeline_desc(const PipelineDesc& desc);
+
 class ComputePipeline {
  public:
   ComputePipeline(const Device& device, VkPipelineCache cache, const PipelineDesc& desc, uint32_t local_size);
@@ -33,6 +42,7 @@ class ComputePipeline {
   VkPipelineLayout layout() const { return layout_; }
   VkDescriptorSetLayout set_layout() const { return set_layout_; }
   const PipelineDesc& desc() const { return desc_; }
+  const ShaderInterface& shader_interface() const { return interface_; }
   uint32_t local_size() const { return local_size_; }
 
  private:
@@ -41,6 +51,7 @@ class ComputePipeline {
 
   const Device& device_;
   PipelineDesc desc_;
+  ShaderInterface interface_;
   uint32_t local_size_;
   VkShaderModule module_ = VK_NULL_HANDLE;
   VkDescriptorSetLayout set_layout_ = VK_NULL_HANDLE;
