@@ -1,7 +1,5 @@
 #include "host/backend_factory.h"
 
-#include <cstdlib>
-#include <cstring>
 #include <iostream>
 
 #include "engine/core/error.h"
@@ -11,11 +9,11 @@
 namespace vkp {
 
 std::unique_ptr<Backend> make_backend(const BackendChoice& choice) {
-  const char* env = std::getenv("VKPEOPLE_VALIDATION");
-  VulkanOptions options;
-  options.validation = choice.validation || (env && std::strcmp(env, "1") == 0);
-  options.device = choice.device;
   if (choice.name == "cpu") return std::make_unique<CpuBackend>();
+  // The command line's choices win over the environment's.
+  VulkanOptions options = vulkan_options_from_environment();
+  options.validation = options.validation || choice.validation;
+  if (choice.device) options.device_index = choice.device;
   if (choice.name == "vulkan") return std::make_unique<VulkanBackend>(options);
   require(choice.name == "auto", "--backend: expected auto, cpu or vulkan, got '" + choice.name + "'");
   try {

@@ -12,7 +12,7 @@ namespace vkp {
 struct BackendChoice {
   std::string name = "auto";    // auto | cpu | vulkan
   std::optional<int> device;    // --device N
-  bool validation = false;      // also on when $VKPEOPLE_VALIDATION=1
+  bool validation = false;      // or $VKPEOPLE_VALIDATION=1 (vulkan_options_from_environment)
 };
 
 std::unique_ptr<Backend> make_backend(const BackendChoice& choice);

@@ -1,7 +1,6 @@
 #include "host/vulkan_backend.h"
 
 #include <algorithm>
-#include <cstdlib>
 #include <cstring>
 #include <span>
 
@@ -46,35 +45,26 @@ uint32_t default_local_size(const vk::Device& d) {
 
 }  // namespace
 
-std::optional<int> device_from_environment() {
-  const char* env = std::getenv("VKPEOPLE_DEVICE");
-  if (env == nullptr || *env == '\0') return std::nullopt;
-  char* end = nullptr;
-  const long v = std::strtol(env, &end, 10);
-  require(*end == '\0' && v >= 0 && v < 1000, std::string("VKPEOPLE_DEVICE: expected a device index, got '") + env + "'");
-  return static_cast<int>(v);
+std::filesystem::path pipeline_cache_file(const VulkanOptions& options, const vk::PhysicalDeviceInfo& device) {
+  if (!options.use_pipeline_cache) return {};
+  return options.pipeline_cache_path.empty() ? vk::PipelineCache::default_path(device) : options.pipeline_cache_path;
 }
 
-VulkanBackend::VulkanBackend(const VulkanOptions& options) {
+VulkanBackend::VulkanBackend(const VulkanOptions& options) : rdsf_shared_lattice_(options.rdsf_shared_lattice) {
   instance_ = std::make_unique<vk::Instance>(vk::InstanceOptions{options.validation, true});
   auto devices = vk::describe_devices(*instance_);
-  const auto requested = options.device ? options.device : device_from_environment();
-  const size_t chosen = vk::choose_device(devices, requested);
+  const size_t chosen = vk::choose_device(devices, options.device_index);
   device_ = std::make_unique<vk::Device>(*instance_, devices[chosen]);
-  const char* force = std::getenv("VKPEOPLE_FORCE_STAGING");
-  staging_ = options.force_staging || (force && std::strcmp(force, "1") == 0) || !device_->unified_memory();
+  staging_ = options.force_staging || !device_->unified_memory();
   allocator_ = std::make_unique<vk::MemoryAllocator>(*device_, !staging_);
-  cache_ = std::make_unique<vk::PipelineCache>(
-      *device_, options.pipeline_cache ? *options.pipeline_cache : vk::PipelineCache::default_path(device_->info()));
+  cache_ = std::make_unique<vk::PipelineCache>(*device_, pipeline_cache_file(options, device_->info()));
   recorder_ = std::make_unique<vk::CommandRecorder>(*device_);
   local_size_ = options.local_size ? options.local_size : default_local_size(*device_);
-  if (const char* env = std::getenv("VKPEOPLE_LOCAL_SIZE"); env && *env && !options.local_size)
-    local_size_ = static_cast<uint32_t>(std::clamp(std::strtol(env, nullptr, 10), 0l, 1l << 20));
   const uint32_t max_local =
       std::min(device_->limits().maxComputeWorkGroupSize[0], device_->limits().maxComputeWorkGroupInvocations);
   require(local_size_ >= 1 && local_size_ <= max_local,
           "Vulkan: work-group size " + std::to_string(local_size_) + " outside 1.." + std::to_string(max_local) +
-              " on " + device_->info().name() + " (VKPEOPLE_LOCAL_SIZE)");
+              " on " + device_->info().name() + " (VulkanOptions::local_size, VKPEOPLE_LOCAL_SIZE)");
 }
 
 VulkanBackend::~VulkanBackend() {
@@ -212,8 +202,8 @@ void VulkanBackend::run_rdsf_score(const Buffer& integral, const IntegralHistogr
   // (specialisation constants 1 and 2; shaders/rdsf_score.comp).
   const uint32_t lattice_words = static_cast<uint32_t>((rdsf::kCellsX + 1) * (rdsf::kCellsY + 1) * s.bins);
   const bool lattice =
-      (lattice_words + local_size_ + 4) * sizeof(uint32_t) <= device_->limits().maxComputeSharedMemorySize &&
-      !std::getenv("VKPEOPLE_RDSF_NO_LATTICE");
+      rdsf_shared_lattice_ &&
+      (lattice_words + local_size_ + 4) * sizeof(uint32_t) <= device_->limits().maxComputeSharedMemorySize;
   dispatch(ShaderId::rdsf_score, b, push, {lattice ? 1u : 0u, lattice ? lattice_words : 1u});
 }
 

@@ -3,10 +3,11 @@
 #include <filesystem>
 #include <map>
 #include <memory>
-#include <optional>
 #include <span>
 #include <string>
 #include <vector>
+
+#include <vkpeople/backend.hpp>
 
 #include "engine/kernels/backend.h"
 
@@ -29,16 +30,10 @@ struct PhysicalDeviceInfo;
 
 namespace vkp {
 
-struct VulkanOptions {
-  bool validation = false;         // Khronos validation layer; an error when it is not installed
-  std::optional<int> device;       // --device N; else $VKPEOPLE_DEVICE; else the best device
-  bool force_staging = false;      // device-local memory + staging even on unified memory (tests)
-  std::optional<std::filesystem::path> pipeline_cache;  // default: vk::PipelineCache::default_path
-  uint32_t local_size = 0;         // work-group size; 0 = chosen from the device
-};
-
 class VulkanBackend final : public Backend {
  public:
+  // Takes the options as they are: the environment counts only where the caller passes
+  // vulkan_options_from_environment(...) (host/vulkan_options.cpp).
   explicit VulkanBackend(const VulkanOptions& options = {});
   ~VulkanBackend() override;
 
@@ -84,9 +79,10 @@ class VulkanBackend final : public Backend {
   std::unique_ptr<Buffer> rdsf_rects_;  // the 492 rectangles as rdsf_score reads them, made once
   bool staging_ = false;
   uint32_t local_size_ = 64;
+  bool rdsf_shared_lattice_ = true;
 };
 
-// The chosen device for a --device value / $VKPEOPLE_DEVICE ("" = not set).
-std::optional<int> device_from_environment();
+// The pipeline-cache file `options` ask for on `device`; empty when there is to be none.
+std::filesystem::path pipeline_cache_file(const VulkanOptions& options, const vk::PhysicalDeviceInfo& device);
 
 }  // namespace vkp

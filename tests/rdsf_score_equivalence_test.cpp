@@ -15,6 +15,7 @@
 #include "engine/rdsf/rdsf_window.h"
 #include "sim/synthetic_depth.h"
 #include "equivalence_support.h"
+#include "host/vulkan_backend.h"
 #include "kernels_cpu/rdsf_score.h"
 #include "test_support.h"
 
@@ -119,6 +120,12 @@ TEST_P(RdsfScoreEquivalence, FivePeopleFrame) {
   VKP_REQUIRE_DATA(pcd, "five_people/five_people.pcd");
   VKP_REQUIRE_VULKAN(vulkan);
   const DepthFrame f = load_depth_frame(pcd.string(), std::nullopt);
+  // The shader's other path, corners read from the frame's integral (devices whose shared memory
+  // cannot hold the lattice).
+  VulkanOptions options = vulkan_options_from_environment();
+  options.validation = true;
+  options.rdsf_shared_lattice = false;
+  VulkanBackend no_lattice(options);
   for (const int relative : {0, 5}) {
     SCOPED_TRACE("relative bins " + std::to_string(relative));
     rdsf::Model m = random_model(64, 7, true);
@@ -126,11 +133,7 @@ TEST_P(RdsfScoreEquivalence, FivePeopleFrame) {
     const auto windows = random_windows(200, f.width, f.height, m, 11);
     const auto cpu = score(test::cpu_backend(), f, windows, m, GetParam());
     expect_equivalent(cpu, score(*vulkan, f, windows, m, GetParam()));  // corner lattice in shared memory
-    // The shader's other path, corners read from the frame's integral (devices whose shared memory
-    // cannot hold the lattice).
-    setenv("VKPEOPLE_RDSF_NO_LATTICE", "1", 1);
-    expect_equivalent(cpu, score(*vulkan, f, windows, m, GetParam()));
-    unsetenv("VKPEOPLE_RDSF_NO_LATTICE");
+    expect_equivalent(cpu, score(no_lattice, f, windows, m, GetParam()));
   }
 }
 

@@ -73,7 +73,7 @@ Backend* vulkan_backend() {
   if (!b.tried_vulkan) {
     b.tried_vulkan = true;
     try {
-      VulkanOptions options;
+      VulkanOptions options = vulkan_options_from_environment();
       options.validation = true;
       b.vulkan = std::make_unique<VulkanBackend>(options);
     } catch (const Error& e) {

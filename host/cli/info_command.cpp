@@ -78,11 +78,12 @@ int run_info(const InfoOptions& o) {
   j["chosen"] = nullptr;
   std::optional<std::string> error;
   try {
-    const auto requested = o.device ? o.device : device_from_environment();
+    const VulkanOptions options = vulkan_options_from_environment();
+    const auto requested = o.device ? o.device : options.device_index;
     const auto& chosen = devices.at(vk::choose_device(devices, requested));
     j["chosen"] = chosen.index;
     j["chosen_name"] = chosen.name();
-    j["pipeline_cache"] = vk::PipelineCache::default_path(chosen).string();
+    j["pipeline_cache"] = pipeline_cache_file(options, chosen).string();
   } catch (const Error& e) {
     error = e.what();
     j["error"] = e.what();

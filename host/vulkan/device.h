@@ -28,7 +28,7 @@ struct PhysicalDeviceInfo {
 
 std::vector<PhysicalDeviceInfo> describe_devices(const Instance& instance);
 
-// Index into `devices` of the device to use: `requested` (from --device N or VKPEOPLE_DEVICE)
+// Index into `devices` of the device to use: `requested` (VulkanOptions::device_index)
 // when given, else the best with a compute queue: discrete > integrated > virtual > CPU.
 // Throws Error when no device qualifies or the requested one does not exist or cannot compute.
 size_t choose_device(const std::vector<PhysicalDeviceInfo>& devices, std::optional<int> requested);

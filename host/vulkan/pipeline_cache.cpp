@@ -76,10 +76,6 @@ void PipelineCache::save() const {
 }
 
 std::filesystem::path PipelineCache::default_path(const PhysicalDeviceInfo& d) {
-  if (const char* env = std::getenv("VKPEOPLE_PIPELINE_CACHE")) {
-    if (std::strcmp(env, "off") == 0) return {};
-    return env;
-  }
   std::filesystem::path dir;
   if (const char* xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg) dir = xdg;
   else if (const char* home = std::getenv("HOME"); home && *home) dir = std::filesystem::path(home) / ".cache";

@@ -22,8 +22,8 @@ class PipelineCache {
   bool loaded_from_disk() const { return loaded_; }
   void save() const;  // atomically: temp file then rename
 
-  // $VKPEOPLE_PIPELINE_CACHE if set ("off" = none), else $XDG_CACHE_HOME/vkpeople/ or
-  // ~/.cache/vkpeople/, file named after the device.
+  // $XDG_CACHE_HOME/vkpeople/, else ~/.cache/vkpeople/, file named after the device; empty when
+  // neither variable is set.
   static std::filesystem::path default_path(const PhysicalDeviceInfo& device);
 
  private:
