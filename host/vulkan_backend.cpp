@@ -1,7 +1,6 @@
 #include "host/vulkan_backend.h"
 
 #include <algorithm>
-#include <cstdlib>
 #include <cstring>
 #include <span>
 
@@ -18,12 +17,12 @@
 
 namespace vkp {
 
-using vk_internal::bytes_of;
 using vk_internal::dev;
 
 namespace {
 
-// Push-constant blocks, mirrored from the shaders; each starts with {base, count}.
+// The shaders' push-constant blocks, each starting with {base, count}; a pipeline is made only
+// when its struct's size is the one the shader's SPIR-V declares (vk::check_pipeline_desc).
 struct QuantizePush {
   uint32_t base, count, pixels, bins;
   float inv_bin_m;
@@ -46,25 +45,26 @@ uint32_t default_local_size(const vk::Device& d) {
 
 }  // namespace
 
+std::filesystem::path pipeline_cache_file(const VulkanOptions& options, const vk::PhysicalDeviceInfo& device) {
+  if (!options.use_pipeline_cache) return {};
+  return options.pipeline_cache_path.empty() ? vk::PipelineCache::default_path(device) : options.pipeline_cache_path;
+}
 
-VulkanBackend::VulkanBackend(const VulkanOptions& options) {
+VulkanBackend::VulkanBackend(const VulkanOptions& options) : rdsf_shared_lattice_(options.rdsf_shared_lattice) {
   instance_ = std::make_unique<vk::Instance>(vk::InstanceOptions{options.validation, true});
   auto devices = vk::describe_devices(*instance_);
   const size_t chosen = vk::choose_device(devices, options.device_index);
   device_ = std::make_unique<vk::Device>(*instance_, devices[chosen]);
   staging_ = options.force_staging || !device_->unified_memory();
   allocator_ = std::make_unique<vk::MemoryAllocator>(*device_, !staging_);
-  cache_ = std::make_unique<vk::PipelineCache>(
-      *device_, !options.use_pipeline_cache            ? std::filesystem::path()
-                : !options.pipeline_cache_path.empty() ? options.pipeline_cache_path
-                                                       : vk::PipelineCache::default_path(device_->info()));
+  cache_ = std::make_unique<vk::PipelineCache>(*device_, pipeline_cache_file(options, device_->info()));
   recorder_ = std::make_unique<vk::CommandRecorder>(*device_);
   local_size_ = options.local_size ? options.local_size : default_local_size(*device_);
   const uint32_t max_local =
       std::min(device_->limits().maxComputeWorkGroupSize[0], device_->limits().maxComputeWorkGroupInvocations);
   require(local_size_ >= 1 && local_size_ <= max_local,
           "Vulkan: work-group size " + std::to_string(local_size_) + " outside 1.." + std::to_string(max_local) +
-              " on " + device_->info().name() + " (VulkanOptions::local_size)");
+              " on " + device_->info().name() + " (VulkanOptions::local_size, VKPEOPLE_LOCAL_SIZE)");
 }
 
 VulkanBackend::~VulkanBackend() {
@@ -124,13 +124,16 @@ std::vector<KernelTime> VulkanBackend::run_wait() { return recorder_->wait(); }
 
 void VulkanBackend::run_abort_frame() noexcept { recorder_->abort(); }
 
+void VulkanBackend::dispatch_bytes(ShaderId shader, std::span<const vk::Binding> bindings,
+                                   std::span<const std::byte> push, uint32_t invocations,
+                                   std::vector<uint32_t> specialization) {
+  const vk::PipelineDesc desc{shader, static_cast<uint32_t>(bindings.size()), static_cast<uint32_t>(push.size()),
+                              std::move(specialization)};
+  recorder_->dispatch(pipeline(desc), bindings, push, invocations);
+}
+
 const vk::ComputePipeline& VulkanBackend::pipeline(const vk::PipelineDesc& desc) {
-  std::string key = desc.shader;
-  for (uint32_t v : desc.specialization) {
-    key += '/';
-    key += std::to_string(v);
-  }
-  auto& slot = pipelines_[key];
+  auto& slot = pipelines_[desc];
   if (!slot) slot = std::make_unique<vk::ComputePipeline>(*device_, cache_->handle(), desc, local_size_);
   return *slot;
 }
@@ -150,20 +153,17 @@ void VulkanBackend::run_depth_quantize(const Buffer& depth, Buffer& bins, const 
                           static_cast<uint32_t>(p.binning.bins), 1.0f / p.binning.bin_m};
   const vk::Binding b[] = {{&dev(depth), vk::Access::Read}, {&dev(bins), vk::Access::Write},
                            {&edge_buf, vk::Access::Read}};
-  recorder_->dispatch(pipeline({"depth_quantize", 3, sizeof(QuantizePush), {}}), b, bytes_of(push), push.count,
-                      "depth_quantize");
+  dispatch(ShaderId::depth_quantize, b, push);
 }
 
 void VulkanBackend::run_integral_histogram(const Buffer& bins, Buffer& integral, const IntegralHistogramShape& s) {
   const auto w = static_cast<uint32_t>(s.width), h = static_cast<uint32_t>(s.height), nb = static_cast<uint32_t>(s.bins);
   const GridPush rows{0, (h + 1) * nb, w, h, nb};
   const vk::Binding rb[] = {{&dev(bins), vk::Access::Read}, {&dev(integral), vk::Access::Write}};
-  recorder_->dispatch(pipeline({"integral_histogram_rows", 2, sizeof(GridPush), {}}), rb, bytes_of(rows), rows.count,
-                      "integral_histogram_rows");
+  dispatch(ShaderId::integral_histogram_rows, rb, rows);
   const GridPush cols{0, (w + 1) * nb, w, h, nb};
   const vk::Binding cb[] = {{&dev(integral), vk::Access::ReadWrite}};
-  recorder_->dispatch(pipeline({"integral_histogram_cols", 1, sizeof(GridPush), {}}), cb, bytes_of(cols), cols.count,
-                      "integral_histogram_cols");
+  dispatch(ShaderId::integral_histogram_cols, cb, cols);
 }
 
 void VulkanBackend::run_rect_histogram(const Buffer& integral, const IntegralHistogramShape& s, const Buffer& rects,
@@ -172,8 +172,7 @@ void VulkanBackend::run_rect_histogram(const Buffer& integral, const IntegralHis
                       static_cast<uint32_t>(s.height), static_cast<uint32_t>(s.bins)};
   const vk::Binding b[] = {{&dev(integral), vk::Access::Read}, {&dev(rects), vk::Access::Read},
                            {&dev(counts), vk::Access::Write}};
-  recorder_->dispatch(pipeline({"rect_histogram", 3, sizeof(GridPush), {}}), b, bytes_of(push), push.count,
-                      "rect_histogram");
+  dispatch(ShaderId::rect_histogram, b, push);
 }
 
 void VulkanBackend::run_rdsf_score(const Buffer& integral, const IntegralHistogramShape& s, const Buffer& windows,
@@ -203,11 +202,9 @@ void VulkanBackend::run_rdsf_score(const Buffer& integral, const IntegralHistogr
   // (specialisation constants 1 and 2; shaders/rdsf_score.comp).
   const uint32_t lattice_words = static_cast<uint32_t>((rdsf::kCellsX + 1) * (rdsf::kCellsY + 1) * s.bins);
   const bool lattice =
-      (lattice_words + local_size_ + 4) * sizeof(uint32_t) <= device_->limits().maxComputeSharedMemorySize &&
-      !std::getenv("VKPEOPLE_RDSF_NO_LATTICE");
-  recorder_->dispatch(
-      pipeline({"rdsf_score", 5, sizeof(RdsfPush), {lattice ? 1u : 0u, lattice ? lattice_words : 1u}}), b,
-      bytes_of(push), push.count, "rdsf_score");
+      rdsf_shared_lattice_ &&
+      (lattice_words + local_size_ + 4) * sizeof(uint32_t) <= device_->limits().maxComputeSharedMemorySize;
+  dispatch(ShaderId::rdsf_score, b, push, {lattice ? 1u : 0u, lattice ? lattice_words : 1u});
 }
 
 void VulkanBackend::run_copy_buffer(const Buffer& src, Buffer& dst, size_t bytes) {
@@ -215,7 +212,7 @@ void VulkanBackend::run_copy_buffer(const Buffer& src, Buffer& dst, size_t bytes
   const CopyPush push{0, vec4s + static_cast<uint32_t>(bytes % 16) / 4, vec4s};
   const vk::Binding b[] = {{&dev(src), vk::Access::Read}, {&dev(dst), vk::Access::Write},
                            {&dev(src), vk::Access::Read}, {&dev(dst), vk::Access::Write}};
-  recorder_->dispatch(pipeline({"copy_buffer", 4, sizeof(CopyPush), {}}), b, bytes_of(push), push.count, "copy_buffer");
+  dispatch(ShaderId::copy_buffer, b, push);
 }
 
 }  // namespace vkp

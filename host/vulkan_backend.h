@@ -3,12 +3,17 @@
 #include <filesystem>
 #include <map>
 #include <memory>
-#include <optional>
+#include <span>
 #include <string>
+#include <vector>
 
 #include <vkpeople/backend.hpp>
 
 #include "engine/kernels/backend.h"
+
+namespace vkp {
+enum class ShaderId : uint32_t;  // shaders/shader_registry.h, generated
+}  // namespace vkp
 
 namespace vkp::vk {
 class Instance;
@@ -19,14 +24,16 @@ class ComputePipeline;
 class CommandRecorder;
 class DeviceBuffer;
 struct PipelineDesc;
+struct Binding;
 struct PhysicalDeviceInfo;
 }  // namespace vkp::vk
 
 namespace vkp {
 
-
 class VulkanBackend final : public Backend {
  public:
+  // Takes the options as they are: the environment counts only where the caller passes
+  // vulkan_options_from_environment(...) (host/vulkan_options.cpp).
   explicit VulkanBackend(const VulkanOptions& options = {});
   ~VulkanBackend() override;
 
@@ -48,44 +55,17 @@ class VulkanBackend final : public Backend {
   void run_submit() override;
   std::vector<KernelTime> run_wait() override;
   void run_abort_frame() noexcept override;
-  void run_depth_quantize(const Buffer& depth, Buffer& bins, const DepthQuantizeParams& params) override;
-  void run_integral_histogram(const Buffer& bins, Buffer& integral, const IntegralHistogramShape& shape) override;
-  void run_rect_histogram(const Buffer& integral, const IntegralHistogramShape& shape, const Buffer& rects, int count,
-                          Buffer& counts) override;
-  void run_rdsf_score(const Buffer& integral, const IntegralHistogramShape& shape, const Buffer& windows,
-                      const Buffer& weak, const rdsf::ScoreParams& params, Buffer& scores) override;
-  void run_copy_buffer(const Buffer& src, Buffer& dst, size_t bytes) override;
-
-  // --- stereo: census transform and semi-global matching ---
-  void run_census_transform(const Buffer& image, Buffer& codes, const ImageShape& shape) override;
-  void run_sgm_cost(const Buffer& census_left, const Buffer& census_right, Buffer& cost,
-                    const SgmCostParams& params) override;
-  void run_sgm_aggregate(const Buffer& cost, Buffer& sum, const SgmAggregateParams& params) override;
-  void run_sgm_select(const Buffer& sum, Buffer& left, Buffer* right, const SgmSelectParams& params) override;
-
-  // --- stereo: block matching, left-right check, disparity to depth ---
-  void run_stereo_prefilter(const Buffer& image, Buffer& filtered, const ImageShape& shape, int cap) override;
-  void run_block_match(const Buffer& left, const Buffer& right, const Buffer* mask, Buffer& disparity,
-                       const BlockMatchParams& params) override;
-  void run_disparity_lr_check(const Buffer& left, const Buffer& right, Buffer& out, const ImageShape& shape,
-                              int max_diff16) override;
-  void run_disparity_to_depth(const Buffer& disparity, Buffer& depth, const DisparityToDepthParams& params) override;
-
-  // --- background model and foreground masks ---
-  void run_background_classify(const Buffer& image, const Buffer& state, const BackgroundKernelParams& p,
-                               Buffer& labels) override;
-  void run_background_update(const Buffer& image, const Buffer& labels, const BackgroundKernelParams& p,
-                             Buffer& state) override;
-  void run_mask_morphology(const Buffer& src, const MorphologyParams& p, Buffer& dst) override;
-  void run_mask_despeckle(const Buffer& src, const DespeckleParams& p, Buffer& dst) override;
-
-  // --- Y-D plane and scale-adaptive filter ---
-  void run_yd_histogram(const Buffer& disparity, const ImageShape& image, const Buffer& row_limits,
-                        const YdPlaneShape& plane, Buffer& histogram) override;
-  void run_scale_adaptive_filter(const Buffer& histogram, const Buffer& taps, size_t tap_words,
-                                 const YdPlaneShape& plane, Buffer& psi, Buffer& psi_hat) override;
+  VKP_KERNELS(VKP_KERNEL_RUN_OVERRIDE)
 
  private:
+  // Records `shader` over push.count invocations with bindings[i] at binding i; its pipeline is
+  // the one for this many bindings, sizeof(Push) and these specialisation constants (constant_id
+  // 1, 2, ...). Defined in host/vulkan_backend_support.h.
+  template <class Push>
+  void dispatch(ShaderId shader, std::span<const vk::Binding> bindings, const Push& push,
+                std::vector<uint32_t> specialization = {});
+  void dispatch_bytes(ShaderId shader, std::span<const vk::Binding> bindings, std::span<const std::byte> push,
+                      uint32_t invocations, std::vector<uint32_t> specialization);
   const vk::ComputePipeline& pipeline(const vk::PipelineDesc& desc);
   // A host-visible buffer holding `bytes` of `data`, alive until the frame completes.
   const vk::DeviceBuffer& constants(const void* data, size_t bytes);
@@ -95,11 +75,14 @@ class VulkanBackend final : public Backend {
   std::unique_ptr<vk::MemoryAllocator> allocator_;
   std::unique_ptr<vk::PipelineCache> cache_;
   std::unique_ptr<vk::CommandRecorder> recorder_;
-  std::map<std::string, std::unique_ptr<vk::ComputePipeline>> pipelines_;
+  std::map<vk::PipelineDesc, std::unique_ptr<vk::ComputePipeline>> pipelines_;
   std::unique_ptr<Buffer> rdsf_rects_;  // the 492 rectangles as rdsf_score reads them, made once
   bool staging_ = false;
   uint32_t local_size_ = 64;
+  bool rdsf_shared_lattice_ = true;
 };
 
+// The pipeline-cache file `options` ask for on `device`; empty when there is to be none.
+std::filesystem::path pipeline_cache_file(const VulkanOptions& options, const vk::PhysicalDeviceInfo& device);
 
 }  // namespace vkp

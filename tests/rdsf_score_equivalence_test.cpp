@@ -16,6 +16,7 @@
 #include "sim/synthetic_depth.h"
 #include "equivalence_harness.h"
 #include "equivalence_support.h"
+#include "host/vulkan_backend.h"
 #include "kernels_cpu/rdsf_score.h"
 #include "test_support.h"
 
@@ -168,6 +169,12 @@ TEST_P(RdsfScoreEquivalenceFivePeople, BothShaderPathsMatchCpu) {
   VKP_REQUIRE_DATA(pcd, "five_people/five_people.pcd");
   VKP_REQUIRE_VULKAN(vulkan);
   const DepthFrame f = load_depth_frame(pcd.string(), std::nullopt);
+  // The shader's other path, corners read from the frame's integral (devices whose shared memory
+  // cannot hold the lattice).
+  VulkanOptions options = vulkan_options_from_environment();
+  options.validation = true;
+  options.rdsf_shared_lattice = false;
+  VulkanBackend no_lattice(options);
   for (const int relative : {0, 5}) {
     rdsf::Model m = random_model(64, 7, true);
     m.relative_bins = relative;
@@ -175,12 +182,8 @@ TEST_P(RdsfScoreEquivalenceFivePeople, BothShaderPathsMatchCpu) {
     test::KernelCase c = score_case(f, windows, m, GetParam());
     c.kernel += ", relative bins " + std::to_string(relative);
     const test::Equivalence e = test::expect_equivalent(*vulkan, c);  // corner lattice in shared memory
-    // The shader's other path, corners read from the frame's integral (devices whose shared memory
-    // cannot hold the lattice).
-    setenv("VKPEOPLE_RDSF_NO_LATTICE", "1", 1);
-    const test::KernelRun no_lattice = test::run_case(*vulkan, c, test::kVulkanFill);
-    unsetenv("VKPEOPLE_RDSF_NO_LATTICE");
-    EXPECT_TRUE(test::outputs_match(c, e.cpu, no_lattice)) << "without the lattice";
+    const test::KernelRun without = test::run_case(no_lattice, c, test::kVulkanFill);
+    EXPECT_TRUE(test::outputs_match(c, e.cpu, without)) << "without the lattice";
   }
 }
 

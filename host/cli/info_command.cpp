@@ -80,14 +80,12 @@ int run_info(const InfoOptions& o) {
   j["chosen"] = nullptr;
   std::optional<std::string> error;
   try {
-    const VulkanOptions env = vulkan_options_from_environment();
-    const auto requested = o.device ? o.device : env.device_index;
+    const VulkanOptions options = vulkan_options_from_environment();
+    const auto requested = o.device ? o.device : options.device_index;
     const auto& chosen = devices.at(vk::choose_device(devices, requested));
     j["chosen"] = chosen.index;
     j["chosen_name"] = chosen.name();
-    j["pipeline_cache"] = !env.use_pipeline_cache             ? std::string()
-                          : !env.pipeline_cache_path.empty() ? env.pipeline_cache_path.string()
-                                                             : vk::PipelineCache::default_path(chosen).string();
+    j["pipeline_cache"] = pipeline_cache_file(options, chosen).string();
   } catch (const Error& e) {
     error = e.what();
     j["error"] = e.what();

@@ -2,9 +2,37 @@
 
 #include "engine/core/error.h"
 #include "host/vulkan/vk_check.h"
-#include "shaders/shader_registry.h"
 
 namespace vkp::vk {
+
+void check_shader_interface(const ShaderInterface& shader, const PipelineDesc& desc) {
+  const std::string name(shader_name(desc.shader));
+  const auto& buffers = shader.storage_buffers;
+  for (size_t i = 0; i < buffers.size(); ++i) {
+    if (buffers[i] == i) continue;
+    std::string found;
+    for (uint32_t b : buffers) found += (found.empty() ? "" : ", ") + std::to_string(b);
+    throw Error("shader " + name + ": storage buffers must sit at bindings 0..N-1 of set 0, found " + found);
+  }
+  require(shader.other_descriptors == 0, "shader " + name + ": declares " + std::to_string(shader.other_descriptors) +
+                                             " descriptor(s) other than storage buffers of set 0, which the host "
+                                             "never binds");
+  require(buffers.size() == desc.storage_buffers,
+          "shader " + name + ": binds " + std::to_string(buffers.size()) + " storage buffers but the host passes " +
+              std::to_string(desc.storage_buffers));
+  require(shader.push_constant_bytes >= 8, "shader " + name + ": its push-constant block of " +
+                                               std::to_string(shader.push_constant_bytes) +
+                                               " bytes lacks the {base, count} header of shaders/common.glsl");
+  require(shader.push_constant_bytes == desc.push_constant_bytes,
+          "shader " + name + ": its push-constant block is " + std::to_string(shader.push_constant_bytes) +
+              " bytes but the host's push struct is " + std::to_string(desc.push_constant_bytes));
+}
+
+ShaderInterface check_pipeline_desc(const PipelineDesc& desc) {
+  ShaderInterface shader = reflect_shader_interface(shader_spirv(desc.shader), std::string(shader_name(desc.shader)));
+  check_shader_interface(shader, desc);
+  return shader;
+}
 
 ComputePipeline::ComputePipeline(const Device& device, VkPipelineCache cache, const PipelineDesc& desc,
                                  uint32_t local_size)
@@ -21,15 +49,17 @@ void ComputePipeline::create(VkPipelineCache cache) {
   const PipelineDesc& desc = desc_;
   const Device& device = device_;
   const VkDevice dev = device.handle();
+  const std::string name(shader_name(desc.shader));
   const auto spirv = shader_spirv(desc.shader);
+  interface_ = check_pipeline_desc(desc);
   require(desc.push_constant_bytes <= device.limits().maxPushConstantsSize,
-          "shader " + desc.shader + ": push constants exceed the device's " +
+          "shader " + name + ": push constants exceed the device's " +
               std::to_string(device.limits().maxPushConstantsSize) + " bytes");
 
   VkShaderModuleCreateInfo module{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
   module.codeSize = spirv.size_bytes();
   module.pCode = spirv.data();
-  check(vkCreateShaderModule(dev, &module, nullptr, &module_), "vkCreateShaderModule for " + desc.shader);
+  check(vkCreateShaderModule(dev, &module, nullptr, &module_), "vkCreateShaderModule for " + name);
 
   std::vector<VkDescriptorSetLayoutBinding> bindings(desc.storage_buffers);
   for (uint32_t i = 0; i < desc.storage_buffers; ++i)
@@ -37,7 +67,7 @@ void ComputePipeline::create(VkPipelineCache cache) {
   VkDescriptorSetLayoutCreateInfo set{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
   set.bindingCount = desc.storage_buffers;
   set.pBindings = bindings.data();
-  check(vkCreateDescriptorSetLayout(dev, &set, nullptr, &set_layout_), "vkCreateDescriptorSetLayout for " + desc.shader);
+  check(vkCreateDescriptorSetLayout(dev, &set, nullptr, &set_layout_), "vkCreateDescriptorSetLayout for " + name);
 
   const VkPushConstantRange push{VK_SHADER_STAGE_COMPUTE_BIT, 0, desc.push_constant_bytes};
   VkPipelineLayoutCreateInfo layout{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
@@ -45,7 +75,7 @@ void ComputePipeline::create(VkPipelineCache cache) {
   layout.pSetLayouts = &set_layout_;
   layout.pushConstantRangeCount = desc.push_constant_bytes ? 1 : 0;
   layout.pPushConstantRanges = &push;
-  check(vkCreatePipelineLayout(dev, &layout, nullptr, &layout_), "vkCreatePipelineLayout for " + desc.shader);
+  check(vkCreatePipelineLayout(dev, &layout, nullptr, &layout_), "vkCreatePipelineLayout for " + name);
 
   std::vector<uint32_t> values{local_size_};
   values.insert(values.end(), desc.specialization.begin(), desc.specialization.end());
@@ -60,7 +90,7 @@ void ComputePipeline::create(VkPipelineCache cache) {
   info.stage.pName = "main";
   info.stage.pSpecializationInfo = &spec;
   info.layout = layout_;
-  check(vkCreateComputePipelines(dev, cache, 1, &info, nullptr, &pipeline_), "vkCreateComputePipelines for " + desc.shader);
+  check(vkCreateComputePipelines(dev, cache, 1, &info, nullptr, &pipeline_), "vkCreateComputePipelines for " + name);
 }
 
 ComputePipeline::~ComputePipeline() { destroy(); }
