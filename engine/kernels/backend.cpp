@@ -4,16 +4,14 @@
 #include <string>
 
 #include "engine/core/error.h"
+#include "engine/kernels/backend_checks.h"
 
 namespace vkp {
 
-namespace {
+using checks::check_image_shape;
+using checks::require_bytes;
 
-void check_range(const Buffer& b, size_t bytes, size_t offset, const std::string& what) {
-  require(offset <= b.size() && bytes <= b.size() - offset,
-          what + ": needs bytes [" + std::to_string(offset) + ", " + std::to_string(offset + bytes) +
-              ") but the buffer holds " + std::to_string(b.size()));
-}
+namespace {
 
 // Invocation counts travel as uint32 in push constants.
 void check_invocations(size_t n, const std::string& kernel) {
@@ -21,10 +19,7 @@ void check_invocations(size_t n, const std::string& kernel) {
 }
 
 void check_shape(const IntegralHistogramShape& s, const std::string& kernel) {
-  // 65536 per side keeps every size product below 2^38 words: no size_t overflow anywhere.
-  require(s.width > 0 && s.height > 0 && s.width <= 65536 && s.height <= 65536,
-          kernel + ": image size must be 1..65536 per side, got " + std::to_string(s.width) + "x" +
-              std::to_string(s.height));
+  check_image_shape({s.width, s.height}, kernel);
   require(s.bins >= 1 && s.bins <= DepthBinning::kMaxBins,
           kernel + ": bins must be in [1, " + std::to_string(DepthBinning::kMaxBins) + "]");
   check_invocations(s.words(), kernel);
@@ -33,14 +28,14 @@ void check_shape(const IntegralHistogramShape& s, const std::string& kernel) {
 }  // namespace
 
 void Backend::upload(Buffer& dst, const void* src, size_t bytes, size_t offset) {
-  check_range(dst, bytes, offset, "upload");
+  require_bytes(dst, bytes, "upload", offset);
   run_upload(dst, src, bytes, offset);
 }
 
 void Backend::download(const Buffer& src, void* dst, size_t bytes, size_t offset) {
   require(!in_frame_, "download: called while a frame is being recorded (call submit first)");
   finish_pending();
-  check_range(src, bytes, offset, "download");
+  require_bytes(src, bytes, "download", offset);
   run_download(src, dst, bytes, offset);
 }
 
@@ -107,16 +102,16 @@ void Backend::depth_quantize(const Buffer& depth, Buffer& bins, const DepthQuant
   require_frame("depth_quantize");
   p.binning.validate();
   require(p.pixels > 0, "depth_quantize: pixel count must be positive");
-  check_range(depth, static_cast<size_t>(p.pixels) * sizeof(float), 0, "depth_quantize depth");
-  check_range(bins, depth_bins_bytes(p.pixels), 0, "depth_quantize bins");
+  require_bytes(depth, static_cast<size_t>(p.pixels) * sizeof(float), "depth_quantize depth");
+  require_bytes(bins, depth_bins_bytes(p.pixels), "depth_quantize bins");
   run_depth_quantize(depth, bins, p);
 }
 
 void Backend::integral_histogram(const Buffer& bins, Buffer& integral, const IntegralHistogramShape& shape) {
   require_frame("integral_histogram");
   check_shape(shape, "integral_histogram");
-  check_range(bins, depth_bins_bytes(static_cast<size_t>(shape.width) * shape.height), 0, "integral_histogram bins");
-  check_range(integral, shape.bytes(), 0, "integral_histogram output");
+  require_bytes(bins, depth_bins_bytes(static_cast<size_t>(shape.width) * shape.height), "integral_histogram bins");
+  require_bytes(integral, shape.bytes(), "integral_histogram output");
   run_integral_histogram(bins, integral, shape);
 }
 
@@ -126,9 +121,9 @@ void Backend::rect_histogram(const Buffer& integral, const IntegralHistogramShap
   check_shape(shape, "rect_histogram");
   require(count >= 0, "rect_histogram: negative rectangle count");
   check_invocations(static_cast<size_t>(count) * shape.bins, "rect_histogram");
-  check_range(integral, shape.bytes(), 0, "rect_histogram integral");
-  check_range(rects, static_cast<size_t>(count) * sizeof(PixelRect), 0, "rect_histogram rects");
-  check_range(counts, static_cast<size_t>(count) * shape.bins * sizeof(uint32_t), 0, "rect_histogram counts");
+  require_bytes(integral, shape.bytes(), "rect_histogram integral");
+  require_bytes(rects, static_cast<size_t>(count) * sizeof(PixelRect), "rect_histogram rects");
+  require_bytes(counts, static_cast<size_t>(count) * shape.bins * sizeof(uint32_t), "rect_histogram counts");
   if (count > 0) run_rect_histogram(integral, shape, rects, count, counts);
 }
 
@@ -139,10 +134,10 @@ void Backend::rdsf_score(const Buffer& integral, const IntegralHistogramShape& s
   require(p.windows >= 0 && p.weak >= 0, "rdsf_score: negative window or weak-classifier count");
   require(p.lut_bins >= 2 && p.lut_bins <= 1024, "rdsf_score: lut_bins must be in 2..1024");
   check_invocations(static_cast<size_t>(p.windows) * 1024, "rdsf_score");
-  check_range(integral, shape.bytes(), 0, "rdsf_score integral");
-  check_range(windows, static_cast<size_t>(p.windows) * sizeof(rdsf::WindowCells), 0, "rdsf_score windows");
-  check_range(weak, static_cast<size_t>(p.weak) * rdsf::packed_stride(p.lut_bins) * 4, 0, "rdsf_score model");
-  check_range(scores, static_cast<size_t>(p.windows) * sizeof(rdsf::WindowScore), 0, "rdsf_score scores");
+  require_bytes(integral, shape.bytes(), "rdsf_score integral");
+  require_bytes(windows, static_cast<size_t>(p.windows) * sizeof(rdsf::WindowCells), "rdsf_score windows");
+  require_bytes(weak, static_cast<size_t>(p.weak) * rdsf::packed_stride(p.lut_bins) * 4, "rdsf_score model");
+  require_bytes(scores, static_cast<size_t>(p.windows) * sizeof(rdsf::WindowScore), "rdsf_score scores");
   if (p.windows > 0) run_rdsf_score(integral, shape, windows, weak, p, scores);
 }
 
@@ -150,8 +145,8 @@ void Backend::copy_buffer(const Buffer& src, Buffer& dst, size_t bytes) {
   require_frame("copy_buffer");
   require(bytes % 4 == 0, "copy_buffer: byte count must be a multiple of 4, got " + std::to_string(bytes));
   check_invocations(bytes / 4, "copy_buffer");
-  check_range(src, bytes, 0, "copy_buffer source");
-  check_range(dst, bytes, 0, "copy_buffer destination");
+  require_bytes(src, bytes, "copy_buffer source");
+  require_bytes(dst, bytes, "copy_buffer destination");
   if (bytes > 0) run_copy_buffer(src, dst, bytes);
 }
 

@@ -8,6 +8,7 @@
 
 namespace vkp {
 
+using checks::check_image_shape;
 using checks::require_bytes;
 
 namespace {
@@ -27,9 +28,7 @@ void Backend::yd_histogram(const Buffer& disparity, const ImageShape& image, con
                            const YdPlaneShape& plane, Buffer& histogram) {
   require_frame("yd_histogram");
   check_plane(plane, "yd_histogram");
-  require(image.width > 0 && image.height > 0 && image.width <= 65536 && image.height <= 65536,
-          "yd_histogram: image size must be 1..65536 per side, got " + std::to_string(image.width) + "x" +
-              std::to_string(image.height));
+  check_image_shape(image, "yd_histogram");
   require(plane.columns == image.width, "yd_histogram: plane has " + std::to_string(plane.columns) +
                                             " columns but the image is " + std::to_string(image.width) + " wide");
   require_bytes(disparity, disparity_bytes(image.pixels()), "yd_histogram disparity");

@@ -1,5 +1,6 @@
-// How the stereo kernels hold images and disparity maps in backend buffers, shared by every
-// stereo kernel (census, block matching, semi-global matching, background model, Y-D plane).
+// How the image kernels hold images and disparity maps in backend buffers, shared by every
+// stereo kernel (census, block matching, semi-global matching, background model, Y-D plane), and
+// the largest image any kernel takes (the depth kernels' too).
 #pragma once
 #include <cstddef>
 #include <cstdint>
@@ -13,6 +14,13 @@ struct ImageShape {
   size_t pixels() const { return static_cast<size_t>(width) * static_cast<size_t>(height); }
   bool operator==(const ImageShape&) const = default;
 };
+
+// 16384 per side keeps pixel counts times any per-pixel factor the image kernels use (16 x 256
+// disparities, 8 bytes of background state, census words) inside the uint32 invocation counts
+// and loop counters of the shaders, and every size product (an integral histogram's words
+// included) far from size_t's range. Every kernel's shape check uses it
+// (checks::check_image_shape in engine/kernels/backend_checks.h).
+constexpr int kMaxImageSide = 16384;
 
 // Disparity maps store round(kDisparityScale * d) as uint16, 0 = no match: the same numbers as
 // DESIGN.md's disparity PNG, so a map goes to a file without conversion.

@@ -32,7 +32,9 @@ int whole_bins(double x, int cap) { return x >= cap ? cap : static_cast<int>(std
 int YdPlaneShape::shift() const { return std::countr_zero(static_cast<unsigned>(kDisparityScale / bins_per_pixel)); }
 
 void YdPlaneShape::validate() const {
-  require(columns > 0 && columns <= 65536, "Y-D plane: columns must be 1..65536, got " + std::to_string(columns));
+  require(columns > 0 && columns <= kMaxImageSide, "Y-D plane: columns (image columns) must be 1.." +
+                                                       std::to_string(kMaxImageSide) + ", got " +
+                                                       std::to_string(columns));
   require(bins > 0 && bins <= 65536, "Y-D plane: bins must be 1..65536, got " + std::to_string(bins));
   require(bins_per_pixel == 1 || bins_per_pixel == 2 || bins_per_pixel == 4 || bins_per_pixel == 8 ||
               bins_per_pixel == 16,

@@ -153,7 +153,6 @@ void CommandRecorder::dispatch(const ComputePipeline& pipeline, std::span<const 
     vkCmdDispatch(cmd_, static_cast<uint32_t>(std::min(max_groups, groups - first)), 1, 1);
   }
   timestamps_.mark(cmd_, label);
-  ++dispatches_;
 }
 
 void CommandRecorder::copy(const DeviceBuffer& src, size_t src_offset, const DeviceBuffer& dst, size_t dst_offset,

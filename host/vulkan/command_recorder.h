@@ -58,7 +58,6 @@ class CommandRecorder {
   // For tests: split dispatches at this many work groups instead of the device limit.
   void set_max_groups_for_testing(uint32_t groups) { max_groups_override_ = groups; }
   uint64_t barriers_recorded() const { return barriers_; }
-  uint64_t dispatches_recorded() const { return dispatches_; }
 
  private:
   void create();
@@ -80,7 +79,7 @@ class CommandRecorder {
   std::unordered_set<VkBuffer> written_, read_;  // since the last barrier
   std::vector<std::unique_ptr<DeviceBuffer>> keep_alive_;
   uint32_t max_groups_override_ = 0;
-  uint64_t barriers_ = 0, dispatches_ = 0;
+  uint64_t barriers_ = 0;
 };
 
 }  // namespace vkp::vk

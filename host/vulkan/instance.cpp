@@ -99,11 +99,6 @@ std::vector<VkPhysicalDevice> Instance::physical_devices() const {
 
 uint64_t Instance::process_validation_errors() { return g_process_errors.load(); }
 
-std::vector<std::string> Instance::recent_errors() const {
-  std::lock_guard lock(mutex_);
-  return recent_;
-}
-
 VkBool32 Instance::on_message(VkDebugUtilsMessageSeverityFlagBitsEXT severity, VkDebugUtilsMessageTypeFlagsEXT,
                               const VkDebugUtilsMessengerCallbackDataEXT* data, void* user) {
   auto* self = static_cast<Instance*>(user);
@@ -113,9 +108,6 @@ VkBool32 Instance::on_message(VkDebugUtilsMessageSeverityFlagBitsEXT severity, V
   if (error) {
     self->errors_.fetch_add(1);
     g_process_errors.fetch_add(1);
-    std::lock_guard lock(self->mutex_);
-    self->recent_.push_back(text);
-    if (self->recent_.size() > 8) self->recent_.erase(self->recent_.begin());
   }
   return VK_FALSE;
 }

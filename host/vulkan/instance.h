@@ -2,7 +2,6 @@
 // every message the layer reports is counted, so tests can fail on validation errors.
 #pragma once
 #include <atomic>
-#include <mutex>
 #include <string>
 #include <vector>
 
@@ -27,11 +26,10 @@ class Instance {
   bool validation() const { return messenger_ != VK_NULL_HANDLE; }
   std::vector<VkPhysicalDevice> physical_devices() const;
 
-  // Validation messages of severity error seen so far, and the last few of their texts.
+  // Validation messages of severity error seen so far.
   uint64_t validation_errors() const { return errors_.load(); }
   // Across every instance of the process, including messages sent while one is destroyed.
   static uint64_t process_validation_errors();
-  std::vector<std::string> recent_errors() const;
 
  private:
   static VKAPI_ATTR VkBool32 VKAPI_CALL on_message(VkDebugUtilsMessageSeverityFlagBitsEXT severity,
@@ -43,8 +41,6 @@ class Instance {
   uint32_t api_version_ = VK_API_VERSION_1_1;
   bool print_ = true;
   std::atomic<uint64_t> errors_{0};
-  mutable std::mutex mutex_;
-  std::vector<std::string> recent_;
 };
 
 }  // namespace vkp::vk
