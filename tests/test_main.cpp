@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <vkpeople/log.hpp>
+
 #include "host/vulkan/instance.h"
 #include "test_support.h"
 
@@ -30,6 +32,10 @@ class ValidationListener : public testing::EmptyTestEventListener {
 
 int main(int argc, char** argv) {
   testing::InitGoogleTest(&argc, argv);
+  // Validation-layer messages reach the log: show them beside the failing test's output.
+  vkp::set_log_callback([](vkp::LogLevel level, std::string_view message) {
+    if (level >= vkp::LogLevel::Warning) std::cerr << "vkpeople: " << message << "\n";
+  });
   testing::UnitTest::GetInstance()->listeners().Append(new ValidationListener);
   int rc = RUN_ALL_TESTS();
   vkp::test::release_backends();  // teardown is validated too (objects leaked, still in use)

@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cstring>
-#include <iostream>
 
 #include "engine/core/error.h"
+#include "engine/core/log.h"
 #include "host/vulkan/vk_check.h"
 
 namespace vkp::vk {
@@ -104,7 +104,9 @@ VkBool32 Instance::on_message(VkDebugUtilsMessageSeverityFlagBitsEXT severity, V
   auto* self = static_cast<Instance*>(user);
   const bool error = (severity & VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT) != 0;
   const std::string text = data && data->pMessage ? data->pMessage : "(no message)";
-  if (self->print_) std::cerr << (error ? "vulkan validation error: " : "vulkan validation warning: ") << text << "\n";
+  if (self->print_)
+    log_message(error ? LogLevel::Error : LogLevel::Warning,
+                (error ? "vulkan validation error: " : "vulkan validation warning: ") + text);
   if (error) {
     self->errors_.fetch_add(1);
     g_process_errors.fetch_add(1);

@@ -11,7 +11,7 @@ namespace vkp::vk {
 
 struct InstanceOptions {
   bool validation = false;  // VK_LAYER_KHRONOS_validation + debug messenger; an error if absent
-  bool print_messages = true;  // echo validation warnings and errors to stderr
+  bool print_messages = true;  // pass validation warnings and errors to the log callback
 };
 
 class Instance {
