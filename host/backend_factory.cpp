@@ -13,15 +13,7 @@ namespace {
 
 std::unique_ptr<Backend> make(BackendKind kind, const VulkanOptions& options, std::string& fallback_reason) {
   if (kind == BackendKind::Cpu) return std::make_unique<CpuBackend>();
-  if (kind == BackendKind::Vulkan) {
-    try {
-      return std::make_unique<VulkanBackend>(options);
-    } catch (const Error& e) {
-      // A machine without a device is not a bad argument: say so in the code.
-      if (e.code() == ErrorCode::InvalidArgument && !options.device_index) throw Error(e.what(), ErrorCode::Unsupported);
-      throw;
-    }
-  }
+  if (kind == BackendKind::Vulkan) return std::make_unique<VulkanBackend>(options);
   try {
     return std::make_unique<VulkanBackend>(options);
   } catch (const Error& e) {

@@ -1,4 +1,4 @@
-// Subtraction stereo on simulated stereo sequences with people (issue 5 item 7): the background
+// Subtraction stereo on simulated stereo sequences with people (seed 000's first step): the background
 // model learns the person-free views, then block matching runs only on the left view's
 // foreground. Measured against the simulator's truth: how much of each person gets a disparity,
 // and the depth error there. Also: foreground-only matching is exactly full-frame matching

@@ -37,7 +37,7 @@ struct Model {
   // A merged detection is reported when its score (the sum of its windows' score - threshold)
   // exceeds this; set by the trainer on full frames (detection_threshold.h). 0 keeps every mode.
   float detection_threshold = 0.0f;
-  // Histograms relative to the window's depth (issue 4 asks to try them): when > 0, each
+  // Histograms relative to the window's depth (an option beside seed 001's): when > 0, each
   // rectangle's histogram keeps only the bins within this many bins of the one holding the
   // window's depth, normalised over those, so that the background far behind and occluders far
   // in front drop out. 0 = absolute: all bins (seed 001).

@@ -89,7 +89,8 @@ std::vector<PhysicalDeviceInfo> describe_devices(const Instance& instance) {
 }
 
 size_t choose_device(const std::vector<PhysicalDeviceInfo>& devices, std::optional<int> requested) {
-  require(!devices.empty(), "Vulkan: no Vulkan 1.1 device found (is mesa-vulkan-drivers installed?)");
+  require(!devices.empty(), "Vulkan: no Vulkan 1.1 device found (is mesa-vulkan-drivers installed?)",
+          ErrorCode::Unsupported);
   if (requested) {
     for (size_t i = 0; i < devices.size(); ++i) {
       if (devices[i].index != *requested) continue;
@@ -106,7 +107,7 @@ size_t choose_device(const std::vector<PhysicalDeviceInfo>& devices, std::option
     if (!best || type_rank(devices[i].properties.deviceType) > type_rank(devices[*best].properties.deviceType))
       best = i;
   }
-  require(best.has_value(), "Vulkan: no device with a compute queue");
+  require(best.has_value(), "Vulkan: no device with a compute queue", ErrorCode::Unsupported);
   return *best;
 }
 

@@ -35,7 +35,8 @@ uint32_t loader_version() {
 
 Instance::Instance(const InstanceOptions& options) : print_(options.print_messages) {
   const uint32_t loader = loader_version();
-  require(loader >= VK_API_VERSION_1_1, "Vulkan: the loader supports only Vulkan 1.0; vkpeople needs 1.1");
+  require(loader >= VK_API_VERSION_1_1, "Vulkan: the loader supports only Vulkan 1.0; vkpeople needs 1.1",
+          ErrorCode::Unsupported);
   api_version_ = std::min<uint32_t>(loader, VK_API_VERSION_1_3);
 
   VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
@@ -53,7 +54,8 @@ Instance::Instance(const InstanceOptions& options) : print_(options.print_messag
   dbg.pUserData = this;
   if (options.validation) {
     require(has_layer(kValidationLayer), std::string("Vulkan: validation requested but ") + kValidationLayer +
-                                             " is not installed (Debian package vulkan-validationlayers)");
+                                             " is not installed (Debian package vulkan-validationlayers)",
+            ErrorCode::Unsupported);
     layers.push_back(kValidationLayer);
     extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
   }
@@ -72,7 +74,7 @@ Instance::Instance(const InstanceOptions& options) : print_(options.print_messag
         vkGetInstanceProcAddr(instance_, "vkCreateDebugUtilsMessengerEXT"));
     if (create == nullptr) {
       vkDestroyInstance(instance_, nullptr);
-      throw Error("Vulkan: vkCreateDebugUtilsMessengerEXT is not available");
+      throw Error("Vulkan: vkCreateDebugUtilsMessengerEXT is not available", ErrorCode::Unsupported);
     }
     const VkResult r = create(instance_, &dbg, nullptr, &messenger_);
     if (r != VK_SUCCESS) vkDestroyInstance(instance_, nullptr);
