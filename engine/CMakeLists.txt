@@ -14,6 +14,7 @@ add_library(vkp_engine STATIC
   floor/floor_tracker.cpp
   floor/plane_band.cpp
   geometry/camera.cpp
+  geometry/floor_plane.cpp
   geometry/intrinsics_recovery.cpp
   geometry/projection.cpp
   histograms/depth_histograms.cpp

@@ -8,6 +8,7 @@ add_library(vkp_eval STATIC
   evaluation_frames.cpp
   frame_matching.cpp
   mask_score.cpp
+  recorded_truth.cpp
   tracking_evaluation.cpp
 )
 target_link_libraries(vkp_eval PUBLIC vkp_engine)

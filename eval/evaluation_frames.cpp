@@ -69,7 +69,7 @@ EvalFrames line_up_frames(const DetectionsFile& truth, const DetectionsFile& pre
   for (const auto& [number, t] : truth_frames) {
     const auto p = pred_frames.find(number);
     const FrameDetections* pf = p == pred_frames.end() ? nullptr : p->second;
-    if (options.rule.kind == MatchRule::Kind::box_iou) {
+    if (options.rule.kind != MatchRule::Kind::floor_distance) {
       check_boxes(*t, sources.truth);
       if (pf != nullptr) check_boxes(*pf, sources.pred);
     }

@@ -1,6 +1,7 @@
 #include "eval/frame_matching.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "eval/assignment.h"
@@ -37,7 +38,22 @@ double box_iou(const ImageBox& a, const ImageBox& b) {
   return inter / (a.w * a.h + b.w * b.h - inter);
 }
 
+namespace {
+
+// IoU matches cost 1 - IoU; a match by column and depth alone costs more than any of them.
+double recorded_box_cost(const MatchRule& rule, const Detection& truth, const Detection& pred) {
+  const double iou = box_iou(truth.box, pred.box);
+  if (iou >= rule.min_iou) return 1.0 - iou;
+  const double column = pred.box.u + pred.box.w / 2;
+  const double gap = std::abs(pred.center.z() - truth.center.z());
+  if (column >= truth.box.u && column <= truth.box.u + truth.box.w && gap <= rule.max_depth_gap_m) return 1.0 + gap;
+  return kInf;
+}
+
+}  // namespace
+
 double pair_cost(const MatchRule& rule, const FloorPlane& floor, const Detection& truth, const Detection& pred) {
+  if (rule.kind == MatchRule::Kind::recorded_box) return recorded_box_cost(rule, truth, pred);
   if (rule.kind == MatchRule::Kind::box_iou) {
     const double iou = box_iou(truth.box, pred.box);
     return iou >= rule.min_iou ? 1.0 - iou : kInf;

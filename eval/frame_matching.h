@@ -13,10 +13,18 @@
 namespace vkp {
 
 struct MatchRule {
-  enum class Kind { floor_distance, box_iou };
+  // recorded_box: the rule of hand-drawn boxes of recorded frames (real_depth_dev/SOURCES.md):
+  // boxes overlapping at IoU >= min_iou (0.3 there), or the prediction's box centre column inside
+  // the person's box with its depth within max_depth_gap_m of the person's (a box drawn around
+  // the pixels with a reading is often much shorter than the detector's standing window).
+  enum class Kind { floor_distance, box_iou, recorded_box };
   Kind kind = Kind::floor_distance;
   double max_distance_m = 0.5;  // DESIGN.md's default match distance
   double min_iou = 0.5;         // the PASCAL VOC overlap criterion
+  double max_depth_gap_m = 0.5;
+
+  // The rule real_depth_dev's truth states.
+  static MatchRule recorded() { return {Kind::recorded_box, 0.5, 0.3, 0.5}; }
 };
 
 // Distance between the floor points below a and b (their centres moved along the normal).

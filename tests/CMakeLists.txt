@@ -42,6 +42,7 @@ add_executable(vkpeople_tests test_main.cpp test_support.cpp equivalence_support
   rdsf_train_end_to_end_test.cpp
   rdsf_train_features_test.cpp
   rdsf_train_samples_test.cpp
+  recorded_truth_test.cpp
   rect_histogram_equivalence_test.cpp
   scale_adaptive_filter_equivalence_test.cpp
   sgm_accuracy_test.cpp

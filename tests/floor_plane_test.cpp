@@ -279,27 +279,37 @@ TEST(FloorTracker, KeepsThePlaneUntilTheCameraMoves) {
   VKP_REQUIRE_DATA(path, "five_people/five_people.pcd");
   const FivePeople& d = five_people(path.string());
   FloorTracker tracker;
-  ASSERT_TRUE(tracker.update(d.frame));
-  EXPECT_FALSE(tracker.reused());
+  const auto found = tracker.update(d.frame);
+  ASSERT_TRUE(found);
+  EXPECT_EQ(found->origin, FloorOrigin::Estimated);
   const FloorPlane first = tracker.current()->plane;
 
   // The same view with fresh sensor noise: the plane holds and is kept as it was.
   const auto again = tracker.update(turned_five_people(d, 0, 0, kKinect, 21).frame);
   ASSERT_TRUE(again);
-  EXPECT_TRUE(tracker.reused());
+  EXPECT_EQ(again->origin, FloorOrigin::Reused);
   EXPECT_EQ(again->plane.coeffs, first.coeffs);
 
   // The camera tilts by 3 deg: the old plane misses the floor, a new one is found.
   const FloorFrame moved = turned_five_people(d, 3, 0, kKinect, 22);
   const auto after = tracker.update(moved.frame);
   ASSERT_TRUE(after);
-  EXPECT_FALSE(tracker.reused());
+  EXPECT_EQ(after->origin, FloorOrigin::Estimated);
   const PlaneError err = plane_error(after->plane, moved.truth, moved.frame);
   EXPECT_LT(err.angle_deg, kPclDerived.deg);
   EXPECT_LT(err.height_m, kPclDerived.height_m);
   EXPECT_LT(err.gap_m, kPclDerived.gap_m);
-  tracker.update(turned_five_people(d, 3, 0, kKinect, 23).frame);
-  EXPECT_TRUE(tracker.reused());
+  EXPECT_EQ(tracker.update(turned_five_people(d, 3, 0, kKinect, 23).frame)->origin, FloorOrigin::Reused);
+
+  // A frame with no reading at all keeps the last plane instead of ending the stream.
+  DepthFrame blank = moved.frame;
+  std::fill(blank.depth_m.begin(), blank.depth_m.end(), 0.0f);
+  const auto kept = tracker.update(blank);
+  ASSERT_TRUE(kept);
+  EXPECT_EQ(kept->origin, FloorOrigin::Kept);
+  EXPECT_EQ(kept->plane.coeffs, after->plane.coeffs);
+  tracker.reset();
+  EXPECT_FALSE(tracker.update(blank)) << "nothing known after reset";
 }
 
 TEST(FloorTracker, ReestimatesWhenTheCameraRisesOrTilts) {
@@ -309,17 +319,20 @@ TEST(FloorTracker, ReestimatesWhenTheCameraRisesOrTilts) {
   FloorTracker tracker;
   ASSERT_TRUE(tracker.update(test::render_room(room, kKinect, "start").frame));
   room.noise_seed = 2;
-  ASSERT_TRUE(tracker.update(test::render_room(room, kKinect, "same").frame));
-  EXPECT_TRUE(tracker.reused());
+  const auto same = tracker.update(test::render_room(room, kKinect, "same").frame);
+  ASSERT_TRUE(same);
+  EXPECT_EQ(same->origin, FloorOrigin::Reused);
   room.camera_height = 1.6;  // 10 cm up
   const FloorFrame up = test::render_room(room, kKinect, "up");
-  ASSERT_TRUE(tracker.update(up.frame));
-  EXPECT_FALSE(tracker.reused());
+  const auto risen = tracker.update(up.frame);
+  ASSERT_TRUE(risen);
+  EXPECT_EQ(risen->origin, FloorOrigin::Estimated);
   EXPECT_NEAR(tracker.current()->plane.camera_height(), 1.6, kRoom.height_m);
   room.tilt_deg = 22;
   const FloorFrame tilted = test::render_room(room, kKinect, "tilted");
-  ASSERT_TRUE(tracker.update(tilted.frame));
-  EXPECT_FALSE(tracker.reused());
+  const auto turned = tracker.update(tilted.frame);
+  ASSERT_TRUE(turned);
+  EXPECT_EQ(turned->origin, FloorOrigin::Estimated);
   EXPECT_LT(plane_error(tracker.current()->plane, tilted.truth, tilted.frame).angle_deg, kRoom.deg);
 
   // Timing of the two paths on this frame (quoted in docs/methods/floor_plane.md).

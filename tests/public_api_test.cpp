@@ -111,8 +111,91 @@ TEST(PublicApi, RdsfThroughTheApiEqualsTheEngine) {
   EXPECT_EQ(d.windows.size(), r.windows.size());
   EXPECT_EQ(d.windows_scanned, r.windows.size());
   EXPECT_EQ(d.people.size(), 5u);
-  EXPECT_FALSE(d.floor_reused);
-  EXPECT_TRUE(api->detect(SensorFrame::from_depth(depth)).floor_reused) << "the second frame keeps the floor";
+  EXPECT_EQ(d.floor_origin, FloorOrigin::Estimated);
+  EXPECT_EQ(api->detect(SensorFrame::from_depth(depth)).floor_origin, FloorOrigin::Reused)
+      << "the second frame keeps the floor";
+}
+
+namespace {
+
+// A frame of the same camera in which the sensor read nothing (a lens covered, a dark floor).
+DepthFrame blank_like(const DepthFrame& f) {
+  DepthFrame b = f;
+  std::fill(b.depth_m.begin(), b.depth_m.end(), 0.0f);
+  b.rgb.clear();
+  b.source = "blank";
+  return b;
+}
+
+struct Warnings {
+  std::vector<std::string> lines;
+  Warnings() {
+    set_log_callback([this](LogLevel level, std::string_view m) {
+      if (level == LogLevel::Warning) lines.emplace_back(m);
+    });
+  }
+  ~Warnings() { set_log_callback({}); }
+};
+
+}  // namespace
+
+TEST(PublicApi, AFrameWithoutFloorGivesNoDetectionsAndTheStreamGoesOn) {
+  VKP_REQUIRE_DATA(pcd, "five_people/five_people.pcd");
+  const DepthFrame depth = load_depth_frame(pcd.string(), std::nullopt);
+  auto api = PeopleDetector::create("rdsf", {.backend = cpu(), .model_path = default_model_path("rdsf.json")});
+  Warnings w;
+  const Detections none = api->detect(SensorFrame::from_depth(blank_like(depth)));
+  EXPECT_EQ(none.floor_origin, FloorOrigin::Missing);
+  EXPECT_TRUE(none.people.empty());
+  ASSERT_EQ(w.lines.size(), 1u);
+  EXPECT_TRUE(contains(w.lines[0], "blank: no floor found")) << w.lines[0];
+
+  const Detections seen = api->detect(SensorFrame::from_depth(depth));
+  EXPECT_EQ(seen.floor_origin, FloorOrigin::Estimated);
+  EXPECT_EQ(seen.people.size(), 5u);
+  const Detections kept = api->detect(SensorFrame::from_depth(blank_like(depth)));
+  EXPECT_EQ(kept.floor_origin, FloorOrigin::Kept);
+  EXPECT_EQ(kept.floor.coeffs, seen.floor.coeffs);
+  EXPECT_EQ(w.lines.size(), 2u) << "one warning per floorless frame";
+}
+
+TEST(PublicApi, TheCameraMountSeedsTheFloor) {
+  VKP_REQUIRE_DATA(pcd, "five_people/five_people.pcd");
+  const DepthFrame depth = load_depth_frame(pcd.string(), std::nullopt);
+  auto api = PeopleDetector::create("rdsf", {.backend = cpu(), .model_path = default_model_path("rdsf.json")});
+  // five_people's camera: 1.27 m up, looking down 4.4 deg (PCL's plane); world z up.
+  const FloorPlane pcl{{0.0103586, -0.997011, -0.0765573, 1.26614}};
+  Pose mount;
+  const Eigen::Vector3d up = pcl.normal().normalized();
+  const Eigen::Vector3d right = Eigen::Vector3d::UnitX() - up.x() * up;
+  const Eigen::Vector3d forward = up.cross(right.normalized());
+  mount.rotation.row(0) = right.normalized().transpose();
+  mount.rotation.row(1) = forward.transpose();
+  mount.rotation.row(2) = up.transpose();
+  mount.translation = {0, 0, pcl.camera_height()};
+  ASSERT_NEAR((floor_from_camera_to_world(mount).coeffs - Eigen::Vector4d(up.x(), up.y(), up.z(), 1.26614)).norm(), 0,
+              1e-9);
+
+  Warnings w;
+  SensorFrame blank = SensorFrame::from_depth(blank_like(depth));
+  blank.camera.camera_to_world = mount;
+  const Detections first = api->detect(blank);
+  EXPECT_EQ(first.floor_origin, FloorOrigin::Mount);
+  EXPECT_NEAR((first.floor.coeffs - floor_from_camera_to_world(mount).coeffs).norm(), 0, 1e-12);
+  EXPECT_EQ(w.lines.size(), 1u);
+
+  SensorFrame real = SensorFrame::from_depth(depth);
+  real.camera.camera_to_world = mount;
+  const Detections found = api->detect(real);
+  EXPECT_EQ(found.floor_origin, FloorOrigin::Estimated) << "the frame's own floor agrees with the mount";
+  EXPECT_EQ(found.people.size(), 5u);
+
+  // A mount 0.6 m off: the plane the frame shows is not the floor it describes, so the mount wins.
+  api->reset();
+  Pose wrong = mount;
+  wrong.translation.z() += 0.6;
+  real.camera.camera_to_world = wrong;
+  EXPECT_EQ(api->detect(real).floor_origin, FloorOrigin::Mount);
 }
 
 TEST(PublicApi, DepthFrameWithoutCameraIsNamed) {

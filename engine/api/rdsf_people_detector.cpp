@@ -6,6 +6,7 @@
 
 #include "engine/api/backend_choice.h"
 #include "engine/core/error.h"
+#include "engine/core/log.h"
 #include "engine/floor/floor_tracker.h"
 #include "engine/kernels/backend.h"
 #include "engine/rdsf/rdsf_detector.h"
@@ -50,7 +51,10 @@ class RdsfPeopleDetector final : public PeopleDetector {
   std::string name() const override { return "rdsf"; }
   std::vector<Sensor> required_sensors() const override { return {Sensor::Depth}; }
   BackendInfo backend() const override { return describe(*backend_); }
-  void reset() override { tracker_.reset(); }
+  void reset() override {
+    tracker_.reset();
+    mount_seeded_ = false;
+  }
 
  protected:
   Detections run_detect(const SensorFrame& frame) override {
@@ -58,7 +62,11 @@ class RdsfPeopleDetector final : public PeopleDetector {
     require(depth.camera.has_value(), depth.source + ": the depth frame has no camera intrinsics (DepthFrame::camera)");
     const PinholeCamera camera(*depth.camera);
     Detections out;
-    out.floor = floor_of(depth, out.floor_reused);
+    const std::optional<TrackedFloor> floor = floor_of(frame);
+    out.floor_origin = floor ? floor->origin : FloorOrigin::Missing;
+    warn_about_floor(depth.source, out.floor_origin);
+    if (!floor) return out;
+    out.floor = floor->plane;
     rdsf::FrameResult r = detector_.detect(depth, camera, out.floor);
     out.people = std::move(r.detections);
     out.kernel_times = std::move(r.kernel_times);
@@ -68,12 +76,32 @@ class RdsfPeopleDetector final : public PeopleDetector {
   }
 
  private:
-  FloorPlane floor_of(const DepthFrame& depth, bool& reused) {
-    if (fixed_floor_) return *fixed_floor_;
-    const auto est = tracker_.update(depth);
-    require(est.has_value(), depth.source + ": no floor plane found (set DetectorParams::floor)");
-    reused = tracker_.reused();
-    return est->plane;
+  std::optional<TrackedFloor> floor_of(const SensorFrame& frame) {
+    if (fixed_floor_) return TrackedFloor{*fixed_floor_, FloorOrigin::Given};
+    if (!mount_seeded_ && frame.camera.camera_to_world) {
+      tracker_.seed(floor_from_camera_to_world(*frame.camera.camera_to_world));
+      mount_seeded_ = true;
+    }
+    return tracker_.update(*frame.depth);
+  }
+
+  // One line per frame whose own depth did not give the floor.
+  static void warn_about_floor(const std::string& source, FloorOrigin origin) {
+    switch (origin) {
+      case FloorOrigin::Kept:
+        log_message(LogLevel::Warning, source + ": no floor found in this frame; the last floor plane is kept");
+        break;
+      case FloorOrigin::Mount:
+        log_message(LogLevel::Warning,
+                    source + ": no floor found in this frame; using the plane of the camera's mount (camera_to_world)");
+        break;
+      case FloorOrigin::Missing:
+        log_message(LogLevel::Warning, source +
+                                           ": no floor found in this frame and none known before it; no detections "
+                                           "(DetectorParams::floor or the camera's camera_to_world would give one)");
+        break;
+      default: break;
+    }
   }
 
   static std::vector<ScoredWindow> scored_windows(const rdsf::FrameResult& r) {
@@ -89,6 +117,7 @@ class RdsfPeopleDetector final : public PeopleDetector {
   std::optional<FloorPlane> fixed_floor_;
   bool keep_windows_;
   FloorTracker tracker_;
+  bool mount_seeded_ = false;
 };
 
 }  // namespace

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <filesystem>
 
+#include <nlohmann/json.hpp>
+
 #include "engine/core/error.h"
 #include "engine/io/file_io.h"
 
@@ -37,7 +39,34 @@ std::vector<std::string> pattern_frames(const std::string& pattern) {
   return out;  // glob sorts
 }
 
+std::string list_string(const nlohmann::json& frame, const char* key, const std::string& where) {
+  require_io(frame.contains(key) && frame[key].is_string() && !frame[key].get<std::string>().empty(),
+             where + ": \"" + key + "\" must be a non-empty string");
+  return frame[key].get<std::string>();
+}
+
 }  // namespace
+
+void FrameSource::read_frame_list(const std::string& list) {
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(read_file_bytes(list));
+  } catch (const nlohmann::json::exception& e) {
+    throw io_error(list + ": not valid JSON (" + e.what() + ")");
+  }
+  require_io(j.is_object() && j.contains("frames") && j["frames"].is_array() && !j["frames"].empty(),
+             list + ": a frame list needs a non-empty \"frames\" array");
+  const fs::path dir = fs::path(list).parent_path();
+  for (size_t k = 0; k < j["frames"].size(); ++k) {
+    const nlohmann::json& f = j["frames"][k];
+    const std::string where = list + ": frames[" + std::to_string(k) + "]";
+    require_io(f.is_object(), where + ": must be an object");
+    paths_.push_back((dir / list_string(f, "depth", where)).string());
+    cameras_.push_back((dir / list_string(f, "camera", where)).string());
+    names_.push_back(f.contains("name") && f["name"].is_string() ? f["name"].get<std::string>()
+                                                                   : fs::path(paths_.back()).filename().string());
+  }
+}
 
 FrameSource::FrameSource(const std::string& input, const std::optional<std::string>& camera_path)
     : camera_(camera_path) {
@@ -59,10 +88,32 @@ FrameSource::FrameSource(const std::string& input, const std::optional<std::stri
     require_io(!paths_.empty(), input + ": the pattern matches no .pcd or .png file");
   } else {
     require_io(file_exists(input), input + ": no such file");
-    paths_ = {input};
+    if (lower_extension(input) == ".json") read_frame_list(input);
+    else paths_ = {input};
   }
 }
 
-DepthFrame FrameSource::load(size_t i) const { return load_depth_frame(paths_.at(i), camera_); }
+std::optional<std::string> FrameSource::camera_of(size_t i) const {
+  if (!cameras_.empty()) return cameras_.at(i);
+  return camera_;
+}
+
+std::string FrameSource::name(size_t i) const {
+  if (!names_.empty()) return names_.at(i);
+  return fs::path(paths_.at(i)).filename().string();
+}
+
+DepthFrame FrameSource::load(size_t i) const { return load_depth_frame(paths_.at(i), camera_of(i)); }
+
+SensorFrame FrameSource::load_frame(size_t i) const {
+  const std::optional<std::string> camera = camera_of(i);
+  SensorFrame f = SensorFrame::from_depth(load(i));
+  if (camera) {
+    CameraSetup setup = read_camera_setup(*camera);
+    setup.depth = f.camera.depth;  // the intrinsics the frame was read with
+    f.camera = std::move(setup);
+  }
+  return f;
+}
 
 }  // namespace vkp

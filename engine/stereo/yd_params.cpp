@@ -69,10 +69,4 @@ YdParams yd_params_from_rig(const StereoRig& rig, const std::optional<FloorPlane
   return p;
 }
 
-FloorPlane floor_from_camera_to_world(const Pose& camera_to_world) {
-  // World z is up: the up normal in camera coordinates is R^T e_z, the camera's height t_z.
-  const Eigen::Vector3d n = camera_to_world.rotation.transpose() * Eigen::Vector3d::UnitZ();
-  return FloorPlane{{n.x(), n.y(), n.z(), camera_to_world.translation.z()}};
-}
-
 }  // namespace vkp

@@ -55,8 +55,4 @@ YdParams seed002_yd_params();
 // detector or a simulator's truth), else a level camera at rig_height_m. Body sizes from Table 2.
 YdParams yd_params_from_rig(const StereoRig& rig, const std::optional<FloorPlane>& floor, double rig_height_m = 1.375);
 
-// The floor plane in the camera frame from a camera_to_world pose whose world z is up and floor
-// z = 0 (what `simulate` writes in camera.yml).
-FloorPlane floor_from_camera_to_world(const Pose& camera_to_world);
-
 }  // namespace vkp

@@ -124,7 +124,7 @@ int run_detect(const DetectOptions& o) {
   out.backend = detector->backend().description;
   std::vector<double> ms;
   for (size_t i = 0; i < source.size(); ++i) {
-    SensorFrame frame = SensorFrame::from_depth(source.load(i));
+    const SensorFrame frame = source.load_frame(i);
     const DepthFrame& depth = *frame.depth;
     Detections d;
     for (int k = 0; k < o.repeat; ++k) {
@@ -132,11 +132,9 @@ int run_detect(const DetectOptions& o) {
       d = detector->detect(frame);
       ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
     }
-    if (i == 0) {
-      out.camera = *depth.camera;
-      out.ground_plane = d.floor;
-    }
-    out.frames.push_back({source.frame_number(i), std::filesystem::path(source.path(i)).filename().string(), d.people});
+    if (i == 0) out.camera = *depth.camera;
+    if (!out.ground_plane && d.floor_origin != FloorOrigin::Missing) out.ground_plane = d.floor;
+    out.frames.push_back({source.frame_number(i), source.name(i), d.people});
     if (!o.windows.empty()) write_windows(numbered(o.windows, source.frame_number(i), source.size() > 1), d.windows);
     if (!o.draw.empty()) draw(numbered(o.draw, source.frame_number(i), source.size() > 1), depth, d.people);
     double kernel_ms = 0;

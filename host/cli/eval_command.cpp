@@ -1,5 +1,6 @@
 // vkpeople eval: detection and tracking scores of a prediction file against a truth file
 // (docs/methods/evaluation.md defines them; docs/formats.md gives the --json output).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -8,6 +9,7 @@
 #include <vkpeople/io.hpp>
 #include "engine/core/error.h"
 #include "eval/evaluation.h"
+#include "eval/recorded_truth.h"
 #include "engine/io/file_io.h"
 #include "host/cli/commands.h"
 #include "host/cli/eval_report.h"
@@ -23,6 +25,7 @@ struct EvalCommandOptions {
   bool iou = false;
   double min_visible = 0.0;
   bool json = false;
+  bool distance_given = false;
 };
 
 // CLI11's NonNegativeNumber lets "nan" and "inf" through.
@@ -48,12 +51,20 @@ std::string plot_subtitle(const Evaluation& e, const EvalCommandOptions& o) {
 }
 
 int run_eval(const EvalCommandOptions& o) {
-  const DetectionsFile truth = read_detections(o.truth);
+  const std::string truth_text = read_file_bytes(o.truth);
+  const bool recorded = is_recorded_truth(truth_text);
+  const DetectionsFile truth = recorded ? parse_recorded_truth(truth_text, o.truth) : parse_detections(truth_text, o.truth);
   const DetectionsFile pred = read_detections(o.pred);
   EvalOptions options;
   options.rule.kind = o.iou ? MatchRule::Kind::box_iou : MatchRule::Kind::floor_distance;
   options.rule.max_distance_m = o.match_distance;
   options.min_visible = o.min_visible;
+  if (recorded) {
+    require(!o.iou && !o.distance_given, "--iou, --match-distance: the truth " + o.truth +
+                                             " is of recorded frames, which fixes its own matching rule");
+    options.rule = MatchRule::recorded();
+    options.min_visible = std::max(o.min_visible, 0.5);  // truncated persons (visible 0) don't care
+  }
   const EvalSources sources{o.truth, o.pred};
   const Evaluation e = evaluate(truth, pred, options, sources);
   if (!o.plot.empty()) write_pr_curve_png(o.plot, e.pr_curve, e.ap, plot_subtitle(e, o));
@@ -65,7 +76,9 @@ int run_eval(const EvalCommandOptions& o) {
 CommandRunner add_eval_command(CLI::App& app) {
   auto o = std::make_shared<EvalCommandOptions>();
   CLI::App* cmd = app.add_subcommand("eval", "detection and tracking scores of a detections file against the truth");
-  cmd->add_option("--truth", o->truth, "truth file (as `simulate` writes it: detections with id, visible)")
+  cmd->add_option("--truth", o->truth,
+                  "truth file (as `simulate` writes it: detections with id, visible; or the boxes of recorded "
+                  "frames, as real_depth_dev/truth.json, which bring their own matching rule)")
       ->required();
   cmd->add_option("--pred", o->pred, "predictions (a detections file, as `detect` writes it)")->required();
   auto* distance = cmd->add_option("--match-distance", o->match_distance,
@@ -79,7 +92,10 @@ CommandRunner add_eval_command(CLI::App& app) {
   cmd->add_flag("--json", o->json, "print one JSON object");
   cmd->add_option("--plot", o->plot, "write the precision-recall curve to this .png")
       ->check(CLI::Validator(png_name, "FILE.png", "png_name"));
-  return [o] { return run_eval(*o); };
+  return [o, distance] {
+    o->distance_given = distance->count() > 0;
+    return run_eval(*o);
+  };
 }
 
 const CommandRegistration kRegistration("eval", add_eval_command);

@@ -20,6 +20,16 @@ std::string fixed(double v, int decimals, double scale = 1.0) {
 }
 
 bool by_iou(const EvalOptions& o) { return o.rule.kind == MatchRule::Kind::box_iou; }
+bool by_distance(const EvalOptions& o) { return o.rule.kind == MatchRule::Kind::floor_distance; }
+
+const char* matching_name(const EvalOptions& o) {
+  switch (o.rule.kind) {
+    case MatchRule::Kind::box_iou: return "iou";
+    case MatchRule::Kind::recorded_box: return "recorded_box";
+    case MatchRule::Kind::floor_distance: break;
+  }
+  return "floor_distance";
+}
 
 json bins_json(const std::vector<DistanceBin>& bins) {
   json out = json::array();
@@ -46,9 +56,9 @@ json eval_json(const Evaluation& e, const EvalOptions& o) {
             {"tp_rate", number(e.tp_rate)}, {"fd_rate", number(e.fd_rate)},
             {"seed_precision", number(e.seed_precision)}, {"by_distance", bins_json(e.by_distance)},
             {"tracking", tracking_json(e.tracking)}, {"frames", e.frames},
-            {"match_distance", by_iou(o) ? json(nullptr) : json(o.rule.max_distance_m)},
-            {"matching", by_iou(o) ? "iou" : "floor_distance"},
-            {"min_iou", by_iou(o) ? json(o.rule.min_iou) : json(nullptr)},
+            {"match_distance", by_distance(o) ? json(o.rule.max_distance_m) : json(nullptr)},
+            {"matching", matching_name(o)},
+            {"min_iou", by_distance(o) ? json(nullptr) : json(o.rule.min_iou)},
             {"min_visible", o.min_visible}, {"truths", e.truths}, {"dont_care", e.dont_care},
             {"preds", e.preds}, {"ignored", e.ignored}, {"ground_plane_from", e.floor_source}};
   if (!e.tracking.scores) j["tracking_skipped"] = e.tracking.skipped_because;
@@ -61,6 +71,9 @@ std::string eval_summary(const Evaluation& e, const EvalOptions& o, const EvalSo
   if (e.dont_care > 0) s << " (+" << e.dont_care << " don't care)";
   s << ", " << e.preds << " predictions; matched by ";
   if (by_iou(o)) s << "box IoU >= " << fixed(o.rule.min_iou, 2) << "\n";
+  else if (!by_distance(o))
+    s << "box IoU >= " << fixed(o.rule.min_iou, 2) << ", or box centre column inside and depth within "
+      << fixed(o.rule.max_depth_gap_m, 2) << " m (recorded truth; truncated persons don't care)\n";
   else s << "floor distance <= " << fixed(o.rule.max_distance_m, 2) << " m (floor plane: " << e.floor_source << ")\n";
   s << "precision " << fixed(e.precision, 3) << "  recall " << fixed(e.recall, 3) << "  F1 " << fixed(e.f1, 3)
     << "  AP " << fixed(e.ap, 3) << "  (TP " << e.tp << ", FP " << e.fp << ", FN " << e.fn;

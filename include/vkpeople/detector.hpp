@@ -41,7 +41,9 @@ struct DetectorParams {
   // The model file; default (empty): models_dir / "<name>.json", the model the project trained.
   std::filesystem::path model_path;
   std::filesystem::path models_dir = VKPEOPLE_MODELS_DIR;
-  // A fixed floor plane; default: found in each frame by RANSAC and kept while it still holds.
+  // A fixed floor plane; default: found in each frame by RANSAC and kept while it still holds,
+  // started from the camera setup's camera_to_world where the frame has one, and kept across
+  // frames that show no floor.
   std::optional<FloorPlane> floor;
   // Detections::windows gets every scanned window with its score (for looking at what the
   // classifier saw; costs a copy per window). Default off.
@@ -62,7 +64,9 @@ struct ScoredWindow {
 struct Detections {
   std::vector<Detection> people;
   FloorPlane floor;                       // the floor the people stand on in this frame
-  bool floor_reused = false;              // the tracker kept the previous frame's floor
+  // Where `floor` came from. Missing: the frame showed no floor and nothing earlier gave one, so
+  // nothing was detected (a warning says so through the log callback; the stream goes on).
+  FloorOrigin floor_origin = FloorOrigin::Estimated;
   size_t windows_scanned = 0;             // candidate windows the detector scored
   std::vector<ScoredWindow> windows;      // DetectorParams::keep_windows only
   std::vector<KernelTime> kernel_times;   // device time of each kernel of this frame
@@ -78,7 +82,7 @@ class PeopleDetector {
   static std::vector<std::string> registered();
 
   // The people in the frame. Throws Error (ErrorCode::InvalidArgument) naming the sensors the
-  // frame lacks, or what else it lacks (the depth camera's intrinsics, a floor).
+  // frame lacks, or what else it lacks (the depth camera's intrinsics).
   Detections detect(const SensorFrame& frame);
 
   virtual std::string name() const = 0;

@@ -110,4 +110,19 @@ struct FloorPlane {
   Eigen::Vector3d project(const Eigen::Vector3d& p) const { return p - height_of(p) * normal(); }
 };
 
+// Where a frame's floor plane came from.
+enum class FloorOrigin {
+  Given,      // fixed by the caller (DetectorParams::floor)
+  Estimated,  // found in this frame
+  Reused,     // found in an earlier frame and still supported by this one
+  Kept,       // not found in this frame: the last plane (found earlier, or the mount's) kept
+  Mount,      // from the camera setup's camera_to_world; no frame has shown the floor yet
+  Missing,    // none: the frame has no floor and nothing earlier gave one
+};
+const char* to_string(FloorOrigin origin);
+
+// The floor in the camera frame from a camera_to_world pose whose world z is up and floor z = 0
+// (what `simulate` writes in camera.yml, and how a robot describes a mounted camera).
+FloorPlane floor_from_camera_to_world(const Pose& camera_to_world);
+
 }  // namespace vkp

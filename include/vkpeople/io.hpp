@@ -65,23 +65,36 @@ void write_depth_png(const std::string& path, const DepthFrame& frame);
 DepthFrame load_depth_frame(const std::string& path, const std::optional<std::string>& camera_path);
 
 // A list of depth frames named by one path: a single .pcd or depth .png, a folder of them, a
-// shell pattern (frames/*.png), or a dataset folder made by `vkpeople simulate` (its depth
-// frames with its camera file).
+// shell pattern (frames/*.png), a dataset folder made by `vkpeople simulate` (its depth frames
+// with its camera file), or a frame list: a .json file whose "frames" array names each frame's
+// "depth" and "camera" files (paths relative to the list) and its "name" (docs/formats.md; the
+// truth files of recorded frames have this shape).
 class FrameSource {
  public:
-  // Throws Error naming `input` when it matches nothing loadable.
+  // Throws Error naming `input` when it matches nothing loadable. camera_path, when given,
+  // applies to every frame (a frame list's own camera files win).
   FrameSource(const std::string& input, const std::optional<std::string>& camera_path);
 
   size_t size() const { return paths_.size(); }
   const std::string& path(size_t i) const { return paths_.at(i); }
+  // What to call frame i in outputs: the frame list's name, else the file name.
+  std::string name(size_t i) const;
   // Frame i with its camera; Error naming the file on bad input.
   DepthFrame load(size_t i) const;
+  // Frame i with the whole camera setup of its camera file (stereo, thermal, camera_to_world),
+  // where it has one.
+  SensorFrame load_frame(size_t i) const;
   // Frame number to report: the dataset's own index, else the position in the list.
   int frame_number(size_t i) const { return numbers_.empty() ? static_cast<int>(i) : numbers_.at(i); }
 
  private:
+  std::optional<std::string> camera_of(size_t i) const;
+  void read_frame_list(const std::string& list);
+
   std::vector<std::string> paths_;
   std::vector<int> numbers_;
+  std::vector<std::string> names_;    // frame lists only
+  std::vector<std::string> cameras_;  // frame lists only: each frame's camera file
   std::optional<std::string> camera_;
 };
 
