@@ -171,7 +171,8 @@ bool overlaps_any(const ImageBox& b, const std::vector<ImageBox>& boxes) {
   return false;
 }
 
-HeldOut score_held_out(Backend& backend, const Model& m, const std::vector<SimDataset>& data, const TrainOptions& o) {
+HeldOut score_held_out(Backend& backend, const Model& m, const std::vector<SimDataset>& data, const TrainOptions& o,
+                       bool scan_frames = true) {
   DetectorOptions plain_options;
   plain_options.occlusion = false;
   Detector with(backend, m), plain(backend, m, plain_options);
@@ -198,11 +199,35 @@ HeldOut score_held_out(Backend& backend, const Model& m, const std::vector<SimDa
         if (occ && labels[i] > 0) h.pos_rejected += scores[i].rejected;
       }
     }
+    if (!scan_frames) return;
     const auto scan = with.scan(f.depth, *f.camera, f.ground);
     for (const auto& s : with.score(f.depth, scan)) h.scan_evaluated += s.evaluated;
     h.scan_windows += scan.size();
   });
   return h;
+}
+
+// The held-out rates of the model's first t weak classifiers, cascade off: whether more rounds
+// would still help, or the classifier stopped improving long before the last round.
+json learning_curve(Backend& backend, const Model& m, const std::vector<SimDataset>& held, const TrainOptions& o) {
+  json curve = json::array();
+  for (size_t t = 8;; t *= 2) {
+    const size_t n = std::min(t, m.weak.size());
+    Model first = m;
+    first.weak.resize(n);
+    for (auto& w : first.weak) w.reject_below = -std::numeric_limits<float>::infinity();
+    const HeldOut h = score_held_out(backend, first, held, o, false);
+    std::vector<float> clear;
+    for (size_t i = 0; i < h.neg_clear.size(); ++i)
+      if (h.neg_clear[i]) clear.push_back(h.neg[1][i]);
+    curve.push_back({{"weak_classifiers", n},
+                     {"detection_rate_with_occlusion", at_false_positive_rate(h.pos[1], h.neg[1], o.target_fp).detection_rate},
+                     {"detection_rate_without_occlusion", at_false_positive_rate(h.pos[0], h.neg[0], o.target_fp).detection_rate},
+                     {"detection_rate_against_person_free_with_occlusion",
+                      clear.empty() ? json(nullptr) : json(at_false_positive_rate(h.pos[1], clear, o.target_fp).detection_rate)}});
+    if (n == m.weak.size()) break;
+  }
+  return curve;
 }
 
 json point_json(const OperatingPoint& p) {
@@ -256,7 +281,8 @@ json evaluate(Backend& backend, Model& m, const std::vector<SimDataset>& held, c
           {"positives_rejected_by_cascade", static_cast<double>(h.pos_rejected) / h.pos[1].size()},
           {"mean_weak_evaluated_negatives", static_cast<double>(h.neg_evaluated) / h.neg[1].size()},
           {"scan_windows", h.scan_windows},
-          {"mean_weak_evaluated_scan", h.scan_windows ? static_cast<double>(h.scan_evaluated) / h.scan_windows : 0.0}};
+          {"mean_weak_evaluated_scan", h.scan_windows ? static_cast<double>(h.scan_evaluated) / h.scan_windows : 0.0},
+          {"learning_curve", learning_curve(backend, m, held, o)}};
 }
 
 // The detection threshold: the whole detector (scan, scores, merge) on every calibration frame,
