@@ -2,6 +2,7 @@
 // phases, and held-out positives scored above held-out negatives; and the command's errors.
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <limits>
@@ -72,6 +73,31 @@ TEST(RdsfTrainEndToEnd, TinyTrainingSeparatesHeldOutWindows) {
   const auto& n = r.report.at("samples");
   EXPECT_GT(n.at("boosted").at("mined").get<int>() + n.at("calibration").at("mined").get<int>(), 0);
   EXPECT_GT(auc(r.model, o.held_out), 0.7);  // chance is 0.5; 10 frames of one corridor give ~0.8
+}
+
+TEST(RdsfTrainEndToEnd, CascadeOfStagesRejectsOnlyAtStageEndsAndPrunesTheBoosting) {
+  TrainOptions o;
+  o.data = {dataset("crowd", 35, 10)};  // a crowd: the first stages cannot separate every window
+  o.calibration_every = 3;
+  o.boost.rounds = 20;
+  o.boost.pool = 400;
+  o.seed = 3;
+  o.mining_rounds = 0;
+  o.cascade.stages = true;
+  o.cascade.stage_loss = 0.05;
+  const TrainResult r = train_rdsf(test::cpu_backend(), o, nullptr);
+  ASSERT_EQ(r.model.weak.size(), 20u);
+  for (size_t t = 0; t < r.model.weak.size(); ++t) {
+    const bool stage_end = t + 1 == 4 || t + 1 == 8 || t + 1 == 16;
+    EXPECT_EQ(std::isfinite(r.model.weak[t].reject_below), stage_end) << "after weak classifier " << t + 1;
+  }
+  const auto& stages = r.report.at("phases").at(1).at("stages");
+  ASSERT_EQ(stages.size(), 3u);
+  int removed = 0;
+  for (const auto& s : stages) removed += s.at("boosted_samples_removed").get<int>();
+  EXPECT_GT(removed, 0) << "some boosted windows fall below a stage and leave the boosting: " << stages.dump();
+  // Each stage rejects at most 5% of the calibration positives still alive: three at most 1 - 0.95^3.
+  EXPECT_LE(stages.back().at("calibration_positives_rejected").get<double>(), 1 - std::pow(0.95, 3) + 1e-9);
 }
 
 TEST(RdsfTrainEndToEnd, SameSeedTrainsTheSameModel) {

@@ -8,5 +8,6 @@ add_library(vkp_train STATIC
   rdsf/rdsf_training_set.cpp
   rdsf/real_adaboost.cpp
   rdsf/soft_cascade.cpp
+  rdsf/stage_cascade.cpp
 )
 target_link_libraries(vkp_train PUBLIC vkp_engine vkp_eval)

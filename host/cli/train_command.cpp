@@ -80,6 +80,12 @@ CommandRunner add_train_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--cascade-checkpoints", t.cascade.checkpoints,
                 "reject only after 4, 8, 16, ... weak classifiers (the loss budget shared by fewer stages)");
+  cmd->add_flag("--cascade-stages", t.cascade.stages,
+                "a cascade of stages trained into the boosting (after 4, 8, 16, ... weak classifiers, the boosted "
+                "windows below a stage's threshold leave the boosting) instead of the soft cascade set after it");
+  cmd->add_option("--stage-loss", t.cascade.stage_loss, "share of the calibration positives each stage may reject")
+      ->check(CLI::Range(0.0, 0.5))
+      ->capture_default_str();
   cmd->add_option("--calibration-every", t.calibration_every,
                   "every n-th training frame calibrates cascade and threshold instead of being boosted")
       ->capture_default_str();

@@ -10,6 +10,7 @@
 #include "engine/rdsf/rdsf_detector.h"
 #include "engine/rdsf/rdsf_rectangles.h"
 #include "train/rdsf/rdsf_training_set.h"
+#include "train/rdsf/stage_cascade.h"
 
 namespace vkp::rdsf {
 
@@ -101,17 +102,38 @@ Model boost_model(const Model& base, const Sets& sets, const TrainOptions& o, st
   const auto t0 = Clock::now();
   BoostOptions b = o.boost;
   b.seed = o.seed;
+  StageChain chain(sets.calibration, o.cascade);
+  json stages = json::array();
+  AfterRound close_stages;
+  if (o.cascade.stages)
+    close_stages = [&](int round, const BoostResult& res, std::vector<double>& w) {
+      if (!chain.ends_stage(round)) return;
+      const Model partial = to_model(base, res);
+      const float threshold = chain.close_stage(partial);
+      const StageChain::Pruned pruned = chain.prune(partial, set, threshold, w);
+      stages.push_back({{"weak_classifiers", round + 1}, {"threshold", threshold},
+                        {"boosted_samples_removed", pruned.removed}, {"boosted_negatives_left", pruned.negatives_left},
+                        {"calibration_positives_rejected", chain.positives_rejected()}});
+      say(log, "stage after " + std::to_string(round + 1) + " weak classifiers: " + stages.back().dump());
+    };
   const BoostResult r = real_adaboost(PairFeatures(set.table()), set.labels(), b, [&](int round, const BoostResult& res) {
     if ((round + 1) % 25 == 0 || round + 1 == b.rounds)
       say(log, "round " + std::to_string(round + 1) + "/" + std::to_string(b.rounds) + ": Z " +
                    std::to_string(res.weak.back().z) + ", training error " + std::to_string(res.training_error.back()) +
                    " (" + std::to_string(static_cast<int>(seconds_since(t0))) + " s)");
-  });
+  }, close_stages);
   Model m = to_model(base, r);
-  set_cascade(m, sets.calibration, o.cascade);
+  if (o.cascade.stages) {
+    std::vector<float> thresholds = chain.thresholds();
+    thresholds.resize(m.weak.size(), -std::numeric_limits<float>::infinity());
+    for (size_t t = 0; t < m.weak.size(); ++t) m.weak[t].reject_below = thresholds[t];
+  } else {
+    set_cascade(m, sets.calibration, o.cascade);
+  }
   m.threshold = training_point(m, sets.calibration, o.target_fp).threshold;
   phase = {{"seconds", seconds_since(t0)}, {"samples", set.size()}, {"calibration_threshold", m.threshold}, {"final_training_error", r.training_error.back()},
            {"first_z", r.weak.front().z}, {"last_z", r.weak.back().z}};
+  if (o.cascade.stages) phase["stages"] = stages;
   return m;
 }
 

@@ -113,7 +113,7 @@ std::vector<double> initial_weights(std::span<const int8_t> labels) {
 }  // namespace
 
 BoostResult real_adaboost(const FeatureSource& src, std::span<const int8_t> labels, const BoostOptions& o,
-                          const std::function<void(int, const BoostResult&)>& progress) {
+                          const std::function<void(int, const BoostResult&)>& progress, const AfterRound& after_round) {
   const int n = src.samples();
   require(static_cast<int>(labels.size()) == n, "Real AdaBoost: labels and samples differ in number");
   require(o.rounds >= 1 && o.pool >= 1 && o.lut_bins >= 2, "Real AdaBoost: rounds, pool must be >= 1, lut_bins >= 2");
@@ -139,6 +139,13 @@ BoostResult real_adaboost(const FeatureSource& src, std::span<const int8_t> labe
     for (double& v : w) v /= norm;
     result.weak.push_back(std::move(weak));
     result.training_error.push_back(static_cast<double>(wrong) / n);
+    if (after_round) {
+      after_round(round, result, w);
+      double left = 0.0;
+      for (double v : w) left += v;
+      require(left > 0, "Real AdaBoost: after_round removed every sample");
+      for (double& v : w) v /= left;
+    }
     if (progress) progress(round, result);
   }
   return result;

@@ -62,8 +62,13 @@ std::vector<float> lut_from(const BinWeights& w, double epsilon);   // ½ ln((W+
 // labels are +1 / −1. Initial weights give each class half the total, so that the first rounds
 // learn the classes' difference rather than their proportion. progress(round, result) is called
 // after every round.
+// after_round(round, result, weights), when set, runs after each round's weight update and may
+// set weights to 0 (samples that leave the boosting, as a cascade stage rejects them); the
+// weights are normalised again after it.
+using AfterRound = std::function<void(int, const BoostResult&, std::vector<double>&)>;
 BoostResult real_adaboost(const FeatureSource& source, std::span<const int8_t> labels, const BoostOptions& options,
-                          const std::function<void(int, const BoostResult&)>& progress = {});
+                          const std::function<void(int, const BoostResult&)>& progress = {},
+                          const AfterRound& after_round = {});
 
 // The pool of round `round`: `pool` distinct feature indices in [0, features), increasing.
 std::vector<int> candidate_pool(int features, int pool, uint64_t seed, int round);

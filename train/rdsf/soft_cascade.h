@@ -20,6 +20,10 @@ struct CascadeOptions {
   double margin = 0.1;            // subtracted from every threshold (score units)
   double loss = 0.02;             // of the kept positives, the share the cascade may reject
   bool checkpoints = false;       // reject only after 4, 8, 16, ... weak classifiers
+  // A cascade of stages trained into the boosting (stage_cascade.h) instead of thresholds set
+  // after it; stage_loss is the share of the calibration positives each stage may reject.
+  bool stages = false;
+  double stage_loss = 0.005;
 };
 
 // Whether stage t (0-based: after weak classifier t) may reject under these options.
