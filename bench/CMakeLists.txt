@@ -3,6 +3,7 @@ add_executable(vkpeople_bench bench_main.cpp bench_support.cpp
   background_bench.cpp
   integral_histogram_bench.cpp
   rdsf_detector_bench.cpp
+  rdsf_search_bench.cpp
   rect_histogram_bench.cpp
   stereo_bm_bench.cpp
   stereo_sgm_bench.cpp

@@ -33,6 +33,7 @@ add_library(vkp_engine STATIC
   kernels/backend_stereo_bm.cpp
   kernels/backend_stereo_sgm.cpp
   kernels/backend_yd.cpp
+  kernels/backend_rdsf_search.cpp
   kernels/block_matching.cpp
   kernels/depth_binning.cpp
   kernels/integral_histogram.cpp

@@ -18,6 +18,7 @@ add_library(vkp_vulkan STATIC
   vulkan_backend_stereo_bm.cpp
   vulkan_backend_stereo_sgm.cpp
   vulkan_backend_yd.cpp
+  vulkan_backend_rdsf_search.cpp
   vulkan_options.cpp
 )
 target_link_libraries(vkp_vulkan PUBLIC vkp_engine vkp_kernels_cpu vkp_shaders Vulkan::Vulkan)

@@ -9,12 +9,15 @@ add_library(vkp_kernels_cpu STATIC
   cpu_backend_stereo_bm.cpp
   cpu_backend_stereo_sgm.cpp
   cpu_backend_yd.cpp
+  cpu_backend_rdsf_search.cpp
   depth_quantize.cpp
   disparity_lr_check.cpp
   disparity_to_depth.cpp
   integral_histogram.cpp
   mask_despeckle.cpp
   mask_morphology.cpp
+  rdsf_bin_weights.cpp
+  rdsf_pair_bins.cpp
   rdsf_score.cpp
   rect_histogram.cpp
   scale_adaptive_filter.cpp

@@ -16,7 +16,9 @@ namespace vkp {
 using cpu_internal::host;
 using cpu_internal::HostBuffer;
 
-DeviceInfo CpuBackend::device() const { return {"cpu", "cpu: reference kernels (one thread; block_match two)"}; }
+DeviceInfo CpuBackend::device() const {
+  return {"cpu", "cpu: reference kernels (one thread; block_match two, the RDSF training search every hardware thread)"};
+}
 
 std::unique_ptr<Buffer> CpuBackend::create_buffer(size_t bytes) { return std::make_unique<HostBuffer>(bytes); }
 

@@ -7,6 +7,8 @@ vkp_embed_shaders(vkp_shaders
   integral_histogram_cols.comp
   rect_histogram.comp
   rdsf_score.comp
+  rdsf_pair_bins.comp
+  rdsf_bin_weights.comp
   background_classify.comp
   background_update.comp
   mask_morphology.comp

@@ -2,6 +2,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 add_executable(vkpeople_tests test_main.cpp test_support.cpp equivalence_support.cpp equivalence_harness.cpp
+  rdsf_search_support.cpp
   assignment_test.cpp
   background_equivalence_test.cpp
   background_model_test.cpp
@@ -36,6 +37,9 @@ add_executable(vkpeople_tests test_main.cpp test_support.cpp equivalence_support
   rdsf_five_people_robustness_test.cpp
   rdsf_merge_test.cpp
   rdsf_model_test.cpp
+  rdsf_bin_weights_equivalence_test.cpp
+  rdsf_pair_bins_equivalence_test.cpp
+  rdsf_pair_search_test.cpp
   rdsf_score_equivalence_test.cpp
   rdsf_train_boost_test.cpp
   rdsf_train_cascade_test.cpp

@@ -17,6 +17,7 @@ namespace {
 // Kernels by name; integral_histogram and scale_adaptive_filter run as two shaders each.
 const std::vector<std::string> kKernels = {
     "copy_buffer",         "depth_quantize",    "integral_histogram", "rect_histogram",     "rdsf_score",
+    "rdsf_pair_bins",      "rdsf_bin_weights",
     "background_classify", "background_update", "mask_morphology",    "mask_despeckle",     "census_transform",
     "sgm_cost",            "sgm_aggregate",     "sgm_select",         "yd_histogram",       "scale_adaptive_filter",
     "stereo_prefilter",    "block_match",       "disparity_lr_check", "disparity_to_depth"};

@@ -1,6 +1,7 @@
 // Real AdaBoost as built for RDSF training: the per-bin formula on a hand-worked example, the
-// interpolated read identical to the scoring kernel's, the feature pools, and boosting on a
-// synthetic problem where one feature is informative.
+// interpolated read identical to the scoring kernel's, and boosting on synthetic problems where
+// one feature is informative (searched here by brute force; tests/rdsf_pair_search_test.cpp holds
+// the trainer's search to it).
 #include <cmath>
 #include <random>
 #include <vector>
@@ -30,6 +31,34 @@ class MatrixSource final : public FeatureSource {
   int n_, f_;
   std::vector<float> v_;
 };
+
+// Every feature, Z in double from the float values.
+class BruteForceSearch final : public FeatureSearch {
+ public:
+  BruteForceSearch(const FeatureSource& src, std::span<const int8_t> labels, int bins)
+      : src_(src), labels_(labels), bins_(bins) {}
+  int features() const override { return src_.features(); }
+  Found best(std::span<const double> weights) override {
+    Found best{-1, 1e300};
+    std::vector<float> v(src_.samples());
+    for (int f = 0; f < src_.features(); ++f) {
+      src_.values(f, v);
+      const double z = z_value(bin_weights(v, labels_, weights, bins_));
+      if (z < best.z) best = {f, z};
+    }
+    return best;
+  }
+
+ private:
+  const FeatureSource& src_;
+  std::span<const int8_t> labels_;
+  int bins_;
+};
+
+BoostResult boost(const FeatureSource& src, std::span<const int8_t> labels, const BoostOptions& o) {
+  BruteForceSearch search(src, labels, o.lut_bins);
+  return real_adaboost(src, search, labels, o);
+}
 
 TEST(RdsfTrainBoost, BinWeightsZAndLutFollowTheFormulaOnAHandWorkedExample) {
   // 4 bins over [0, 1]: 0.1, 0.1 -> bin 0; 0.3 -> bin 1; 0.6 -> bin 2; 0.9, 1.0 -> bin 3.
@@ -80,18 +109,6 @@ TEST(RdsfTrainBoost, LutBinPutsOneInTheLastBin) {
   EXPECT_EQ(lut_bin(-0.5f, 32), 0);
 }
 
-TEST(RdsfTrainBoost, CandidatePoolsAreDistinctDeterministicAndDifferByRound) {
-  const auto a = candidate_pool(120786, 3000, 7, 4);
-  ASSERT_EQ(a.size(), 3000u);
-  for (size_t i = 1; i < a.size(); ++i) ASSERT_LT(a[i - 1], a[i]);
-  EXPECT_GE(a.front(), 0);
-  EXPECT_LT(a.back(), 120786);
-  EXPECT_EQ(a, candidate_pool(120786, 3000, 7, 4));
-  EXPECT_NE(a, candidate_pool(120786, 3000, 7, 5));
-  EXPECT_NE(a, candidate_pool(120786, 3000, 8, 4));
-  EXPECT_EQ(candidate_pool(10, 50, 1, 0).size(), 10u);  // a pool larger than the features is all of them
-}
-
 MatrixSource one_informative(int samples, int features, int informative, std::vector<int8_t>& labels) {
   std::mt19937 g(11);
   std::uniform_real_distribution<float> u(0, 1);
@@ -111,9 +128,8 @@ TEST(RdsfTrainBoost, PicksTheInformativeFeatureAndDrivesTrainingErrorDown) {
   const MatrixSource m = one_informative(600, 40, 23, labels);
   BoostOptions o;
   o.rounds = 15;
-  o.pool = 40;
   o.lut_bins = 16;
-  const BoostResult r = real_adaboost(m, labels, o);
+  const BoostResult r = boost(m, labels, o);
   ASSERT_EQ(r.weak.size(), 15u);
   EXPECT_EQ(r.weak[0].feature, 23);
   EXPECT_LT(r.weak[0].z, 0.2);  // nearly pure bins
@@ -136,34 +152,17 @@ TEST(RdsfTrainBoost, CombinesWeakFeaturesWhenNoneSeparatesAlone) {
   }
   BoostOptions o;
   o.rounds = 60;
-  o.pool = 10;
   o.lut_bins = 16;
-  const BoostResult r = real_adaboost(m, labels, o);
+  const BoostResult r = boost(m, labels, o);
   for (int t = 0; t < 3; ++t) EXPECT_TRUE(r.weak[t].feature == 1 || r.weak[t].feature == 4 || r.weak[t].feature == 7);
   EXPECT_GT(r.training_error.front(), 0.15);
   EXPECT_LT(r.training_error.back(), 0.08);
 }
 
-TEST(RdsfTrainBoost, ThreadCountDoesNotChangeTheModel) {
-  std::vector<int8_t> labels;
-  const MatrixSource m = one_informative(300, 64, 5, labels);
-  BoostOptions o;
-  o.rounds = 8;
-  o.pool = 20;
-  o.threads = 1;
-  const BoostResult a = real_adaboost(m, labels, o);
-  o.threads = 2;
-  const BoostResult b = real_adaboost(m, labels, o);
-  for (size_t t = 0; t < a.weak.size(); ++t) {
-    EXPECT_EQ(a.weak[t].feature, b.weak[t].feature);
-    EXPECT_EQ(a.weak[t].lut, b.weak[t].lut);
-  }
-}
-
 TEST(RdsfTrainBoost, RefusesASingleClass) {
   MatrixSource m(4, 2);
   const std::vector<int8_t> labels(4, 1);
-  EXPECT_THROW(real_adaboost(m, labels, BoostOptions{}), Error);
+  EXPECT_THROW(boost(m, labels, BoostOptions{}), Error);
 }
 
 }  // namespace

@@ -55,7 +55,6 @@ TEST(RdsfTrainEndToEnd, TinyTrainingSeparatesHeldOutWindows) {
   o.calibration_every = 3;
   o.held_out = {dataset("corridor", 32, 5)};
   o.boost.rounds = 20;
-  o.boost.pool = 400;
   o.seed = 3;
   const TrainResult r = train_rdsf(test::cpu_backend(), o, nullptr);
   EXPECT_EQ(r.model.weak.size(), 20u);
@@ -79,7 +78,6 @@ TEST(RdsfTrainEndToEnd, SameSeedTrainsTheSameModel) {
   o.data = {dataset("corridor", 33, 6)};
   o.calibration_every = 3;
   o.boost.rounds = 8;
-  o.boost.pool = 200;
   o.seed = 5;
   const Model a = train_rdsf(test::cpu_backend(), o, nullptr).model;
   const Model b = train_rdsf(test::cpu_backend(), o, nullptr).model;
@@ -96,6 +94,29 @@ TEST(RdsfTrainEndToEnd, SameSeedTrainsTheSameModel) {
   bool differs = false;
   for (size_t t = 0; t < a.weak.size(); ++t) differs |= a.weak[t].rect_a != c.weak[t].rect_a || a.weak[t].rect_b != c.weak[t].rect_b;
   EXPECT_TRUE(differs);
+}
+
+// The search runs on the backend given; its integer arithmetic makes the boosted weak
+// classifiers identical on both. Without mining: mining scores full frames with rdsf_score, whose
+// floats the backends hold only to a tolerance, so a window at the threshold could change the set.
+TEST(RdsfTrainEndToEnd, CpuAndVulkanTrainTheSameWeakClassifiers) {
+  VKP_REQUIRE_VULKAN(vulkan);
+  TrainOptions o;
+  o.data = {dataset("corridor", 34, 6)};
+  o.calibration_every = 3;
+  o.boost.rounds = 8;
+  o.mining_rounds = 0;
+  o.seed = 7;
+  const TrainResult a = train_rdsf(test::cpu_backend(), o, nullptr);
+  const TrainResult b = train_rdsf(*vulkan, o, nullptr);
+  ASSERT_EQ(a.model.weak.size(), b.model.weak.size());
+  for (size_t t = 0; t < a.model.weak.size(); ++t) {
+    EXPECT_EQ(a.model.weak[t].rect_a, b.model.weak[t].rect_a) << t;
+    EXPECT_EQ(a.model.weak[t].rect_b, b.model.weak[t].rect_b) << t;
+    EXPECT_EQ(a.model.weak[t].lut, b.model.weak[t].lut) << t;
+    EXPECT_EQ(a.model.weak[t].reject_below, b.model.weak[t].reject_below) << t;
+  }
+  EXPECT_EQ(a.report.at("phases").at(1).at("last_z"), b.report.at("phases").at(1).at("last_z"));
 }
 
 TEST(RdsfTrainEndToEnd, CommandErrorsAreOneLineNamingTheArgument) {

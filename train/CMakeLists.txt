@@ -2,6 +2,7 @@
 # the CLI and tests; never by the runtime library.
 add_library(vkp_train STATIC
   rdsf/detection_threshold.cpp
+  rdsf/pair_search.cpp
   rdsf/rdsf_feature_table.cpp
   rdsf/rdsf_samples.cpp
   rdsf/rdsf_trainer.cpp

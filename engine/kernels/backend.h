@@ -124,6 +124,14 @@ class Backend {
   void rdsf_score(const Buffer& integral, const IntegralHistogramShape& shape, const Buffer& windows,
                   const Buffer& weak, const rdsf::ScoreParams& params, Buffer& scores);
 
+  // The RDSF trainer's exhaustive search (engine/kernels/rdsf_kernels.h has the layouts):
+  // every listed rectangle pair's bin code for the samples of one q block, once per boost...
+  // kernels_cpu/rdsf_pair_bins.h
+  void rdsf_pair_bins(const Buffer& q, const Buffer& pairs, const Buffer& labels, Buffer& codes,
+                      const rdsf::PairBinsParams& params);
+  // ... and, every round, each pair's weighted histogram of its codes. kernels_cpu/rdsf_bin_weights.h
+  void rdsf_bin_weights(const Buffer& codes, const Buffer& weights, Buffer& sums, const rdsf::BinWeightsParams& params);
+
   // dst[0, bytes) = src[0, bytes), bytes a multiple of 4: the device's memory bandwidth
   // yardstick for benchmarks.
   void copy_buffer(const Buffer& src, Buffer& dst, size_t bytes);

@@ -25,6 +25,11 @@
                      int count, Buffer& counts))                                                         \
   X(rdsf_score, (const Buffer& integral, const IntegralHistogramShape& shape, const Buffer& windows,     \
                  const Buffer& weak, const rdsf::ScoreParams& params, Buffer& scores))                   \
+  /* RDSF training: the exhaustive feature search */                                                   \
+  X(rdsf_pair_bins, (const Buffer& q, const Buffer& pairs, const Buffer& labels, Buffer& codes,          \
+                     const rdsf::PairBinsParams& params))                                                \
+  X(rdsf_bin_weights, (const Buffer& codes, const Buffer& weights, Buffer& sums,                         \
+                       const rdsf::BinWeightsParams& params))                                            \
   X(copy_buffer, (const Buffer& src, Buffer& dst, size_t bytes))                                         \
   /* stereo: census transform and semi-global matching */                                               \
   X(census_transform, (const Buffer& image, Buffer& codes, const ImageShape& shape))                     \

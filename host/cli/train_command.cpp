@@ -43,7 +43,6 @@ void print_summary(const nlohmann::json& r) {
 int run_train(const TrainCliOptions& o) {
   require(!o.out.empty(), "--out: required (the model file to write)");
   require(o.train.boost.rounds >= 1, "--rounds: must be at least 1");
-  require(o.train.boost.pool >= 1, "--pool: must be at least 1");
   const auto backend = make_backend(o.backend);
   const rdsf::TrainResult r = rdsf::train_rdsf(*backend, o.train, &std::cerr);
   rdsf::write_model(o.out, r.model);
@@ -65,8 +64,7 @@ CommandRunner add_train_command(CLI::App& app) {
   cmd->add_option("--out", o->out, "model file to write (JSON); the report goes to MODEL.report.json")->required();
   cmd->add_option("--held-out", t.held_out, "evaluation dataset folders (other seeds)")->expected(1, -1);
   cmd->add_option("--rounds", t.boost.rounds, "boosting rounds = weak classifiers")->capture_default_str();
-  cmd->add_option("--pool", t.boost.pool, "rectangle pairs tried per round, drawn afresh each round")->capture_default_str();
-  cmd->add_option("--seed", t.seed, "seed of sampling and pools")->capture_default_str();
+  cmd->add_option("--seed", t.seed, "seed of sampling")->capture_default_str();
   cmd->add_option("--mining-rounds", t.mining_rounds, "hard-negative mining rounds")->capture_default_str();
   cmd->add_option("--mined-per-frame", t.mined_per_frame, "false positives kept per frame per mining round")
       ->capture_default_str();
@@ -87,8 +85,7 @@ CommandRunner add_train_command(CLI::App& app) {
                   "histograms relative to the window's depth: keep this many bins each side of its own (0: absolute)")
       ->check(CLI::Range(0, 24))
       ->capture_default_str();
-  cmd->add_option("--threads", t.boost.threads, "threads of the feature search")->capture_default_str();
-  cmd->add_option("--backend", o->backend.name, "backend of histograms and scoring: cpu|vulkan|auto")
+  cmd->add_option("--backend", o->backend.name, "backend of histograms, scoring and the feature search: cpu|vulkan|auto (the same model on either)")
       ->check(CLI::IsMember({"cpu", "vulkan", "auto"}))
       ->capture_default_str();
   return [o] { return run_train(*o); };

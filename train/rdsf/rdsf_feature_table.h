@@ -33,6 +33,8 @@ class FeatureTable {
   // scoring kernel does.
   void pair_values(int a, int b, std::span<float> out) const;
   float pair_value(int sample, int a, int b) const;
+  // Rectangle r's q values, sample i's bins at [i · bins, (i + 1) · bins).
+  std::span<const float> sqrt_histograms(int r) const { return sqrt_hist_.at(r); }
   // (occluded_a + occluded_b) / (area_a + area_b): seed 001 eq. 10 as the kernel computes it.
   float occlusion_rate(int sample, int a, int b) const;
 

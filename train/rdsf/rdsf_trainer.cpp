@@ -7,6 +7,7 @@
 
 #include "engine/core/error.h"
 #include "train/rdsf/detection_threshold.h"
+#include "train/rdsf/pair_search.h"
 #include "engine/rdsf/rdsf_detector.h"
 #include "engine/rdsf/rdsf_rectangles.h"
 #include "train/rdsf/rdsf_training_set.h"
@@ -96,12 +97,22 @@ OperatingPoint training_point(const Model& m, const TrainingSet& set, double fp)
   return at_false_positive_rate(pos, neg, fp);
 }
 
-Model boost_model(const Model& base, const Sets& sets, const TrainOptions& o, std::ostream* log, json& phase) {
+SqrtHistograms sqrt_histograms(const FeatureTable& table) {
+  SqrtHistograms q{table.bins(), table.samples(), {}};
+  for (int r = 0; r < kRectangles; ++r) q.rectangles.push_back(table.sqrt_histograms(r));
+  return q;
+}
+
+Model boost_model(Backend& backend, const Model& base, const Sets& sets, const TrainOptions& o, std::ostream* log,
+                  json& phase) {
   const TrainingSet& set = sets.fit;
   const auto t0 = Clock::now();
-  BoostOptions b = o.boost;
-  b.seed = o.seed;
-  const BoostResult r = real_adaboost(PairFeatures(set.table()), set.labels(), b, [&](int round, const BoostResult& res) {
+  const BoostOptions& b = o.boost;
+  PairSearch search(backend, sqrt_histograms(set.table()), set.labels(), all_rectangle_pairs(), b.lut_bins);
+  const double coding_seconds = seconds_since(t0);
+  say(log, "search: " + std::to_string(kPairs) + " pairs x " + std::to_string(set.size()) + " samples coded in " +
+               std::to_string(coding_seconds) + " s");
+  const BoostResult r = real_adaboost(PairFeatures(set.table()), search, set.labels(), b, [&](int round, const BoostResult& res) {
     if ((round + 1) % 25 == 0 || round + 1 == b.rounds)
       say(log, "round " + std::to_string(round + 1) + "/" + std::to_string(b.rounds) + ": Z " +
                    std::to_string(res.weak.back().z) + ", training error " + std::to_string(res.training_error.back()) +
@@ -110,7 +121,7 @@ Model boost_model(const Model& base, const Sets& sets, const TrainOptions& o, st
   Model m = to_model(base, r);
   set_cascade(m, sets.calibration, o.cascade);
   m.threshold = training_point(m, sets.calibration, o.target_fp).threshold;
-  phase = {{"seconds", seconds_since(t0)}, {"samples", set.size()}, {"calibration_threshold", m.threshold}, {"final_training_error", r.training_error.back()},
+  phase = {{"seconds", seconds_since(t0)}, {"coding_seconds", coding_seconds}, {"samples", set.size()}, {"calibration_threshold", m.threshold}, {"final_training_error", r.training_error.back()},
            {"first_z", r.weak.front().z}, {"last_z", r.weak.back().z}};
   return m;
 }
@@ -309,7 +320,8 @@ TrainResult train_rdsf(Backend& backend, const TrainOptions& o, std::ostream* lo
   Model model;
   model.lut_bins = o.boost.lut_bins;
   model.relative_bins = o.relative_bins;
-  json report = {{"seed", o.seed}, {"rounds", o.boost.rounds}, {"pool", o.boost.pool}, {"lut_bins", o.boost.lut_bins},
+  json report = {{"seed", o.seed}, {"rounds", o.boost.rounds}, {"search", "exhaustive"},
+                 {"search_backend", backend.device().name}, {"lut_bins", o.boost.lut_bins},
                  {"relative_bins", o.relative_bins}, {"data", o.data}, {"held_out", o.held_out}, {"phases", json::array()}};
 
   auto t = Clock::now();
@@ -320,7 +332,7 @@ TrainResult train_rdsf(Backend& backend, const TrainOptions& o, std::ostream* lo
   say(log, "samples: " + samples_json(sets).dump());
 
   json phase;
-  model = boost_model(model, sets, o, log, phase);
+  model = boost_model(backend, model, sets, o, log, phase);
   phase["phase"] = "boost";
   report["phases"].push_back(phase);
   for (int r = 0; r < o.mining_rounds; ++r) {
@@ -330,7 +342,7 @@ TrainResult train_rdsf(Backend& backend, const TrainOptions& o, std::ostream* lo
     mined["seconds"] = seconds_since(t);
     report["phases"].push_back(mined);
     say(log, "mining round " + std::to_string(r + 1) + ": " + mined.dump());
-    model = boost_model(model, sets, o, log, phase);
+    model = boost_model(backend, model, sets, o, log, phase);
     phase["phase"] = "boost";
     report["phases"].push_back(phase);
   }

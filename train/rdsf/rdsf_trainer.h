@@ -1,5 +1,5 @@
-// `vkpeople train rdsf`: samples from simulated datasets, Real AdaBoost over pools of RDSF pairs,
-// the soft cascade, hard-negative mining on full frames, retraining, the operating threshold and
+// `vkpeople train rdsf`: samples from simulated datasets, Real AdaBoost over all RDSF pairs (the
+// search on `backend`), the soft cascade, hard-negative mining on full frames, retraining, the operating threshold and
 // a held-out evaluation (docs/methods/rdsf_training.md).
 #pragma once
 #include <cstdint>
@@ -20,7 +20,7 @@ namespace vkp::rdsf {
 struct TrainOptions {
   std::vector<std::string> data;      // training datasets
   std::vector<std::string> held_out;  // evaluation datasets (other seeds); may be empty
-  BoostOptions boost;                 // rounds, pool, lut_bins, threads; boost.seed is set from seed
+  BoostOptions boost;                 // rounds, lut_bins, epsilon
   SampleOptions samples;
   CascadeOptions cascade;
   uint64_t seed = 1;

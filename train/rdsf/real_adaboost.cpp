@@ -4,9 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
-#include <random>
-#include <thread>
 
 #include "engine/core/error.h"
 
@@ -40,64 +37,7 @@ std::vector<float> lut_from(const BinWeights& w, double epsilon) {
   return lut;
 }
 
-std::vector<int> candidate_pool(int features, int pool, uint64_t seed, int round) {
-  std::vector<int> out;
-  if (pool >= features) {
-    out.resize(features);
-    for (int f = 0; f < features; ++f) out[f] = f;
-    return out;
-  }
-  // Robert Floyd's sampling: `pool` distinct draws, each round its own stream of the seed.
-  std::mt19937_64 rng(seed * 0x9E3779B97F4A7C15ull + static_cast<uint64_t>(round) + 1);
-  std::vector<char> taken(features, 0);
-  for (int j = features - pool; j < features; ++j) {
-    const int t = std::uniform_int_distribution<int>(0, j)(rng);
-    const int pick = taken[t] ? j : t;
-    taken[pick] = 1;
-  }
-  for (int f = 0; f < features; ++f)
-    if (taken[f]) out.push_back(f);
-  return out;
-}
-
 namespace {
-
-struct Best {
-  double z = std::numeric_limits<double>::infinity();
-  int feature = -1;
-};
-
-// The smallest Z among candidates[begin, end); ties go to the lower feature index, so the result
-// does not depend on how the candidates were split between threads.
-Best search(const FeatureSource& src, std::span<const int> candidates, std::span<const int8_t> labels,
-            std::span<const double> weights, int bins) {
-  Best best;
-  std::vector<float> values(src.samples());
-  for (int f : candidates) {
-    src.values(f, values);
-    const double z = z_value(bin_weights(values, labels, weights, bins));
-    if (z < best.z || (z == best.z && f < best.feature)) best = {z, f};
-  }
-  return best;
-}
-
-Best parallel_search(const FeatureSource& src, const std::vector<int>& pool, std::span<const int8_t> labels,
-                     std::span<const double> weights, int bins, int threads) {
-  threads = std::clamp(threads, 1, std::max(1, static_cast<int>(pool.size())));
-  std::vector<Best> found(threads);
-  std::vector<std::thread> workers;
-  const size_t per = (pool.size() + threads - 1) / threads;
-  for (int t = 0; t < threads; ++t) {
-    const size_t begin = std::min(pool.size(), t * per), end = std::min(pool.size(), begin + per);
-    const std::span<const int> part(pool.data() + begin, end - begin);
-    workers.emplace_back([&, part, t] { found[t] = search(src, part, labels, weights, bins); });
-  }
-  for (auto& w : workers) w.join();
-  Best best;
-  for (const Best& b : found)
-    if (b.feature >= 0 && (b.z < best.z || (b.z == best.z && b.feature < best.feature))) best = b;
-  return best;
-}
 
 std::vector<double> initial_weights(std::span<const int8_t> labels) {
   size_t pos = 0;
@@ -112,19 +52,20 @@ std::vector<double> initial_weights(std::span<const int8_t> labels) {
 
 }  // namespace
 
-BoostResult real_adaboost(const FeatureSource& src, std::span<const int8_t> labels, const BoostOptions& o,
-                          const std::function<void(int, const BoostResult&)>& progress) {
+BoostResult real_adaboost(const FeatureSource& src, FeatureSearch& search, std::span<const int8_t> labels,
+                          const BoostOptions& o, const std::function<void(int, const BoostResult&)>& progress) {
   const int n = src.samples();
   require(static_cast<int>(labels.size()) == n, "Real AdaBoost: labels and samples differ in number");
-  require(o.rounds >= 1 && o.pool >= 1 && o.lut_bins >= 2, "Real AdaBoost: rounds, pool must be >= 1, lut_bins >= 2");
+  require(search.features() == src.features(), "Real AdaBoost: the search and the source differ in features");
+  require(o.rounds >= 1 && o.lut_bins >= 2, "Real AdaBoost: rounds must be >= 1, lut_bins >= 2");
   const double eps = o.epsilon > 0 ? o.epsilon : 0.5 / n;
   std::vector<double> w = initial_weights(labels);
   std::vector<float> values(n);
   std::vector<double> sum(n, 0.0);
   BoostResult result;
   for (int round = 0; round < o.rounds; ++round) {
-    const Best best = parallel_search(src, candidate_pool(src.features(), o.pool, o.seed, round), labels, w,
-                                      o.lut_bins, o.threads);
+    const FeatureSearch::Found best = search.best(w);
+    require(best.feature >= 0 && best.feature < src.features(), "Real AdaBoost: the search found no feature");
     src.values(best.feature, values);
     WeakLut weak{best.feature, lut_from(bin_weights(values, labels, w, o.lut_bins), eps), best.z};
     double norm = 0.0;

@@ -8,8 +8,8 @@
 // interpolation between bin centres that the scoring kernel uses, so that the weights follow
 // the classifier the detector actually runs.
 //
-// The candidates of a round are a random subset (`pool`) of all features, drawn afresh each
-// round from the seed, which keeps a round's cost independent of the 120,786 RDSF pairs.
+// Every round searches all features (FeatureSearch; for RDSF the backend kernels of
+// train/rdsf/pair_search.h), so the winner is the round's true argmin of Z.
 #pragma once
 #include <cstdint>
 #include <functional>
@@ -18,7 +18,7 @@
 
 namespace vkp::rdsf {
 
-// Feature values for every sample, in [0, 1]. values() must be safe to call from several threads.
+// Feature values for every sample, in [0, 1].
 class FeatureSource {
  public:
   virtual ~FeatureSource() = default;
@@ -27,13 +27,23 @@ class FeatureSource {
   virtual void values(int feature, std::span<float> out) const = 0;
 };
 
+// A round's choice: the feature of smallest Z under the round's weights (ties to the lower
+// index), over every feature.
+class FeatureSearch {
+ public:
+  struct Found {
+    int feature = -1;
+    double z = 0;
+  };
+  virtual ~FeatureSearch() = default;
+  virtual int features() const = 0;
+  virtual Found best(std::span<const double> weights) = 0;
+};
+
 struct BoostOptions {
   int rounds = 200;
-  int pool = 4000;        // candidate features per round (all of them when >= features())
   int lut_bins = 32;
   double epsilon = 0.0;   // ε of h = ½ ln((W+ + ε)/(W− + ε)); 0 means 1 / (2 · samples)
-  int threads = 2;
-  uint64_t seed = 1;
 };
 
 struct WeakLut {
@@ -60,12 +70,11 @@ double z_value(const BinWeights& w);                                 // 2 Σ sqr
 std::vector<float> lut_from(const BinWeights& w, double epsilon);   // ½ ln((W+ + ε)/(W− + ε))
 
 // labels are +1 / −1. Initial weights give each class half the total, so that the first rounds
-// learn the classes' difference rather than their proportion. progress(round, result) is called
-// after every round.
-BoostResult real_adaboost(const FeatureSource& source, std::span<const int8_t> labels, const BoostOptions& options,
+// learn the classes' difference rather than their proportion. `search` picks each round's
+// feature; its table and the weight update use source's float values. progress(round, result)
+// is called after every round.
+BoostResult real_adaboost(const FeatureSource& source, FeatureSearch& search, std::span<const int8_t> labels,
+                          const BoostOptions& options,
                           const std::function<void(int, const BoostResult&)>& progress = {});
-
-// The pool of round `round`: `pool` distinct feature indices in [0, features), increasing.
-std::vector<int> candidate_pool(int features, int pool, uint64_t seed, int round);
 
 }  // namespace vkp::rdsf
