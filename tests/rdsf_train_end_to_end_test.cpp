@@ -79,7 +79,6 @@ TEST(RdsfTrainEndToEnd, CascadeOfStagesRejectsOnlyAtStageEndsAndPrunesTheBoostin
   o.data = {dataset("crowd", 35, 10)};  // a crowd: the first stages cannot separate every window
   o.calibration_every = 3;
   o.boost.rounds = 20;
-  o.boost.pool = 400;
   o.seed = 3;
   o.mining_rounds = 0;
   o.cascade.stages = true;
