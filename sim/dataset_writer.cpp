@@ -45,6 +45,7 @@ json noise_json(const Scenario& s) {
     case DepthSensor::kTof:
       n["tof"] = {{"sigma_ref_m", s.tof.sigma_ref_m}, {"amplitude_min", s.tof.amplitude_min},
                   {"max_range_m", s.tof.max_range_m}, {"min_range_m", s.tof.min_range_m},
+                  {"modulation_hz", s.tof.modulation_hz}, {"multipath_block", s.tof.multipath_block},
                   {"edge_jump_m", s.tof.edge_jump_m}, {"mixed_pixel_probability", s.tof.mixed_pixel_probability},
                   {"amplitude_scale", s.tof.amplitude_scale}};
       break;

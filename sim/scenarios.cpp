@@ -22,8 +22,8 @@ Intrinsics intrinsics(double f, int width, int height) {
 
 // Kinect v1 depth camera as OpenNI reports it.
 Intrinsics kinect_intrinsics() { return intrinsics(525.0, 640, 480); }
-// SwissRanger SR4000: 43.6° x 34.6° field of view over 176 x 144 pixels.
-Intrinsics tof_intrinsics() { return intrinsics(88.0 / std::tan(21.8 * kDeg), 176, 144); }
+// SwissRanger SR-3100 (seed 001): 47.5° x 39.6° field of view over 176 x 144 pixels (f = 200 px).
+Intrinsics tof_intrinsics() { return intrinsics(88.0 / std::tan(23.75 * kDeg), 176, 144); }
 // A 320x240 thermal core with a 50° horizontal field of view.
 Intrinsics thermal_intrinsics() { return intrinsics(160.0 / std::tan(25.0 * kDeg), 320, 240); }
 
@@ -112,8 +112,9 @@ void build_corridor(Scenario& s) {
   s.depth_sensor = DepthSensor::kTof;
   s.setup.depth = PinholeCamera(tof_intrinsics());
   // Seed 001's ToF camera hangs about 2.5 m up, looking down the corridor. Tilted 12-22°, so the
-  // top of its 34.6° vertical field of view still passes above a standing head at the far end
-  // (7.5 m, the sensor's range): at 35° every head within range was above the image.
+  // top of its 39.6° vertical field of view still passes above a standing head at the far end
+  // (7.5 m, the sensor's range; up to a 25° tilt), and the floor fills the image's lower part
+  // from 3.5-4.7 m out to the range.
   place_head(s, {0.3, 1.2, uniform(rig, 2.2, 2.8)}, uniform(rig, -0.05, 0.05), uniform(rig, 12.0, 22.0) * kDeg);
   add_room(s.scene, {0, 0}, {20, 2.4}, 2.7, g);
   add_door(s.scene, {3.5, 0}, {0, 1}, g);

@@ -30,7 +30,7 @@ struct Wall {
 };
 
 const Intrinsics kKinect{525, 525, 319.5, 239.5, 640, 480};
-const Intrinsics kTof{220, 220, 87.5, 71.5, 176, 144};
+const Intrinsics kTof{200, 200, 87.5, 71.5, 176, 144};  // SR-3100: 47.5° x 39.6°
 
 struct Stats {
   double std = 0;
@@ -118,13 +118,72 @@ TEST(SimTof, RangeNoiseFollowsTheReturnedAmplitude) {
 
 TEST(SimTof, NoReadingAtLowReturnOrBeyondTheAmbiguityRange) {
   const TofParams p;
-  for (auto [z, rho] : {std::pair{4.5, 0.05f}, std::pair{6.0, 0.9f}}) {
+  for (auto [z, rho] : {std::pair{4.5, 0.03f}, std::pair{8.0, 0.9f}}) {
     Wall w(z, kTof, rho);
     const GBuffer g = render(w.scene, w.view);
     std::mt19937_64 rng = make_rng(5, 0, Stream::kDepthNoise);
     const TofFrame t = tof_measure(w.scene, g, w.view, p, rng);
     EXPECT_EQ(std::count_if(t.depth_m.begin(), t.depth_m.end(), [](float d) { return d > 0; }), 0) << "z = " << z;
   }
+}
+
+// Seed 001's SR-3100 2.2-2.8 m up reads the corridor floor out to its 7.5 m range, and nothing
+// beyond it.
+TEST(SimTof, CorridorFloorReadsBeyondFiveMetresAndNothingBeyondTheRange) {
+  for (uint64_t seed : {1, 2, 3}) {
+    const Scenario s = make_scenario("corridor", seed, 1);
+    const RenderedFrame f = render_frame(s, 0);
+    const Eigen::Vector3d origin = s.setup.camera_to_world->translation;
+    int floor_beyond_5 = 0, floor_pixels = 0;
+    for (int v = 0; v < f.depth.height; ++v)
+      for (int u = 0; u < f.depth.width; ++u) {
+        const size_t i = f.view.index(u, v);
+        const double z = f.depth.at(u, v);
+        if (!(z > 0)) continue;
+        const double range = z * (f.view.point[i].cast<double>() - origin).norm() / f.view.depth[i];
+        ASSERT_LE(range, s.tof.max_range_m + 1e-6) << "seed " << seed << " pixel " << u << "," << v;
+        if (f.view.prim[i] != f.scene.floor_prim) continue;
+        ++floor_pixels;
+        floor_beyond_5 += range > 5.0;
+      }
+    EXPECT_GT(floor_pixels, 2000) << "seed " << seed;
+    EXPECT_GT(floor_beyond_5, 500) << "seed " << seed;
+  }
+}
+
+// A floor meeting a wall: the wall lights the floor near it (and the floor the wall), over a
+// longer path, so both read long near the junction and not far from it.
+TEST(SimTof, MultipathReadsLongNearAFloorWallJunction) {
+  Scene scene;
+  Material m;
+  m.ir_reflectivity = 0.7f;
+  const int mat = scene.add_material(m);
+  scene.floor_prim = scene.add(make_plane({0, 0, 1}, 0), mat);
+  scene.add(make_plane({-1, 0, 0}, 4.0), mat);  // wall at x = 4
+  const View view{kTof, head_pose({0, 0, 1.5}, 0, 20 * M_PI / 180)};
+  const GBuffer g = render(scene, view);
+  TofParams p;
+  p.sigma_ref_m = 1e-7;
+  p.mixed_pixel_probability = 0;
+  TofParams direct = p;
+  direct.multipath_block = 0;
+  std::mt19937_64 a = make_rng(7, 0, Stream::kDepthNoise), b = a;
+  const TofFrame with = tof_measure(scene, g, view, p, a), without = tof_measure(scene, g, view, direct, b);
+  double near_sum = 0, far_sum = 0;
+  int near_n = 0, far_n = 0;
+  for (size_t i = 0; i < g.depth.size(); ++i) {
+    if (!(with.depth_m[i] > 0) || !(without.depth_m[i] > 0)) continue;
+    EXPECT_NEAR(without.depth_m[i], g.depth[i], 1e-4);
+    const double gap = 4.0 - g.point[i].x() + g.point[i].z();  // distance to the junction, roughly
+    const double extra = with.depth_m[i] - without.depth_m[i];
+    EXPECT_GE(extra, -1e-4);
+    if (gap < 0.3) near_sum += extra, ++near_n;
+    if (gap > 2.0) far_sum += extra, ++far_n;
+  }
+  ASSERT_GT(near_n, 100);
+  ASSERT_GT(far_n, 100);
+  EXPECT_GT(near_sum / near_n, 0.01);                 // centimetres at the junction
+  EXPECT_GT(near_sum / near_n, 3 * (far_sum / far_n));
 }
 
 TEST(SimStereo, TrueDisparityAgreesWithDepth) {

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "engine/floor/floor_plane_estimator.h"
 #include "sim/dataset_writer.h"
 #include "sim/scenarios.h"
 #include "sim/simulator.h"
@@ -97,6 +98,20 @@ TEST_P(SimTruth, FloorPixelsLieOnTheWrittenGroundPlane) {
   } else {
     EXPECT_LT(std::abs(median(h)), 0.02);
     EXPECT_LT(quantile(h, 0.95) - quantile(h, 0.05), 0.15);  // noise within z < 4 m
+  }
+}
+
+// The ToF corridor's floor reads far enough for the automatic floor finder (`detect --ground
+// auto`) to find it: multipath off the walls makes it read a few centimetres low.
+TEST(SimTruthTof, CorridorFloorIsFoundAutomatically) {
+  for (uint64_t seed : {1, 2, 3, 4}) {
+    const Scenario s = make_scenario("corridor", seed, 1);
+    const RenderedFrame f = render_frame(s, 0);
+    const auto found = estimate_floor_plane(f.depth, FloorPlaneOptions{});
+    ASSERT_TRUE(found.has_value()) << "seed " << seed;
+    const FloorPlane truth = ground_plane_of(s);
+    EXPECT_NEAR(found->plane.camera_height(), truth.camera_height(), 0.12) << "seed " << seed;
+    EXPECT_GT(found->plane.normal().dot(truth.normal()), std::cos(2.0 * M_PI / 180)) << "seed " << seed;
   }
 }
 
