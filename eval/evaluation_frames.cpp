@@ -45,7 +45,10 @@ EvalFrame line_up(const FrameDetections& truth, const FrameDetections* pred, con
   f.frame = truth.frame;
   f.truths = truth.detections;
   if (pred != nullptr) f.preds = pred->detections;
-  for (const auto& t : f.truths) f.dont_care.push_back(t.visible.has_value() && *t.visible < o.min_visible);
+  // A person without a single pixel read (hidden, or beyond what the sensor reads) cannot be found
+  // from the frame: don't care whatever the minimum.
+  for (const auto& t : f.truths)
+    f.dont_care.push_back(t.visible.has_value() && (*t.visible < o.min_visible || *t.visible <= 0));
   f.cost = cost_matrix(o.rule, floor, f.truths, f.preds);
   return f;
 }

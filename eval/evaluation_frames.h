@@ -15,8 +15,9 @@ namespace vkp {
 
 struct EvalOptions {
   MatchRule rule;
-  // Truth persons with `visible` below this are "don't care": a prediction matched to one is
-  // neither a true nor a false detection, and leaving one unmatched is no miss.
+  // Truth persons with `visible` below this, or 0 (not one pixel read), are "don't care": a
+  // prediction matched to one is neither a true nor a false detection, and leaving one unmatched
+  // is no miss.
   double min_visible = 0.0;
 };
 

@@ -90,7 +90,7 @@ RenderedFrame render_frame(const Scenario& s, int frame) {
     out.thermal = thermal_image(out.scene, render(out.scene, thermal_view(s)), s.thermal, pattern, noise);
   }
   out.labels = person_labels(out.scene, out.view);
-  out.truth = frame_truth(out.scene, out.view, view, frame, name(frame, "depth"));
+  out.truth = frame_truth(out.scene, out.view, out.depth.depth_m, view, frame, name(frame, "depth"));
   return out;
 }
 

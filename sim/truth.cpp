@@ -2,13 +2,19 @@
 
 #include <vector>
 
+#include "engine/core/error.h"
+
 namespace vkp::sim {
 
-FrameDetections frame_truth(const Scene& scene, const GBuffer& g, const View& view, int frame,
-                            const std::string& source) {
+FrameDetections frame_truth(const Scene& scene, const GBuffer& g, const std::vector<float>& measured,
+                            const View& view, int frame, const std::string& source) {
+  require(measured.size() == g.prim.size(), "frame_truth measured: " + std::to_string(measured.size()) +
+                                                " depths for " + std::to_string(g.prim.size()) + " pixels");
   std::vector<int> visible(scene.people.size(), 0);
-  for (const int p : g.prim)
-    if (p >= 0 && scene.prims[p].owner >= 0) ++visible[scene.prims[p].owner];
+  for (size_t i = 0; i < g.prim.size(); ++i) {
+    const int p = g.prim[i];
+    if (p >= 0 && scene.prims[p].owner >= 0 && measured[i] > 0) ++visible[scene.prims[p].owner];
+  }
   FrameDetections out;
   out.frame = frame;
   out.source = source;

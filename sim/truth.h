@@ -3,9 +3,10 @@
 //   height  the person's standing height
 //   box     the image box of the whole body's projection, visible and occluded parts alike,
 //           clipped to the image (u, v, w, h in pixels, covering whole pixels)
-//   visible pixels where the body is the nearest surface / pixels the body would cover alone
-// People whose body covers no pixel are left out; a person inside the view but hidden has
-// visible 0 and stays.
+//   visible pixels where the body is the nearest surface and the sensor has a reading (measured
+//           depth > 0) / pixels the body would cover alone
+// People whose body covers no pixel are left out; a person inside the view but hidden, or one the
+// sensor does not read (beyond its range, too dark), has visible 0 and stays.
 #pragma once
 #include <string>
 
@@ -17,8 +18,9 @@
 
 namespace vkp::sim {
 
-FrameDetections frame_truth(const Scene& scene, const GBuffer& g, const View& view, int frame,
-                            const std::string& source);
+// `measured` is the sensor's depth of the view (m, 0 = no reading), one value per G-buffer pixel.
+FrameDetections frame_truth(const Scene& scene, const GBuffer& g, const std::vector<float>& measured,
+                            const View& view, int frame, const std::string& source);
 
 // 16-bit: person id + 1 where a body is the nearest surface, 0 elsewhere.
 cv::Mat person_labels(const Scene& scene, const GBuffer& g);

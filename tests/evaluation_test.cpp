@@ -232,6 +232,17 @@ TEST(EvaluationDontCare, MatchedOrNotTheyAreNotCounted) {
   EXPECT_EQ(all.fn, 1);
 }
 
+// A person not one pixel of which has a reading (the simulator's visible 0: hidden, or beyond the
+// sensor's range) is don't care even with the default minimum: no detector could find it.
+TEST(EvaluationDontCare, APersonWithNoPixelReadIsDontCareWhateverTheMinimum) {
+  const auto truth = file({{visible(at(0, 3), 0.0), visible(at(0, 6), 0.05)}});
+  const Evaluation e = eval(truth, file({{at(0, 6.1)}}));
+  EXPECT_EQ(e.truths, 1);
+  EXPECT_EQ(e.dont_care, 1);
+  EXPECT_EQ(e.tp, 1);
+  EXPECT_EQ(e.fn, 0);
+}
+
 TEST(EvaluationDontCare, ACountedPersonIsMatchedFirst) {
   // The prediction at 4.3 m is nearer the don't-care person (4.4 m) than the counted one
   // (4.0 m); it must go to the counted one, or that person would be a miss.

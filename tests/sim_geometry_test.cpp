@@ -9,6 +9,7 @@
 #include "sim/random.h"
 #include "sim/renderer.h"
 #include "sim/scenarios.h"
+#include "sim/tof_model.h"
 #include "sim/truth.h"
 
 namespace vkp::sim {
@@ -94,7 +95,7 @@ struct Stage {
 TEST(SimGeometry, TruthOfAnUnoccludedPersonIsFullyVisibleWithItsCentre) {
   Stage st(4.0, 0.0);
   const GBuffer g = render(st.scene, st.view);
-  const FrameDetections t = frame_truth(st.scene, g, st.view, 0, "x");
+  const FrameDetections t = frame_truth(st.scene, g, g.depth, st.view, 0, "x");
   ASSERT_EQ(t.detections.size(), 1u);
   const Detection& d = t.detections[0];
   EXPECT_EQ(*d.id, 5);
@@ -108,14 +109,33 @@ TEST(SimGeometry, HiddenPersonInViewIsKeptWithVisibleZeroAndOneOutsideIsDropped)
   Stage hidden(4.0, 0.0);
   hidden.scene.add(make_box({2, 0, 1.2}, {0.05, 1.5, 1.2}, 0), hidden.scene.add_material({}));
   const GBuffer g = render(hidden.scene, hidden.view);
-  const FrameDetections t = frame_truth(hidden.scene, g, hidden.view, 0, "x");
+  const FrameDetections t = frame_truth(hidden.scene, g, g.depth, hidden.view, 0, "x");
   ASSERT_EQ(t.detections.size(), 1u);
   EXPECT_EQ(*t.detections[0].visible, 0.0);
   EXPECT_GT(t.detections[0].box.w, 0);
 
   Stage outside(4.0, 6.0);  // 56° off the axis of a 62° field of view
   const GBuffer g2 = render(outside.scene, outside.view);
-  EXPECT_TRUE(frame_truth(outside.scene, g2, outside.view, 0, "x").detections.empty());
+  EXPECT_TRUE(frame_truth(outside.scene, g2, g2.depth, outside.view, 0, "x").detections.empty());
+}
+
+// Visible counts the pixels the sensor reads: a person beyond the ToF camera's 7.5 m range is in
+// view but read nowhere, so visible 0 (don't care in evaluation) instead of a miss.
+TEST(SimGeometry, PersonBeyondTheSensorsRangeIsKeptWithVisibleZero) {
+  for (const double x : {4.0, 9.0}) {
+    Stage st(x, 0.0);
+    const GBuffer g = render(st.scene, st.view);
+    std::mt19937_64 rng = make_rng(12, 0, Stream::kDepthNoise);
+    const TofFrame tof = tof_measure(st.scene, g, st.view, TofParams{}, rng);
+    const FrameDetections t = frame_truth(st.scene, g, tof.depth_m, st.view, 0, "x");
+    ASSERT_EQ(t.detections.size(), 1u);
+    EXPECT_NEAR(*frame_truth(st.scene, g, g.depth, st.view, 0, "x").detections[0].visible, 1.0, 1e-12);
+    if (x > TofParams{}.max_range_m) {
+      EXPECT_EQ(*t.detections[0].visible, 0.0) << "x = " << x;
+    } else {
+      EXPECT_GT(*t.detections[0].visible, 0.8) << "x = " << x;  // all but the flying pixels' edges
+    }
+  }
 }
 
 TEST(SimGeometry, HalfHiddenPersonIsAboutHalfVisible) {
@@ -123,7 +143,7 @@ TEST(SimGeometry, HalfHiddenPersonIsAboutHalfVisible) {
   // A wall up to the camera's left half, 1 m ahead: hides the person's left (image) half.
   st.scene.add(make_box({1, 1.5, 1.5}, {0.05, 1.5, 1.5}, 0), st.scene.add_material({}));
   const GBuffer g = render(st.scene, st.view);
-  const FrameDetections t = frame_truth(st.scene, g, st.view, 0, "x");
+  const FrameDetections t = frame_truth(st.scene, g, g.depth, st.view, 0, "x");
   ASSERT_EQ(t.detections.size(), 1u);
   EXPECT_GT(*t.detections[0].visible, 0.3);
   EXPECT_LT(*t.detections[0].visible, 0.7);

@@ -48,8 +48,10 @@ TEST_P(SimTruth, VisiblePixelsLieInTheBoxAtTheBodysPosition) {
         ASSERT_LT(u, d.box.u + d.box.w);
         ASSERT_GE(v, d.box.v);
         ASSERT_LT(v, d.box.v + d.box.h);
-        ++label_pixels[label];
-        if (f.depth.at(u, v) > 0) points[label].push_back(cam.back_project(u, v, f.depth.at(u, v)));
+        if (f.depth.at(u, v) > 0) {
+          ++label_pixels[label];  // visible counts only the pixels the sensor reads
+          points[label].push_back(cam.back_project(u, v, f.depth.at(u, v)));
+        }
       }
     for (const auto& [label, d] : by_label) {
       ASSERT_GE(*d->visible, 0.0);
