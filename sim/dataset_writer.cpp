@@ -39,7 +39,11 @@ json noise_json(const Scenario& s) {
       n["kinect_v1"] = {{"baseline_m", s.kinect.baseline_m}, {"disparity_sigma_px", s.kinect.disparity_sigma_px},
                         {"disparity_step_px", s.kinect.disparity_step_px}, {"min_range_m", s.kinect.min_range_m},
                         {"max_range_m", s.kinect.max_range_m}, {"min_cos_incidence", s.kinect.min_cos_incidence},
-                        {"edge_jump", s.kinect.edge_jump}, {"edge_dropout", s.kinect.edge_dropout}};
+                        {"return_min", s.kinect.return_min}, {"dropout_blotch_px", s.kinect.dropout_blotch_px},
+                        {"edge_jump", s.kinect.edge_jump}, {"edge_dropout", s.kinect.edge_dropout},
+                        {"edge_bleed", s.kinect.edge_bleed},
+                        {"margin", {{"left", s.kinect.margin.left}, {"top", s.kinect.margin.top},
+                                    {"right", s.kinect.margin.right}, {"bottom", s.kinect.margin.bottom}}}};
       n["color"] = {{"noise_sigma", s.shading.noise_sigma}};
       break;
     case DepthSensor::kTof:

@@ -19,6 +19,7 @@ enum class Stream : uint64_t {
   kThermalNoise,
   kThermalPattern,  // the thermal sensor's fixed column pattern
   kAir,             // the room air temperature
+  kMargin,          // the Kinect's registration borders
 };
 
 // Frame index for draws that belong to the whole run rather than one frame.

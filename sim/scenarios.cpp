@@ -32,6 +32,14 @@ void place_head(Scenario& s, const Vector3d& position, double yaw, double tilt) 
   s.layout.camera = position.head<2>();
 }
 
+// OpenNI's depth registered to the colour camera leaves borders without a reading; measured on
+// the real Kinect frames of ../shared/data/real_depth_dev: left 19-20, right 27-47, top 20-35 and
+// bottom 2-13 columns/rows.
+void add_registration_margin(Scenario& s) {
+  std::mt19937_64 g = make_rng(s.seed, kWholeRun, Stream::kMargin);
+  s.kinect.margin = {uniform_int(g, 16, 22), uniform_int(g, 18, 36), uniform_int(g, 25, 48), uniform_int(g, 2, 14)};
+}
+
 // The thermal core sits just above the left camera, its axis a little off the stereo axis: a
 // registration the camera file records and fusion must use.
 void add_thermal(Scenario& s, std::mt19937_64& g) {
@@ -84,6 +92,7 @@ void build_office(Scenario& s) {
   s.setup.depth = PinholeCamera(kinect_intrinsics());
   place_head(s, {0.4, 3.0 + uniform(rig, -0.4, 0.4), uniform(rig, 0.8, 1.2)}, uniform(rig, -0.12, 0.12),
              uniform(rig, 0.0, 12.0) * kDeg);
+  add_registration_margin(s);
   add_room(s.scene, {0, 0}, {8, 6}, 2.7, g);
   add_door(s.scene, {8, 3.2}, {-1, 0}, g);
   add_door(s.scene, {2.2, 6}, {0, -1}, g);
@@ -186,6 +195,7 @@ void build_crowd(Scenario& s) {
   std::mt19937_64 rig = make_rng(s.seed, kWholeRun, Stream::kRig);
   s.setup.depth = PinholeCamera(kinect_intrinsics());
   place_head(s, {0.3, 6.0, uniform(rig, 2.2, 3.0)}, uniform(rig, -0.1, 0.1), uniform(rig, 18.0, 32.0) * kDeg);
+  add_registration_margin(s);
   add_room(s.scene, {0, 0}, {14, 12}, 3.5, g);
   add_pole(s.scene, {uniform(g, 5, 7), uniform(g, 3, 4)}, 0.2, 3.5, g);
   add_plant(s.scene, {9.5, 10.5}, g);

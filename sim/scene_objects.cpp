@@ -167,7 +167,8 @@ void add_mannequin_column(Scene& s, const Vector2d& c, std::mt19937_64& g) {
 }
 
 void add_monitor(Scene& s, const Vector3d& base, double yaw, std::mt19937_64& g) {
-  const int screen = material(s, g, "monitor", {0.08f, 0.08f, 0.1f}, Texture::kNoise, 0.01f, 0.2f, 0.2f,
+  // A glossy black screen sends the IR pattern away specularly: little diffuse return.
+  const int screen = material(s, g, "monitor", {0.08f, 0.08f, 0.1f}, Texture::kNoise, 0.01f, 0.2f, 0.06f,
                               static_cast<float>(uniform(g, 307.0, 312.0)));
   const int stand = material(s, g, "monitor_stand", {0.15f, 0.15f, 0.15f}, Texture::kNoise, 0.02f, 0.1f, 0.2f,
                              room_temperature(s, g) + 2.0f);

@@ -50,7 +50,7 @@ void render_depth_sensor(const Scenario& s, RenderedFrame& out) {
     case DepthSensor::kKinect: {
       std::mt19937_64 noise = make_rng(s.seed, out.index, Stream::kDepthNoise);
       std::mt19937_64 colour = make_rng(s.seed, out.index, Stream::kColorNoise);
-      out.depth = to_depth_frame(kinect_depth(out.view, k.fx, s.kinect, noise), k);
+      out.depth = to_depth_frame(kinect_depth(out.scene, out.view, k.fx, s.kinect, noise), k);
       out.color = color_image(out.scene, out.view, s.shading, colour);
       break;
     }

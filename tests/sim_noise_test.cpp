@@ -63,7 +63,7 @@ TEST(SimKinect, DepthNoiseOnAFlatWallGrowsWithZSquared) {
     Wall w(z, kKinect);
     const GBuffer g = render(w.scene, w.view);
     std::mt19937_64 rng = make_rng(1, static_cast<uint64_t>(z), Stream::kDepthNoise);
-    const Stats s = error_stats(kinect_depth(g, kKinect.fx, p, rng), g, 100);
+    const Stats s = error_stats(kinect_depth(w.scene, g, kKinect.fx, p, rng), g, 100);
     EXPECT_EQ(s.readings, s.pixels) << "a frontal wall in range reads everywhere";
     EXPECT_NEAR(s.std, kinect_depth_sigma(z, kKinect.fx, p), 0.3 * kinect_depth_sigma(z, kKinect.fx, p)) << "z = " << z;
     measured.push_back(s.std);
@@ -76,7 +76,7 @@ TEST(SimKinect, DepthComesInDisparitySteps) {
   Wall w(3.0, kKinect);
   const GBuffer g = render(w.scene, w.view);
   std::mt19937_64 rng = make_rng(2, 0, Stream::kDepthNoise);
-  const auto z = kinect_depth(g, kKinect.fx, p, rng);
+  const auto z = kinect_depth(w.scene, g, kKinect.fx, p, rng);
   const double fb = kKinect.fx * p.baseline_m;
   for (size_t i = 0; i < z.size(); i += 997) {
     const double d = fb / z[i] / p.disparity_step_px;
@@ -91,7 +91,7 @@ TEST(SimKinect, ProjectorShadowLeavesAHoleLeftOfAForegroundBox) {
   KinectParams p;
   p.edge_dropout = 0;
   std::mt19937_64 rng = make_rng(3, 0, Stream::kDepthNoise);
-  const auto z = kinect_depth(g, kKinect.fx, p, rng);
+  const auto z = kinect_depth(w.scene, g, kKinect.fx, p, rng);
   // The box spans columns 320 -/+ 70 at 1.5 m; the shadow on the wall is f·b·(1/1.5 - 1/3) = 13 px wide.
   const int v = 240, left_edge = 320 - 70;
   int holes_left = 0, holes_right = 0;
@@ -100,6 +100,77 @@ TEST(SimKinect, ProjectorShadowLeavesAHoleLeftOfAForegroundBox) {
   EXPECT_GE(holes_left, 10);
   EXPECT_LE(holes_left, 16);
   EXPECT_EQ(holes_right, 0);
+}
+
+// The 1/8-pixel disparity steps in depth: z²·q/(f·b), 7 mm at 1.5 m and 8 cm at 5 m.
+TEST(SimKinect, DepthStepsGrowWithZSquared) {
+  const KinectParams p;
+  for (double z : {1.5, 5.0}) {
+    Wall w(z, kKinect);
+    const GBuffer g = render(w.scene, w.view);
+    std::mt19937_64 rng = make_rng(6, static_cast<uint64_t>(z * 10), Stream::kDepthNoise);
+    std::vector<float> d = kinect_depth(w.scene, g, kKinect.fx, p, rng);
+    std::vector<float> centre;
+    for (int v = 200; v < 280; ++v)
+      for (int u = 280; u < 360; ++u) centre.push_back(d[g.index(u, v)]);
+    std::sort(centre.begin(), centre.end());
+    centre.erase(std::unique(centre.begin(), centre.end()), centre.end());
+    ASSERT_GE(centre.size(), 3u);
+    const double step = centre[centre.size() / 2 + 1] - centre[centre.size() / 2];
+    const double expected = z * z * p.disparity_step_px / (kKinect.fx * p.baseline_m);
+    EXPECT_NEAR(step, expected, 0.1 * expected) << "z = " << z;
+  }
+}
+
+// Too little of the pattern comes back from dark or far surfaces: a black wall reads nothing, a
+// light one everywhere, one near the threshold in blotches (holes next to holes).
+TEST(SimKinect, DarkSurfacesReadNothingInBlotches) {
+  const KinectParams p;
+  auto read = [&](double z, float rho) {
+    Wall w(z, kKinect, rho);
+    const GBuffer g = render(w.scene, w.view);
+    std::mt19937_64 rng = make_rng(7, 0, Stream::kDepthNoise);
+    return std::pair{kinect_depth(w.scene, g, kKinect.fx, p, rng), g};
+  };
+  auto fraction = [](const std::vector<float>& d) {
+    return std::count_if(d.begin(), d.end(), [](float x) { return x > 0; }) / static_cast<double>(d.size());
+  };
+  EXPECT_EQ(fraction(read(3.0, 0.02f).first), 0.0);
+  EXPECT_EQ(fraction(read(3.0, 0.8f).first), 1.0);
+  const auto [d, g] = read(3.0, static_cast<float>(p.return_min * 9.0));  // at the threshold's median
+  const double f = fraction(d);
+  EXPECT_GT(f, 0.2);
+  EXPECT_LT(f, 0.8);
+  int holes = 0, hole_beside_hole = 0;
+  for (int v = 0; v < g.height; ++v)
+    for (int u = 0; u + 1 < g.width; ++u)
+      if (d[g.index(u, v)] == 0) ++holes, hole_beside_hole += d[g.index(u + 1, v)] == 0;
+  EXPECT_GT(hole_beside_hole, 0.85 * holes);  // independent holes would give about 1 - f
+}
+
+TEST(SimKinect, RegistrationMarginReadsNothing) {
+  KinectParams p;
+  p.margin = {19, 30, 40, 8};
+  Wall w(2.0, kKinect);
+  const GBuffer g = render(w.scene, w.view);
+  std::mt19937_64 rng = make_rng(8, 0, Stream::kDepthNoise);
+  const auto d = kinect_depth(w.scene, g, kKinect.fx, p, rng);
+  for (int v = 0; v < g.height; ++v)
+    for (int u = 0; u < g.width; ++u) {
+      const bool inside = u >= 19 && v >= 30 && u < g.width - 40 && v < g.height - 8;
+      ASSERT_EQ(d[g.index(u, v)] > 0, inside) << u << "," << v;
+    }
+}
+
+TEST(SimKinect, OfficeAndCrowdHaveRegistrationBordersThatVaryWithTheSeed) {
+  for (const char* name : {"office", "crowd"}) {
+    const KinectParams a = make_scenario(name, 1, 1).kinect, b = make_scenario(name, 2, 1).kinect;
+    EXPECT_GE(a.margin.left, 16);
+    EXPECT_GE(a.margin.right, 25);
+    EXPECT_GE(a.margin.top, 18);
+    EXPECT_TRUE(a.margin.left != b.margin.left || a.margin.top != b.margin.top || a.margin.right != b.margin.right)
+        << name;
+  }
 }
 
 TEST(SimTof, RangeNoiseFollowsTheReturnedAmplitude) {
@@ -151,39 +222,37 @@ TEST(SimTof, CorridorFloorReadsBeyondFiveMetresAndNothingBeyondTheRange) {
   }
 }
 
-// A floor meeting a wall: the wall lights the floor near it (and the floor the wall), over a
-// longer path, so both read long near the junction and not far from it.
-TEST(SimTof, MultipathReadsLongNearAFloorWallJunction) {
-  Scene scene;
-  Material m;
-  m.ir_reflectivity = 0.7f;
-  const int mat = scene.add_material(m);
-  scene.floor_prim = scene.add(make_plane({0, 0, 1}, 0), mat);
-  scene.add(make_plane({-1, 0, 0}, 4.0), mat);  // wall at x = 4
+// Multipath: a floor facing a wall receives the wall's light over a longer path and reads long,
+// in proportion to the light of the second bounce (the wall's reflectivity); a plane alone gets
+// none.
+TEST(SimTof, MultipathReadsLongInProportionToTheSecondBounce) {
   const View view{kTof, head_pose({0, 0, 1.5}, 0, 20 * M_PI / 180)};
-  const GBuffer g = render(scene, view);
   TofParams p;
   p.sigma_ref_m = 1e-7;
   p.mixed_pixel_probability = 0;
-  TofParams direct = p;
-  direct.multipath_block = 0;
-  std::mt19937_64 a = make_rng(7, 0, Stream::kDepthNoise), b = a;
-  const TofFrame with = tof_measure(scene, g, view, p, a), without = tof_measure(scene, g, view, direct, b);
-  double near_sum = 0, far_sum = 0;
-  int near_n = 0, far_n = 0;
-  for (size_t i = 0; i < g.depth.size(); ++i) {
-    if (!(with.depth_m[i] > 0) || !(without.depth_m[i] > 0)) continue;
-    EXPECT_NEAR(without.depth_m[i], g.depth[i], 1e-4);
-    const double gap = 4.0 - g.point[i].x() + g.point[i].z();  // distance to the junction, roughly
-    const double extra = with.depth_m[i] - without.depth_m[i];
-    EXPECT_GE(extra, -1e-4);
-    if (gap < 0.3) near_sum += extra, ++near_n;
-    if (gap > 2.0) far_sum += extra, ++far_n;
-  }
-  ASSERT_GT(near_n, 100);
-  ASSERT_GT(far_n, 100);
-  EXPECT_GT(near_sum / near_n, 0.01);                 // centimetres at the junction
-  EXPECT_GT(near_sum / near_n, 3 * (far_sum / far_n));
+  // Mean (reading - truth) on the floor, with a wall of reflectivity rho at x = 4 (none: rho < 0).
+  auto floor_bias = [&](float rho) {
+    Scene scene;
+    Material floor_m, wall_m;
+    floor_m.ir_reflectivity = 0.6f;
+    wall_m.ir_reflectivity = std::max(rho, 0.0f);
+    scene.floor_prim = scene.add(make_plane({0, 0, 1}, 0), scene.add_material(floor_m));
+    if (rho >= 0) scene.add(make_plane({-1, 0, 0}, 4.0), scene.add_material(wall_m));
+    const GBuffer g = render(scene, view);
+    std::mt19937_64 rng = make_rng(7, 0, Stream::kDepthNoise);
+    const TofFrame t = tof_measure(scene, g, view, p, rng);
+    double sum = 0;
+    int n = 0;
+    for (size_t i = 0; i < g.depth.size(); ++i)
+      if (t.depth_m[i] > 0 && g.prim[i] == scene.floor_prim) sum += t.depth_m[i] - g.depth[i], ++n;
+    EXPECT_GT(n, 1000);
+    return sum / n;
+  };
+  EXPECT_NEAR(floor_bias(-1), 0.0, 1e-5);
+  const double bright = floor_bias(0.8), dark = floor_bias(0.08);
+  EXPECT_GT(bright, 0.01);  // centimetres
+  EXPECT_GT(dark, 0.0);
+  EXPECT_NEAR(dark / bright, 0.1, 0.03);  // small bias: about linear in the bounced light
 }
 
 TEST(SimStereo, TrueDisparityAgreesWithDepth) {

@@ -97,6 +97,11 @@ TEST_P(SimTruth, FloorPixelsLieOnTheWrittenGroundPlane) {
   if (s.depth_sensor == DepthSensor::kStereo) {
     // True depth, rounded to millimetres only.
     EXPECT_LT(std::max(std::abs(quantile(h, 0.0)), std::abs(quantile(h, 1.0))), 0.002);
+  } else if (s.depth_sensor == DepthSensor::kTof) {
+    // Multipath: the corridor's walls light the floor over longer paths, so it reads long (low).
+    EXPECT_LT(median(h), 0.0);
+    EXPECT_GT(median(h), -0.1);
+    EXPECT_LT(quantile(h, 0.95) - quantile(h, 0.05), 0.25);  // noise within z < 6 m
   } else {
     EXPECT_LT(std::abs(median(h)), 0.02);
     EXPECT_LT(quantile(h, 0.95) - quantile(h, 0.05), 0.15);  // noise within z < 4 m
