@@ -43,6 +43,12 @@ Joints joints_for(const BodyState& s) {
       j.shoulder_pitch = {0.35, 0.35};
       j.elbow = {0.9, 0.9};
       break;
+    case Activity::kPhone:  // right hand at the ear
+      j.shoulder_pitch[1] = 0.5, j.abduction[1] = 0.05, j.elbow[1] = 2.4;
+      break;
+    case Activity::kWave:  // right arm raised above the shoulder
+      j.shoulder_pitch[1] = 0.1, j.abduction[1] = 2.5, j.elbow[1] = 0.4;
+      break;
   }
   if (s.carrying) {
     j.shoulder_pitch = {0.45, 0.45};
@@ -77,6 +83,21 @@ Material body_material(const char* name, const Vector3f& rgb, float temperature,
   return m;
 }
 
+// Hair beyond the short cap: long hair falls behind the head and down the back to the shoulders
+// or below; a bun sits at the back of the head.
+template <typename Add>
+void add_hair(const BodyShape& b, double s, Add add) {
+  switch (b.hair_style) {
+    case HairStyle::kShort: break;
+    case HairStyle::kLong: {
+      const double len = b.hair_length * s, top = 1.66 * s, bottom = 1.5 * s - len;
+      add({0, -0.05 * s, (top + bottom) / 2}, Eigen::Vector3d(0.085 * s, 0.06 * s, (top - bottom) / 2));
+      break;
+    }
+    case HairStyle::kBun: add({0, -0.1 * s, 1.68 * s}, Eigen::Vector3d(0.045, 0.045, 0.045) * s); break;
+  }
+}
+
 }  // namespace
 
 BodyShape random_body(std::mt19937_64& g) {
@@ -90,8 +111,16 @@ BodyShape random_body(std::mt19937_64& g) {
   b.shirt2 = pick(g, {{0.95f, 0.95f, 0.95f}, {0.1f, 0.1f, 0.3f}, {0.2f, 0.2f, 0.2f}});
   b.trousers = pick(g, {{0.12f, 0.15f, 0.35f}, {0.15f, 0.15f, 0.15f}, {0.5f, 0.42f, 0.3f}, {0.35f, 0.35f, 0.38f}});
   b.shoes = pick(g, {{0.05f, 0.05f, 0.05f}, {0.35f, 0.2f, 0.1f}, {0.85f, 0.85f, 0.85f}});
+  b.coat = pick(g, {{0.12f, 0.12f, 0.14f}, {0.35f, 0.27f, 0.2f}, {0.2f, 0.25f, 0.35f}, {0.55f, 0.5f, 0.4f}});
   b.striped_shirt = chance(g, 0.3);
   b.short_sleeves = chance(g, 0.3);
+  // Near-IR reflectance rises with the hair's lightness: black hair about 0.1, blond about 0.45.
+  b.hair_ir = 0.08f + 0.5f * b.hair.mean();
+  const double style = uniform01(g);
+  b.hair_style = style < 0.3 ? HairStyle::kLong : style < 0.4 ? HairStyle::kBun : HairStyle::kShort;
+  b.hair_length = uniform(g, 0.05, 0.3);
+  b.coat_on = chance(g, 0.2);
+  b.backpack = chance(g, 0.15);
   b.skin_k = static_cast<float>(uniform(g, 306.0, 308.2));
   b.hair_k = static_cast<float>(uniform(g, 301.5, 304.5));
   b.shirt_k = static_cast<float>(uniform(g, 299.5, 304.0));
@@ -105,7 +134,7 @@ BodyPrims add_body(Scene& scene, const BodyShape& b, const BodyState& st, int ow
   const double s = b.height / 1.75, w = b.build, hw = 1.0 + 0.3 * (b.build - 1.0);
   const uint32_t seed = b.texture_seed;
   const int skin = scene.add_material(body_material("skin", b.skin, b.skin_k, seed, 0.55f));
-  const int hair = scene.add_material(body_material("hair", b.hair, b.hair_k, seed + 1, 0.3f));
+  const int hair = scene.add_material(body_material("hair", b.hair, b.hair_k, seed + 1, b.hair_ir));
   Material shirt_m = body_material("shirt", b.shirt, b.shirt_k, seed + 2, 0.6f);
   if (b.striped_shirt) shirt_m.texture = Texture::kStripes, shirt_m.albedo2 = b.shirt2, shirt_m.scale_m = 0.01f;
   const int shirt = scene.add_material(shirt_m);
@@ -143,10 +172,25 @@ BodyPrims add_body(Scene& scene, const BodyShape& b, const BodyState& st, int ow
 
   ellipsoid({0, 0, 1.635 * s}, Vector3d(0.075, 0.095, 0.115) * s * hw, skin);
   ellipsoid({0, -0.015 * s, 1.66 * s}, Vector3d(0.082, 0.1, 0.09) * s * hw, hair);
+  add_hair(b, s * hw, [&](const Vector3d& c, const Vector3d& r) { ellipsoid(c, r, hair); });
   capsule({0, 0, 1.46 * s}, {0, 0, 1.54 * s}, 0.05 * s * hw, skin);
-  ellipsoid({0, 0, 1.3 * s}, Vector3d(0.175 * w, 0.11 * w, 0.18) * s, shirt);
-  ellipsoid({0, 0, 1.1 * s}, Vector3d(0.15 * w, 0.1 * w, 0.14) * s, shirt);
+  const int coat = b.coat_on ? scene.add_material(body_material("coat_worn", b.coat, b.shirt_k - 1.5f, seed + 6, 0.45f)) : shirt;
+  const double cw = b.coat_on ? w * 1.08 : w;  // a coat adds a layer over the shirt
+  ellipsoid({0, 0, 1.3 * s}, Vector3d(0.175 * cw, 0.11 * cw, 0.18) * s, coat);
+  ellipsoid({0, 0, 1.1 * s}, Vector3d(0.15 * cw, 0.1 * cw, 0.14) * s, coat);
   ellipsoid({0, 0, 0.95 * s}, Vector3d(0.165 * w, 0.11 * w, 0.11) * s, trousers);
+  if (b.coat_on && st.activity != Activity::kSit) {  // the coat's skirt hangs from the waist to the knees, over the thighs
+    const double knee_z = std::min(knee[0].z(), knee[1].z());
+    const double top = 1.0 * s, bottom = std::max(knee_z + 0.05 * s, 0.5 * s);
+    ellipsoid({0, 0.02 * s * (j.hip_pitch[0] + j.hip_pitch[1]), (top + bottom) / 2},
+              Vector3d(0.2 * w * s, 0.14 * w * s, (top - bottom) / 2 + 0.03 * s), coat);
+  }
+  if (b.backpack) {
+    const int pack = scene.add_material(body_material("backpack", b.coat * 0.7f, b.shirt_k - 3.0f, seed + 7, 0.4f));
+    scene.add(make_box(world({0, -(0.11 * w + 0.08) * s, 1.22 * s}), Vector3d(0.15 * w, 0.08, 0.21) * s,
+                       st.heading - M_PI / 2),
+              pack, owner);
+  }
   std::array<Vector3d, 2> hand;
   for (int i = 0; i < 2; ++i) {
     const double side = i == 0 ? -1 : 1;
@@ -155,8 +199,8 @@ BodyPrims add_body(Scene& scene, const BodyShape& b, const BodyState& st, int ow
     const Vector3d fore = limb_dir(j.shoulder_pitch[i] + j.elbow[i], j.abduction[i], side);
     const Vector3d wrist = elbow + 0.26 * s * fore;
     hand[i] = wrist + 0.08 * s * fore;
-    capsule(shoulder, elbow, 0.045 * s * w, shirt);
-    capsule(elbow, wrist, 0.037 * s * w, b.short_sleeves ? skin : shirt);
+    capsule(shoulder, elbow, 0.045 * s * cw, coat);
+    capsule(elbow, wrist, 0.037 * s * cw, b.coat_on ? coat : b.short_sleeves ? skin : shirt);
     capsule(wrist, wrist + 0.14 * s * fore, 0.034 * s, skin);
     capsule(hip[i], knee[i], 0.075 * s * w, trousers);
     capsule(knee[i], ankle[i], 0.055 * s * w, trousers);
@@ -170,6 +214,12 @@ BodyPrims add_body(Scene& scene, const BodyShape& b, const BodyState& st, int ow
     const int m = scene.add_material(card);
     const Vector3d centre = (hand[0] + hand[1]) / 2 + Vector3d(0, 0.1 * s, 0.06 * s);
     scene.add(make_box(world(centre), {0.17 * s * w, 0.13 * s, 0.12 * s}, st.heading - M_PI / 2), m);
+  } else if (st.bag) {
+    Material leather = body_material("bag", b.coat * 0.8f, static_cast<float>(scene.ambient_k), seed + 8, 0.35f);
+    const int m = scene.add_material(leather);
+    scene.add(make_box(world(hand[1] + Vector3d(0.03, 0, -0.14 * s)), Vector3d(0.06, 0.17, 0.13) * s,
+                       st.heading - M_PI / 2),
+              m);
   }
   return out;
 }

@@ -31,6 +31,16 @@ Action stand(double duration, double heading, Activity a) {
   return {Action::Kind::kStand, Vector2d::Zero(), duration, heading, a};
 }
 
+// What a stopped person does with the arms; one holding a box keeps holding it.
+Activity stop_activity(const Habits& h, bool carrying, std::mt19937_64& g) {
+  const double x = uniform01(g);
+  if (carrying) return Activity::kStand;
+  if (x < h.arms_out_probability) return Activity::kArmsOut;
+  if (x < h.arms_out_probability + h.phone_probability) return Activity::kPhone;
+  if (x < h.arms_out_probability + h.phone_probability + h.wave_probability) return Activity::kWave;
+  return Activity::kStand;
+}
+
 // One walking cycle (two steps) is about 0.83 of a person's height.
 double cycle_length(const PersonPlan& p) { return 0.83 * p.body.height; }
 
@@ -43,6 +53,7 @@ std::optional<BodyState> state_at(const PersonPlan& plan, double t) {
   double heading = 0, travelled = 0;
   BodyState s;
   s.carrying = plan.carrying;
+  s.bag = plan.bag;
   for (const Action& a : plan.actions) {
     if (a.kind == Action::Kind::kWalk) {
       const Vector2d step = a.target - pos;
@@ -66,7 +77,8 @@ std::optional<BodyState> state_at(const PersonPlan& plan, double t) {
       s.position = a.kind == Action::Kind::kSit ? a.target : pos;
       s.heading = a.heading;
       s.activity = a.kind == Action::Kind::kSit ? Activity::kSit : a.activity;
-      if (s.activity == Activity::kArmsOut || s.activity == Activity::kSit) s.carrying = false;
+      if (s.activity != Activity::kStand) s.carrying = false;
+      if (s.activity != Activity::kStand && s.activity != Activity::kArmsOut) s.bag = false;
       return s;
     }
     local -= a.duration;
@@ -84,16 +96,15 @@ PersonPlan plan_wanderer(int id, const Layout& l, const Habits& h, const Vector2
   p.start = start;
   p.speed = uniform(g, 0.9, 1.5);
   p.carrying = chance(g, h.carry_probability);
+  p.bag = !p.carrying && chance(g, h.bag_probability);
   const bool sits = !l.seats.empty() && chance(g, h.sit_probability);
   const int n = uniform_int(g, h.waypoints_min, h.waypoints_max);
   const int sit_after = sits ? uniform_int(g, 0, n - 1) : -1;
   for (int i = 0; i < n; ++i) {
     const Vector2d to = random_point(l, g);
     p.actions.push_back(walk(to));
-    if (chance(g, h.stop_probability)) {
-      const bool arms = !p.carrying && chance(g, h.arms_out_probability);
-      p.actions.push_back(stand(uniform(g, 1.5, 5.0), stop_heading(l, to, g), arms ? Activity::kArmsOut : Activity::kStand));
-    }
+    if (chance(g, h.stop_probability))
+      p.actions.push_back(stand(uniform(g, 1.5, 5.0), stop_heading(l, to, g), stop_activity(h, p.carrying, g)));
     if (i == sit_after) {
       const Seat& seat = l.seats[uniform_int(g, 0, static_cast<int>(l.seats.size()) - 1)];
       const Vector2d front = seat.hips + 0.5 * Vector2d(std::cos(seat.heading), std::sin(seat.heading));
@@ -103,6 +114,28 @@ PersonPlan plan_wanderer(int id, const Layout& l, const Habits& h, const Vector2
     }
   }
   p.actions.push_back(walk(l.entries[uniform_int(g, 0, static_cast<int>(l.entries.size()) - 1)]));
+  return p;
+}
+
+PersonPlan plan_pass_by(int id, const Layout& l, double near, double far, double t0, std::mt19937_64& g) {
+  PersonPlan p;
+  p.id = id;
+  p.body = random_body(g);
+  p.start_time = t0;
+  p.speed = uniform(g, 0.9, 1.5);
+  p.bag = chance(g, 0.2);
+  const Vector2d forward(std::cos(l.camera_yaw), std::sin(l.camera_yaw)), left(-forward.y(), forward.x());
+  const double along = uniform(g, near, far), edge = along * std::tan(l.half_fov), outside = edge + 0.7;
+  const double side = chance(g, 0.5) ? 1 : -1;
+  const Vector2d centre = l.camera + along * forward;
+  p.start = centre + side * outside * left;
+  if (chance(g, 0.4)) {  // stops with the body across the image's edge, then turns back
+    const Vector2d at = centre + side * edge * uniform(g, 0.85, 1.1) * left;
+    p.actions = {walk(at), stand(uniform(g, 1.5, 4.0), stop_heading(l, at, g), stop_activity(Habits{}, false, g)),
+                 walk(p.start)};
+  } else {
+    p.actions = {walk(centre - side * outside * left)};
+  }
   return p;
 }
 
@@ -135,6 +168,8 @@ std::string pose_name(const BodyState& s, const Vector2d& camera) {
   switch (s.activity) {
     case Activity::kSit: return "sitting";
     case Activity::kArmsOut: return "arms_out";
+    case Activity::kPhone: return "phone";
+    case Activity::kWave: return "waving";
     case Activity::kWalk: return s.carrying ? "carrying" : "walking";
     case Activity::kStand: break;
   }

@@ -28,6 +28,7 @@ struct PersonPlan {
   Eigen::Vector2d start = Eigen::Vector2d::Zero();
   double speed = 1.2;     // m/s
   bool carrying = false;
+  bool bag = false;
   std::vector<Action> actions;  // absent after the last one (left the scene)
 };
 
@@ -45,13 +46,18 @@ struct Layout {
   std::vector<Eigen::Vector2d> entries;
   std::vector<Seat> seats;
   Eigen::Vector2d camera;  // where "front", "back" and "side" are measured from
+  double camera_yaw = 0;   // the direction the camera looks, world yaw
+  double half_fov = 0.5;   // half the camera's horizontal field of view (radians)
 };
 
 struct Habits {
   int waypoints_min = 2, waypoints_max = 4;
   double stop_probability = 0.5;     // at each waypoint
   double arms_out_probability = 0.1; // of a stop
+  double phone_probability = 0.1;    // of a stop: a hand at the ear
+  double wave_probability = 0.05;    // of a stop: an arm raised
   double carry_probability = 0.15;   // of a person
+  double bag_probability = 0.15;     // of a person who carries no box
   double sit_probability = 0.0;      // of a person, when the layout has seats
 };
 
@@ -59,11 +65,16 @@ struct Habits {
 PersonPlan plan_wanderer(int id, const Layout& layout, const Habits& habits, const Eigen::Vector2d& start,
                          double t0, std::mt19937_64& g);
 
+// A person crossing the view close to the camera, at `near`-`far` metres along its axis, from
+// outside one side of the image to outside the other, sometimes stopping at the image's edge:
+// partly outside the frame most of the time.
+PersonPlan plan_pass_by(int id, const Layout& layout, double near, double far, double t0, std::mt19937_64& g);
+
 // Two people who walk up to each other, talk face to face and leave.
 std::vector<PersonPlan> plan_meeting(int first_id, const Layout& layout, double t0, std::mt19937_64& g);
 
-// The pose word of the truth file: "walking", "sitting", "arms_out", "carrying", or for a person
-// standing, "front", "back" or "side" by the angle between its facing and the camera.
+// The pose word of the truth file: "walking", "sitting", "arms_out", "phone", "waving", "carrying",
+// or for a person standing, "front", "back" or "side" by the angle between its facing and the camera.
 std::string pose_name(const BodyState& s, const Eigen::Vector2d& camera);
 
 }  // namespace vkp::sim

@@ -20,6 +20,7 @@ enum class Stream : uint64_t {
   kThermalPattern,  // the thermal sensor's fixed column pattern
   kAir,             // the room air temperature
   kMargin,          // the Kinect's registration borders
+  kObjects,         // the negatives scattered per seed (partitions, robots, screens, ...)
 };
 
 // Frame index for draws that belong to the whole run rather than one frame.

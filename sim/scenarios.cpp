@@ -30,6 +30,9 @@ Intrinsics thermal_intrinsics() { return intrinsics(160.0 / std::tan(25.0 * kDeg
 void place_head(Scenario& s, const Vector3d& position, double yaw, double tilt) {
   s.setup.camera_to_world = head_pose(position, yaw, tilt);
   s.layout.camera = position.head<2>();
+  s.layout.camera_yaw = yaw;
+  const Intrinsics& k = s.setup.depth.intrinsics();
+  s.layout.half_fov = std::atan((k.width / 2.0) / k.fx);
 }
 
 // OpenNI's depth registered to the colour camera leaves borders without a reading; measured on
@@ -38,6 +41,42 @@ void place_head(Scenario& s, const Vector3d& position, double yaw, double tilt) 
 void add_registration_margin(Scenario& s) {
   std::mt19937_64 g = make_rng(s.seed, kWholeRun, Stream::kMargin);
   s.kinect.margin = {uniform_int(g, 16, 22), uniform_int(g, 18, 36), uniform_int(g, 25, 48), uniform_int(g, 2, 14)};
+}
+
+// A free stretch of floor outside the walk area, where an object may stand.
+struct Spot {
+  Vector2d lo, hi;
+};
+
+enum class Negative { kPartition, kTv, kRobot, kWallBlock, kOfficeChair, kCoatStand, kPlant, kCount };
+
+// `count` objects of random kinds, each in its own spot, facing the camera within ±35° (or, along
+// walls, panels and blocks with their broad side to the wall, so they do not close a corridor):
+// the things the detector must learn are not people.
+enum class Facing { kCamera, kAlongWalls };
+void scatter_negatives(Scenario& s, std::vector<Spot> spots, int count, Facing how = Facing::kCamera) {
+  std::mt19937_64 g = make_rng(s.seed, kWholeRun, Stream::kObjects);
+  for (int n = 0; n < count && !spots.empty(); ++n) {
+    const int k = uniform_int(g, 0, static_cast<int>(spots.size()) - 1);
+    const Spot spot = spots[k];
+    spots.erase(spots.begin() + k);
+    const Vector2d c(uniform(g, spot.lo.x(), spot.hi.x()), uniform(g, spot.lo.y(), spot.hi.y()));
+    const Vector2d to_camera = s.layout.camera - c;
+    const double facing = std::atan2(to_camera.y(), to_camera.x()) + uniform(g, -0.6, 0.6);
+    const double broadside = how == Facing::kCamera ? facing + M_PI / 2 : uniform(g, -0.15, 0.15);
+    switch (static_cast<Negative>(uniform_int(g, 0, static_cast<int>(Negative::kCount) - 1))) {
+      case Negative::kPartition: add_partition(s.scene, c, broadside, g); break;
+      case Negative::kTv: add_tv_stand(s.scene, c, facing, g); break;
+      case Negative::kRobot: add_robot(s.scene, c, facing, g); break;
+      case Negative::kWallBlock:
+        add_wall_block(s.scene, c, broadside, uniform(g, 0.8, 2.0), uniform(g, 0.3, 0.6), uniform(g, 1.9, 2.5), g);
+        break;
+      case Negative::kOfficeChair: add_office_chair(s.scene, c, uniform(g, 0, 2 * M_PI), g); break;
+      case Negative::kCoatStand: add_coat_stand(s.scene, c, g); break;
+      case Negative::kPlant: add_plant(s.scene, c, g); break;
+      case Negative::kCount: break;
+    }
+  }
 }
 
 // The thermal core sits just above the left camera, its axis a little off the stereo axis: a
@@ -59,9 +98,27 @@ void add_stereo(Scenario& s, double f, double baseline) {
   s.setup.stereo = StereoRig{s.setup.depth, baseline};
 }
 
+// A plain wall (a pillar, a cabinet's side) 0.5-0.9 m in front of the camera, covering one side of
+// the image from 20-80% of the way out to its edge: flat depth that fills a detection window.
+void add_near_wall(Scenario& s, std::mt19937_64& g) {
+  const Vector2d forward(std::cos(s.layout.camera_yaw), std::sin(s.layout.camera_yaw)), left(-forward.y(), forward.x());
+  const double along = uniform(g, 0.5, 0.9), width = uniform(g, 0.6, 1.4), side = chance(g, 0.5) ? 1 : -1;
+  const double inner = along * std::tan(s.layout.half_fov) * uniform(g, 0.2, 0.8);
+  const Vector2d c = s.layout.camera + (along + 0.15) * forward + side * (inner + width / 2) * left;
+  add_wall_block(s.scene, c, s.layout.camera_yaw + M_PI / 2, width, 0.3, uniform(g, 2.0, 2.7), g);
+}
+
+// Arrivals that cross the view close to the camera (plan_pass_by), and how close.
+struct PassBy {
+  double probability = 0;
+  double near = 1, far = 2;
+};
+
 // Initial people somewhere in the walk area already under way, then arrivals through the
-// entries at random (exponential) gaps until the run ends, some of them in pairs that meet.
-void populate(Scenario& s, int initial, double mean_gap_s, double meet_probability, const Habits& habits) {
+// entries at random (exponential) gaps until the run ends, some of them in pairs that meet, some
+// passing by close to the camera.
+void populate(Scenario& s, int initial, double mean_gap_s, double meet_probability, const Habits& habits,
+              const PassBy& pass = {}) {
   std::mt19937_64 g = make_rng(s.seed, kWholeRun, Stream::kPeople);
   const Layout& l = s.layout;
   int id = 0;
@@ -74,6 +131,8 @@ void populate(Scenario& s, int initial, double mean_gap_s, double meet_probabili
     if (chance(g, meet_probability)) {
       for (auto& p : plan_meeting(id, l, t, g)) s.people.push_back(p);
       id += 2;
+    } else if (pass.probability > 0 && chance(g, pass.probability)) {
+      s.people.push_back(plan_pass_by(id++, l, pass.near, pass.far, t, g));
     } else {
       const Vector2d from = l.entries[uniform_int(g, 0, static_cast<int>(l.entries.size()) - 1)];
       s.people.push_back(plan_wanderer(id++, l, habits, from, t, g));
@@ -95,7 +154,11 @@ void build_office(Scenario& s) {
   add_registration_margin(s);
   add_room(s.scene, {0, 0}, {8, 6}, 2.7, g);
   add_door(s.scene, {8, 3.2}, {-1, 0}, g);
-  add_door(s.scene, {2.2, 6}, {0, -1}, g);
+  if (chance(g, 0.5)) {
+    add_door_ajar(s.scene, {2.2, 6}, {0, -1}, g);
+  } else {
+    add_door(s.scene, {2.2, 6}, {0, -1}, g);
+  }
   const double x1 = uniform(g, 3.6, 4.6), x2 = uniform(g, 5.6, 6.6);
   add_table(s.scene, {x1, 0.5}, 0, {1.4, 0.7}, g);
   add_monitor(s.scene, {x1, 0.4, 0.75}, M_PI / 2, g);
@@ -110,9 +173,14 @@ void build_office(Scenario& s) {
   s.layout.walk_min = {1.8, 1.7};
   s.layout.walk_max = {7.2, 4.4};
   s.layout.entries = {{7.8, 3.2}, {2.2, 5.8}};
+  // Beside the walk area, clear of the desks, boxes, plant and coat stand.
+  scatter_negatives(s, {{{2.2, 1.3}, {2.9, 1.45}}, {{5.4, 1.25}, {6.9, 1.5}}, {{2.8, 4.65}, {4.6, 5.0}},
+                        {{7.2, 2.0}, {7.5, 2.5}}, {{1.0, 0.5}, {1.6, 1.2}}, {{1.0, 4.8}, {1.6, 5.5}}},
+                    uniform_int(g, 2, 4));
+  if (chance(g, 0.3)) add_near_wall(s, g);
   Habits h;
   h.sit_probability = 0.3;
-  populate(s, 3, 4.0, 0.2, h);
+  populate(s, 3, 4.0, 0.2, h, {0.15, 1.2, 2.4});
 }
 
 void build_corridor(Scenario& s) {
@@ -125,15 +193,24 @@ void build_corridor(Scenario& s) {
   // (7.5 m, the sensor's range; up to a 25° tilt), and the floor fills the image's lower part
   // from 3.5-4.7 m out to the range.
   place_head(s, {0.3, 1.2, uniform(rig, 2.2, 2.8)}, uniform(rig, -0.05, 0.05), uniform(rig, 12.0, 22.0) * kDeg);
-  add_room(s.scene, {0, 0}, {20, 2.4}, 2.7, g);
-  add_door(s.scene, {3.5, 0}, {0, 1}, g);
+  // Half the corridors end (or turn) within 7-11 m: an end wall facing the camera, in range when
+  // nearer than 7.5 m.
+  const double length = chance(g, 0.5) ? uniform(g, 7.0, 11.0) : 20.0;
+  add_room(s.scene, {0, 0}, {length, 2.4}, 2.7, g);
+  const bool ajar = chance(g, 0.5);
+  (ajar ? add_door_ajar : add_door)(s.scene, {3.5, 0}, {0, 1}, g);
   add_door(s.scene, {6.5, 2.4}, {0, -1}, g);
   add_radiator(s.scene, {5.0, 0}, {0, 1}, g);
-  add_plant(s.scene, {8.5, 2.1}, g);
-  add_box(s.scene, {9.5, 0.35, 0}, {0.6, 0.45, 0.5}, 0, g);
+  if (length > 9.0) add_plant(s.scene, {8.5, 2.1}, g);
+  if (length > 10.5) add_box(s.scene, {9.5, 0.35, 0}, {0.6, 0.45, 0.5}, 0, g);
   s.layout.walk_min = {1.0, 0.5};
-  s.layout.walk_max = {8.0, 1.9};
-  s.layout.entries = {{0.4, 1.2}, {12.0, 1.2}, {3.5, 0.2}, {6.5, 2.2}};
+  s.layout.walk_max = {std::min(8.0, length - 0.8), 1.9};
+  s.layout.entries = {{0.4, 1.2}, {std::min(12.0, length - 0.3), 1.2}, {3.5, 0.2}, {6.5, 2.2}};
+  // Along the walls, where the walkers pass close by.
+  const double beyond = std::min(7.2, length - 0.9);  // past the doors, before the end
+  scatter_negatives(s, {{{2.0, 0.3}, {2.8, 0.4}}, {{4.5, 2.0}, {5.6, 2.1}}, {{beyond, 0.3}, {length - 0.6, 0.4}},
+                        {{beyond, 2.0}, {length - 0.6, 2.1}}},
+                    uniform_int(g, 1, 3), Facing::kAlongWalls);
   Habits h;
   h.waypoints_min = 1, h.waypoints_max = 2;
   h.stop_probability = 0.35;
@@ -202,10 +279,13 @@ void build_crowd(Scenario& s) {
   s.layout.walk_min = {1.5, 2.5};
   s.layout.walk_max = {8.5, 9.5};
   s.layout.entries = {{1.5, 1.0}, {1.5, 11.0}, {9.0, 1.0}, {9.0, 11.0}, {12.0, 6.0}};
+  scatter_negatives(s, {{{5.0, 1.3}, {8.0, 2.2}}, {{5.0, 9.8}, {8.0, 10.7}}, {{9.2, 3.5}, {10.5, 5.0}},
+                        {{9.2, 7.0}, {10.5, 8.5}}, {{3.0, 1.3}, {4.5, 2.2}}, {{3.0, 9.8}, {4.5, 10.7}}},
+                    uniform_int(g, 2, 4));
   Habits h;
   h.waypoints_min = 1, h.waypoints_max = 3;
   h.stop_probability = 0.4;
-  populate(s, 14, 0.8, 0.3, h);
+  populate(s, 14, 0.8, 0.3, h, {0.1, 1.8, 3.2});
 }
 
 struct Entry {

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include <Eigen/Geometry>
+
 #include "sim/random.h"
 
 namespace vkp::sim {
@@ -39,6 +41,10 @@ int material(Scene& s, std::mt19937_64& g, const char* name, const Vector3f& rgb
 Vector3d on_floor(const Vector2d& c, double z) { return {c.x(), c.y(), z}; }
 
 double yaw_of(const Vector2d& dir) { return std::atan2(dir.y(), dir.x()); }
+
+Vector3f pick_colour(std::mt19937_64& g, std::initializer_list<Vector3f> palette) {
+  return *(palette.begin() + uniform_int(g, 0, static_cast<int>(palette.size()) - 1));
+}
 
 // A point on the wall through `at`, `out` metres into the room and `along` metres along the wall.
 Vector2d wall_point(const Vector2d& at, const Vector2d& inward, double out, double along) {
@@ -184,6 +190,114 @@ void add_lamp(Scene& s, const Vector2d& c, std::mt19937_64& g) {
   s.add(make_cylinder(on_floor(c, 0), on_floor(c, 0.03), 0.15), metal);
   s.add(make_cylinder(on_floor(c, 0), on_floor(c, 1.45), 0.012), metal);
   s.add(make_cylinder(on_floor(c, 1.4), on_floor(c, 1.65), 0.19), shade);
+}
+
+void add_partition(Scene& s, const Vector2d& c, double yaw, std::mt19937_64& g) {
+  // Free-standing office screens: a fabric panel 0.8-1.6 m wide and 1.5-1.9 m high, 4-6 cm thick,
+  // on two flat feet that leave a gap of a few centimetres under it.
+  const int fabric = material(s, g, "partition", pick_colour(g, {{0.45f, 0.5f, 0.55f}, {0.6f, 0.55f, 0.45f},
+                                                                {0.3f, 0.35f, 0.45f}, {0.7f, 0.7f, 0.68f}}),
+                              Texture::kNoise, 0.01f, 0.3f, static_cast<float>(uniform(g, 0.35, 0.7)),
+                              room_temperature(s, g));
+  const int foot = material(s, g, "partition_foot", {0.25f, 0.25f, 0.27f}, Texture::kNoise, 0.02f, 0.1f, 0.3f,
+                            room_temperature(s, g));
+  const double w = uniform(g, 0.8, 1.6), h = uniform(g, 1.5, 1.9), t = uniform(g, 0.02, 0.03), gap = uniform(g, 0.03, 0.12);
+  s.add(make_box(on_floor(c, gap + (h - gap) / 2), {w / 2, t, (h - gap) / 2}, yaw), fabric);
+  const Vector2d along(std::cos(yaw), std::sin(yaw));
+  for (int side : {-1, 1})
+    s.add(make_box(on_floor(c + along * (side * (w / 2 - 0.1)), gap / 2 + 0.01), {0.03, 0.2, gap / 2 + 0.01}, yaw), foot);
+}
+
+void add_door_ajar(Scene& s, const Vector2d& at, const Vector2d& inward, std::mt19937_64& g) {
+  const int wood = material(s, g, "door", {0.5f, 0.33f, 0.2f}, Texture::kGrain, 0.03f, 0.3f, 0.55f,
+                            room_temperature(s, g));
+  const int frame = material(s, g, "door_frame", {0.85f, 0.85f, 0.85f}, Texture::kNoise, 0.03f, 0.1f, 0.7f,
+                             room_temperature(s, g));
+  const double wall_yaw = yaw_of(inward) + M_PI / 2;  // along the wall
+  s.add(make_box(on_floor(wall_point(at, inward, 0.01, 0), 1.05), {0.5, 0.01, 1.05}, wall_yaw), frame);
+  // The leaf turns about its hinge at one side of the frame, 40-100° into the room.
+  const double side = chance(g, 0.5) ? 1 : -1, open = uniform(g, 40.0, 100.0) * M_PI / 180;
+  const Vector2d hinge = wall_point(at, inward, 0.02, side * 0.45);
+  const Vector2d tangent(-inward.y(), inward.x());
+  const Vector2d leaf_dir = -side * std::cos(open) * tangent + std::sin(open) * inward;
+  s.add(make_box(on_floor(hinge + leaf_dir * 0.45, 1.0), {0.45, 0.02, 1.0}, yaw_of(leaf_dir)), wood);
+}
+
+void add_tv_stand(Scene& s, const Vector2d& c, double yaw, std::mt19937_64& g) {
+  // A screen on a rolling stand, its top at head height: 1.0-1.4 m wide, 16:9.
+  const int screen = material(s, g, "tv", {0.05f, 0.05f, 0.06f}, Texture::kNoise, 0.01f, 0.1f, 0.08f,
+                              static_cast<float>(uniform(g, 303.0, 308.0)));
+  const int metal = material(s, g, "tv_stand", {0.2f, 0.2f, 0.22f}, Texture::kNoise, 0.02f, 0.1f, 0.35f,
+                             room_temperature(s, g));
+  const double w = uniform(g, 1.0, 1.4), h = w * 9 / 16, centre = uniform(g, 1.15, 1.45);
+  const Vector2d facing(std::cos(yaw), std::sin(yaw));
+  s.add(make_box(on_floor(c, 0.03), {0.35, 0.3, 0.03}, yaw), metal);
+  s.add(make_cylinder(on_floor(c, 0), on_floor(c, centre), 0.04), metal);
+  s.add(make_box(on_floor(c + 0.06 * facing, centre), {0.04, w / 2, h / 2}, yaw), screen);
+}
+
+void add_robot(Scene& s, const Vector2d& c, double yaw, std::mt19937_64& g) {
+  // Service robots of human size (Maggie, PR2-like, Pepper-like): a wide base, a body 1.2-1.6 m
+  // tall in all, a head on a short neck, sometimes arms.
+  const int shell = material(s, g, "robot", pick_colour(g, {{0.9f, 0.9f, 0.88f}, {0.2f, 0.2f, 0.22f},
+                                                           {0.75f, 0.75f, 0.78f}}),
+                             Texture::kNoise, 0.03f, 0.1f, static_cast<float>(uniform(g, 0.3, 0.8)),
+                             room_temperature(s, g) + 1.5f);
+  const int dark = material(s, g, "robot_trim", {0.1f, 0.1f, 0.12f}, Texture::kNoise, 0.02f, 0.1f, 0.2f,
+                            room_temperature(s, g) + 2.0f);
+  const double total = uniform(g, 1.2, 1.6), head_r = uniform(g, 0.11, 0.16), neck = uniform(g, 0.04, 0.1);
+  const double base_r = uniform(g, 0.25, 0.35), base_h = uniform(g, 0.15, 0.35);
+  const double top = total - 2 * head_r - neck;
+  s.add(make_cylinder(on_floor(c, 0), on_floor(c, base_h), base_r), dark);
+  const bool boxy = chance(g, 0.4);
+  const double body_r = uniform(g, 0.16, 0.24);
+  if (boxy) {
+    s.add(make_box(on_floor(c, (base_h + top) / 2), {body_r, body_r * 0.8, (top - base_h) / 2}, yaw), shell);
+  } else {
+    s.add(make_cylinder(on_floor(c, base_h), on_floor(c, top - body_r * 0.5), body_r * uniform(g, 1.0, 1.3)), shell);
+    s.add(make_ellipsoid(on_floor(c, top - body_r * 0.5), {body_r, body_r, body_r * 0.5}), shell);
+  }
+  s.add(make_cylinder(on_floor(c, top - 0.02), on_floor(c, top + neck + 0.02), 0.05), dark);
+  s.add(make_ellipsoid(on_floor(c, top + neck + head_r), {head_r * uniform(g, 0.9, 1.15), head_r, head_r}), shell);
+  if (chance(g, 0.5)) {
+    const Vector2d side(-std::sin(yaw), std::cos(yaw));
+    for (int k : {-1, 1}) {
+      const Vector2d at = c + side * (k * (body_r + 0.05));
+      s.add(make_capsule(on_floor(at, top - 0.08), on_floor(at, top - uniform(g, 0.35, 0.55)), 0.04), shell);
+    }
+  }
+}
+
+void add_wall_block(Scene& s, const Vector2d& c, double yaw, double width, double depth, double height,
+                    std::mt19937_64& g) {
+  const int m = material(s, g, "wall_block", pick_colour(g, {{0.8f, 0.78f, 0.72f}, {0.7f, 0.72f, 0.75f},
+                                                           {0.55f, 0.45f, 0.35f}}),
+                         Texture::kNoise, 0.04f, 0.2f, static_cast<float>(uniform(g, 0.5, 0.8)), room_temperature(s, g));
+  s.add(make_box(on_floor(c, height / 2), {width / 2, depth / 2, height / 2}, yaw), m);
+}
+
+void add_office_chair(Scene& s, const Vector2d& c, double yaw, std::mt19937_64& g) {
+  const int seat = material(s, g, "office_chair", pick_colour(g, {{0.08f, 0.08f, 0.1f}, {0.2f, 0.25f, 0.4f},
+                                                                 {0.4f, 0.1f, 0.1f}, {0.35f, 0.35f, 0.35f}}),
+                            Texture::kNoise, 0.008f, 0.3f, static_cast<float>(uniform(g, 0.1, 0.45)),
+                            room_temperature(s, g));
+  const int metal = material(s, g, "office_chair_base", {0.2f, 0.2f, 0.2f}, Texture::kNoise, 0.02f, 0.1f, 0.3f,
+                             room_temperature(s, g));
+  const Vector2d fwd(std::cos(yaw), std::sin(yaw));
+  for (int k = 0; k < 5; ++k) {  // five-star base on castors
+    const double a = yaw + 2 * M_PI * k / 5;
+    const Vector2d arm(std::cos(a), std::sin(a));
+    s.add(make_capsule(on_floor(c, 0.08), on_floor(c + 0.3 * arm, 0.06), 0.02), metal);
+    s.add(make_ellipsoid(on_floor(c + 0.3 * arm, 0.03), {0.03, 0.03, 0.03}), metal);
+  }
+  const double seat_h = uniform(g, 0.42, 0.52), back_top = seat_h + uniform(g, 0.45, 0.75);
+  s.add(make_cylinder(on_floor(c, 0.08), on_floor(c, seat_h - 0.04), 0.025), metal);
+  s.add(make_box(on_floor(c, seat_h), {0.25, 0.25, 0.05}, yaw), seat);
+  const double back_mid = (seat_h + 0.1 + back_top) / 2;
+  s.add(make_ellipsoid(on_floor(c - 0.24 * fwd, back_mid), {0.05, 0.23, (back_top - seat_h - 0.1) / 2 + 0.04},
+                       Eigen::AngleAxisd(yaw, Vector3d::UnitZ()).toRotationMatrix()),
+        seat);
+  s.add(make_box(on_floor(c - 0.24 * fwd, seat_h + 0.06), {0.02, 0.04, 0.08}, yaw), metal);
 }
 
 }  // namespace vkp::sim

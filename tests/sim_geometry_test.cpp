@@ -73,6 +73,55 @@ TEST(SimGeometry, ArmsOutWidenAndSittingLowersTheBody) {
   EXPECT_LT(s.extent.hi.z(), shape.height - 0.3);
 }
 
+// What people wear changes the silhouette: long hair hangs behind the neck, a backpack sticks
+// out at the back, a coat closes the gap between the thighs; waving lifts a hand above the head.
+TEST(SimGeometry, HairClothesAndPosesChangeTheSilhouette) {
+  std::mt19937_64 g = make_rng(4, 0, Stream::kPeople);
+  BodyShape plain = random_body(g);
+  plain.hair_style = HairStyle::kShort, plain.coat_on = false, plain.backpack = false;
+  const double s = plain.height / 1.75;
+  BodyState st;  // at the origin facing +x: the body's back is -x
+  auto first_material = [&](const BodyShape& b, const BodyState& state, const Ray& ray) {
+    Scene scene;
+    add_body(scene, b, state, 0);
+    double best = kNoHit;
+    std::string name;
+    for (const auto& p : scene.prims)
+      if (const double t = intersect(p, ray); t < best) best = t, name = scene.materials[p.material].name;
+    return name;
+  };
+  const Ray behind_neck{{-1, 0, 1.5 * s}, {1, 0, 0}};
+  EXPECT_EQ(first_material(plain, st, behind_neck), "skin");
+  BodyShape hair = plain;
+  hair.hair_style = HairStyle::kLong;
+  hair.hair_length = 0.2;
+  EXPECT_EQ(first_material(hair, st, behind_neck), "hair");
+
+  const Ray between_thighs{{1, 0, 0.7 * s}, {-1, 0, 0}};
+  EXPECT_EQ(first_material(plain, st, between_thighs), "");
+  BodyShape coat = plain;
+  coat.coat_on = true;
+  EXPECT_EQ(first_material(coat, st, between_thighs), "coat_worn");
+
+  Scene scene;
+  BodyShape pack = plain;
+  pack.backpack = true;
+  const double back_plain = add_body(scene, plain, st, 0).extent.lo.x();
+  EXPECT_LT(add_body(scene, pack, st, 0).extent.lo.x(), back_plain - 0.1);
+
+  BodyState wave = st;
+  wave.activity = Activity::kWave;
+  EXPECT_GT(add_body(scene, plain, wave, 0).extent.hi.z(), plain.height + 0.1);
+  BodyState phone = st;
+  phone.activity = Activity::kPhone;
+  const BodyPrims p = add_body(scene, plain, phone, 0);
+  double hand_top = 0;  // the right hand's capsule: the highest skin capsule below the head
+  for (int i = p.first; i < p.end; ++i)
+    if (scene.prims[i].shape == Shape::kCapsule && scene.materials[scene.prims[i].material].name == "skin")
+      hand_top = std::max(hand_top, std::max(scene.prims[i].a.z(), scene.prims[i].b.z()) * (scene.prims[i].a.z() < 1.4 * s));
+  EXPECT_GT(hand_top, 1.3 * s);
+}
+
 // A level camera 1 m up at the origin looking along +x, and a person 4 m ahead.
 struct Stage {
   View view{{525, 525, 319.5, 239.5, 640, 480}, head_pose({0, 0, 1.0}, 0, 0)};

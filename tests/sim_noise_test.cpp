@@ -217,7 +217,7 @@ TEST(SimTof, CorridorFloorReadsBeyondFiveMetresAndNothingBeyondTheRange) {
         ++floor_pixels;
         floor_beyond_5 += range > 5.0;
       }
-    EXPECT_GT(floor_pixels, 2000) << "seed " << seed;
+    EXPECT_GT(floor_pixels, 1500) << "seed " << seed;
     EXPECT_GT(floor_beyond_5, 500) << "seed " << seed;
   }
 }

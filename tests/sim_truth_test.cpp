@@ -67,7 +67,11 @@ TEST_P(SimTruth, VisiblePixelsLieInTheBoxAtTheBodysPosition) {
       }
       EXPECT_LT(median(dz), 0.4) << "id " << *d->id << " frame " << frame;
       EXPECT_LT(median(radial), 0.35) << "id " << *d->id << " frame " << frame;
-      EXPECT_LT(quantile(radial, 0.9), 0.5 * d->height + 0.15) << "id " << *d->id << " frame " << frame;
+      // A mostly hidden person shows a thin strip, much of it edge pixels that read the occluder's
+      // depth (Kinect) or a mix (ToF flying pixels): the spread only for those at least half in view.
+      if (*d->visible >= 0.5) {
+        EXPECT_LT(quantile(radial, 0.9), 0.5 * d->height + 0.15) << "id " << *d->id << " frame " << frame;
+      }
       // The centre is the middle of the body: about half the height above the floor unless seated.
       if (d->pose != "sitting") {
         EXPECT_NEAR(floor.height_of(d->center), d->height / 2, 0.12);
@@ -88,6 +92,14 @@ TEST_P(SimTruth, FloorPixelsLieOnTheWrittenGroundPlane) {
     for (int u = 0; u < f.depth.width; ++u) {
       const double z = f.depth.at(u, v);
       if (f.view.prim[f.view.index(u, v)] != f.scene.floor_prim || !(z > 0)) continue;
+      // Away from edges, whose flying (ToF) and bled (Kinect) pixels read the other surface.
+      bool inner = true;
+      for (int dv = -2; dv <= 2 && inner; ++dv)
+        for (int du = -2; du <= 2 && inner; ++du) {
+          const int x = std::clamp(u + du, 0, f.depth.width - 1), y = std::clamp(v + dv, 0, f.depth.height - 1);
+          inner = f.view.prim[f.view.index(x, y)] == f.scene.floor_prim;
+        }
+      if (!inner) continue;
       // Beyond: noise of decimetres. The ToF camera looks down a corridor at 12-22° and sees the
       // floor only from ~3.5 m on, so its limit is further out.
       if (s.depth_sensor != DepthSensor::kStereo && z > (s.depth_sensor == DepthSensor::kTof ? 6.0 : 4.0)) continue;
@@ -120,6 +132,26 @@ TEST(SimTruthTof, CorridorFloorIsFoundAutomatically) {
     EXPECT_NEAR(found->plane.camera_height(), truth.camera_height(), 0.12) << "seed " << seed;
     EXPECT_GT(found->plane.normal().dot(truth.normal()), std::cos(2.0 * M_PI / 180)) << "seed " << seed;
   }
+}
+
+// The negatives real rooms have stand in the office, corridor and crowd scenes, read by the
+// sensor and unlabelled: counted over a few seeds, by material.
+TEST(SimTruthNegatives, RobotsPartitionsAndScreensAppearInTheLabelFreeDepth) {
+  std::map<std::string, int> pixels;  // material name -> pixels read, label 0
+  for (const char* name : {"office", "corridor", "crowd"})
+    for (uint64_t seed = 1; seed <= 8; ++seed) {
+      const Scenario s = make_scenario(name, seed, 1);
+      const RenderedFrame f = render_frame(s, 0);
+      for (int v = 0; v < f.labels.rows; ++v)
+        for (int u = 0; u < f.labels.cols; ++u) {
+          const int p = f.view.prim[f.view.index(u, v)];
+          if (p < 0 || f.labels.at<uint16_t>(v, u) != 0 || !(f.depth.at(u, v) > 0)) continue;
+          ++pixels[f.scene.materials[f.scene.prims[p].material].name];
+        }
+    }
+  // The TV's glossy black screen often reads nothing on a Kinect; its stand does.
+  for (const char* m : {"robot", "partition", "tv_stand", "wall_block", "office_chair"})
+    EXPECT_GT(pixels[m], 500) << m;
 }
 
 INSTANTIATE_TEST_SUITE_P(Sim, SimTruth, ::testing::ValuesIn(scenario_names()),
