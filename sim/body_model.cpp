@@ -84,17 +84,17 @@ Material body_material(const char* name, const Vector3f& rgb, float temperature,
 }
 
 // Hair beyond the short cap: long hair falls behind the head and down the back to the shoulders
-// or below; a bun sits at the back of the head.
+// or below; a bun sits at the back of the head. s scales heights, w (head width) the radii.
 template <typename Add>
-void add_hair(const BodyShape& b, double s, Add add) {
+void add_hair(const BodyShape& b, double s, double w, Add add) {
   switch (b.hair_style) {
     case HairStyle::kShort: break;
     case HairStyle::kLong: {
-      const double len = b.hair_length * s, top = 1.66 * s, bottom = 1.5 * s - len;
-      add({0, -0.05 * s, (top + bottom) / 2}, Eigen::Vector3d(0.085 * s, 0.06 * s, (top - bottom) / 2));
+      const double top = 1.66 * s, bottom = 1.5 * s - b.hair_length * s;
+      add({0, -0.05 * s * w, (top + bottom) / 2}, Eigen::Vector3d(0.085 * s * w, 0.06 * s * w, (top - bottom) / 2));
       break;
     }
-    case HairStyle::kBun: add({0, -0.1 * s, 1.68 * s}, Eigen::Vector3d(0.045, 0.045, 0.045) * s); break;
+    case HairStyle::kBun: add({0, -0.1 * s * w, 1.68 * s}, Eigen::Vector3d(0.045, 0.045, 0.045) * s * w); break;
   }
 }
 
@@ -111,22 +111,25 @@ BodyShape random_body(std::mt19937_64& g) {
   b.shirt2 = pick(g, {{0.95f, 0.95f, 0.95f}, {0.1f, 0.1f, 0.3f}, {0.2f, 0.2f, 0.2f}});
   b.trousers = pick(g, {{0.12f, 0.15f, 0.35f}, {0.15f, 0.15f, 0.15f}, {0.5f, 0.42f, 0.3f}, {0.35f, 0.35f, 0.38f}});
   b.shoes = pick(g, {{0.05f, 0.05f, 0.05f}, {0.35f, 0.2f, 0.1f}, {0.85f, 0.85f, 0.85f}});
-  b.coat = pick(g, {{0.12f, 0.12f, 0.14f}, {0.35f, 0.27f, 0.2f}, {0.2f, 0.25f, 0.35f}, {0.55f, 0.5f, 0.4f}});
   b.striped_shirt = chance(g, 0.3);
   b.short_sleeves = chance(g, 0.3);
-  // Near-IR reflectance rises with the hair's lightness: black hair about 0.1, blond about 0.45.
-  b.hair_ir = 0.08f + 0.5f * b.hair.mean();
-  const double style = uniform01(g);
-  b.hair_style = style < 0.3 ? HairStyle::kLong : style < 0.4 ? HairStyle::kBun : HairStyle::kShort;
-  b.hair_length = uniform(g, 0.05, 0.3);
-  b.coat_on = chance(g, 0.2);
-  b.backpack = chance(g, 0.15);
   b.skin_k = static_cast<float>(uniform(g, 306.0, 308.2));
   b.hair_k = static_cast<float>(uniform(g, 301.5, 304.5));
   b.shirt_k = static_cast<float>(uniform(g, 299.5, 304.0));
   b.trousers_k = static_cast<float>(uniform(g, 299.0, 302.5));
   b.shoes_k = static_cast<float>(uniform(g, 296.0, 298.5));
   b.texture_seed = static_cast<uint32_t>(g());
+  // What the body wears comes from a stream of its own, so that it takes no draws from g: the
+  // people's sizes, plans and places stay what they were without it.
+  std::mt19937_64 wear = make_rng(b.texture_seed, kWholeRun, Stream::kPeople);
+  b.coat = pick(wear, {{0.12f, 0.12f, 0.14f}, {0.35f, 0.27f, 0.2f}, {0.2f, 0.25f, 0.35f}, {0.55f, 0.5f, 0.4f}});
+  // Near-IR reflectance rises with the hair's lightness: black hair about 0.1, blond about 0.45.
+  b.hair_ir = 0.08f + 0.5f * b.hair.mean();
+  const double style = uniform01(wear);
+  b.hair_style = style < 0.3 ? HairStyle::kLong : style < 0.4 ? HairStyle::kBun : HairStyle::kShort;
+  b.hair_length = uniform(wear, 0.05, 0.3);
+  b.coat_on = chance(wear, 0.2);
+  b.backpack = chance(wear, 0.15);
   return b;
 }
 
@@ -172,7 +175,7 @@ BodyPrims add_body(Scene& scene, const BodyShape& b, const BodyState& st, int ow
 
   ellipsoid({0, 0, 1.635 * s}, Vector3d(0.075, 0.095, 0.115) * s * hw, skin);
   ellipsoid({0, -0.015 * s, 1.66 * s}, Vector3d(0.082, 0.1, 0.09) * s * hw, hair);
-  add_hair(b, s * hw, [&](const Vector3d& c, const Vector3d& r) { ellipsoid(c, r, hair); });
+  add_hair(b, s, hw, [&](const Vector3d& c, const Vector3d& r) { ellipsoid(c, r, hair); });
   capsule({0, 0, 1.46 * s}, {0, 0, 1.54 * s}, 0.05 * s * hw, skin);
   const int coat = b.coat_on ? scene.add_material(body_material("coat_worn", b.coat, b.shirt_k - 1.5f, seed + 6, 0.45f)) : shirt;
   const double cw = b.coat_on ? w * 1.08 : w;  // a coat adds a layer over the shirt
@@ -206,6 +209,11 @@ BodyPrims add_body(Scene& scene, const BodyShape& b, const BodyState& st, int ow
     capsule(knee[i], ankle[i], 0.055 * s * w, trousers);
     ellipsoid(ankle[i] + Vector3d(0, 0.05 * s, -0.035 * s), Vector3d(0.045 * w, 0.125, 0.045) * s, shoes);
   }
+  if (st.bag && !st.carrying) {  // a bag hangs from the right hand, beside the thigh: part of the silhouette
+    const int leather = scene.add_material(body_material("bag", b.coat * 0.8f, static_cast<float>(scene.ambient_k), seed + 8, 0.35f));
+    scene.add(make_box(world(hand[1] + Vector3d(0.03, 0, -0.14 * s)), Vector3d(0.06, 0.17, 0.13) * s, st.heading - M_PI / 2),
+              leather, owner);
+  }
   BodyPrims out{first, static_cast<int>(scene.prims.size()), bounds(scene.prims[first])};
   for (int i = first; i < out.end; ++i) out.extent = merge(out.extent, bounds(scene.prims[i]));
 
@@ -214,12 +222,6 @@ BodyPrims add_body(Scene& scene, const BodyShape& b, const BodyState& st, int ow
     const int m = scene.add_material(card);
     const Vector3d centre = (hand[0] + hand[1]) / 2 + Vector3d(0, 0.1 * s, 0.06 * s);
     scene.add(make_box(world(centre), {0.17 * s * w, 0.13 * s, 0.12 * s}, st.heading - M_PI / 2), m);
-  } else if (st.bag) {
-    Material leather = body_material("bag", b.coat * 0.8f, static_cast<float>(scene.ambient_k), seed + 8, 0.35f);
-    const int m = scene.add_material(leather);
-    scene.add(make_box(world(hand[1] + Vector3d(0.03, 0, -0.14 * s)), Vector3d(0.06, 0.17, 0.13) * s,
-                       st.heading - M_PI / 2),
-              m);
   }
   return out;
 }

@@ -3,7 +3,7 @@
 // shoulder pitch, shoulder abduction, knee and elbow flexion). Proportions are those of an adult
 // 1.75 m tall, scaled by height; widths and limb radii scale with build. What people wear changes
 // the depth silhouette: long hair down the back, a bun, a coat that hides the legs to the knees, a
-// backpack; these are part of the body. What they carry (a box, a bag) is not.
+// backpack, a bag in the hand; these are part of the body. A box carried in both hands is not.
 #pragma once
 #include <random>
 #include <string>
@@ -46,7 +46,7 @@ struct BodyState {
 BodyShape random_body(std::mt19937_64& g);
 
 // Appends the body (owner = index of the PersonInstance it belongs to) and, when carrying, the
-// box or bag it holds (part of the scene, not of the body). Returns the body's primitives and extent.
+// box it holds (part of the scene, not of the body). Returns the body's primitives and extent.
 struct BodyPrims {
   int first = 0, end = 0;
   Aabb extent;

@@ -31,10 +31,11 @@ Action stand(double duration, double heading, Activity a) {
   return {Action::Kind::kStand, Vector2d::Zero(), duration, heading, a};
 }
 
-// What a stopped person does with the arms; one holding a box keeps holding it.
+// What a stopped person does with the arms; one holding a box keeps holding it (and draws
+// nothing).
 Activity stop_activity(const Habits& h, bool carrying, std::mt19937_64& g) {
-  const double x = uniform01(g);
   if (carrying) return Activity::kStand;
+  const double x = uniform01(g);
   if (x < h.arms_out_probability) return Activity::kArmsOut;
   if (x < h.arms_out_probability + h.phone_probability) return Activity::kPhone;
   if (x < h.arms_out_probability + h.phone_probability + h.wave_probability) return Activity::kWave;
@@ -96,7 +97,8 @@ PersonPlan plan_wanderer(int id, const Layout& l, const Habits& h, const Vector2
   p.start = start;
   p.speed = uniform(g, 0.9, 1.5);
   p.carrying = chance(g, h.carry_probability);
-  p.bag = !p.carrying && chance(g, h.bag_probability);
+  std::mt19937_64 side = make_rng(p.body.texture_seed, 1, Stream::kPeople);  // draws nothing from g
+  p.bag = !p.carrying && chance(side, h.bag_probability);
   const bool sits = !l.seats.empty() && chance(g, h.sit_probability);
   const int n = uniform_int(g, h.waypoints_min, h.waypoints_max);
   const int sit_after = sits ? uniform_int(g, 0, n - 1) : -1;

@@ -115,11 +115,11 @@ TEST(SimGeometry, HairClothesAndPosesChangeTheSilhouette) {
   BodyState phone = st;
   phone.activity = Activity::kPhone;
   const BodyPrims p = add_body(scene, plain, phone, 0);
-  double hand_top = 0;  // the right hand's capsule: the highest skin capsule below the head
+  double hand_top = 0;  // the hands are the capsules of radius 0.034·s
   for (int i = p.first; i < p.end; ++i)
-    if (scene.prims[i].shape == Shape::kCapsule && scene.materials[scene.prims[i].material].name == "skin")
-      hand_top = std::max(hand_top, std::max(scene.prims[i].a.z(), scene.prims[i].b.z()) * (scene.prims[i].a.z() < 1.4 * s));
-  EXPECT_GT(hand_top, 1.3 * s);
+    if (scene.prims[i].shape == Shape::kCapsule && std::abs(scene.prims[i].radius - 0.034 * s) < 1e-9)
+      hand_top = std::max({hand_top, scene.prims[i].a.z(), scene.prims[i].b.z()});
+  EXPECT_GT(hand_top, 1.4 * s);  // at the head (1.52-1.75 s); hanging, a hand ends near 0.75 s
 }
 
 // A level camera 1 m up at the origin looking along +x, and a person 4 m ahead.
