@@ -11,15 +11,16 @@ namespace vkp {
 
 namespace {
 
-std::unique_ptr<Backend> make(BackendKind kind, const VulkanOptions& options, std::string& fallback_reason) {
-  if (kind == BackendKind::Cpu) return std::make_unique<CpuBackend>();
+std::unique_ptr<Backend> make(BackendKind kind, const VulkanOptions& options, const CpuOptions& cpu,
+                              std::string& fallback_reason) {
+  if (kind == BackendKind::Cpu) return std::make_unique<CpuBackend>(cpu.threads);
   if (kind == BackendKind::Vulkan) return std::make_unique<VulkanBackend>(options);
   try {
     return std::make_unique<VulkanBackend>(options);
   } catch (const Error& e) {
     fallback_reason = e.what();
     log_message(LogLevel::Warning, "no usable Vulkan device (" + fallback_reason + "); using the CPU backend");
-    return std::make_unique<CpuBackend>();
+    return std::make_unique<CpuBackend>(cpu.threads);
   }
 }
 
@@ -43,9 +44,9 @@ BackendInfo describe(const Backend& backend) {
   return info;
 }
 
-CreatedBackend create_backend(BackendKind kind, const VulkanOptions& options) {
+CreatedBackend create_backend(BackendKind kind, const VulkanOptions& options, const CpuOptions& cpu) {
   std::string fallback;
-  std::shared_ptr<Backend> backend = make(kind, options, fallback);
+  std::shared_ptr<Backend> backend = make(kind, options, cpu, fallback);
   BackendInfo info = describe(*backend);
   info.fallback_reason = std::move(fallback);
   return {std::move(backend), std::move(info)};
@@ -64,7 +65,7 @@ std::unique_ptr<Backend> make_backend(const BackendChoice& choice) {
   options.validation = options.validation || choice.validation;
   if (choice.device) options.device_index = choice.device;
   std::string fallback;
-  return make(kind, options, fallback);
+  return make(kind, options, CpuOptions{choice.threads}, fallback);
 }
 
 }  // namespace vkp

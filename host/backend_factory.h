@@ -15,6 +15,7 @@ struct BackendChoice {
   std::string name = "auto";    // auto | cpu | vulkan
   std::optional<int> device;    // a Vulkan device index
   bool validation = false;      // also on when $VKPEOPLE_VALIDATION=1
+  unsigned threads = 0;         // CpuOptions::threads (--threads)
 };
 
 BackendKind backend_kind_from_string(const std::string& name);  // Error naming BackendChoice::name otherwise

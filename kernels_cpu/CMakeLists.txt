@@ -22,6 +22,11 @@ add_library(vkp_kernels_cpu STATIC
   sgm_cost.cpp
   sgm_select.cpp
   stereo_prefilter.cpp
+  thread_pool.cpp
   yd_histogram.cpp
 )
-target_link_libraries(vkp_kernels_cpu PUBLIC vkp_engine)
+# sqrt without errno: the same IEEE results (the arguments are never negative), and the
+# Bhattacharyya loop's square roots vectorise.
+set_source_files_properties(rdsf_score.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
+find_package(Threads REQUIRED)
+target_link_libraries(vkp_kernels_cpu PUBLIC vkp_engine Threads::Threads)

@@ -60,17 +60,19 @@ uint8_t classify_colour(std::span<const uint8_t> image, std::span<const uint32_t
 }  // namespace
 
 void background_classify(std::span<const uint8_t> image, std::span<const uint32_t> state,
-                         const BackgroundKernelParams& p, std::span<uint8_t> labels) {
+                         const BackgroundKernelParams& p, std::span<uint8_t> labels, ThreadPool* pool) {
   const size_t pixels = p.shape.pixels();
   const size_t C = static_cast<size_t>(p.channels);
   require(image.size() >= pixels * C && state.size() >= pixels * C * kBackgroundStateWords &&
               labels.size() >= gray_bytes(pixels),
           "background_classify: buffers smaller than the image");
-  for (int y = 0; y < p.shape.height; ++y)
-    for (int x = 0; x < p.shape.width; ++x) {
-      const size_t i = static_cast<size_t>(y) * p.shape.width + x;
-      labels[i] = C == 1 ? classify_grey(image, state, p, x, y) : classify_colour(image, state, p, i);
-    }
+  parallel_for(pool, static_cast<size_t>(p.shape.height), rows_grain(p.shape.width), [&](size_t y0, size_t y1) {
+    for (int y = static_cast<int>(y0); y < static_cast<int>(y1); ++y)
+      for (int x = 0; x < p.shape.width; ++x) {
+        const size_t i = static_cast<size_t>(y) * p.shape.width + x;
+        labels[i] = C == 1 ? classify_grey(image, state, p, x, y) : classify_colour(image, state, p, i);
+      }
+  });
   // The word padding is part of the output, so that whole buffers compare equal.
   std::fill(labels.begin() + static_cast<std::ptrdiff_t>(pixels), labels.begin() + static_cast<std::ptrdiff_t>(gray_bytes(pixels)),
             uint8_t{0});

@@ -13,12 +13,14 @@
 #include <cstdint>
 #include <span>
 
+#include "kernels_cpu/thread_pool.h"
+
 #include "engine/kernels/background_kernels.h"
 
 namespace vkp::cpu {
 
 void background_classify(std::span<const uint8_t> image, std::span<const uint32_t> state,
-                         const BackgroundKernelParams& p, std::span<uint8_t> labels);
+                         const BackgroundKernelParams& p, std::span<uint8_t> labels, ThreadPool* pool = nullptr);
 
 // The pieces, shared with background_update and the tests.
 inline int32_t background_d4(uint32_t x, uint32_t mean) {

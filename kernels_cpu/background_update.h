@@ -10,12 +10,14 @@
 #include <cstdint>
 #include <span>
 
+#include "kernels_cpu/thread_pool.h"
+
 #include "engine/kernels/background_kernels.h"
 
 namespace vkp::cpu {
 
 void background_update(std::span<const uint8_t> image, std::span<const uint8_t> labels,
-                       const BackgroundKernelParams& p, std::span<uint32_t> state);
+                       const BackgroundKernelParams& p, std::span<uint32_t> state, ThreadPool* pool = nullptr);
 
 // The state a single background image gives: mean = x*256, var = var0 (Q8), for every channel.
 void background_initial_state(std::span<const uint8_t> image, size_t values, uint32_t var0_q8,

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <bit>
 #include <cstdlib>
-#include <thread>
 #include <vector>
 
 namespace vkp::cpu {
@@ -326,19 +325,17 @@ void match_rows_fastest(const std::vector<std::vector<T>>& ref, const std::vecto
     match_rows_baseline(ref, other, tex, mask, p, y0, y1, out);
 }
 
-// Two bands of rows on two threads when the image is large enough to pay for a thread.
+// Bands of rows over the pool, at least 16 rows each: a band's first row sums its columns
+// afresh (2h+1 rows of work), so a band should be several windows tall. The integer costs are
+// the same however the rows are banded.
 template <class T>
 void match_left(const std::vector<std::vector<T>>& ref, const std::vector<std::vector<T>>& other,
                 const std::vector<std::vector<uint8_t>>& tex, std::span<const uint8_t> mask, const BlockMatchParams& p,
-                std::span<uint16_t> out) {
-  const int hgt = p.shape.height;
-  if (p.shape.pixels() < 64 * 64) {
-    match_rows_fastest(ref, other, tex, mask, p, 0, hgt, out);
-    return;
-  }
-  std::thread upper([&] { match_rows_fastest(ref, other, tex, mask, p, 0, hgt / 2, out); });
-  match_rows_fastest(ref, other, tex, mask, p, hgt / 2, hgt, out);
-  upper.join();
+                std::span<uint16_t> out, ThreadPool* pool) {
+  const size_t grain = std::max<size_t>(16, static_cast<size_t>(p.block));
+  parallel_for(pool, static_cast<size_t>(p.shape.height), grain, [&](size_t y0, size_t y1) {
+    match_rows_fastest(ref, other, tex, mask, p, static_cast<int>(y0), static_cast<int>(y1), out);
+  });
 }
 
 // A pixel's index after mirroring the row (right view -> left-view problem).
@@ -349,7 +346,7 @@ size_t mirrored(const ImageShape& s, int x, int y, bool mirror) {
 }  // namespace
 
 void block_match(const MatchViews& v, std::span<const uint8_t> mask, const BlockMatchParams& p,
-                 std::span<uint16_t> disparity) {
+                 std::span<uint16_t> disparity, ThreadPool* pool) {
   const ImageShape& s = p.shape;
   const int h = p.block / 2;
   const bool mirror = p.right_view;
@@ -387,14 +384,14 @@ void block_match(const MatchViews& v, std::span<const uint8_t> mask, const Block
       tex = padded_rows<uint8_t>(
           s, h, row_of([&](size_t i) { return static_cast<uint8_t>(std::abs(ref_img[i] - cap)); }));
     }
-    match_left(ref, oth, tex, mask_view, p, out);
+    match_left(ref, oth, tex, mask_view, p, out, pool);
   } else {
     const auto ref_codes = mirror ? v.right_codes : v.left_codes;
     const auto oth_codes = mirror ? v.left_codes : v.right_codes;
     const auto ref = padded_rows<uint64_t>(s, h, row_of([&](size_t i) { return code_at(ref_codes, i); }));
     const auto oth =
         reversed_rows<uint64_t>(s, h, p.max_disparity, row_of([&](size_t i) { return code_at(oth_codes, i); }));
-    match_left(ref, oth, {}, mask_view, p, out);
+    match_left(ref, oth, {}, mask_view, p, out, pool);
   }
   if (mirror) {
     for (int y = 0; y < s.height; ++y)

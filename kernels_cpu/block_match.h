@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <span>
 
+#include "kernels_cpu/thread_pool.h"
+
 #include "engine/kernels/block_matching.h"
 
 namespace vkp::cpu {
@@ -24,7 +26,7 @@ struct MatchViews {
 // pixel stays inside the other view. Then pick_disparity below. mask: empty or one byte per pixel,
 // 0 = not computed (output 0). Output padding after the last pixel is written 0.
 void block_match(const MatchViews& views, std::span<const uint8_t> mask, const BlockMatchParams& params,
-                 std::span<uint16_t> disparity);
+                 std::span<uint16_t> disparity, ThreadPool* pool = nullptr);
 
 // The same, pixel by pixel from the definition; slow, obviously right (tests hold block_match to it).
 void block_match_reference(const MatchViews& views, std::span<const uint8_t> mask, const BlockMatchParams& params,

@@ -33,37 +33,39 @@ void compare_row(const uint8_t* neighbour, const uint8_t* centre, int width, int
 
 }  // namespace
 
-void census_transform(std::span<const uint8_t> image, const ImageShape& shape, std::span<uint32_t> codes) {
+void census_transform(std::span<const uint8_t> image, const ImageShape& shape, std::span<uint32_t> codes, ThreadPool* pool) {
   require(image.size() >= shape.pixels(), "census_transform: image smaller than its shape");
   require(codes.size() >= shape.pixels() * kCensusWords, "census_transform: codes buffer too small");
   const int W = shape.width, stride = W + 2 * kCensusRadiusX;
-  std::vector<uint8_t> rows;
-  std::vector<uint32_t> low(W), high(W);
-  for (int y = 0; y < shape.height; ++y) {
-    padded_rows(image, shape, y, rows);
-    const uint8_t* centre = rows.data() + kCensusRadiusY * stride + kCensusRadiusX;
-    std::fill(low.begin(), low.end(), 0u);
-    std::fill(high.begin(), high.end(), 0u);
-    int bit = 0;  // k of the header: row-major over the window, centre skipped
-    for (int r = 0; r < kRows; ++r) {
-      for (int dx = -kCensusRadiusX; dx <= kCensusRadiusX; ++dx, ++bit) {
-        if (r == kCensusRadiusY && dx == 0) {
-          --bit;
-          continue;
+  parallel_for(pool, static_cast<size_t>(shape.height), rows_grain(W), [&](size_t y0, size_t y1) {
+    std::vector<uint8_t> rows;
+    std::vector<uint32_t> low(W), high(W);
+    for (int y = static_cast<int>(y0); y < static_cast<int>(y1); ++y) {
+      padded_rows(image, shape, y, rows);
+      const uint8_t* centre = rows.data() + kCensusRadiusY * stride + kCensusRadiusX;
+      std::fill(low.begin(), low.end(), 0u);
+      std::fill(high.begin(), high.end(), 0u);
+      int bit = 0;  // k of the header: row-major over the window, centre skipped
+      for (int r = 0; r < kRows; ++r) {
+        for (int dx = -kCensusRadiusX; dx <= kCensusRadiusX; ++dx, ++bit) {
+          if (r == kCensusRadiusY && dx == 0) {
+            --bit;
+            continue;
+          }
+          const uint8_t* neighbour = rows.data() + static_cast<size_t>(r) * stride + kCensusRadiusX + dx;
+          if (bit < 32)
+            compare_row(neighbour, centre, W, bit, low.data());
+          else
+            compare_row(neighbour, centre, W, bit - 32, high.data());
         }
-        const uint8_t* neighbour = rows.data() + static_cast<size_t>(r) * stride + kCensusRadiusX + dx;
-        if (bit < 32)
-          compare_row(neighbour, centre, W, bit, low.data());
-        else
-          compare_row(neighbour, centre, W, bit - 32, high.data());
+      }
+      uint32_t* out = codes.data() + static_cast<size_t>(y) * W * kCensusWords;
+      for (int x = 0; x < W; ++x) {
+        out[2 * x] = low[x];
+        out[2 * x + 1] = high[x];
       }
     }
-    uint32_t* out = codes.data() + static_cast<size_t>(y) * W * kCensusWords;
-    for (int x = 0; x < W; ++x) {
-      out[2 * x] = low[x];
-      out[2 * x + 1] = high[x];
-    }
-  }
+  });
 }
 
 }  // namespace vkp::cpu

@@ -3,6 +3,8 @@
 #include <cstdint>
 #include <span>
 
+#include "kernels_cpu/thread_pool.h"
+
 #include "engine/kernels/census.h"
 #include "engine/kernels/image_layout.h"
 
@@ -14,6 +16,6 @@ namespace vkp::cpu {
 // 9x7 window centred on (x, y), skipping the centre: k = 0 is (x-4, y-3), k = 30 is (x-1, y),
 // k = 31 is (x+1, y). Outside the image the nearest edge pixel stands in (clamped coordinates),
 // so border codes compare against real grey levels rather than a made-up constant.
-void census_transform(std::span<const uint8_t> image, const ImageShape& shape, std::span<uint32_t> codes);
+void census_transform(std::span<const uint8_t> image, const ImageShape& shape, std::span<uint32_t> codes, ThreadPool* pool = nullptr);
 
 }  // namespace vkp::cpu

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstring>
 #include <new>
+#include <string>
 
 #include "engine/core/error.h"
 #include "kernels_cpu/cpu_backend_internal.h"
@@ -16,7 +17,9 @@ namespace vkp {
 using cpu_internal::host;
 using cpu_internal::HostBuffer;
 
-DeviceInfo CpuBackend::device() const { return {"cpu", "cpu: reference kernels (one thread; block_match two)"}; }
+DeviceInfo CpuBackend::device() const {
+  return {"cpu", "cpu: reference kernels, " + std::to_string(pool_.size()) + (pool_.size() == 1 ? " thread" : " threads")};
+}
 
 std::unique_ptr<Buffer> CpuBackend::create_buffer(size_t bytes) { return std::make_unique<HostBuffer>(bytes); }
 
@@ -39,13 +42,13 @@ void CpuBackend::run_abort_frame() noexcept { times_.clear(); }
 void CpuBackend::run_depth_quantize(const Buffer& depth, Buffer& bins, const DepthQuantizeParams& p) {
   timed("depth_quantize", [&] {
     cpu::depth_quantize(host(depth).as<float>().first(p.pixels), p.binning,
-                        host(bins).as<uint8_t>().first(depth_bins_bytes(p.pixels)));
+                        host(bins).as<uint8_t>().first(depth_bins_bytes(p.pixels)), &pool_);
   });
 }
 
 void CpuBackend::run_integral_histogram(const Buffer& bins, Buffer& integral, const IntegralHistogramShape& shape) {
   timed("integral_histogram", [&] {
-    cpu::integral_histogram(host(bins).as<uint8_t>(), shape, host(integral).as<uint32_t>().first(shape.words()));
+    cpu::integral_histogram(host(bins).as<uint8_t>(), shape, host(integral).as<uint32_t>().first(shape.words()), &pool_);
   });
 }
 
@@ -53,7 +56,7 @@ void CpuBackend::run_rect_histogram(const Buffer& integral, const IntegralHistog
                                     int count, Buffer& counts) {
   timed("rect_histogram", [&] {
     cpu::rect_histogram(host(integral).as<uint32_t>().first(shape.words()), shape,
-                        host(rects).as<PixelRect>().first(count), host(counts).as<uint32_t>());
+                        host(rects).as<PixelRect>().first(count), host(counts).as<uint32_t>(), &pool_);
   });
 }
 
@@ -62,12 +65,18 @@ void CpuBackend::run_rdsf_score(const Buffer& integral, const IntegralHistogramS
   timed("rdsf_score", [&] {
     cpu::rdsf_score(host(integral).as<uint32_t>().first(shape.words()), shape,
                     host(windows).as<rdsf::WindowCells>().first(p.windows), host(weak).as<uint32_t>(), p,
-                    host(scores).as<rdsf::WindowScore>().first(p.windows));
+                    host(scores).as<rdsf::WindowScore>().first(p.windows), &pool_);
   });
 }
 
 void CpuBackend::run_copy_buffer(const Buffer& src, Buffer& dst, size_t bytes) {
-  timed("copy_buffer", [&] { std::memmove(host(dst).data(), host(src).data(), bytes); });
+  timed("copy_buffer", [&] {
+    std::byte* to = host(dst).data();
+    const std::byte* from = host(src).data();
+    if (to == from) return;
+    // Chunks of at least 1 MiB; distinct buffers never overlap, so the chunks are independent.
+    pool_.parallel_for(bytes, size_t{1} << 20, [&](size_t b, size_t e) { std::memcpy(to + b, from + b, e - b); });
+  });
 }
 
 }  // namespace vkp

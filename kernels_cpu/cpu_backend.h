@@ -1,13 +1,19 @@
-// The reference backend: every kernel of engine/kernels/backend.h on the host, run as it is recorded.
+// The reference backend: every kernel of engine/kernels/backend.h on the host, run as it is
+// recorded, each split over the backend's one thread pool (kernels_cpu/thread_pool.h).
 #pragma once
 #include <vector>
 
 #include "engine/kernels/backend.h"
+#include "kernels_cpu/thread_pool.h"
 
 namespace vkp {
 
 class CpuBackend final : public Backend {
  public:
+  // `threads`: the pool's size, the calling thread included; 0 = hardware_concurrency.
+  explicit CpuBackend(unsigned threads = 0) : pool_(threads) {}
+
+  unsigned threads() const { return pool_.size(); }
   DeviceInfo device() const override;
   std::unique_ptr<Buffer> create_buffer(size_t bytes) override;
 
@@ -26,6 +32,7 @@ class CpuBackend final : public Backend {
   void timed(const char* kernel, F&& run);
 
   std::vector<KernelTime> times_;
+  cpu::ThreadPool pool_;
 };
 
 }  // namespace vkp

@@ -15,7 +15,7 @@ void CpuBackend::run_background_classify(const Buffer& image, const Buffer& stat
                                          Buffer& labels) {
   timed("background_classify", [&] {
     cpu::background_classify(host(image).as<const uint8_t>(), host(state).as<const uint32_t>(), p,
-                             host(labels).as<uint8_t>());
+                             host(labels).as<uint8_t>(), &pool_);
   });
 }
 
@@ -23,18 +23,18 @@ void CpuBackend::run_background_update(const Buffer& image, const Buffer& labels
                                        Buffer& state) {
   timed("background_update", [&] {
     cpu::background_update(host(image).as<const uint8_t>(), host(labels).as<const uint8_t>(), p,
-                           host(state).as<uint32_t>());
+                           host(state).as<uint32_t>(), &pool_);
   });
 }
 
 void CpuBackend::run_mask_morphology(const Buffer& src, const MorphologyParams& p, Buffer& dst) {
   timed("mask_morphology", [&] {
-    cpu::mask_morphology(host(src).as<const uint8_t>(), p, host(dst).as<uint8_t>());
+    cpu::mask_morphology(host(src).as<const uint8_t>(), p, host(dst).as<uint8_t>(), &pool_);
   });
 }
 
 void CpuBackend::run_mask_despeckle(const Buffer& src, const DespeckleParams& p, Buffer& dst) {
-  timed("mask_despeckle", [&] { cpu::mask_despeckle(host(src).as<const uint8_t>(), p, host(dst).as<uint8_t>()); });
+  timed("mask_despeckle", [&] { cpu::mask_despeckle(host(src).as<const uint8_t>(), p, host(dst).as<uint8_t>(), &pool_); });
 }
 
 }  // namespace vkp

@@ -15,7 +15,7 @@ using cpu_internal::host;
 void CpuBackend::run_stereo_prefilter(const Buffer& image, Buffer& filtered, const ImageShape& shape, int cap) {
   timed("stereo_prefilter", [&] {
     cpu::stereo_prefilter(host(image).as<uint8_t>(), shape, cap,
-                          host(filtered).as<uint8_t>().first(gray_bytes(shape.pixels())));
+                          host(filtered).as<uint8_t>().first(gray_bytes(shape.pixels())), &pool_);
   });
 }
 
@@ -32,7 +32,7 @@ void CpuBackend::run_block_match(const Buffer& left, const Buffer& right, const 
     }
     std::span<const uint8_t> m;
     if (mask != nullptr) m = host(*mask).as<const uint8_t>().first(p.shape.pixels());
-    cpu::block_match(v, m, p, host(disparity).as<uint16_t>().first(disparity_bytes(p.shape.pixels()) / 2));
+    cpu::block_match(v, m, p, host(disparity).as<uint16_t>().first(disparity_bytes(p.shape.pixels()) / 2), &pool_);
   });
 }
 
@@ -41,14 +41,14 @@ void CpuBackend::run_disparity_lr_check(const Buffer& left, const Buffer& right,
   timed("disparity_lr_check", [&] {
     const size_t n = disparity_bytes(shape.pixels()) / 2;
     cpu::disparity_lr_check(host(left).as<const uint16_t>().first(n), host(right).as<const uint16_t>().first(n), shape,
-                            max_diff16, host(out).as<uint16_t>().first(n));
+                            max_diff16, host(out).as<uint16_t>().first(n), &pool_);
   });
 }
 
 void CpuBackend::run_disparity_to_depth(const Buffer& disparity, Buffer& depth, const DisparityToDepthParams& p) {
   timed("disparity_to_depth", [&] {
     cpu::disparity_to_depth(host(disparity).as<const uint16_t>().first(p.shape.pixels()), p,
-                            host(depth).as<float>().first(p.shape.pixels()));
+                            host(depth).as<float>().first(p.shape.pixels()), &pool_);
   });
 }
 

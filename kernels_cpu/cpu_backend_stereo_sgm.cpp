@@ -13,7 +13,7 @@ using cpu_internal::host;
 void CpuBackend::run_census_transform(const Buffer& image, Buffer& codes, const ImageShape& shape) {
   timed("census_transform", [&] {
     cpu::census_transform(host(image).as<uint8_t>().first(shape.pixels()), shape,
-                          host(codes).as<uint32_t>().first(shape.pixels() * kCensusWords));
+                          host(codes).as<uint32_t>().first(shape.pixels() * kCensusWords), &pool_);
   });
 }
 
@@ -22,14 +22,14 @@ void CpuBackend::run_sgm_cost(const Buffer& census_left, const Buffer& census_ri
   timed("sgm_cost", [&] {
     const size_t words = p.shape.pixels() * kCensusWords;
     cpu::sgm_cost(host(census_left).as<uint32_t>().first(words), host(census_right).as<uint32_t>().first(words), p,
-                  host(cost).as<uint8_t>().first(sgm_cost_bytes(p.shape.pixels(), p.disparities)));
+                  host(cost).as<uint8_t>().first(sgm_cost_bytes(p.shape.pixels(), p.disparities)), &pool_);
   });
 }
 
 void CpuBackend::run_sgm_aggregate(const Buffer& cost, Buffer& sum, const SgmAggregateParams& p) {
   timed("sgm_aggregate", [&] {
     const size_t entries = p.shape.pixels() * static_cast<size_t>(p.disparities);
-    cpu::sgm_aggregate(host(cost).as<uint8_t>().first(entries), p, host(sum).as<uint16_t>().first(entries));
+    cpu::sgm_aggregate(host(cost).as<uint8_t>().first(entries), p, host(sum).as<uint16_t>().first(entries), &pool_);
   });
 }
 
@@ -38,7 +38,7 @@ void CpuBackend::run_sgm_select(const Buffer& sum, Buffer& left, Buffer* right, 
     const size_t entries = p.shape.pixels() * static_cast<size_t>(p.disparities);
     const size_t halves = disparity_bytes(p.shape.pixels()) / 2;
     cpu::sgm_select(host(sum).as<uint16_t>().first(entries), p, host(left).as<uint16_t>().first(halves),
-                    right ? host(*right).as<uint16_t>().first(halves) : std::span<uint16_t>());
+                    right ? host(*right).as<uint16_t>().first(halves) : std::span<uint16_t>(), &pool_);
   });
 }
 

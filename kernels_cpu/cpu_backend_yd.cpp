@@ -14,7 +14,7 @@ void CpuBackend::run_yd_histogram(const Buffer& disparity, const ImageShape& ima
                                   const YdPlaneShape& plane, Buffer& histogram) {
   timed("yd_histogram", [&] {
     cpu::yd_histogram(host(disparity).as<uint16_t>(), image, host(row_limits).as<int32_t>(), plane,
-                      host(histogram).as<uint32_t>());
+                      host(histogram).as<uint32_t>(), &pool_);
   });
 }
 
@@ -22,10 +22,10 @@ void CpuBackend::run_scale_adaptive_filter(const Buffer& histogram, const Buffer
                                            const YdPlaneShape& plane, Buffer& psi, Buffer& psi_hat) {
   const auto table = host(taps).as<uint32_t>().first(tap_words);
   timed("scale_adaptive_filter_depth", [&] {
-    cpu::scale_adaptive_filter_depth(host(histogram).as<uint32_t>(), table, plane, host(psi).as<float>());
+    cpu::scale_adaptive_filter_depth(host(histogram).as<uint32_t>(), table, plane, host(psi).as<float>(), &pool_);
   });
   timed("scale_adaptive_filter_columns", [&] {
-    cpu::scale_adaptive_filter_columns(host(psi).as<float>(), table, plane, host(psi_hat).as<float>());
+    cpu::scale_adaptive_filter_columns(host(psi).as<float>(), table, plane, host(psi_hat).as<float>(), &pool_);
   });
 }
 

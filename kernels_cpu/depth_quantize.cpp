@@ -40,11 +40,13 @@ uint8_t depth_bin(float z, std::span<const float> edges, float inv_bin_m) {
   return static_cast<uint8_t>(b);
 }
 
-void depth_quantize(std::span<const float> depth, const DepthBinning& binning, std::span<uint8_t> bins) {
+void depth_quantize(std::span<const float> depth, const DepthBinning& binning, std::span<uint8_t> bins, ThreadPool* pool) {
   require(bins.size() >= depth.size(), "depth_quantize: bins buffer smaller than the depth buffer");
   const std::vector<float> edges = binning.edges();
   const float inv = 1.0f / binning.bin_m;
-  for (size_t i = 0; i < depth.size(); ++i) bins[i] = depth_bin(depth[i], edges, inv);
+  parallel_for(pool, depth.size(), 8192, [&](size_t first, size_t end) {
+    for (size_t i = first; i < end; ++i) bins[i] = depth_bin(depth[i], edges, inv);
+  });
   std::fill(bins.begin() + static_cast<std::ptrdiff_t>(depth.size()), bins.end(), DepthBinning::kNoBin);
 }
 

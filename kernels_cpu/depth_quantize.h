@@ -3,6 +3,8 @@
 #include <cstdint>
 #include <span>
 
+#include "kernels_cpu/thread_pool.h"
+
 #include "engine/kernels/depth_binning.h"
 
 namespace vkp::cpu {
@@ -18,6 +20,6 @@ uint8_t depth_bin(float z, std::span<const float> edges, float inv_bin_m);
 
 // bins[i] = depth_bin(depth[i]) for i < depth.size(); bins[depth.size() .. bins.size()) = kNoBin
 // (the padding up to a multiple of 4 bytes).
-void depth_quantize(std::span<const float> depth, const DepthBinning& binning, std::span<uint8_t> bins);
+void depth_quantize(std::span<const float> depth, const DepthBinning& binning, std::span<uint8_t> bins, ThreadPool* pool = nullptr);
 
 }  // namespace vkp::cpu

@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <span>
 
+#include "kernels_cpu/thread_pool.h"
+
 #include "engine/kernels/image_layout.h"
 
 namespace vkp::cpu {
@@ -11,6 +13,6 @@ namespace vkp::cpu {
 // out[p] = v = left[p] when v != 0, xr = x - (v + 8) / 16 >= 0, r = right[y*w + xr] != 0 and
 // |v - r| <= max_diff16; else 0 (engine/kernels/backend.h). Padding after the last pixel is written 0.
 void disparity_lr_check(std::span<const uint16_t> left, std::span<const uint16_t> right, const ImageShape& shape,
-                        int max_diff16, std::span<uint16_t> out);
+                        int max_diff16, std::span<uint16_t> out, ThreadPool* pool = nullptr);
 
 }  // namespace vkp::cpu

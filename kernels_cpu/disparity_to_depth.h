@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <span>
 
+#include "kernels_cpu/thread_pool.h"
+
 #include "engine/kernels/block_matching.h"
 
 namespace vkp::cpu {
@@ -11,6 +13,6 @@ namespace vkp::cpu {
 // depth[p] = fx_baseline * 16 / v as float (fx_baseline rounded to float first, then one float
 // multiply and one float divide: what the shader does), 0 where v = 0.
 void disparity_to_depth(std::span<const uint16_t> disparity, const DisparityToDepthParams& params,
-                        std::span<float> depth);
+                        std::span<float> depth, ThreadPool* pool = nullptr);
 
 }  // namespace vkp::cpu

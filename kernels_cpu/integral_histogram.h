@@ -3,6 +3,8 @@
 #include <cstdint>
 #include <span>
 
+#include "kernels_cpu/thread_pool.h"
+
 #include "engine/kernels/integral_histogram.h"
 
 namespace vkp::cpu {
@@ -15,6 +17,6 @@ void integral_histogram_reference(std::span<const uint8_t> bins, const IntegralH
 // One pass: a running per-bin count along the row added to the row above, so each cell is
 // written once and the inner loop over bins vectorises. Bins >= shape.bins count nowhere.
 void integral_histogram(std::span<const uint8_t> bins, const IntegralHistogramShape& shape,
-                        std::span<uint32_t> integral);
+                        std::span<uint32_t> integral, ThreadPool* pool = nullptr);
 
 }  // namespace vkp::cpu

@@ -5,10 +5,12 @@
 #include <cstdint>
 #include <span>
 
+#include "kernels_cpu/thread_pool.h"
+
 #include "engine/kernels/background_kernels.h"
 
 namespace vkp::cpu {
 
-void mask_despeckle(std::span<const uint8_t> src, const DespeckleParams& p, std::span<uint8_t> dst);
+void mask_despeckle(std::span<const uint8_t> src, const DespeckleParams& p, std::span<uint8_t> dst, ThreadPool* pool = nullptr);
 
 }  // namespace vkp::cpu

@@ -27,7 +27,7 @@ void mask_morphology_reference(std::span<const uint8_t> src, const MorphologyPar
             uint8_t{0});
 }
 
-void mask_morphology(std::span<const uint8_t> src, const MorphologyParams& p, std::span<uint8_t> dst) {
+void mask_morphology(std::span<const uint8_t> src, const MorphologyParams& p, std::span<uint8_t> dst, ThreadPool* pool) {
   const int w = p.shape.width, h = p.shape.height, r = p.radius;
   const size_t pixels = p.shape.pixels();
   require(src.size() >= pixels && dst.size() >= gray_bytes(pixels), "mask_morphology: buffers smaller than the image");
@@ -35,17 +35,19 @@ void mask_morphology(std::span<const uint8_t> src, const MorphologyParams& p, st
   // A "line" is a row (rows pass) or a column (columns pass): n pixels `step` apart.
   const int lines = rows ? h : w, n = rows ? w : h;
   const size_t step = rows ? 1 : static_cast<size_t>(w), line_step = rows ? static_cast<size_t>(w) : 1;
-  std::vector<int> prefix(static_cast<size_t>(n) + 1);
-  for (int l = 0; l < lines; ++l) {
-    const size_t start = static_cast<size_t>(l) * line_step;
-    for (int i = 0; i < n; ++i) prefix[i + 1] = prefix[i] + (src[start + i * step] == kLabelForeground);
-    for (int i = 0; i < n; ++i) {
-      const int lo = std::max(i - r, 0), hi = std::min(i + r, n - 1);
-      const int set = prefix[hi + 1] - prefix[lo];
-      const bool on = erode ? set == hi - lo + 1 : set > 0;
-      dst[start + i * step] = on ? kLabelForeground : 0;
+  parallel_for(pool, static_cast<size_t>(lines), rows_grain(n), [&](size_t l0, size_t l1) {
+    std::vector<int> prefix(static_cast<size_t>(n) + 1);
+    for (size_t l = l0; l < l1; ++l) {
+      const size_t start = l * line_step;
+      for (int i = 0; i < n; ++i) prefix[i + 1] = prefix[i] + (src[start + i * step] == kLabelForeground);
+      for (int i = 0; i < n; ++i) {
+        const int lo = std::max(i - r, 0), hi = std::min(i + r, n - 1);
+        const int set = prefix[hi + 1] - prefix[lo];
+        const bool on = erode ? set == hi - lo + 1 : set > 0;
+        dst[start + i * step] = on ? kLabelForeground : 0;
+      }
     }
-  }
+  });
   std::fill(dst.begin() + static_cast<std::ptrdiff_t>(pixels), dst.begin() + static_cast<std::ptrdiff_t>(gray_bytes(pixels)),
             uint8_t{0});
 }

@@ -8,12 +8,14 @@
 #include <cstdint>
 #include <span>
 
+#include "kernels_cpu/thread_pool.h"
+
 #include "engine/kernels/background_kernels.h"
 
 namespace vkp::cpu {
 
 // Counts set pixels along each row or column with a prefix sum: O(1) per pixel for any radius.
-void mask_morphology(std::span<const uint8_t> src, const MorphologyParams& p, std::span<uint8_t> dst);
+void mask_morphology(std::span<const uint8_t> src, const MorphologyParams& p, std::span<uint8_t> dst, ThreadPool* pool = nullptr);
 
 // The same by visiting every window pixel: obviously right, the fast one is tested against it.
 void mask_morphology_reference(std::span<const uint8_t> src, const MorphologyParams& p, std::span<uint8_t> dst);

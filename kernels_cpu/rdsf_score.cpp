@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <array>
-#include <memory>
-#include <optional>
 #include <bit>
 #include <cmath>
 #include <vector>
@@ -17,56 +15,45 @@
 namespace vkp::cpu {
 
 float bhattacharyya(std::span<const uint32_t> a, std::span<const uint32_t> b) {
-  float sum = 0.0f, ta = 0.0f, tb = 0.0f;
+  // The square roots in a loop of their own (this file is built with -fno-math-errno, so they
+  // vectorise), then added in index order, one by one, as the shader adds them.
+  std::array<float, DepthBinning::kMaxBins> roots;
+  const size_t n = std::min(a.size(), roots.size());
   uint32_t na = 0, nb = 0;
-  for (size_t i = 0; i < a.size(); ++i) {
+  for (size_t i = 0; i < n; ++i) {
     na += a[i];
     nb += b[i];
-    sum += std::sqrt(static_cast<float>(a[i]) * static_cast<float>(b[i]));
+    roots[i] = std::sqrt(static_cast<float>(a[i]) * static_cast<float>(b[i]));
   }
   if (na == 0 || nb == 0) return 0.0f;
-  ta = static_cast<float>(na);
-  tb = static_cast<float>(nb);
+  float sum = 0.0f;
+  for (size_t i = 0; i < n; ++i) sum += roots[i];
+  const float ta = static_cast<float>(na), tb = static_cast<float>(nb);
   return sum / std::sqrt(ta * tb);
 }
 
 namespace {
 
-// The integral histogram at the window's 9 x 17 cell-edge lattice, clamped to the image, filled on
-// first use. Every rectangle of the window has its corners on this lattice, and since the edges
-// are monotone, clamping the corners is the kernel's clipping of the rectangle. Reading the
-// 153 lattice points once instead of 8 scattered corners per weak classifier keeps the window's
-// reads in cache: the frame's integral histogram (30 MB at 640x480) does not fit.
+// The integral histogram's cells at the window's 9 x 17 cell-edge lattice, clamped to the image.
+// Every rectangle of the window has its corners on this lattice, and since the edges are
+// monotone, clamping the corners is the kernel's clipping of the rectangle. The 153 cells' 2-4
+// cache lines each stay in cache across the window's weak classifiers, so they are read in place.
 class Lattice {
  public:
   Lattice(const IntegralHistogramShape& shape, std::span<const uint32_t> integral, const rdsf::WindowCells& w)
-      : shape_(shape), integral_(integral), bins_(shape.bins) {
+      : shape_(shape), integral_(integral.data()) {
     for (int i = 0; i <= rdsf::kCellsX; ++i) x_[i] = std::clamp(w.col[i], 0, shape.width);
     for (int j = 0; j <= rdsf::kCellsY; ++j) y_[j] = std::clamp(w.row[j], 0, shape.height);
-    filled_.fill(0);
   }
-  const uint32_t* at(int i, int j) {
-    const int k = j * (rdsf::kCellsX + 1) + i;
-    uint32_t* dst = &counts_[static_cast<size_t>(k) * bins_];
-    if (!filled_[k]) {
-      const uint32_t* src = integral_.data() + shape_.cell_offset(x_[i], y_[j]);
-      std::copy(src, src + bins_, dst);
-      filled_[k] = 1;
-    }
-    return dst;
-  }
+  const uint32_t* at(int i, int j) const { return integral_ + shape_.cell_offset(x_[i], y_[j]); }
   int x(int i) const { return x_[i]; }
   int y(int j) const { return y_[j]; }
 
  private:
-  static constexpr int kPoints = (rdsf::kCellsX + 1) * (rdsf::kCellsY + 1);
   const IntegralHistogramShape& shape_;
-  std::span<const uint32_t> integral_;
-  int bins_;
+  const uint32_t* integral_;
   std::array<int, rdsf::kCellsX + 1> x_;
   std::array<int, rdsf::kCellsY + 1> y_;
-  std::array<uint8_t, kPoints> filled_;
-  std::array<uint32_t, kPoints * DepthBinning::kMaxBins> counts_;
 };
 
 struct RectCounts {
@@ -75,7 +62,7 @@ struct RectCounts {
   uint32_t area = 0;
 };
 
-void counts_of(Lattice& l, const rdsf::CellRect& c, int bins, RectCounts& out) {
+void counts_of(const Lattice& l, const rdsf::CellRect& c, int bins, RectCounts& out) {
   const uint32_t *a = l.at(c.cx, c.cy), *b = l.at(c.cx + c.s, c.cy);
   const uint32_t *d = l.at(c.cx + c.s, c.cy + c.s), *e = l.at(c.cx, c.cy + c.s);
   // Unsigned wrap-around makes d - b - e + a exact even when intermediate values wrap.
@@ -91,7 +78,7 @@ float occluded_fraction(const RectCounts& a, const RectCounts& b, uint32_t occlu
   return area > 0 ? static_cast<float>(occluded) / static_cast<float>(area) : 0.0f;
 }
 
-rdsf::WindowScore score_window(Lattice& lattice, int bins, const rdsf::WindowCells& w,
+rdsf::WindowScore score_window(const Lattice& lattice, int bins, const rdsf::WindowCells& w,
                                std::span<const uint32_t> packed, std::span<const float> luts,
                                const rdsf::ScoreParams& p) {
   const auto& rects = rdsf::rectangles();
@@ -120,7 +107,7 @@ rdsf::WindowScore score_window(Lattice& lattice, int bins, const rdsf::WindowCel
 
 void rdsf_score(std::span<const uint32_t> integral, const IntegralHistogramShape& shape,
                 std::span<const rdsf::WindowCells> windows, std::span<const uint32_t> packed_weak,
-                const rdsf::ScoreParams& p, std::span<rdsf::WindowScore> scores) {
+                const rdsf::ScoreParams& p, std::span<rdsf::WindowScore> scores, ThreadPool* pool) {
   require(scores.size() >= windows.size(), "rdsf_score: scores buffer too small");
   require(packed_weak.size() >= static_cast<size_t>(p.weak) * rdsf::packed_stride(p.lut_bins),
           "rdsf_score: packed model too small");
@@ -138,11 +125,11 @@ void rdsf_score(std::span<const uint32_t> integral, const IntegralHistogramShape
     for (int i = 0; i < p.lut_bins; ++i)
       luts[static_cast<size_t>(t) * p.lut_bins + i] =
           std::bit_cast<float>(packed_weak[t * rdsf::packed_stride(p.lut_bins) + 3 + i]);
-  auto lattice = std::make_unique<std::optional<Lattice>>();  // 40 KB: off the stack
-  for (size_t i = 0; i < windows.size(); ++i) {
-    lattice->emplace(shape, integral, windows[i]);
-    scores[i] = score_window(**lattice, shape.bins, windows[i], packed_weak, luts, p);
-  }
+  // Windows are independent: each chunk of them scores on its own lattice.
+  parallel_for(pool, windows.size(), 8, [&](size_t first, size_t end) {
+    for (size_t i = first; i < end; ++i)
+      scores[i] = score_window(Lattice(shape, integral, windows[i]), shape.bins, windows[i], packed_weak, luts, p);
+  }, /*per_thread=*/8);
 }
 
 }  // namespace vkp::cpu

@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <span>
 
+#include "kernels_cpu/thread_pool.h"
+
 #include "engine/kernels/integral_histogram.h"
 #include "engine/kernels/rdsf_kernels.h"
 #include "engine/rdsf/rdsf_model.h"  // the packed model and lut_value, which define the scores
@@ -18,6 +20,6 @@ float bhattacharyya(std::span<const uint32_t> a, std::span<const uint32_t> b);
 
 void rdsf_score(std::span<const uint32_t> integral, const IntegralHistogramShape& shape,
                 std::span<const rdsf::WindowCells> windows, std::span<const uint32_t> packed_weak,
-                const rdsf::ScoreParams& params, std::span<rdsf::WindowScore> scores);
+                const rdsf::ScoreParams& params, std::span<rdsf::WindowScore> scores, ThreadPool* pool = nullptr);
 
 }  // namespace vkp::cpu

@@ -16,11 +16,13 @@ PixelRect clip_rect(const PixelRect& r, const IntegralHistogramShape& s) {
 }
 
 void rect_histogram(std::span<const uint32_t> integral, const IntegralHistogramShape& shape,
-                    std::span<const PixelRect> rects, std::span<uint32_t> counts) {
+                    std::span<const PixelRect> rects, std::span<uint32_t> counts, ThreadPool* pool) {
   const size_t B = static_cast<size_t>(shape.bins);
   require(counts.size() >= rects.size() * B, "rect_histogram: counts buffer too small");
   const IntegralHistogramView view(shape, integral.first(shape.words()));
-  for (size_t r = 0; r < rects.size(); ++r) view.rect_counts(clip_rect(rects[r], shape), counts.subspan(r * B, B));
+  parallel_for(pool, rects.size(), 256, [&](size_t first, size_t end) {
+    for (size_t r = first; r < end; ++r) view.rect_counts(clip_rect(rects[r], shape), counts.subspan(r * B, B));
+  });
 }
 
 }  // namespace vkp::cpu

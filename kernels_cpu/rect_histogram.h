@@ -3,6 +3,8 @@
 #include <cstdint>
 #include <span>
 
+#include "kernels_cpu/thread_pool.h"
+
 #include "engine/kernels/integral_histogram.h"
 
 namespace vkp::cpu {
@@ -12,6 +14,6 @@ namespace vkp::cpu {
 // device the rectangles are data: the shader must stay in bounds whatever it is given.
 PixelRect clip_rect(const PixelRect& r, const IntegralHistogramShape& shape);
 void rect_histogram(std::span<const uint32_t> integral, const IntegralHistogramShape& shape,
-                    std::span<const PixelRect> rects, std::span<uint32_t> counts);
+                    std::span<const PixelRect> rects, std::span<uint32_t> counts, ThreadPool* pool = nullptr);
 
 }  // namespace vkp::cpu

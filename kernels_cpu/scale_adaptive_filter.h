@@ -8,6 +8,8 @@
 #include <cstdint>
 #include <span>
 
+#include "kernels_cpu/thread_pool.h"
+
 #include "engine/kernels/yd_plane_layout.h"
 
 namespace vkp::cpu {
@@ -19,8 +21,8 @@ inline uint32_t tap_word(std::span<const uint32_t> taps, uint64_t index) {
 }
 
 void scale_adaptive_filter_depth(std::span<const uint32_t> histogram, std::span<const uint32_t> taps,
-                                 const YdPlaneShape& plane, std::span<float> psi);
+                                 const YdPlaneShape& plane, std::span<float> psi, ThreadPool* pool = nullptr);
 void scale_adaptive_filter_columns(std::span<const float> psi, std::span<const uint32_t> taps,
-                                   const YdPlaneShape& plane, std::span<float> psi_hat);
+                                   const YdPlaneShape& plane, std::span<float> psi_hat, ThreadPool* pool = nullptr);
 
 }  // namespace vkp::cpu

@@ -96,12 +96,28 @@ __attribute__((target_clones("avx2", "default"))) void sweep(std::span<const uin
 
 }  // namespace
 
-void sgm_aggregate(std::span<const uint8_t> cost, const SgmAggregateParams& p, std::span<uint16_t> sum) {
+void sgm_aggregate(std::span<const uint8_t> cost, const SgmAggregateParams& p, std::span<uint16_t> sum, ThreadPool* pool) {
   const size_t entries = p.shape.pixels() * static_cast<size_t>(p.disparities);
   require(cost.size() >= entries && sum.size() >= entries, "sgm_aggregate: volume smaller than the image");
   require(p.paths == 4 || p.paths == 8, "sgm_aggregate: paths must be 4 or 8");
-  sweep(cost, p, 1, true, sum);    // from above and from the left
-  sweep(cost, p, -1, false, sum);  // from below and from the right
+  // The two sweeps share nothing but the sum they add to: on two threads or more the second
+  // adds into a volume of its own, added after; uint16 sums are the same in either order.
+  // Rows within a sweep depend on the row before, so a sweep is one task: at most two threads.
+  if (pool == nullptr || pool->size() < 2) {
+    sweep(cost, p, 1, true, sum);    // from above and from the left
+    sweep(cost, p, -1, false, sum);  // from below and from the right
+    return;
+  }
+  std::vector<uint16_t> up(entries);
+  pool->parallel_for(2, 1, [&](size_t first, size_t end) {
+    for (size_t k = first; k < end; ++k) {
+      if (k == 0) sweep(cost, p, 1, true, sum);
+      else sweep(cost, p, -1, true, up);
+    }
+  });
+  pool->parallel_for(entries, 1 << 16, [&](size_t first, size_t end) {
+    for (size_t i = first; i < end; ++i) sum[i] = static_cast<uint16_t>(sum[i] + up[i]);
+  });
 }
 
 }  // namespace vkp::cpu

@@ -3,6 +3,8 @@
 #include <cstdint>
 #include <span>
 
+#include "kernels_cpu/thread_pool.h"
+
 #include "engine/kernels/sgm_volumes.h"
 
 namespace vkp::cpu {
@@ -19,6 +21,6 @@ using vkp::SgmPoint;
 // Along each path, L_r(p, d) = C(p, d) + min(L_r(p-r, d), L_r(p-r, d-1) + P1, L_r(p-r, d+1) + P1,
 // min_k L_r(p-r, k) + P2) - min_k L_r(p-r, k), with L_r = C at a path's first pixel; then
 // sum(p, d) = sum over the paths of L_r(p, d) (uint16; the bound in sgm_volumes.h keeps it exact).
-void sgm_aggregate(std::span<const uint8_t> cost, const SgmAggregateParams& params, std::span<uint16_t> sum);
+void sgm_aggregate(std::span<const uint8_t> cost, const SgmAggregateParams& params, std::span<uint16_t> sum, ThreadPool* pool = nullptr);
 
 }  // namespace vkp::cpu

@@ -33,19 +33,21 @@ __attribute__((target_clones("popcnt", "default"))) void row_costs(const uint64_
 }  // namespace
 
 void sgm_cost(std::span<const uint32_t> census_left, std::span<const uint32_t> census_right,
-              const SgmCostParams& p, std::span<uint8_t> cost) {
+              const SgmCostParams& p, std::span<uint8_t> cost, ThreadPool* pool) {
   const size_t pixels = p.shape.pixels();
   const int W = p.shape.width, D = p.disparities;
   require(census_left.size() >= pixels * kCensusWords && census_right.size() >= pixels * kCensusWords,
           "sgm_cost: census codes smaller than the image");
   require(cost.size() >= sgm_cost_bytes(pixels, D), "sgm_cost: cost volume too small");
-  std::vector<uint64_t> left, right;
-  for (int y = 0; y < p.shape.height; ++y) {
-    const size_t row = static_cast<size_t>(y) * W;
-    row_codes(census_left, row, W, left);
-    row_codes(census_right, row, W, right);
-    row_costs(left.data(), right.data(), W, D, cost.data() + row * D);
-  }
+  parallel_for(pool, static_cast<size_t>(p.shape.height), rows_grain(W * D, 16384), [&](size_t y0, size_t y1) {
+    std::vector<uint64_t> left, right;
+    for (size_t y = y0; y < y1; ++y) {
+      const size_t row = y * W;
+      row_codes(census_left, row, W, left);
+      row_codes(census_right, row, W, right);
+      row_costs(left.data(), right.data(), W, D, cost.data() + row * D);
+    }
+  });
 }
 
 }  // namespace vkp::cpu

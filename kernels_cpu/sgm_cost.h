@@ -3,6 +3,8 @@
 #include <cstdint>
 #include <span>
 
+#include "kernels_cpu/thread_pool.h"
+
 #include "engine/kernels/sgm_volumes.h"
 
 namespace vkp::cpu {
@@ -12,6 +14,6 @@ namespace vkp::cpu {
 // right view's first column stands in, the same clamping the census uses at borders, so the
 // strip that no right pixel can match gets costs from real codes rather than a made-up value.
 void sgm_cost(std::span<const uint32_t> census_left, std::span<const uint32_t> census_right,
-              const SgmCostParams& params, std::span<uint8_t> cost);
+              const SgmCostParams& params, std::span<uint8_t> cost, ThreadPool* pool = nullptr);
 
 }  // namespace vkp::cpu

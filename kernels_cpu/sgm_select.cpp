@@ -76,19 +76,21 @@ void right_row(const uint16_t* sum_row, const SgmSelectParams& p, std::vector<ui
 }  // namespace
 
 void sgm_select(std::span<const uint16_t> sum, const SgmSelectParams& p, std::span<uint16_t> left,
-                std::span<uint16_t> right) {
+                std::span<uint16_t> right, ThreadPool* pool) {
   const size_t pixels = p.shape.pixels();
   const auto D = static_cast<size_t>(p.disparities);
   require(sum.size() >= pixels * D, "sgm_select: sum volume smaller than the image");
   require(left.size() >= pixels && (right.empty() || right.size() >= pixels),
           "sgm_select: disparity map smaller than the image");
-  std::vector<uint16_t> least;
-  for (int y = 0; y < p.shape.height; ++y) {
-    const size_t row = static_cast<size_t>(y) * p.shape.width;
-    for (int x = 0; x < p.shape.width; ++x)
-      left[row + x] = sgm_left_disparity(sum.subspan((row + x) * D, D), p.uniqueness);
-    if (!right.empty()) right_row(sum.data() + row * D, p, least, right.data() + row);
-  }
+  parallel_for(pool, static_cast<size_t>(p.shape.height), rows_grain(p.shape.width), [&](size_t y0, size_t y1) {
+    std::vector<uint16_t> least;
+    for (size_t y = y0; y < y1; ++y) {
+      const size_t row = y * p.shape.width;
+      for (int x = 0; x < p.shape.width; ++x)
+        left[row + x] = sgm_left_disparity(sum.subspan((row + x) * D, D), p.uniqueness);
+      if (!right.empty()) right_row(sum.data() + row * D, p, least, right.data() + row);
+    }
+  });
   // The half word that pads an odd pixel count is 0, as the shader writes whole words.
   if (left.size() > pixels) left[pixels] = 0;
   if (right.size() > pixels) right[pixels] = 0;

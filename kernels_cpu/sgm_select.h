@@ -3,6 +3,8 @@
 #include <cstdint>
 #include <span>
 
+#include "kernels_cpu/thread_pool.h"
+
 #include "engine/kernels/sgm_volumes.h"
 
 namespace vkp::cpu {
@@ -21,6 +23,6 @@ uint16_t sgm_right_disparity(std::span<const uint16_t> sum, const SgmSelectParam
 
 // Both maps, uint16 per pixel (disparity_bytes each); the right one only when `right` is not empty.
 void sgm_select(std::span<const uint16_t> sum, const SgmSelectParams& params, std::span<uint16_t> left,
-                std::span<uint16_t> right);
+                std::span<uint16_t> right, ThreadPool* pool = nullptr);
 
 }  // namespace vkp::cpu

@@ -19,12 +19,14 @@ void filter_row(const uint8_t* a, const uint8_t* m, const uint8_t* b, int w, int
 
 }  // namespace
 
-void stereo_prefilter(std::span<const uint8_t> image, const ImageShape& s, int cap, std::span<uint8_t> filtered) {
+void stereo_prefilter(std::span<const uint8_t> image, const ImageShape& s, int cap, std::span<uint8_t> filtered, ThreadPool* pool) {
   const int w = s.width, h = s.height;
   auto row = [&](int y) { return image.data() + static_cast<size_t>(y) * w; };
-  for (int y = 0; y < h; ++y)
-    filter_row(row(std::max(y - 1, 0)), row(y), row(std::min(y + 1, h - 1)), w, cap,
-               filtered.data() + static_cast<size_t>(y) * w);
+  parallel_for(pool, static_cast<size_t>(h), rows_grain(w), [&](size_t y0, size_t y1) {
+    for (int y = static_cast<int>(y0); y < static_cast<int>(y1); ++y)
+      filter_row(row(std::max(y - 1, 0)), row(y), row(std::min(y + 1, h - 1)), w, cap,
+                 filtered.data() + static_cast<size_t>(y) * w);
+  });
   std::fill(filtered.begin() + static_cast<std::ptrdiff_t>(s.pixels()),
             filtered.begin() + static_cast<std::ptrdiff_t>(gray_bytes(s.pixels())), uint8_t{0});
 }

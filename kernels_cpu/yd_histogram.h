@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <span>
 
+#include "kernels_cpu/thread_pool.h"
+
 #include "engine/kernels/image_layout.h"
 #include "engine/kernels/yd_plane_layout.h"
 
@@ -14,6 +16,6 @@ namespace vkp::cpu {
 // index per bin (yd_row_limits); histogram: plane.cells() counts, layout of YdPlaneShape. Requires
 // plane.columns == image.width.
 void yd_histogram(std::span<const uint16_t> disparity, const ImageShape& image, std::span<const int32_t> row_limits,
-                  const YdPlaneShape& plane, std::span<uint32_t> histogram);
+                  const YdPlaneShape& plane, std::span<uint32_t> histogram, ThreadPool* pool = nullptr);
 
 }  // namespace vkp::cpu

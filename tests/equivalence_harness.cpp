@@ -203,8 +203,22 @@ testing::AssertionResult outputs_match(const KernelCase& c, const KernelRun& wan
   return testing::AssertionFailure() << failures.str();
 }
 
+testing::AssertionResult outputs_identical(const KernelCase& c, const KernelRun& want, const KernelRun& got) {
+  KernelCase exact = c;
+  for (OutputSpec& o : exact.outputs) o.tolerance = Tolerance::exact();
+  return outputs_match(exact, want, got);
+}
+
 Equivalence expect_equivalent(Backend& vulkan, const KernelCase& c) {
-  Equivalence e{run_case(cpu_backend(), c, kCpuFill), run_case(vulkan, c, kVulkanFill)};
+  KernelRun one = run_case(cpu_backend(kCpuThreadCounts[0]), c, kCpuFill);
+  for (unsigned threads : kCpuThreadCounts) {
+    if (threads == kCpuThreadCounts[0]) continue;
+    // The other fill: a cell that only some thread counts write differs too.
+    const KernelRun more = run_case(cpu_backend(threads), c, kVulkanFill);
+    EXPECT_TRUE(outputs_identical(c, one, more)) << c.kernel << ": the CPU backend on " << threads
+                                                 << " threads differs from one thread";
+  }
+  Equivalence e{std::move(one), run_case(vulkan, c, kVulkanFill)};
   for (size_t o = 0; o < c.outputs.size(); ++o)
     EXPECT_TRUE(e.cpu.guard_intact[o]) << c.kernel << " " << c.outputs[o].name << ": the CPU backend wrote past it";
   EXPECT_TRUE(outputs_match(c, e.cpu, e.vulkan));

@@ -153,9 +153,19 @@ struct Equivalence {
   KernelRun cpu, vulkan;
 };
 
-// Runs c on the shared CPU backend and on `vulkan` (test::vulkan_backend(), after
-// VKP_REQUIRE_VULKAN) and expects every output to match; returns both runs for the case's own
-// checks (a plain reference, an invariant of the result).
+// The pool sizes every case runs the CPU backend with: one thread, two, and five (more
+// threads than this machine has cores, and chunks of uneven length). Their outputs must be the
+// same bits, floats included: a kernel's split over its pool never changes what it computes.
+inline constexpr unsigned kCpuThreadCounts[] = {1, 2, 5};
+
+// got against want, every output byte for byte (guards intact), whatever the case's tolerances.
+testing::AssertionResult outputs_identical(const KernelCase& c, const KernelRun& want, const KernelRun& got);
+
+// Runs c on the CPU backend with each of kCpuThreadCounts threads, expects their outputs
+// identical, then runs it on `vulkan` (test::vulkan_backend(), after VKP_REQUIRE_VULKAN) and
+// expects every output to match the one-thread run within the case's tolerances; returns the
+// one-thread and the Vulkan runs for the case's own checks (a plain reference, an invariant of
+// the result).
 Equivalence expect_equivalent(Backend& vulkan, const KernelCase& c);
 
 }  // namespace vkp::test

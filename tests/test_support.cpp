@@ -8,6 +8,7 @@
 #include <array>
 #include <cstdio>
 #include <cstdlib>
+#include <map>
 #include <memory>
 
 #include "engine/core/error.h"
@@ -29,6 +30,7 @@ struct TempRoot {
 
 struct Backends {
   std::unique_ptr<CpuBackend> cpu;
+  std::map<unsigned, std::unique_ptr<CpuBackend>> cpu_by_threads;
   std::unique_ptr<VulkanBackend> vulkan;
   bool tried_vulkan = false;
   std::string reason;
@@ -66,6 +68,12 @@ Backend& cpu_backend() {
   auto& b = backends();
   if (!b.cpu) b.cpu = std::make_unique<CpuBackend>();
   return *b.cpu;
+}
+
+Backend& cpu_backend(unsigned threads) {
+  auto& slot = backends().cpu_by_threads[threads];
+  if (!slot) slot = std::make_unique<CpuBackend>(threads);
+  return *slot;
 }
 
 Backend* vulkan_backend() {
@@ -131,6 +139,7 @@ void expect_one_line_error(const std::string& args, const std::string& names, co
 void release_backends() {
   backends().vulkan.reset();
   backends().cpu.reset();
+  backends().cpu_by_threads.clear();
 }
 
 }  // namespace vkp::test

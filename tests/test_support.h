@@ -26,6 +26,8 @@ std::filesystem::path temp_dir(const std::string& name);
 // The process-wide CPU backend and Vulkan backend (validation on); Vulkan is nullptr
 // when no device could be created, and vulkan_unavailable_reason() says why.
 Backend& cpu_backend();
+// A process-wide CPU backend whose pool has exactly `threads` threads (one per count asked for).
+Backend& cpu_backend(unsigned threads);
 Backend* vulkan_backend();
 std::string vulkan_unavailable_reason();
 Backend* vulkan_backend_if_created();  // without creating it

@@ -29,6 +29,8 @@ std::vector<RegisteredCommand> registered_commands() {
 void add_backend_options(CLI::App* cmd, BackendChoice& choice) {
   cmd->add_option("--backend", choice.name, "auto | cpu | vulkan")->check(CLI::IsMember({"auto", "cpu", "vulkan"}));
   cmd->add_option("--device", choice.device, "Vulkan device index (see vkpeople info)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--threads", choice.threads, "CPU backend threads (default 0: one per hardware thread)")
+      ->check(CLI::Range(0, 1024));
 }
 
 void write_detections_or_stdout(const std::string& path, const DetectionsFile& file) {

@@ -50,6 +50,13 @@ struct VulkanOptions {
 // Throws Error (InvalidArgument) naming the variable when a value does not parse.
 VulkanOptions vulkan_options_from_environment(VulkanOptions base = {});
 
+struct CpuOptions {
+  // Threads the CPU backend splits each kernel over, the calling thread included (one pool per
+  // backend, made with it); 0 (default) = std::thread::hardware_concurrency(). Results are the
+  // same bits for any count.
+  unsigned threads = 0;
+};
+
 struct BackendInfo {
   BackendKind kind = BackendKind::Cpu;  // what runs the kernels: Cpu or Vulkan, never Auto
   std::string name;                     // "cpu" or the Vulkan device's name
@@ -64,7 +71,9 @@ struct CreatedBackend {
 
 // Creates the backend; Auto falls back to the CPU when no Vulkan device works, and says why in
 // info.fallback_reason (and once through the log callback, at Warning) instead of failing.
-CreatedBackend create_backend(BackendKind kind = BackendKind::Auto, const VulkanOptions& options = {});
+// `cpu` configures the CPU backend (chosen, or fallen back to).
+CreatedBackend create_backend(BackendKind kind = BackendKind::Auto, const VulkanOptions& options = {},
+                              const CpuOptions& cpu = {});
 
 // What a backend made by create_backend is.
 BackendInfo describe(const Backend& backend);
