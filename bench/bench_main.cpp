@@ -92,6 +92,9 @@ int main(int argc, char** argv) {
   const bool listing = has_flag(argc, argv, "benchmark_list_tests");
   auto& list = bench::backends();
   list.push_back({"cpu", make_backend({"cpu", std::nullopt, false}), 0});
+  // The whole detector's benchmark compares pool sizes (bench/rdsf_detector_bench.cpp).
+  list.push_back({"cpu_1_thread", make_backend({"cpu", std::nullopt, false, 1}), 0});
+  list.push_back({"cpu_2_threads", make_backend({"cpu", std::nullopt, false, 2}), 0});
   try {
     list.push_back({"vulkan", make_backend({"vulkan", std::nullopt, false}), 0});
   } catch (const Error& e) {

@@ -2,11 +2,15 @@
 // frames and windows per second, windows per frame and the mean number of weak classifiers the
 // soft cascade lets each window evaluate. Frames: five_people.pcd (640x480 Kinect, PCL's floor
 // given, as PCL's own benchmark figure is measured) and a simulated corridor ToF frame (176x144, two people in reach).
-// Peer: what a pile of OpenCV calls does for people, OpenCV's HOG people detector (Dalal-Triggs,
-// cv::HOGDescriptor::getDefaultPeopleDetector, detectMultiScale with its defaults) on the same
-// frame's colour image; PCL itself is not built here.
+// The CPU backend runs with 1 and 2 threads (cpu_1_thread, cpu_2_threads), the Vulkan one on
+// whatever device there is. Peers: PCL's ground-based people detector on the same cloud and
+// floor (when CMake found PCL: bench/pcl_people_peer.h; its classifier file named by
+// VKPEOPLE_PCL_SVM), and what a pile of OpenCV calls does for people, OpenCV's HOG people
+// detector (Dalal-Triggs, cv::HOGDescriptor::getDefaultPeopleDetector, detectMultiScale with its
+// defaults) on the same frame's colour image.
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 
 #include <benchmark/benchmark.h>
@@ -20,6 +24,9 @@
 #include "sim/dataset_writer.h"
 #include "sim/simulator.h"
 #include "host/model_paths.h"
+#ifdef VKP_HAVE_PCL
+#include "pcl_people_peer.h"
+#endif
 
 namespace vkp::bench {
 namespace {
@@ -29,8 +36,12 @@ struct BenchFrame {
   FloorPlane ground;
 };
 
+std::filesystem::path five_people_path() {
+  return std::filesystem::path(VKP_SOURCE_DIR) / "../shared/data/five_people/five_people.pcd";
+}
+
 std::optional<BenchFrame> five_people() {
-  const std::filesystem::path p = std::filesystem::path(VKP_SOURCE_DIR) / "../shared/data/five_people/five_people.pcd";
+  const std::filesystem::path p = five_people_path();
   if (!std::filesystem::exists(p)) return std::nullopt;
   // PCL's plane for this frame (README of shared/data), in DESIGN.md's sign.
   return BenchFrame{load_depth_frame(p.string(), std::nullopt), FloorPlane{{0.0103586, -0.997011, -0.0765573, 1.26614}}};
@@ -114,11 +125,34 @@ void BM_OpenCvHogPeople(benchmark::State& state) {
   if (found.empty()) fail(state, "OpenCV's HOG found nobody in five_people");
 }
 
+// PCL's detector as PCL's test runs it on this frame: the floor given (PCL's sign), the HOG
+// confirmation on; the time is compute() alone, as ours is detect() alone on a loaded frame.
+void BM_PclPeople(benchmark::State& state) {
+#ifdef VKP_HAVE_PCL
+  if (!std::filesystem::exists(five_people_path())) return skip(state, "../shared/data/five_people absent");
+  const char* svm = std::getenv("VKPEOPLE_PCL_SVM");
+  if (svm == nullptr || !std::filesystem::exists(svm))
+    return skip(state,
+                "set VKPEOPLE_PCL_SVM to PCL's trainedLinearSVMForPeopleDetectionWithHOG.yaml (people/data/ of "
+                "PCL's sources; Debian's libpcl-dev does not ship it)");
+  const float ground[4] = {-0.0103586f, 0.997011f, 0.0765573f, -1.26614f};
+  PclPeopleDetector pcl(five_people_path().string(), svm, ground);
+  int people = pcl.detect();  // warm-up, and the check: PCL's test expects 5
+  if (people != 5) return fail(state, "PCL's detector found " + std::to_string(people) + " people, its test expects 5");
+  for (auto _ : state) people = pcl.detect();
+  state.counters["fps"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["people"] = people;
+#else
+  skip(state, "built without PCL: install PCL's people module (Debian: libpcl-dev) and configure again");
+#endif
+}
+
 const bool registered = [] {
-  for (const char* label : {"cpu", "vulkan"})
+  for (const char* label : {"cpu_1_thread", "cpu_2_threads", "vulkan"})
     for (const char* which : {"corridor", "five_people"})  // the smaller frame first: the smoke run's
       add_benchmark("RdsfDetect/" + std::string(label) + "/" + which,
                     [=](benchmark::State& st) { BM_RdsfDetect(st, label, which); });
+  add_benchmark("RdsfDetect/pcl_people_peer/five_people", BM_PclPeople);
   add_benchmark("RdsfDetect/opencv_hog_peer/five_people_colour", BM_OpenCvHogPeople);
   return true;
 }();
