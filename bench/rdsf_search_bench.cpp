@@ -92,7 +92,8 @@ void BM_RdsfBinWeights(benchmark::State& state, const std::string& label, int pa
   const std::vector<uint32_t> ids = random_pairs(pairs, rects, 4);
   const rdsf::PairBinsParams bp{rects, kBins, kSamples, kSamples, pairs, kSamples, 0, 32};
   std::vector<uint8_t> codes(rdsf::pair_codes_bytes(pairs, kSamples));
-  cpu::rdsf_pair_bins(q, ids, labels(kSamples), codes, bp, 2);
+  cpu::ThreadPool pool(2);
+  cpu::rdsf_pair_bins(q, ids, labels(kSamples), codes, bp, &pool);
   std::vector<uint32_t> w(kSamples);
   std::mt19937_64 rng(5);
   for (auto& v : w) v = static_cast<uint32_t>(rng() % ((uint64_t{1} << 32) / kSamples));  // Σ < 2^32

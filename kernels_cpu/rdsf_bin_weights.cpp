@@ -5,7 +5,7 @@
 #include <memory>
 #include <vector>
 
-#include "kernels_cpu/parallel_ranges.h"
+#include "kernels_cpu/thread_pool.h"
 
 namespace vkp::cpu {
 
@@ -28,11 +28,11 @@ void pair_histogram(const uint8_t* c, const uint32_t* w, int samples, int slots,
 }  // namespace
 
 void rdsf_bin_weights(std::span<const uint8_t> codes, std::span<const uint32_t> weights, std::span<uint32_t> sums,
-                      const rdsf::BinWeightsParams& p, int threads) {
-  parallel_ranges(p.pairs, threads, [&](int begin, int end) {
+                      const rdsf::BinWeightsParams& p, ThreadPool* pool) {
+  parallel_for(pool, static_cast<size_t>(p.pairs), 16, [&](size_t begin, size_t end) {
     auto h = std::make_unique<Partial>();
     for (auto& lane : *h) lane.fill(0u);
-    for (int j = begin; j < end; ++j)
+    for (size_t j = begin; j < end; ++j)
       pair_histogram(codes.data() + static_cast<size_t>(j) * p.row_bytes, weights.data(), p.samples, p.slots, *h,
                      sums.data() + static_cast<size_t>(j) * p.slots);
   });

@@ -4,7 +4,7 @@
 #include <array>
 #include <bit>
 
-#include "kernels_cpu/parallel_ranges.h"
+#include "kernels_cpu/thread_pool.h"
 
 namespace vkp::cpu {
 
@@ -39,15 +39,15 @@ void pair_codes(const uint32_t* s, const uint8_t* labels, int count, uint32_t di
 }  // namespace
 
 void rdsf_pair_bins(std::span<const uint16_t> q, std::span<const uint32_t> pairs, std::span<const uint8_t> labels,
-                    std::span<uint8_t> codes, const rdsf::PairBinsParams& p, int threads) {
+                    std::span<uint8_t> codes, const rdsf::PairBinsParams& p, ThreadPool* pool) {
   const size_t stride = static_cast<size_t>(p.block_samples);
   const size_t rect_words = static_cast<size_t>(p.bins) * stride;
   const int padded = (p.samples + 3) / 4 * 4;
   const uint32_t divisor = rdsf::pair_bin_divisor(p.lut_bins);
   const auto last = static_cast<uint32_t>(p.rectangles - 1);
-  parallel_ranges(p.pairs, threads, [&](int begin, int end) {
+  parallel_for(pool, static_cast<size_t>(p.pairs), 16, [&](size_t begin, size_t end) {
     std::array<uint32_t, kStrip> s;
-    for (int j = begin; j < end; ++j) {
+    for (size_t j = begin; j < end; ++j) {
       const uint32_t a = std::min(pairs[j] & 0xffffu, last), b = std::min(pairs[j] >> 16, last);
       uint8_t* out = codes.data() + static_cast<size_t>(j) * p.row_bytes + p.first_sample;
       for (int i0 = 0; i0 < p.samples; i0 += kStrip) {

@@ -6,17 +6,18 @@
 //
 // Integer arithmetic (uint32, wrapping) in any order gives the same S, so the shader and this
 // agree bit for bit. The loop over samples is plain code the compiler vectorises (q is
-// sample-contiguous); pairs are split into contiguous ranges over `threads` threads, which
+// sample-contiguous); pairs are split into contiguous ranges over the pool's threads, which
 // changes nothing in the output.
 #pragma once
 #include <cstdint>
 #include <span>
 
 #include "engine/kernels/rdsf_kernels.h"
+#include "kernels_cpu/thread_pool.h"
 
 namespace vkp::cpu {
 
 void rdsf_pair_bins(std::span<const uint16_t> q, std::span<const uint32_t> pairs, std::span<const uint8_t> labels,
-                    std::span<uint8_t> codes, const rdsf::PairBinsParams& params, int threads = 1);
+                    std::span<uint8_t> codes, const rdsf::PairBinsParams& params, ThreadPool* pool = nullptr);
 
 }  // namespace vkp::cpu

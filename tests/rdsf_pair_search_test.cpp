@@ -155,13 +155,14 @@ TEST(RdsfPairSearch, ThreadCountDoesNotChangeCodesOrSums) {
   const std::vector<uint16_t> q = test::kernel_q(t, 0, t.samples, 204);
   const std::vector<uint32_t> w = fixed_point_weights(grid_weights(t.samples, 3));
   std::vector<uint8_t> codes1(pairs.size() * 204), codes3(codes1.size());
-  cpu::rdsf_pair_bins(q, pairs, labels, codes1, bp, 1);
-  cpu::rdsf_pair_bins(q, pairs, labels, codes3, bp, 3);
+  cpu::ThreadPool one(1), two(2), three(3);
+  cpu::rdsf_pair_bins(q, pairs, labels, codes1, bp, &one);
+  cpu::rdsf_pair_bins(q, pairs, labels, codes3, bp, &three);
   EXPECT_EQ(codes1, codes3);
   const BinWeightsParams wp{bp.pairs, t.samples, 204, 64};
   std::vector<uint32_t> sums1(pairs.size() * 64), sums2(sums1.size());
-  cpu::rdsf_bin_weights(codes1, w, sums1, wp, 1);
-  cpu::rdsf_bin_weights(codes1, w, sums2, wp, 2);
+  cpu::rdsf_bin_weights(codes1, w, sums1, wp, &one);
+  cpu::rdsf_bin_weights(codes1, w, sums2, wp, &two);
   EXPECT_EQ(sums1, sums2);
 }
 
