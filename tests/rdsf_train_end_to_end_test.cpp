@@ -52,7 +52,9 @@ double auc(Model m, const std::vector<std::string>& dirs) {
 
 TEST(RdsfTrainEndToEnd, TinyTrainingSeparatesHeldOutWindows) {
   TrainOptions o;
-  o.data = {dataset("corridor", 31, 10)};
+  // Two corridors: one corridor's ten frames hold too few of the objects a corridor may hold
+  // (partitions, robots, plants) for a held-out one.
+  o.data = {dataset("corridor", 31, 10), dataset("corridor", 34, 10)};
   o.calibration_every = 3;
   o.held_out = {dataset("corridor", 32, 5)};
   o.boost.rounds = 20;
