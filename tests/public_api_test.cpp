@@ -1,5 +1,6 @@
 // The public API (include/vkpeople/) against the engine underneath: it must give the same
 // answers, name the field at fault, carry an ErrorCode, and speak only through the log callback.
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -196,6 +197,31 @@ TEST(PublicApi, TheCameraMountSeedsTheFloor) {
   wrong.translation.z() += 0.6;
   real.camera.camera_to_world = wrong;
   EXPECT_EQ(api->detect(real).floor_origin, FloorOrigin::Mount);
+}
+
+TEST(PublicApi, DecimationDetectsAtLowerResolutionAndReportsFramePixels) {
+  VKP_REQUIRE_DATA(pcd, "five_people/five_people.pcd");
+  const SensorFrame frame = SensorFrame::from_depth(load_depth_frame(pcd.string(), std::nullopt));
+  DetectorParams p{.backend = cpu(), .model_path = default_model_path("rdsf.json")};
+  const Detections full = PeopleDetector::create("rdsf", p)->detect(frame);
+  p.rdsf.decimation = 2;
+  const Detections half = PeopleDetector::create("rdsf", p)->detect(frame);
+  ASSERT_EQ(full.people.size(), 5u);
+  ASSERT_EQ(half.people.size(), 5u);
+  for (const Detection& h : half.people) {
+    const auto same = std::min_element(full.people.begin(), full.people.end(), [&](const Detection& a, const Detection& b) {
+      return (a.center - h.center).norm() < (b.center - h.center).norm();
+    });
+    EXPECT_LT((same->center - h.center).norm(), 0.1) << "the same person in 3D";
+    // Boxes in the frame's pixels: placed against the projection of the person's centre in the
+    // frame as the full-resolution box is (to a few pixels), and as tall at that depth.
+    const Intrinsics& k = *frame.depth->camera;
+    const auto offset = [&](const Detection& d) { return d.box.u + d.box.w / 2 - (k.cx + k.fx * d.center.x() / d.center.z()); };
+    EXPECT_NEAR(offset(h), offset(*same), 4.0);
+    EXPECT_NEAR(h.box.h, same->box.h * same->center.z() / h.center.z(), 0.1 * same->box.h);
+  }
+  p.rdsf.decimation = 5;
+  EXPECT_TRUE(contains(error_of([&] { PeopleDetector::create("rdsf", p); }).what(), "RdsfParams::decimation"));
 }
 
 TEST(PublicApi, DepthFrameWithoutCameraIsNamed) {

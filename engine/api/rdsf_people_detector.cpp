@@ -34,6 +34,8 @@ rdsf::Model load_model(const DetectorParams& p) {
 rdsf::DetectorOptions options_of(const RdsfParams& p) {
   require(p.grid_step_m >= 0.02 && p.grid_step_m <= 0.5,
           "RdsfParams::grid_step_m: must be in 0.02..0.5 m, got " + std::to_string(p.grid_step_m));
+  require(p.decimation >= 1 && p.decimation <= 4,
+          "RdsfParams::decimation: must be 1..4, got " + std::to_string(p.decimation));
   rdsf::DetectorOptions o;
   o.grid_step_m = p.grid_step_m;
   o.occlusion = p.occlusion;
@@ -46,7 +48,8 @@ class RdsfPeopleDetector final : public PeopleDetector {
       : backend_(backend_or_default(p.backend)),
         detector_(*backend_, load_model(p), options_of(p.rdsf)),
         fixed_floor_(p.floor),
-        keep_windows_(p.keep_windows) {}
+        keep_windows_(p.keep_windows),
+        decimation_(p.rdsf.decimation) {}
 
   std::string name() const override { return "rdsf"; }
   std::vector<Sensor> required_sensors() const override { return {Sensor::Depth}; }
@@ -67,7 +70,7 @@ class RdsfPeopleDetector final : public PeopleDetector {
     warn_about_floor(depth.source, out.floor_origin);
     if (!floor) return out;
     out.floor = floor->plane;
-    rdsf::FrameResult r = detector_.detect(depth, camera, out.floor);
+    rdsf::FrameResult r = decimation_ == 1 ? detector_.detect(depth, camera, out.floor) : detect_decimated(depth, out.floor);
     out.people = std::move(r.detections);
     out.kernel_times = std::move(r.kernel_times);
     out.windows_scanned = r.windows.size();
@@ -104,6 +107,27 @@ class RdsfPeopleDetector final : public PeopleDetector {
     }
   }
 
+  // The frame at 1/decimation_ of its resolution: pixel (u, v) of the small frame is pixel
+  // (d·u, d·v) of the frame, so f and c scale by 1/d; the 3D results need no change and the
+  // boxes are scaled back to the frame's pixels.
+  rdsf::FrameResult detect_decimated(const DepthFrame& depth, const FloorPlane& floor) {
+    const int d = decimation_;
+    DepthFrame small;
+    small.width = depth.width / d;
+    small.height = depth.height / d;
+    small.source = depth.source;
+    small.depth_m.resize(static_cast<size_t>(small.width) * small.height);
+    for (int v = 0; v < small.height; ++v)
+      for (int u = 0; u < small.width; ++u) small.depth_m[static_cast<size_t>(v) * small.width + u] = depth.at(d * u, d * v);
+    const Intrinsics& k = *depth.camera;
+    small.camera = Intrinsics{k.fx / d, k.fy / d, k.cx / d, k.cy / d, small.width, small.height};
+    rdsf::FrameResult r = detector_.detect(small, PinholeCamera(*small.camera), floor);
+    const auto grow = [d](ImageBox& b) { b = {b.u * d, b.v * d, b.w * d, b.h * d}; };
+    for (auto& p : r.detections) grow(p.box);
+    for (auto& w : r.windows) grow(w.box);
+    return r;
+  }
+
   static std::vector<ScoredWindow> scored_windows(const rdsf::FrameResult& r) {
     std::vector<ScoredWindow> out(r.windows.size());
     for (size_t i = 0; i < r.windows.size(); ++i)
@@ -116,6 +140,7 @@ class RdsfPeopleDetector final : public PeopleDetector {
   rdsf::Detector detector_;
   std::optional<FloorPlane> fixed_floor_;
   bool keep_windows_;
+  int decimation_;
   FloorTracker tracker_;
   bool mount_seeded_ = false;
 };

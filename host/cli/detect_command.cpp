@@ -36,6 +36,7 @@ struct DetectOptions {
   std::string windows;
   bool no_occlusion = false;
   double grid_step = 0.1;
+  int decimation = 1;
 };
 
 std::optional<FloorPlane> parse_ground(const std::string& text) {
@@ -111,6 +112,7 @@ DetectorParams detector_params(const DetectOptions& o, std::shared_ptr<Backend> 
   p.keep_windows = !o.windows.empty();
   p.rdsf.occlusion = !o.no_occlusion;
   p.rdsf.grid_step_m = o.grid_step;
+  p.rdsf.decimation = o.decimation;
   return p;
 }
 
@@ -163,6 +165,10 @@ CommandRunner add_detect_command(CLI::App& app) {
   cmd->add_option("--windows", o->windows, "write every scanned window and its score (FILE.csv; numbered per frame)");
   cmd->add_option("--grid-step", o->grid_step, "raster-scan step on the floor, metres")->check(CLI::Range(0.02, 0.5));
   cmd->add_flag("--no-occlusion", o->no_occlusion, "score without occlusion weighting (seed 001 eq. 6)");
+  cmd->add_option("--decimate", o->decimation,
+                  "histograms and windows at 1/N of the frame's resolution (every N-th pixel; boxes in the "
+                  "frame's pixels)")
+      ->check(CLI::Range(1, 4));
   return [o] { return run_detect(*o); };
 }
 

@@ -32,6 +32,10 @@ namespace vkp {
 struct RdsfParams {
   double grid_step_m = 0.1;  // floor grid of the 3D raster scan, metres; 0.02..0.5
   bool occlusion = true;     // occlusion-weighted scoring (seed 001 eq. 11); false: the plain sum (eq. 6)
+  // Histograms and windows at 1/decimation of the frame's resolution (every decimation-th pixel
+  // in each direction, the intrinsics scaled with it); 1..4. Boxes are reported in the frame's
+  // pixels. 1 (default): full resolution; docs/methods/rdsf.md measures 2.
+  int decimation = 1;
 };
 
 struct DetectorParams {
