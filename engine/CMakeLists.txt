@@ -25,6 +25,7 @@ add_library(vkp_engine STATIC
   io/frame_loader.cpp
   io/frame_source.cpp
   io/image_file.cpp
+  io/json_text.cpp
   io/pcd_header.cpp
   io/pcd_reader.cpp
   io/pcd_writer.cpp

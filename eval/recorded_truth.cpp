@@ -2,23 +2,14 @@
 
 #include <cmath>
 
-#include <nlohmann/json.hpp>
-
 #include "engine/core/error.h"
+#include "engine/io/json_text.h"
 
 namespace vkp {
 
 namespace {
 
 using nlohmann::json;
-
-json parse(const std::string& text, const std::string& name) {
-  try {
-    return json::parse(text);
-  } catch (const json::exception& e) {
-    throw io_error(name + ": not valid JSON (" + e.what() + ")");
-  }
-}
 
 Detection person_of(const json& p, const std::string& where) {
   require_io(p.is_object(), where + ": must be an object");
@@ -48,7 +39,7 @@ bool is_recorded_truth(const std::string& json_text) {
 }
 
 DetectionsFile parse_recorded_truth(const std::string& json_text, const std::string& name) {
-  const json j = parse(json_text, name);
+  const json j = parse_json(json_text, name);
   require_io(j.is_object() && j.contains("frames") && j["frames"].is_array(), name + ": needs a \"frames\" array");
   DetectionsFile out;
   for (size_t k = 0; k < j["frames"].size(); ++k) {

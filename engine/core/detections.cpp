@@ -5,6 +5,7 @@
 
 #include "engine/core/error.h"
 #include "engine/io/file_io.h"
+#include "engine/io/json_text.h"
 
 namespace vkp {
 
@@ -72,12 +73,7 @@ json detection_json(const Detection& d) {
 }  // namespace
 
 DetectionsFile parse_detections(const std::string& text, const std::string& name) {
-  json root;
-  try {
-    root = json::parse(text);
-  } catch (const json::parse_error& e) {
-    fail(name, std::string("not valid JSON (") + e.what() + ")");
-  }
+  const json root = parse_json(text, name);
   if (!root.is_object()) fail(name, "the top level must be an object");
   DetectionsFile f;
   if (root.contains("camera") && root["camera"].is_object()) {

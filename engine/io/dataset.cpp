@@ -7,6 +7,7 @@
 
 #include "engine/core/error.h"
 #include "engine/io/file_io.h"
+#include "engine/io/json_text.h"
 
 namespace vkp {
 
@@ -27,12 +28,7 @@ bool is_dataset_dir(const std::string& dir) {
 namespace {
 
 json read_scenario(const fs::path& path) {
-  json j;
-  try {
-    j = json::parse(read_file_bytes(path.string()));
-  } catch (const json::exception& e) {
-    throw io_error(path.string() + ": not valid JSON (" + e.what() + ")");
-  }
+  const json j = read_json_file(path.string());
   for (const char* key : {"scenario", "seed", "frames", "fps", "sensors", "frame_files"})
     require_io(j.contains(key), path.string() + ": missing \"" + key + "\"");
   require_io(j["frames"].is_number_integer() && j["frames"].get<int>() >= 1,

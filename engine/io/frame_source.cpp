@@ -5,10 +5,9 @@
 #include <algorithm>
 #include <filesystem>
 
-#include <nlohmann/json.hpp>
-
 #include "engine/core/error.h"
 #include "engine/io/file_io.h"
+#include "engine/io/json_text.h"
 
 namespace vkp {
 
@@ -48,12 +47,7 @@ std::string list_string(const nlohmann::json& frame, const char* key, const std:
 }  // namespace
 
 void FrameSource::read_frame_list(const std::string& list) {
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(read_file_bytes(list));
-  } catch (const nlohmann::json::exception& e) {
-    throw io_error(list + ": not valid JSON (" + e.what() + ")");
-  }
+  const nlohmann::json j = read_json_file(list);
   require_io(j.is_object() && j.contains("frames") && j["frames"].is_array() && !j["frames"].empty(),
              list + ": a frame list needs a non-empty \"frames\" array");
   const fs::path dir = fs::path(list).parent_path();

@@ -7,6 +7,7 @@
 
 #include "engine/core/error.h"
 #include "engine/io/file_io.h"
+#include "engine/io/json_text.h"
 #include "engine/rdsf/rdsf_rectangles.h"
 
 namespace vkp::rdsf {
@@ -57,12 +58,7 @@ void Model::validate(const std::string& name) const {
 }
 
 Model read_model(const std::string& path) {
-  json j;
-  try {
-    j = json::parse(read_file_bytes(path));
-  } catch (const json::parse_error& e) {
-    fail(path, std::string("not valid JSON (") + e.what() + ")");
-  }
+  const json j = read_json_file(path);
   if (!j.is_object() || j.value("format", "") != kFormat) fail(path, std::string("not a ") + kFormat + " model");
   if (get<int>(j, "version", path) != kVersion) fail(path, "unsupported model version");
   Model m;
