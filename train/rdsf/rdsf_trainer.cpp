@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <span>
 
 #include "engine/core/error.h"
 #include "train/rdsf/detection_threshold.h"
@@ -204,61 +205,82 @@ bool overlaps_any(const ImageBox& b, const std::vector<ImageBox>& boxes) {
   return false;
 }
 
-HeldOut score_held_out(Backend& backend, const Model& m, const std::vector<SimDataset>& data, const TrainOptions& o,
-                       bool scan_frames = true) {
-  DetectorOptions plain_options;
-  plain_options.occlusion = false;
-  Detector with(backend, m), plain(backend, m, plain_options);
-  HeldOut h;
-  for_each_frame(backend, data, m.binning, o.samples, 1, [&](const LoadedFrame& f) {
-    std::mt19937_64 rng = frame_rng(o.seed ^ 0x5EEDull, 1000 + f.dataset, f.frame);
-    std::vector<Window> windows;
-    std::vector<int8_t> labels;
-    const std::vector<ImageBox> people = person_boxes(with, f);
-    for (Sample& s : frame_samples(with, f.depth, *f.camera, f.ground, f.people, o.samples, rng)) {
-      if (s.label < 0) {
-        h.neg_kind.push_back(s.kind);
-        h.neg_clear.push_back(!overlaps_any(s.window.box, people));
-      }
-      windows.push_back(std::move(s.window));
-      labels.push_back(s.label);
-    }
-    for (int occ = 0; occ < 2; ++occ) {
-      const auto scores = (occ ? with : plain).score(f.depth, windows);
-      for (size_t i = 0; i < windows.size(); ++i) {
-        const float s = scores[i].rejected ? kRejected : scores[i].score;
-        (labels[i] > 0 ? h.pos : h.neg)[occ].push_back(s);
-        if (occ && labels[i] < 0) h.neg_evaluated += scores[i].evaluated;
-        if (occ && labels[i] > 0) h.pos_rejected += scores[i].rejected;
-      }
-    }
-    if (!scan_frames) return;
-    const auto scan = with.scan(f.depth, *f.camera, f.ground);
-    for (const auto& s : with.score(f.depth, scan)) h.scan_evaluated += s.evaluated;
-    h.scan_windows += scan.size();
-  });
-  return h;
-}
-
-// The held-out rates of the model's first t weak classifiers, cascade off: whether more rounds
-// would still help, or the classifier stopped improving long before the last round.
-json learning_curve(Backend& backend, const Model& m, const std::vector<SimDataset>& held, const TrainOptions& o) {
-  json curve = json::array();
+// The first t weak classifiers of m, cascade off, for t = 8, 16, 32, ... and all of them: the
+// models of the learning curve.
+std::vector<Model> truncations(const Model& m) {
+  std::vector<Model> out;
   for (size_t t = 8;; t *= 2) {
     const size_t n = std::min(t, m.weak.size());
     Model first = m;
     first.weak.resize(n);
     for (auto& w : first.weak) w.reject_below = -std::numeric_limits<float>::infinity();
-    const HeldOut h = score_held_out(backend, first, held, o, false);
+    out.push_back(std::move(first));
+    if (n == m.weak.size()) return out;
+  }
+}
+
+// models[0] scored in full (windows and full-frame scans), the others on the same windows only;
+// each held-out frame is loaded once for all of them.
+std::vector<HeldOut> score_held_out(Backend& backend, const std::vector<Model>& models,
+                                    const std::vector<SimDataset>& data, const TrainOptions& o) {
+  DetectorOptions plain_options;
+  plain_options.occlusion = false;
+  std::vector<Detector> with, plain;
+  for (const Model& m : models) {
+    with.emplace_back(backend, m);
+    plain.emplace_back(backend, m, plain_options);
+  }
+  std::vector<HeldOut> out(models.size());
+  for_each_frame(backend, data, models[0].binning, o.samples, 1, [&](const LoadedFrame& f) {
+    std::mt19937_64 rng = frame_rng(o.seed ^ 0x5EEDull, 1000 + f.dataset, f.frame);
+    std::vector<Window> windows;
+    std::vector<int8_t> labels;
+    const std::vector<ImageBox> people = person_boxes(with[0], f);
+    std::vector<SampleKind> kinds;
+    std::vector<char> clear;
+    for (Sample& s : frame_samples(with[0], f.depth, *f.camera, f.ground, f.people, o.samples, rng)) {
+      if (s.label < 0) {
+        kinds.push_back(s.kind);
+        clear.push_back(!overlaps_any(s.window.box, people));
+      }
+      windows.push_back(std::move(s.window));
+      labels.push_back(s.label);
+    }
+    for (size_t k = 0; k < models.size(); ++k) {
+      HeldOut& h = out[k];
+      h.neg_kind.insert(h.neg_kind.end(), kinds.begin(), kinds.end());
+      h.neg_clear.insert(h.neg_clear.end(), clear.begin(), clear.end());
+      for (int occ = 0; occ < 2; ++occ) {
+        const auto scores = (occ ? with[k] : plain[k]).score(f.depth, windows);
+        for (size_t i = 0; i < windows.size(); ++i) {
+          const float s = scores[i].rejected ? kRejected : scores[i].score;
+          (labels[i] > 0 ? h.pos : h.neg)[occ].push_back(s);
+          if (occ && labels[i] < 0) h.neg_evaluated += scores[i].evaluated;
+          if (occ && labels[i] > 0) h.pos_rejected += scores[i].rejected;
+        }
+      }
+    }
+    const auto scan = with[0].scan(f.depth, *f.camera, f.ground);
+    for (const auto& s : with[0].score(f.depth, scan)) out[0].scan_evaluated += s.evaluated;
+    out[0].scan_windows += scan.size();
+  });
+  return out;
+}
+
+// The held-out rates of the model's first t weak classifiers, cascade off: whether more rounds
+// would still help, or the classifier stopped improving long before the last round.
+json learning_curve(std::span<const Model> firsts, std::span<const HeldOut> scored, const TrainOptions& o) {
+  json curve = json::array();
+  for (size_t k = 0; k < firsts.size(); ++k) {
+    const HeldOut& h = scored[k];
     std::vector<float> clear;
     for (size_t i = 0; i < h.neg_clear.size(); ++i)
       if (h.neg_clear[i]) clear.push_back(h.neg[1][i]);
-    curve.push_back({{"weak_classifiers", n},
+    curve.push_back({{"weak_classifiers", firsts[k].weak.size()},
                      {"detection_rate_with_occlusion", at_false_positive_rate(h.pos[1], h.neg[1], o.target_fp).detection_rate},
                      {"detection_rate_without_occlusion", at_false_positive_rate(h.pos[0], h.neg[0], o.target_fp).detection_rate},
                      {"detection_rate_against_person_free_with_occlusion",
                       clear.empty() ? json(nullptr) : json(at_false_positive_rate(h.pos[1], clear, o.target_fp).detection_rate)}});
-    if (n == m.weak.size()) break;
   }
   return curve;
 }
@@ -297,7 +319,10 @@ json clear_point(const HeldOut& h, int occ, double fp) {
 }
 
 json evaluate(Backend& backend, Model& m, const std::vector<SimDataset>& held, const TrainOptions& o) {
-  const HeldOut h = score_held_out(backend, m, held, o);
+  std::vector<Model> models = truncations(m);
+  models.insert(models.begin(), m);
+  const std::vector<HeldOut> scored = score_held_out(backend, models, held, o);
+  const HeldOut& h = scored[0];
   require(!h.pos[1].empty() && !h.neg[1].empty(), "TrainOptions::held_out: the datasets gave no positive or no negative windows");
   const OperatingPoint with = at_false_positive_rate(h.pos[1], h.neg[1], o.target_fp);
   const OperatingPoint plain = at_false_positive_rate(h.pos[0], h.neg[0], o.target_fp);
@@ -315,7 +340,7 @@ json evaluate(Backend& backend, Model& m, const std::vector<SimDataset>& held, c
           {"mean_weak_evaluated_negatives", static_cast<double>(h.neg_evaluated) / h.neg[1].size()},
           {"scan_windows", h.scan_windows},
           {"mean_weak_evaluated_scan", h.scan_windows ? static_cast<double>(h.scan_evaluated) / h.scan_windows : 0.0},
-          {"learning_curve", learning_curve(backend, m, held, o)}};
+          {"learning_curve", learning_curve(std::span(models).subspan(1), std::span(scored).subspan(1), o)}};
 }
 
 // The detection threshold: the whole detector (scan, scores, merge) on every calibration frame,
