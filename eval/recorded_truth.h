@@ -3,8 +3,7 @@
 // whether the image cuts them (the truth.json of ../shared/data/real_depth_dev). Read into a
 // DetectionsFile so the evaluator scores it like any other truth: frame k of the list is frame
 // number k (what `vkpeople detect --input truth.json` numbers it), a truncated person has
-// visible 0 (don't care at any minimum visible fraction above 0), and the centre holds the
-// median depth as z.
+// visible 0 (which the evaluator makes don't care), and the centre holds the median depth as z.
 #pragma once
 #include <string>
 

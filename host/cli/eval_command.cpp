@@ -1,6 +1,5 @@
 // vkpeople eval: detection and tracking scores of a prediction file against a truth file
 // (docs/methods/evaluation.md defines them; docs/formats.md gives the --json output).
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -63,7 +62,6 @@ int run_eval(const EvalCommandOptions& o) {
     require(!o.iou && !o.distance_given, "--iou, --match-distance: the truth " + o.truth +
                                              " is of recorded frames, which fixes its own matching rule");
     options.rule = MatchRule::recorded();
-    options.min_visible = std::max(o.min_visible, 0.5);  // truncated persons (visible 0) don't care
   }
   const EvalSources sources{o.truth, o.pred};
   const Evaluation e = evaluate(truth, pred, options, sources);
