@@ -42,7 +42,7 @@ void rdsf_pair_bins(std::span<const uint16_t> q, std::span<const uint32_t> pairs
                     std::span<uint8_t> codes, const rdsf::PairBinsParams& p, ThreadPool* pool) {
   const size_t stride = static_cast<size_t>(p.block_samples);
   const size_t rect_words = static_cast<size_t>(p.bins) * stride;
-  const int padded = (p.samples + 3) / 4 * 4;
+  const int padded = rdsf::padded_samples(p.samples);
   const uint32_t divisor = rdsf::pair_bin_divisor(p.lut_bins);
   const auto last = static_cast<uint32_t>(p.rectangles - 1);
   parallel_for(pool, static_cast<size_t>(p.pairs), 16, [&](size_t begin, size_t end) {

@@ -12,8 +12,6 @@ using checks::require_bytes;
 
 namespace {
 
-size_t round_up4(size_t n) { return (n + 3) / 4 * 4; }
-
 void check_invocations(size_t n, const std::string& kernel) {
   require(n <= std::numeric_limits<uint32_t>::max(), kernel + ": " + std::to_string(n) + " invocations exceed 2^32");
 }
@@ -31,13 +29,13 @@ void Backend::rdsf_pair_bins(const Buffer& q, const Buffer& pairs, const Buffer&
   require(p.pairs >= 0, k + ": negative pair count");
   require(p.row_bytes >= 0 && p.row_bytes % 4 == 0, k + ": row_bytes must be a multiple of 4");
   require(p.first_sample >= 0 && p.first_sample % 4 == 0 &&
-              static_cast<size_t>(p.first_sample) + round_up4(p.samples) <= static_cast<size_t>(p.row_bytes),
+              static_cast<size_t>(p.first_sample) + rdsf::padded_samples(p.samples) <= static_cast<size_t>(p.row_bytes),
           k + ": first_sample must be a multiple of 4 with first_sample + samples (rounded up to 4) <= row_bytes");
   require(p.lut_bins >= 2 && p.lut_bins <= 128, k + ": lut_bins must be in 2..128");
-  check_invocations(static_cast<size_t>(p.pairs) * (round_up4(p.samples) / 4), k);
+  check_invocations(static_cast<size_t>(p.pairs) * (rdsf::padded_samples(p.samples) / 4), k);
   require_bytes(q, rdsf::pair_q_bytes(p), k + " q");
   require_bytes(pairs, static_cast<size_t>(p.pairs) * sizeof(uint32_t), k + " pairs");
-  require_bytes(labels, round_up4(p.samples), k + " labels");
+  require_bytes(labels, rdsf::padded_samples(p.samples), k + " labels");
   require_bytes(codes, rdsf::pair_codes_bytes(p.pairs, p.row_bytes), k + " codes");
   if (p.pairs > 0 && p.samples > 0) run_rdsf_pair_bins(q, pairs, labels, codes, p);
 }

@@ -83,6 +83,8 @@ inline size_t pair_q_bytes(const PairBinsParams& p) {
   return static_cast<size_t>(p.rectangles) * p.bins * p.block_samples * sizeof(uint16_t);
 }
 inline size_t pair_codes_bytes(int pairs, int row_bytes) { return static_cast<size_t>(pairs) * row_bytes; }
+// Samples rounded up to whole 32-bit words of codes (and labels): the kernels write 4 at a time.
+inline int padded_samples(int samples) { return (samples + 3) / 4 * 4; }
 
 // rdsf_bin_weights: the weighted histogram of every pair's codes (a boosting round's W±_k).
 //   codes   as rdsf_pair_bins writes them, [pairs][row_bytes]

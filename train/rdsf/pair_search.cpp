@@ -11,8 +11,6 @@ namespace vkp::rdsf {
 
 namespace {
 
-int round_up4(int n) { return (n + 3) / 4 * 4; }
-
 // q of samples [first, first + count) in the kernel's layout, [rectangle][bin][block_samples].
 std::vector<uint16_t> quantized_block(const SqrtHistograms& q, int first, int count, int block_samples) {
   const int bins = q.bins;
@@ -58,7 +56,7 @@ PairSearch::PairSearch(Backend& backend, const SqrtHistograms& q, std::span<cons
     : backend_(backend),
       features_(static_cast<int>(pairs.size())),
       samples_(q.samples),
-      row_bytes_(round_up4(std::max(q.samples, 1))),
+      row_bytes_(padded_samples(std::max(q.samples, 1))),
       lut_bins_(lut_bins) {
   const int rectangles = static_cast<int>(q.rectangles.size());
   require(static_cast<int>(labels.size()) == q.samples, "PairSearch: labels and samples differ in number");
