@@ -69,7 +69,7 @@ std::vector<float> kinect_depth(const Scene& scene, const GBuffer& g, double f, 
       const double noise = gaussian(rng), drop = uniform01(rng);
       if (!(z > 0) || shadow[i] || g.cos_incidence[i] < p.min_cos_incidence) continue;
       if (in_margin(p.margin, u, v, g.width, g.height)) continue;
-      const double rho = scene.materials[scene.prims[g.prim[i]].material].ir_reflectivity;
+      const double rho = material_at(scene, g, i).ir_reflectivity;
       const double blotch = 0.5 + value_noise({u / p.dropout_blotch_px, v / p.dropout_blotch_px, 0.5}, blotch_seed);
       if (rho * g.cos_incidence[i] / (z * z) < p.return_min * blotch) continue;
       const float other = edge_neighbour(g, u, v, p.edge_jump);

@@ -30,6 +30,11 @@ struct GBuffer {
   size_t index(int u, int v) const { return static_cast<size_t>(v) * width + u; }
 };
 
+// The material of the surface seen at pixel i (which must have hit something: prim[i] >= 0).
+inline const Material& material_at(const Scene& scene, const GBuffer& g, size_t i) {
+  return scene.materials[scene.prims[g.prim[i]].material];
+}
+
 // The ray of pixel (u, v) (pixel centres at integer coordinates, as PinholeCamera::project).
 struct PixelRay {
   Eigen::Vector3d dir;  // world frame, unit

@@ -15,7 +15,7 @@ cv::Mat apparent_temperature(const Scene& scene, const GBuffer& g) {
     for (int u = 0; u < g.width; ++u) {
       const size_t i = g.index(u, v);
       if (g.prim[i] < 0) continue;
-      const Material& m = scene.materials[scene.prims[g.prim[i]].material];
+      const Material& m = material_at(scene, g, i);
       const double e = m.emissivity * (1.0 - std::pow(1.0 - g.cos_incidence[i], 5.0));
       row[u] = e * m.temperature_k + (1.0 - e) * scene.ambient_k;
     }

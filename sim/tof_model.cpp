@@ -27,9 +27,7 @@ float far_neighbour(const GBuffer& g, int u, int v, double jump) {
   return best;
 }
 
-double reflectivity(const Scene& scene, const GBuffer& g, size_t i) {
-  return scene.materials[scene.prims[g.prim[i]].material].ir_reflectivity;
-}
+double reflectivity(const Scene& scene, const GBuffer& g, size_t i) { return material_at(scene, g, i).ir_reflectivity; }
 
 // One block's emitter: its centre pixel's surface, carrying the block's solid angle.
 struct Emitter {
