@@ -20,16 +20,23 @@ double number(const json& j, const char* key, const std::string& where, const st
   return j[key].get<double>();
 }
 
+// `what` (a quoted key, or a row of one) must be an array of N numbers.
 template <size_t N>
-std::array<double, N> numbers(const json& j, const char* key, const std::string& where, const std::string& name) {
-  if (!j.contains(key) || !j[key].is_array() || j[key].size() != N)
-    fail(name, where + "\"" + key + "\" must be an array of " + std::to_string(N) + " numbers");
+std::array<double, N> array_of(const json& a, const std::string& what, const std::string& where, const std::string& name) {
+  if (!a.is_array() || a.size() != N) fail(name, where + what + " must be an array of " + std::to_string(N) + " numbers");
   std::array<double, N> out;
   for (size_t i = 0; i < N; ++i) {
-    if (!j[key][i].is_number()) fail(name, where + "\"" + key + "\" must hold numbers");
-    out[i] = j[key][i].get<double>();
+    if (!a[i].is_number()) fail(name, where + what + " must hold numbers");
+    out[i] = a[i].get<double>();
   }
   return out;
+}
+
+template <size_t N>
+std::array<double, N> numbers(const json& j, const char* key, const std::string& where, const std::string& name) {
+  const std::string what = std::string("\"") + key + "\"";
+  if (!j.contains(key)) fail(name, where + what + " must be an array of " + std::to_string(N) + " numbers");
+  return array_of<N>(j[key], what, where, name);
 }
 
 std::optional<int> optional_int(const json& j, const char* key, const std::string& where, const std::string& name) {
@@ -51,10 +58,35 @@ Detection parse_detection(const json& j, const std::string& where, const std::st
   d.score = j.contains("score") ? number(j, "score", where, name) : 0.0;
   if (j.contains("method") && j["method"].is_string()) d.method = j["method"].get<std::string>();
   d.track_id = optional_int(j, "track_id", where, name);
+  if (j.contains("velocity") && !j["velocity"].is_null()) {
+    const auto v = numbers<3>(j, "velocity", where, name);
+    d.velocity = Eigen::Vector3d(v[0], v[1], v[2]);
+  }
   d.id = optional_int(j, "id", where, name);
   if (j.contains("visible") && !j["visible"].is_null()) d.visible = number(j, "visible", where, name);
   if (j.contains("pose") && j["pose"].is_string()) d.pose = j["pose"].get<std::string>();
   return d;
+}
+
+Pose parse_pose(const json& j, const std::string& where, const std::string& name) {
+  const std::string at = where + "camera_to_world: ";
+  if (!j.is_object()) fail(name, at + "must be an object with rotation and translation");
+  const auto t = numbers<3>(j, "translation", at, name);
+  if (!j.contains("rotation") || !j["rotation"].is_array() || j["rotation"].size() != 3)
+    fail(name, at + "\"rotation\" must be 3 rows of 3 numbers");
+  Pose p;
+  for (int r = 0; r < 3; ++r) {
+    const auto v = array_of<3>(j["rotation"][r], "row " + std::to_string(r), at + "rotation: ", name);
+    for (int c = 0; c < 3; ++c) p.rotation(r, c) = v[c];
+  }
+  p.translation = {t[0], t[1], t[2]};
+  return p;
+}
+
+json pose_json(const Pose& p) {
+  json rows = json::array();
+  for (int r = 0; r < 3; ++r) rows.push_back({p.rotation(r, 0), p.rotation(r, 1), p.rotation(r, 2)});
+  return {{"rotation", rows}, {"translation", {p.translation.x(), p.translation.y(), p.translation.z()}}};
 }
 
 json detection_json(const Detection& d) {
@@ -64,6 +96,7 @@ json detection_json(const Detection& d) {
             {"score", d.score},
             {"method", d.method},
             {"track_id", d.track_id ? json(*d.track_id) : json(nullptr)}};
+  if (d.velocity) j["velocity"] = {d.velocity->x(), d.velocity->y(), d.velocity->z()};
   if (d.id) j["id"] = *d.id;
   if (d.visible) j["visible"] = *d.visible;
   if (!d.pose.empty()) j["pose"] = d.pose;
@@ -105,6 +138,9 @@ DetectionsFile parse_detections(const std::string& text, const std::string& name
     FrameDetections out;
     out.frame = fr.contains("frame") ? static_cast<int>(number(fr, "frame", where, name)) : static_cast<int>(i);
     if (fr.contains("source") && fr["source"].is_string()) out.source = fr["source"].get<std::string>();
+    if (fr.contains("time_s") && !fr["time_s"].is_null()) out.time_s = number(fr, "time_s", where, name);
+    if (fr.contains("camera_to_world") && !fr["camera_to_world"].is_null())
+      out.camera_to_world = parse_pose(fr["camera_to_world"], where, name);
     if (!fr.contains("detections") || !fr["detections"].is_array()) fail(name, where + "\"detections\" must be an array");
     for (size_t k = 0; k < fr["detections"].size(); ++k)
       out.detections.push_back(
@@ -131,7 +167,11 @@ std::string detections_to_json(const DetectionsFile& f, int indent) {
   for (const auto& fr : f.frames) {
     json dets = json::array();
     for (const auto& d : fr.detections) dets.push_back(detection_json(d));
-    root["frames"].push_back({{"frame", fr.frame}, {"source", fr.source}, {"detections", dets}});
+    json frame = {{"frame", fr.frame}, {"source", fr.source}};
+    if (fr.time_s) frame["time_s"] = *fr.time_s;
+    if (fr.camera_to_world) frame["camera_to_world"] = pose_json(*fr.camera_to_world);
+    frame["detections"] = dets;
+    root["frames"].push_back(frame);
   }
   return root.dump(indent);
 }

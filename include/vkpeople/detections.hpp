@@ -31,6 +31,8 @@ struct Detection {
   double score = 0;                                  // the method's confidence (RDSF: the mode's mass)
   std::string method;                                // the detector's registered name ("rdsf")
   std::optional<int> track_id;
+  // Tracks only: the track's velocity, m/s, in the frame of `center`.
+  std::optional<Eigen::Vector3d> velocity;
   // Truth only:
   std::optional<int> id;
   std::optional<double> visible;  // fraction of the body visible, 0..1
@@ -40,6 +42,10 @@ struct Detection {
 struct FrameDetections {
   int frame = 0;
   std::string source;
+  std::optional<double> time_s;            // the frame's timestamp, seconds
+  // Where the camera was at this frame (p_world = rotation * p_camera + translation), for a
+  // camera that moves (the simulator writes it); detections stay in the camera frame.
+  std::optional<Pose> camera_to_world;
   std::vector<Detection> detections;
 };
 
