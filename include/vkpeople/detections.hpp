@@ -42,11 +42,11 @@ struct Detection {
 struct FrameDetections {
   int frame = 0;
   std::string source;
-  std::optional<double> time_s;            // the frame's timestamp, seconds
+  std::vector<Detection> detections;
+  std::optional<double> time_s;  // the frame's timestamp, seconds
   // Where the camera was at this frame (p_world = rotation * p_camera + translation), for a
   // camera that moves (the simulator writes it); detections stay in the camera frame.
   std::optional<Pose> camera_to_world;
-  std::vector<Detection> detections;
 };
 
 // DESIGN.md's detections file; its members are named as the file's keys.
