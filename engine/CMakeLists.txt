@@ -5,6 +5,7 @@ add_library(vkp_engine STATIC
   background/background_model.cpp
   background/background_params.cpp
   background/blob_filter.cpp
+  core/assignment.cpp
   core/detections.cpp
   core/error.cpp
   core/log.cpp

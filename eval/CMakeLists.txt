@@ -1,13 +1,13 @@
 # The evaluator: matching detections to truth, precision/recall/AP, tracking scores, the
 # Middlebury stereo metric and foreground-mask scores. Linked by the CLI, tests and benchmarks.
 add_library(vkp_eval STATIC
-  assignment.cpp
   average_precision.cpp
   disparity_metric.cpp
   evaluation.cpp
   evaluation_frames.cpp
   frame_matching.cpp
   mask_score.cpp
+  perturbed_truth.cpp
   recorded_truth.cpp
   tracking_evaluation.cpp
 )

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "eval/assignment.h"
+#include "engine/core/assignment.h"
 
 namespace vkp {
 

@@ -1,6 +1,6 @@
 // Which truth person a prediction is, within one frame: DESIGN.md's rule (centres projected onto
 // the floor plane within the match distance) or image boxes overlapping by IoU, and the optimal
-// one-to-one pairing under that rule (eval/assignment.h).
+// one-to-one pairing under that rule (engine/core/assignment.h).
 #pragma once
 #include <utility>
 #include <vector>

@@ -5,7 +5,7 @@
 #include <map>
 #include <set>
 
-#include "eval/assignment.h"
+#include "engine/core/assignment.h"
 #include "engine/core/error.h"
 
 namespace vkp {

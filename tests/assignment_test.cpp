@@ -7,7 +7,7 @@
 #include <random>
 #include <set>
 
-#include "eval/assignment.h"
+#include "engine/core/assignment.h"
 #include "engine/core/error.h"
 
 namespace vkp {

@@ -1,4 +1,4 @@
-#include "eval/assignment.h"
+#include "engine/core/assignment.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,7 @@
-// Optimal one-to-one assignment (the Hungarian algorithm), used by `eval` to pair truth persons
-// with predictions in each frame and truth ids with track ids for IDF1. Greedy pairing is not
-// enough there: nearest-first can take the one prediction that a second person needed.
+// Optimal one-to-one assignment (the Hungarian algorithm): `eval` pairs truth persons with
+// predictions in each frame and truth ids with track ids for IDF1; the tracker pairs tracks with
+// detections. Greedy pairing is not enough there: nearest-first can take the one prediction
+// that a second person needed.
 #pragma once
 #include <utility>
 #include <vector>
