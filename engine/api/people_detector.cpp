@@ -50,13 +50,50 @@ std::vector<std::string> PeopleDetector::registered() {
   return out;
 }
 
-Detections PeopleDetector::detect(const SensorFrame& frame) {
+void PeopleDetector::require_sensors(const SensorFrame& frame) const {
   std::string missing;
   for (Sensor s : required_sensors())
     if (!frame.has(s)) missing += (missing.empty() ? "" : ", ") + std::string(to_string(s));
   require(missing.empty(), (frame.source.empty() ? std::string("SensorFrame") : frame.source) + ": the " + name() +
                                " detector needs " + missing + " data, which the frame does not hold");
+}
+
+Detections PeopleDetector::detect(const SensorFrame& frame) {
+  require_sensors(frame);
+  if (on_device_) std::exchange(on_device_, nullptr)->fetch();
   return run_detect(frame);
+}
+
+PendingDetections PeopleDetector::submit(SensorFrame frame) {
+  require_sensors(frame);
+  if (on_device_) std::exchange(on_device_, nullptr)->fetch();
+  on_device_ = run_submit(std::move(frame));
+  return PendingDetections(on_device_);
+}
+
+namespace {
+
+// The work of a detector that does not split it: done at submission.
+class DoneJob final : public PendingDetections::Job {
+ public:
+  explicit DoneJob(Detections d) : detections_(std::move(d)) {}
+  Detections finish() override { return std::move(detections_); }
+
+ private:
+  Detections detections_;
+};
+
+}  // namespace
+
+std::shared_ptr<PendingDetections::Job> PeopleDetector::run_submit(SensorFrame frame) {
+  return std::make_shared<DoneJob>(run_detect(frame));
+}
+
+Detections PendingDetections::wait() {
+  require(job_ != nullptr, "PendingDetections::wait: already waited on");
+  const std::shared_ptr<Job> job = std::exchange(job_, nullptr);
+  job->fetch();
+  return job->finish();
 }
 
 void register_detector(const std::string& name, DetectorFactory factory) {

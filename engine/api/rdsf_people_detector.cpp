@@ -42,6 +42,83 @@ rdsf::DetectorOptions options_of(const RdsfParams& p) {
   return o;
 }
 
+// The frame at 1/d of its resolution: pixel (u, v) of the small frame is pixel (d·u, d·v) of
+// the frame, so f and c scale by 1/d; the 3D results need no change.
+DepthFrame decimated(const DepthFrame& depth, int d) {
+  DepthFrame small;
+  small.width = depth.width / d;
+  small.height = depth.height / d;
+  small.source = depth.source;
+  small.depth_m.resize(static_cast<size_t>(small.width) * small.height);
+  for (int v = 0; v < small.height; ++v)
+    for (int u = 0; u < small.width; ++u) small.depth_m[static_cast<size_t>(v) * small.width + u] = depth.at(d * u, d * v);
+  const Intrinsics& k = *depth.camera;
+  small.camera = Intrinsics{k.fx / d, k.fy / d, k.cx / d, k.cy / d, small.width, small.height};
+  return small;
+}
+
+std::vector<ScoredWindow> scored_windows(const rdsf::FrameResult& r) {
+  std::vector<ScoredWindow> out(r.windows.size());
+  for (size_t i = 0; i < r.windows.size(); ++i)
+    out[i] = {r.windows[i].floor_point, r.votes[i], r.windows[i].box, r.scores[i].score,
+              static_cast<int>(r.scores[i].evaluated), r.scores[i].rejected != 0};
+  return out;
+}
+
+// One frame through the detector: the scan and the scoring submission at start, the scores
+// fetched from the device, then the merge on the host. The frame is held until finish().
+class RdsfJob final : public PendingDetections::Job {
+ public:
+  RdsfJob(rdsf::Detector& detector, std::shared_ptr<const SensorFrame> frame, Detections head, int decimation,
+          bool keep_windows)
+      : detector_(detector), frame_(std::move(frame)), out_(std::move(head)), decimation_(decimation),
+        keep_windows_(keep_windows) {
+    if (decimation_ > 1) small_ = decimated(*frame_->depth, decimation_);
+  }
+
+  void submit() {
+    const DepthFrame& view = this->view();
+    windows_ = detector_.scan(view, PinholeCamera(*view.camera), out_.floor);
+    device_.emplace(detector_.submit_scores(view, windows_));
+  }
+
+  Detections finish() override {
+    if (!device_) return std::move(out_);  // no floor: nothing was submitted
+    const DepthFrame& view = this->view();
+    rdsf::FrameResult r = detector_.merge(view, PinholeCamera(*view.camera), out_.floor, std::move(windows_),
+                                          std::move(scores_));
+    const double d = decimation_;
+    const auto grow = [d](ImageBox& b) { b = {b.u * d, b.v * d, b.w * d, b.h * d}; };
+    for (auto& p : r.detections) grow(p.box);
+    for (auto& w : r.windows) grow(w.box);
+    out_.people = std::move(r.detections);
+    out_.windows_scanned = r.windows.size();
+    if (keep_windows_) out_.windows = scored_windows(r);
+    frame_.reset();
+    return std::move(out_);
+  }
+
+ protected:
+  void run_fetch() override {
+    if (!device_) return;
+    out_.kernel_times = device_->wait();
+    scores_ = detector_.read_scores(windows_.size());
+  }
+
+ private:
+  const DepthFrame& view() const { return small_ ? *small_ : *frame_->depth; }
+
+  rdsf::Detector& detector_;
+  std::shared_ptr<const SensorFrame> frame_;
+  Detections out_;
+  int decimation_;
+  bool keep_windows_;
+  std::optional<DepthFrame> small_;  // the decimated frame, when decimation_ > 1
+  std::vector<rdsf::Window> windows_;
+  std::vector<rdsf::WindowScore> scores_;
+  std::optional<PendingFrame> device_;
+};
+
 class RdsfPeopleDetector final : public PeopleDetector {
  public:
   explicit RdsfPeopleDetector(const DetectorParams& p)
@@ -61,24 +138,31 @@ class RdsfPeopleDetector final : public PeopleDetector {
 
  protected:
   Detections run_detect(const SensorFrame& frame) override {
-    const DepthFrame& depth = *frame.depth;
-    require(depth.camera.has_value(), depth.source + ": the depth frame has no camera intrinsics (DepthFrame::camera)");
-    const PinholeCamera camera(*depth.camera);
-    Detections out;
-    const std::optional<TrackedFloor> floor = floor_of(frame);
-    out.floor_origin = floor ? floor->origin : FloorOrigin::Missing;
-    warn_about_floor(depth.source, out.floor_origin);
-    if (!floor) return out;
-    out.floor = floor->plane;
-    rdsf::FrameResult r = decimation_ == 1 ? detector_.detect(depth, camera, out.floor) : detect_decimated(depth, out.floor);
-    out.people = std::move(r.detections);
-    out.kernel_times = std::move(r.kernel_times);
-    out.windows_scanned = r.windows.size();
-    if (keep_windows_) out.windows = scored_windows(r);
-    return out;
+    // The job only reads the frame and is finished before this returns: no copy.
+    const auto job = start(std::shared_ptr<const SensorFrame>(&frame, [](const SensorFrame*) {}));
+    job->fetch();
+    return job->finish();
+  }
+
+  std::shared_ptr<PendingDetections::Job> run_submit(SensorFrame frame) override {
+    return start(std::make_shared<const SensorFrame>(std::move(frame)));
   }
 
  private:
+  // The floor (host), then the scan and the scoring submission; the job does the rest.
+  std::shared_ptr<RdsfJob> start(std::shared_ptr<const SensorFrame> frame) {
+    const DepthFrame& depth = *frame->depth;
+    require(depth.camera.has_value(), depth.source + ": the depth frame has no camera intrinsics (DepthFrame::camera)");
+    Detections head;
+    const std::optional<TrackedFloor> floor = floor_of(*frame);
+    head.floor_origin = floor ? floor->origin : FloorOrigin::Missing;
+    warn_about_floor(depth.source, head.floor_origin);
+    if (floor) head.floor = floor->plane;
+    auto job = std::make_shared<RdsfJob>(detector_, std::move(frame), std::move(head), decimation_, keep_windows_);
+    if (floor) job->submit();
+    return job;
+  }
+
   std::optional<TrackedFloor> floor_of(const SensorFrame& frame) {
     if (fixed_floor_) return TrackedFloor{*fixed_floor_, FloorOrigin::Given};
     if (!mount_seeded_ && frame.camera.camera_to_world) {
@@ -105,35 +189,6 @@ class RdsfPeopleDetector final : public PeopleDetector {
         break;
       default: break;
     }
-  }
-
-  // The frame at 1/decimation_ of its resolution: pixel (u, v) of the small frame is pixel
-  // (d·u, d·v) of the frame, so f and c scale by 1/d; the 3D results need no change and the
-  // boxes are scaled back to the frame's pixels.
-  rdsf::FrameResult detect_decimated(const DepthFrame& depth, const FloorPlane& floor) {
-    const int d = decimation_;
-    DepthFrame small;
-    small.width = depth.width / d;
-    small.height = depth.height / d;
-    small.source = depth.source;
-    small.depth_m.resize(static_cast<size_t>(small.width) * small.height);
-    for (int v = 0; v < small.height; ++v)
-      for (int u = 0; u < small.width; ++u) small.depth_m[static_cast<size_t>(v) * small.width + u] = depth.at(d * u, d * v);
-    const Intrinsics& k = *depth.camera;
-    small.camera = Intrinsics{k.fx / d, k.fy / d, k.cx / d, k.cy / d, small.width, small.height};
-    rdsf::FrameResult r = detector_.detect(small, PinholeCamera(*small.camera), floor);
-    const auto grow = [d](ImageBox& b) { b = {b.u * d, b.v * d, b.w * d, b.h * d}; };
-    for (auto& p : r.detections) grow(p.box);
-    for (auto& w : r.windows) grow(w.box);
-    return r;
-  }
-
-  static std::vector<ScoredWindow> scored_windows(const rdsf::FrameResult& r) {
-    std::vector<ScoredWindow> out(r.windows.size());
-    for (size_t i = 0; i < r.windows.size(); ++i)
-      out[i] = {r.windows[i].floor_point, r.votes[i], r.windows[i].box, r.scores[i].score,
-                static_cast<int>(r.scores[i].evaluated), r.scores[i].rejected != 0};
-    return out;
   }
 
   std::shared_ptr<Backend> backend_;

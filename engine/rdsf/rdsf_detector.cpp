@@ -106,6 +106,12 @@ std::vector<Window> Detector::scan(const DepthFrame& frame, const PinholeCamera&
 
 std::vector<WindowScore> Detector::score(const DepthFrame& frame, const std::vector<Window>& windows,
                                          std::vector<KernelTime>* times) {
+  auto t = submit_scores(frame, windows).wait();
+  if (times) *times = std::move(t);
+  return read_scores(windows.size());
+}
+
+PendingFrame Detector::submit_scores(const DepthFrame& frame, const std::vector<Window>& windows) {
   if (!histograms_ || histograms_->shape().width != frame.width || histograms_->shape().height != frame.height)
     histograms_ = std::make_unique<DepthHistograms>(backend_, frame.width, frame.height, model_.binning);
   if (!weak_) {
@@ -127,9 +133,12 @@ std::vector<WindowScore> Detector::score(const DepthFrame& frame, const std::vec
                       {static_cast<int>(windows.size()), static_cast<int>(model_.weak.size()), model_.lut_bins,
                        options_.occlusion},
                       *scores_);
-  auto t = recording.submit();
-  if (times) *times = std::move(t);
-  std::vector<WindowScore> out(windows.size());
+  return recording.submit_async();
+}
+
+std::vector<WindowScore> Detector::read_scores(size_t count) {
+  require(count <= window_capacity_, "RDSF detector: read_scores of more windows than were submitted");
+  std::vector<WindowScore> out(count);
   if (!out.empty()) backend_.download(*scores_, out.data(), out.size() * sizeof(WindowScore));
   return out;
 }
@@ -181,9 +190,20 @@ Eigen::Vector3d Detector::vote_point(const DepthFrame& frame, const FloorPlane& 
 }
 
 FrameResult Detector::detect(const DepthFrame& frame, const PinholeCamera& camera, const FloorPlane& ground) {
+  std::vector<Window> windows = scan(frame, camera, ground);
+  std::vector<KernelTime> times;
+  std::vector<WindowScore> scores = score(frame, windows, &times);
+  FrameResult r = merge(frame, camera, ground, std::move(windows), std::move(scores));
+  r.kernel_times = std::move(times);
+  return r;
+}
+
+FrameResult Detector::merge(const DepthFrame& frame, const PinholeCamera& camera, const FloorPlane& ground,
+                            std::vector<Window> windows, std::vector<WindowScore> scores) const {
+  require(windows.size() == scores.size(), "RDSF detector: one score per window expected");
   FrameResult r;
-  r.windows = scan(frame, camera, ground);
-  r.scores = score(frame, r.windows, &r.kernel_times);
+  r.windows = std::move(windows);
+  r.scores = std::move(scores);
   std::vector<Eigen::Vector3d> points;
   std::vector<double> weights;
   std::vector<int> index;

@@ -61,7 +61,15 @@ class Detector {
   // Histograms + scores of `windows` in one submission; returns one score per window.
   std::vector<WindowScore> score(const DepthFrame& frame, const std::vector<Window>& windows,
                                  std::vector<KernelTime>* times = nullptr);
-  // scan + score + threshold + mean-shift: the people in the frame.
+  // score() in two halves, so that host work can run while the device scores: submit_scores
+  // starts the submission; after its wait(), read_scores(windows.size()) fetches the scores.
+  // The next submit_scores overwrites the device's scores: read them before it.
+  PendingFrame submit_scores(const DepthFrame& frame, const std::vector<Window>& windows);
+  std::vector<WindowScore> read_scores(size_t count);
+  // The host work after scoring: threshold, votes, mean-shift and the people found.
+  FrameResult merge(const DepthFrame& frame, const PinholeCamera& camera, const FloorPlane& ground,
+                    std::vector<Window> windows, std::vector<WindowScore> scores) const;
+  // scan + score + merge: the people in the frame.
   FrameResult detect(const DepthFrame& frame, const PinholeCamera& camera, const FloorPlane& ground);
 
   // Whether the window passes the depth-support test (DetectorOptions::min_support).

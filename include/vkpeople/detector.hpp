@@ -76,6 +76,41 @@ struct Detections {
   std::vector<KernelTime> kernel_times;   // device time of each kernel of this frame
 };
 
+// A frame handed to PeopleDetector::submit, whose device work may still be running. Move-only.
+// It must be waited on (or dropped) before its detector is destroyed.
+class PendingDetections {
+ public:
+  // What a detector splits one frame's work into: fetch() collects the device's results
+  // (waiting for the device), finish() does the host work that follows them.
+  class Job {
+   public:
+    virtual ~Job() = default;
+    void fetch() {
+      if (fetched_) return;
+      fetched_ = true;
+      run_fetch();
+    }
+    virtual Detections finish() = 0;
+
+   protected:
+    virtual void run_fetch() {}
+
+   private:
+    bool fetched_ = false;
+  };
+
+  explicit PendingDetections(std::shared_ptr<Job> job) : job_(std::move(job)) {}
+  PendingDetections(PendingDetections&&) noexcept = default;
+  PendingDetections& operator=(PendingDetections&&) noexcept = default;
+
+  // The people in the frame, the same as PeopleDetector::detect would give. Once: a second call
+  // is an Error.
+  Detections wait();
+
+ private:
+  std::shared_ptr<Job> job_;
+};
+
 class PeopleDetector {
  public:
   virtual ~PeopleDetector() = default;
@@ -88,6 +123,13 @@ class PeopleDetector {
   // The people in the frame. Throws Error (ErrorCode::InvalidArgument) naming the sensors the
   // frame lacks, or what else it lacks (the depth camera's intrinsics).
   Detections detect(const SensorFrame& frame);
+  // Starts detecting `frame` and returns while the device works on it; wait() on the result
+  // gives the people. A detector keeps one frame on the device: submitting the next frame first
+  // collects the previous one's device results and leaves its host work to its wait(), so that
+  //   auto next = detector->submit(frame_i);   // device: frame i
+  //   Detections d = pending.wait();           // host: frame i-1, while the device runs
+  // overlaps the two. Frames go through the detector's floor tracker in submission order.
+  PendingDetections submit(SensorFrame frame);
 
   virtual std::string name() const = 0;
   virtual std::vector<Sensor> required_sensors() const = 0;
@@ -98,6 +140,13 @@ class PeopleDetector {
 
  protected:
   virtual Detections run_detect(const SensorFrame& frame) = 0;
+  // Detectors that split their work between device and host override this; the default runs
+  // run_detect at once and leaves nothing to fetch.
+  virtual std::shared_ptr<PendingDetections::Job> run_submit(SensorFrame frame);
+
+ private:
+  void require_sensors(const SensorFrame& frame) const;
+  std::shared_ptr<PendingDetections::Job> on_device_;  // the last submitted frame, until fetched
 };
 
 // Adds a detector under `name` for PeopleDetector::create (the library's own are registered
