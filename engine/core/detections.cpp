@@ -45,6 +45,17 @@ std::optional<int> optional_int(const json& j, const char* key, const std::strin
   return j[key].get<int>();
 }
 
+DetectionSource parse_source(const json& j, const std::string& where, const std::string& name) {
+  if (!j.is_object()) fail(name, where + "must be an object");
+  DetectionSource s;
+  s.stream = optional_int(j, "stream", where, name).value_or(0);
+  if (j.contains("method") && j["method"].is_string()) s.method = j["method"].get<std::string>();
+  const auto c = numbers<3>(j, "center", where, name);
+  s.center = {c[0], c[1], c[2]};
+  s.score = j.contains("score") ? number(j, "score", where, name) : 0.0;
+  return s;
+}
+
 Detection parse_detection(const json& j, const std::string& where, const std::string& name) {
   if (!j.is_object()) fail(name, where + "a detection must be an object");
   Detection d;
@@ -62,6 +73,8 @@ Detection parse_detection(const json& j, const std::string& where, const std::st
     const auto v = numbers<3>(j, "velocity", where, name);
     d.velocity = Eigen::Vector3d(v[0], v[1], v[2]);
   }
+  if (j.contains("sources") && j["sources"].is_array())
+    for (size_t k = 0; k < j["sources"].size(); ++k) d.sources.push_back(parse_source(j["sources"][k], where + "sources[" + std::to_string(k) + "]: ", name));
   d.id = optional_int(j, "id", where, name);
   if (j.contains("visible") && !j["visible"].is_null()) d.visible = number(j, "visible", where, name);
   if (j.contains("pose") && j["pose"].is_string()) d.pose = j["pose"].get<std::string>();
@@ -97,6 +110,9 @@ json detection_json(const Detection& d) {
             {"method", d.method},
             {"track_id", d.track_id ? json(*d.track_id) : json(nullptr)}};
   if (d.velocity) j["velocity"] = {d.velocity->x(), d.velocity->y(), d.velocity->z()};
+  for (const DetectionSource& s : d.sources)
+    j["sources"].push_back({{"stream", s.stream}, {"method", s.method},
+                            {"center", {s.center.x(), s.center.y(), s.center.z()}}, {"score", s.score}});
   if (d.id) j["id"] = *d.id;
   if (d.visible) j["visible"] = *d.visible;
   if (!d.pose.empty()) j["pose"] = d.pose;

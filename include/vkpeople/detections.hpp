@@ -24,6 +24,15 @@ struct TimingStats {
   int runs = 0;
 };
 
+// A detection that a fused detection was made of: which stream and method saw it, where, how
+// strongly.
+struct DetectionSource {
+  int stream = 0;
+  std::string method;
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();  // in its own stream's camera frame
+  double score = 0;
+};
+
 struct Detection {
   Eigen::Vector3d center = Eigen::Vector3d::Zero();  // body centre, camera frame, metres
   double height = 0;                                 // body height, metres
@@ -33,6 +42,8 @@ struct Detection {
   std::optional<int> track_id;
   // Tracks only: the track's velocity, m/s, in the frame of `center`.
   std::optional<Eigen::Vector3d> velocity;
+  // Fused detections only: the detections of the streams and methods it was fused from.
+  std::vector<DetectionSource> sources;
   // Truth only:
   std::optional<int> id;
   std::optional<double> visible;  // fraction of the body visible, 0..1
