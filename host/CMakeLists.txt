@@ -23,8 +23,30 @@ add_library(vkp_vulkan STATIC
 )
 target_link_libraries(vkp_vulkan PUBLIC vkp_engine vkp_kernels_cpu vkp_shaders Vulkan::Vulkan)
 
+# People tracking on the floor plane: beside the runtime, which does not know it.
+add_library(vkp_tracking STATIC
+  tracking/depth_occlusion.cpp
+  tracking/fusion.cpp
+  tracking/greedy_tracker.cpp
+  tracking/kalman_cv.cpp
+  tracking/kalman_tracker.cpp
+  tracking/mot_csv.cpp
+  tracking/people_tracker.cpp
+  tracking/track_frame.cpp
+)
+target_link_libraries(vkp_tracking PUBLIC vkp_engine)
+
+# The scheduler: streams through detectors on one device, fused and tracked.
+add_library(vkp_scheduler STATIC
+  scheduler/scheduler.cpp
+  scheduler/stage_telemetry.cpp
+  scheduler/stream_run.cpp
+)
+target_link_libraries(vkp_scheduler PUBLIC vkp_tracking vkpeople_lib)
+
 add_executable(vkpeople
   cli/commands.cpp
+  cli/depth_drawing.cpp
   cli/detect_command.cpp
   cli/disparity_command.cpp
   cli/eval_command.cpp
@@ -33,8 +55,12 @@ add_executable(vkpeople
   cli/histogram_command.cpp
   cli/info_command.cpp
   cli/main.cpp
+  cli/perturb_command.cpp
   cli/pr_curve_plot.cpp
+  cli/run_command.cpp
   cli/simulate_command.cpp
+  cli/track_command.cpp
+  cli/tracking_options.cpp
   cli/train_command.cpp
 )
-target_link_libraries(vkpeople PRIVATE vkpeople_lib vkp_sim vkp_train vkp_eval CLI11::CLI11 opencv_imgproc opencv_imgcodecs)
+target_link_libraries(vkpeople PRIVATE vkpeople_lib vkp_scheduler vkp_tracking vkp_sim vkp_train vkp_eval CLI11::CLI11 opencv_imgproc opencv_imgcodecs)

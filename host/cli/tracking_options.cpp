@@ -1,0 +1,29 @@
+#include "host/cli/tracking_options.h"
+
+namespace vkp::cli {
+
+tracking::TrackingOptions TrackingFlags::options() const {
+  tracking::TrackingOptions o = defaults;
+  o.greedy = tracker == "greedy";
+  o.fps = fps;
+  return o;
+}
+
+void add_tracking_options(CLI::App* cmd, TrackingFlags& f) {
+  tracking::TrackerOptions& k = f.defaults.kalman;
+  cmd->add_option("--tracker", f.tracker, "kalman (default) or greedy (the nearest-neighbour baseline)")
+      ->check(CLI::IsMember({"kalman", "greedy"}));
+  cmd->add_option("--fps", f.fps, "frame rate, for frames that carry no time_s")->check(CLI::PositiveNumber);
+  cmd->add_option("--high-score", k.high_score, "detections scored at least this may start tracks (default 0)");
+  cmd->add_option("--low-score", k.low_score, "detections from this up to --high-score only keep tracks alive");
+  cmd->add_option("--birth-hits", k.birth_hits, "detections that confirm a track (default 3) ...")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--birth-window", k.birth_window_s, "... within this many seconds (default 1)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--max-unseen", k.max_unseen_s, "seconds a track in plain view lives unseen (default 1)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--max-occluded", k.max_occluded_s, "seconds a hidden track lives unseen (default 3)")
+      ->check(CLI::NonNegativeNumber);
+}
+
+}  // namespace vkp::cli

@@ -1,0 +1,31 @@
+// What the trackers take and give at each time step: measured positions on the floor plane and
+// the tracks they belong to. Positions are in the tracking frame (the world frame where the
+// camera's pose is known, else the floor frame of engine/geometry/projection.h): x, y on the
+// floor, metres.
+#pragma once
+#include <functional>
+
+#include <Eigen/Core>
+
+namespace vkp::tracking {
+
+struct Measurement {
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();
+  Eigen::Matrix2d covariance = Eigen::Matrix2d::Identity() * 0.01;  // m²: the sensor's and method's uncertainty
+  double score = 0;                                                 // the detector's confidence
+  int index = -1;                                                   // the caller's own index for it
+};
+
+// Whether a person standing at this floor point is hidden from the sensors in the current time
+// step (behind nearer readings, or outside every field of view).
+using OcclusionTest = std::function<bool(const Eigen::Vector2d& floor_point)>;
+
+struct TrackReport {
+  int id = 0;
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();  // the filter's estimate after this step
+  Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  // m/s
+  int measurement = -1;  // Measurement::index of the detection it took this step; -1: predicted only
+  bool occluded = false;
+};
+
+}  // namespace vkp::tracking
