@@ -25,7 +25,7 @@ function(vkp_link_closure target out)
 endfunction()
 
 vkp_link_closure(vkpeople_lib runtime_closure)
-foreach(forbidden vkp_sim vkp_train vkp_eval)
+foreach(forbidden vkp_sim vkp_train vkp_eval vkp_tracking vkp_scheduler)
   if(forbidden IN_LIST runtime_closure)
     message(FATAL_ERROR "vkpeople_lib links ${forbidden}: the runtime must not depend on it")
   endif()

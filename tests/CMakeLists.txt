@@ -28,6 +28,7 @@ add_executable(vkpeople_tests test_main.cpp test_support.cpp equivalence_support
   ground_cli_test.cpp
   integral_histogram_equivalence_test.cpp
   intrinsics_recovery_test.cpp
+  kalman_tracker_test.cpp
   kernel_suites_test.cpp
   mask_despeckle_equivalence_test.cpp
   mask_morphology_equivalence_test.cpp
@@ -49,6 +50,7 @@ add_executable(vkpeople_tests test_main.cpp test_support.cpp equivalence_support
   recorded_truth_test.cpp
   rect_histogram_equivalence_test.cpp
   scale_adaptive_filter_equivalence_test.cpp
+  scheduler_test.cpp
   sgm_accuracy_test.cpp
   sgm_cli_test.cpp
   sgm_equivalence_test.cpp
@@ -69,7 +71,7 @@ add_executable(vkpeople_tests test_main.cpp test_support.cpp equivalence_support
   yd_mounds_test.cpp
   yd_params_test.cpp
 )
-target_link_libraries(vkpeople_tests PRIVATE vkpeople_lib vkp_sim vkp_train vkp_eval GTest::gtest liblzf::liblzf opencv_calib3d)
+target_link_libraries(vkpeople_tests PRIVATE vkpeople_lib vkp_scheduler vkp_tracking vkp_sim vkp_train vkp_eval GTest::gtest liblzf::liblzf opencv_calib3d)
 target_compile_definitions(vkpeople_tests PRIVATE
   VKP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   VKP_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"

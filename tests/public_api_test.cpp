@@ -199,6 +199,39 @@ TEST(PublicApi, TheCameraMountSeedsTheFloor) {
   EXPECT_EQ(api->detect(real).floor_origin, FloorOrigin::Mount);
 }
 
+// submit(i) before wait(i-1): the same people, floors and window counts as detect(), frame by
+// frame, through a floorless frame and back; a handle waits once.
+TEST(PublicApi, SubmittedFramesGiveWhatDetectGives) {
+  VKP_REQUIRE_DATA(pcd, "five_people/five_people.pcd");
+  const DepthFrame depth = load_depth_frame(pcd.string(), std::nullopt);
+  const std::vector<SensorFrame> frames = {SensorFrame::from_depth(depth), SensorFrame::from_depth(blank_like(depth)),
+                                           SensorFrame::from_depth(depth)};
+  const DetectorParams p{.backend = cpu(), .model_path = default_model_path("rdsf.json")};
+  auto sync = PeopleDetector::create("rdsf", p);
+  auto piped = PeopleDetector::create("rdsf", p);
+  std::vector<Detections> expected, got;
+  for (const auto& f : frames) expected.push_back(sync->detect(f));
+  std::optional<PendingDetections> previous;
+  for (const auto& f : frames) {
+    PendingDetections next = piped->submit(f);
+    if (previous) got.push_back(previous->wait());
+    previous.emplace(std::move(next));
+  }
+  got.push_back(previous->wait());
+  EXPECT_THROW(previous->wait(), Error);
+  ASSERT_EQ(got.size(), expected.size());
+  for (size_t i = 0; i < got.size(); ++i) {
+    EXPECT_EQ(got[i].floor_origin, expected[i].floor_origin) << "frame " << i;
+    EXPECT_EQ(got[i].windows_scanned, expected[i].windows_scanned) << "frame " << i;
+    ASSERT_EQ(got[i].people.size(), expected[i].people.size()) << "frame " << i;
+    for (size_t k = 0; k < got[i].people.size(); ++k) {
+      EXPECT_EQ(got[i].people[k].center, expected[i].people[k].center);
+      EXPECT_EQ(got[i].people[k].score, expected[i].people[k].score);
+    }
+  }
+  EXPECT_EQ(got[0].people.size(), 5u);
+}
+
 TEST(PublicApi, DecimationDetectsAtLowerResolutionAndReportsFramePixels) {
   VKP_REQUIRE_DATA(pcd, "five_people/five_people.pcd");
   const SensorFrame frame = SensorFrame::from_depth(load_depth_frame(pcd.string(), std::nullopt));

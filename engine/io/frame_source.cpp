@@ -71,6 +71,7 @@ FrameSource::FrameSource(const std::string& input, const std::optional<std::stri
       if (!f.has("depth")) continue;
       paths_.push_back(f.path("depth"));
       numbers_.push_back(f.index);
+      if (d.fps > 0) times_.push_back(f.index / d.fps);
     }
     require_io(!paths_.empty(), input + ": the dataset has no depth frames (scenario " + d.scenario + ")");
     if (!camera_) camera_ = (fs::path(input) / "camera.yml").string();

@@ -6,8 +6,6 @@
 #include <regex>
 #include <sstream>
 
-#include <opencv2/imgproc.hpp>
-
 #include <vkpeople/detector.hpp>
 
 #include <vkpeople/io.hpp>
@@ -17,6 +15,7 @@
 #include "engine/core/timing_stats.h"
 #include "host/backend_factory.h"
 #include "host/cli/commands.h"
+#include "host/cli/depth_drawing.h"
 #include "host/model_paths.h"
 
 namespace vkp::cli {
@@ -70,27 +69,6 @@ std::string numbered(const std::string& path, int frame, bool many) {
   return (p.parent_path() / (p.stem().string() + suffix + p.extension().string())).string();
 }
 
-// The depth image colour-mapped (near = warm), with each detection's box and distance.
-void draw(const std::string& path, const DepthFrame& f, const std::vector<Detection>& dets) {
-  cv::Mat grey(f.height, f.width, CV_8U);
-  for (int y = 0; y < f.height; ++y)
-    for (int x = 0; x < f.width; ++x) {
-      const float z = f.at(x, y);
-      grey.at<uint8_t>(y, x) = (z > 0 && std::isfinite(z)) ? static_cast<uint8_t>(std::clamp(255.0f - z * 32.0f, 1.0f, 255.0f)) : 0;
-    }
-  cv::Mat img;
-  cv::applyColorMap(grey, img, cv::COLORMAP_JET);
-  img.setTo(cv::Scalar(0, 0, 0), grey == 0);
-  for (const auto& d : dets) {
-    const cv::Rect r(static_cast<int>(d.box.u), static_cast<int>(d.box.v), static_cast<int>(d.box.w), static_cast<int>(d.box.h));
-    cv::rectangle(img, r, cv::Scalar(255, 255, 255), 2);
-    char label[64];
-    std::snprintf(label, sizeof label, "%.2f m", d.center.norm());
-    cv::putText(img, label, {r.x + 2, std::max(r.y - 4, 12)}, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(255, 255, 255), 1);
-  }
-  write_image_atomically(path, img);
-}
-
 // Every scanned window with its score, one CSV row each: for looking at what the classifier saw.
 void write_windows(const std::string& path, const std::vector<ScoredWindow>& windows) {
   std::ostringstream csv;
@@ -138,7 +116,7 @@ int run_detect(const DetectOptions& o) {
     if (!out.ground_plane && d.floor_origin != FloorOrigin::Missing) out.ground_plane = d.floor;
     out.frames.push_back({source.frame_number(i), source.name(i), d.people});
     if (!o.windows.empty()) write_windows(numbered(o.windows, source.frame_number(i), source.size() > 1), d.windows);
-    if (!o.draw.empty()) draw(numbered(o.draw, source.frame_number(i), source.size() > 1), depth, d.people);
+    if (!o.draw.empty()) draw_detections(numbered(o.draw, source.frame_number(i), source.size() > 1), depth, d.people);
     double kernel_ms = 0;
     for (const auto& k : d.kernel_times) kernel_ms += k.ms;
     std::cerr << "vkpeople: " << source.path(i) << ": " << d.windows_scanned << " windows, " << d.people.size()

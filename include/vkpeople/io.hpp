@@ -86,6 +86,10 @@ class FrameSource {
   SensorFrame load_frame(size_t i) const;
   // Frame number to report: the dataset's own index, else the position in the list.
   int frame_number(size_t i) const { return numbers_.empty() ? static_cast<int>(i) : numbers_.at(i); }
+  // Frame i's time in seconds where the input says it (a dataset's frame times); else nullopt.
+  std::optional<double> time_s(size_t i) const {
+    return times_.empty() ? std::nullopt : std::optional<double>(times_.at(i));
+  }
 
  private:
   std::optional<std::string> camera_of(size_t i) const;
@@ -93,6 +97,7 @@ class FrameSource {
 
   std::vector<std::string> paths_;
   std::vector<int> numbers_;
+  std::vector<double> times_;         // datasets only
   std::vector<std::string> names_;    // frame lists only
   std::vector<std::string> cameras_;  // frame lists only: each frame's camera file
   std::optional<std::string> camera_;

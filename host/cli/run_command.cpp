@@ -1,0 +1,123 @@
+// vkpeople run: the scheduler. Streams of frames through detectors, fused and tracked
+// (host/scheduler/scheduler.h), written as the detections file with track ids, with the run's
+// telemetry under "telemetry".
+#include <unistd.h>
+
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include <vkpeople/io.hpp>
+
+#include "engine/core/error.h"
+#include "engine/io/file_io.h"
+#include "host/cli/commands.h"
+#include "host/cli/depth_drawing.h"
+#include "host/cli/tracking_options.h"
+#include "host/model_paths.h"
+#include "host/scheduler/scheduler.h"
+#include "host/tracking/mot_csv.h"
+
+namespace vkp::cli {
+
+namespace {
+
+struct RunOptions {
+  std::vector<std::string> inputs;
+  std::optional<std::string> camera;
+  std::string methods = "rdsf";
+  BackendChoice backend;
+  int in_flight = 2;
+  std::string out = "-", mot, model, draw_dir;
+  TrackingFlags tracking;
+};
+
+std::vector<std::string> split_methods(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream s(text);
+  for (std::string m; std::getline(s, m, ',');) {
+    require(!m.empty(), "--method: an empty name in '" + text + "'");
+    out.push_back(m);
+  }
+  return out;
+}
+
+// The first backend settles what --backend auto means (and says so once); the rest follow it.
+std::function<std::shared_ptr<Backend>()> backend_maker(const BackendChoice& choice) {
+  auto first = std::shared_ptr<Backend>(make_backend(choice));
+  BackendChoice settled = choice;
+  settled.name = first->device().name == "cpu" ? "cpu" : "vulkan";
+  return [first, settled]() mutable -> std::shared_ptr<Backend> {
+    if (first) return std::exchange(first, nullptr);
+    return make_backend(settled);
+  };
+}
+
+// One line, rewritten in place, while stderr is a terminal.
+std::function<void(const scheduler::Progress&)> progress_bar() {
+  if (!isatty(STDERR_FILENO)) return {};
+  return [](const scheduler::Progress& p) {
+    std::fprintf(stderr, "\rvkpeople run: %zu/%zu frames, %.1f steps/s, %zu tracks alive   ", p.frames, p.frames_total,
+                 p.fps, p.tracks_alive);
+    if (p.frames == p.frames_total) std::fprintf(stderr, "\n");
+  };
+}
+
+int run_run(const RunOptions& o) {
+  scheduler::SchedulerOptions s;
+  s.methods = split_methods(o.methods);
+  s.in_flight = o.in_flight;
+  s.make_backend = backend_maker(o.backend);
+  s.detector.model_path = o.model.empty() ? default_model_path("rdsf.json") : o.model;
+  s.tracking = o.tracking.options();
+  s.on_progress = progress_bar();
+  if (!o.draw_dir.empty()) {
+    require(o.inputs.size() == 1, "--draw-dir: draws one stream's frames; give one --input");
+    std::filesystem::create_directories(o.draw_dir);
+    s.on_step = [dir = o.draw_dir](const FrameDetections& f, const DepthFrame* depth) {
+      char name[32];
+      std::snprintf(name, sizeof name, "frame_%06d.png", f.frame);
+      if (depth) draw_detections((std::filesystem::path(dir) / name).string(), *depth, f.detections);
+    };
+  }
+  std::vector<scheduler::StreamSpec> streams;
+  for (const std::string& in : o.inputs) streams.push_back({in, o.camera, false});
+  const scheduler::RunResult r = scheduler::run_streams(streams, s);
+  if (!o.mot.empty()) tracking::write_mot_csv(o.mot, r.tracks);
+  nlohmann::json j = nlohmann::json::parse(detections_to_json(r.tracks));
+  j["telemetry"] = r.telemetry;
+  const std::string text = j.dump(1) + "\n";
+  if (o.out == "-") {
+    std::cout << text;
+  } else {
+    replace_file_atomically(o.out, o.out + ".tmp", [&](const std::filesystem::path& tmp) { write_file_bytes(tmp, text); });
+  }
+  return 0;
+}
+
+CommandRunner add_run_command(CLI::App& app) {
+  auto o = std::make_shared<RunOptions>();
+  CLI::App* cmd = app.add_subcommand("run", "streams through detectors, fusion and tracking (the scheduler)");
+  cmd->add_option("--input", o->inputs, "a stream: dataset, file, folder, pattern or frame list (repeat for more)")
+      ->required();
+  cmd->add_option("--camera", o->camera, "camera file for every frame of every stream");
+  cmd->add_option("--method", o->methods, "detectors, comma-separated (default rdsf)");
+  add_backend_options(cmd, o->backend);
+  cmd->add_option("--model", o->model, "RDSF model file (default: models/rdsf.json)");
+  cmd->add_option("--in-flight", o->in_flight, "frames per pipeline queue; 1 = no overlap (default 2)")
+      ->check(CLI::Range(1, 64));
+  cmd->add_option("--out", o->out, "tracks: the detections file with track_id, velocity and telemetry (default: stdout)");
+  cmd->add_option("--mot", o->mot, "also write the tracks as a MOTChallenge CSV");
+  cmd->add_option("--draw-dir", o->draw_dir, "write each frame's depth with the tracks' boxes and ids (one stream)");
+  add_tracking_options(cmd, o->tracking);
+  return [o] { return run_run(*o); };
+}
+
+const CommandRegistration kRegistration("run", add_run_command);
+
+}  // namespace
+
+}  // namespace vkp::cli

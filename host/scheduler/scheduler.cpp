@@ -1,0 +1,220 @@
+#include "host/scheduler/scheduler.h"
+
+#include <algorithm>
+#include <map>
+
+#include "engine/core/error.h"
+#include "engine/core/log.h"
+#include "host/scheduler/stage_telemetry.h"
+#include "host/scheduler/stream_run.h"
+#include "host/tracking/depth_occlusion.h"
+#include "host/tracking/fusion.h"
+
+namespace vkp::scheduler {
+
+namespace {
+
+double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+
+// A stream's detected frames in time order: frames are held until the stream has shown one at
+// least reorder_window_s newer (or ended), and one older than a frame already released is late.
+class TimeOrder {
+ public:
+  TimeOrder(StreamRun& run, double window_s) : run_(run), window_s_(window_s) {}
+
+  // The earliest held frame's time once the window allows its release; nullopt when none is left.
+  std::optional<double> head() {
+    while (!ended_ && (held_.empty() || newest_ - held_.begin()->first < window_s_)) {
+      std::optional<DetectedFrame> f = run_.next();
+      if (!f) {
+        ended_ = true;
+        break;
+      }
+      if (released_ && f->time_s < *released_) {
+        ++late_;
+        log_message(LogLevel::Warning, f->name + ": arrived " + std::to_string(*released_ - f->time_s) +
+                                           " s after a later frame, outside the reordering window; not tracked");
+        continue;
+      }
+      newest_ = std::max(newest_, f->time_s);
+      held_.emplace(f->time_s, std::move(*f));
+    }
+    if (held_.empty()) return std::nullopt;
+    return held_.begin()->first;
+  }
+
+  DetectedFrame take() {
+    DetectedFrame f = std::move(held_.begin()->second);
+    held_.erase(held_.begin());
+    released_ = f.time_s;
+    return f;
+  }
+
+  size_t late() const { return late_; }
+
+ private:
+  StreamRun& run_;
+  double window_s_;
+  std::multimap<double, DetectedFrame> held_;  // equal times keep their arrival order
+  double newest_ = -1e300;
+  std::optional<double> released_;
+  bool ended_ = false;
+  size_t late_ = 0;
+};
+
+// Where a stream's camera was in the tracking frame at one of its frames: its pose where it has
+// one, else the floor its detector found; nullopt when it has neither (nothing was detected).
+std::optional<tracking::TrackFrame> track_frame(const DetectedFrame& f) {
+  if (f.camera_to_world) return tracking::TrackFrame{*f.camera_to_world};
+  for (const Detections& d : f.by_method)
+    if (d.floor_origin != FloorOrigin::Missing) return tracking::track_frame_of(std::nullopt, d.floor, f.name);
+  return std::nullopt;
+}
+
+class StepTracker {
+ public:
+  StepTracker(const SchedulerOptions& o, bool world) : options_(o), world_(world), tracker_(o.tracking) {}
+
+  FrameDetections step(const std::vector<DetectedFrame>& frames) {
+    std::vector<tracking::FusionSource> sources;
+    std::vector<std::pair<const DetectedFrame*, tracking::TrackFrame>> views;
+    for (const DetectedFrame& f : frames) {
+      const auto tf = track_frame(f);
+      if (!tf) continue;
+      views.emplace_back(&f, *tf);
+      for (const Detections& d : f.by_method)
+        sources.push_back({&d.people, *tf, options_.tracking.noise, tracker_.min_score()});
+    }
+    const auto fused = tracking::fuse(sources, options_.tracking.kalman.gate);
+    std::vector<tracking::Measurement> z;
+    for (const auto& f : fused) z.push_back(f.measurement);
+    const auto hidden = [&](const Eigen::Vector2d& p) {
+      return std::all_of(views.begin(), views.end(), [&](const auto& v) {
+        return !v.first->depth || tracking::hidden_from(*v.first->depth, v.second, p);
+      });
+    };
+    const auto reports =
+        tracker_.step(frames.front().time_s, z, views.empty() ? tracking::OcclusionTest{} : tracking::OcclusionTest(hidden));
+    const tracking::TrackFrame out_frame = world_ || views.empty() ? tracking::TrackFrame{} : views.front().second;
+    FrameDetections out{frames.front().number, frames.front().name, {}, frames.front().time_s, std::nullopt};
+    if (!world_) out.camera_to_world = frames.front().camera_to_world;
+    out.detections = tracking::detections_with_tracks(detections_of(fused, sources, frames, out_frame), reports, out_frame);
+    return out;
+  }
+
+  size_t alive() const { return tracker_.alive(); }
+
+ private:
+  // Each fused detection as its strongest member, moved to the fused position (output frame),
+  // with its members as sources where the run fuses several.
+  std::vector<Detection> detections_of(const std::vector<tracking::FusedDetection>& fused,
+                                       const std::vector<tracking::FusionSource>& sources,
+                                       const std::vector<DetectedFrame>& frames,
+                                       const tracking::TrackFrame& out_frame) const {
+    std::vector<int> stream_of_source;
+    for (const DetectedFrame& f : frames)
+      if (track_frame(f))
+        for (size_t m = 0; m < f.by_method.size(); ++m) stream_of_source.push_back(f.stream);
+    const Pose to_out = out_frame.camera_to_track.inverse();
+    std::vector<Detection> out;
+    for (const auto& f : fused) {
+      const auto& best = f.members.front();
+      Detection d = (*sources[best.source].detections)[best.detection];
+      const Eigen::Vector2d& p = f.measurement.position;
+      d.center = to_out.apply(Eigen::Vector3d(p.x(), p.y(), f.center_height));
+      d.score = f.measurement.score;
+      if (sources.size() > 1)
+        for (const auto& m : f.members) {
+          const Detection& s = (*sources[m.source].detections)[m.detection];
+          d.sources.push_back({stream_of_source[m.source], s.method, s.center, s.score});
+        }
+      out.push_back(std::move(d));
+    }
+    return out;
+  }
+
+  const SchedulerOptions& options_;
+  bool world_;
+  tracking::PeopleTracker tracker_;
+};
+
+DetectionsFile file_header(const std::vector<std::unique_ptr<StreamRun>>& runs) {
+  DetectionsFile f;
+  f.backend = runs.front()->backend_description();
+  if (runs.size() > 1) f.ground_plane = FloorPlane{{0, 0, 1, 0}};
+  return f;
+}
+
+// The frames of the next time step: the earliest held frame, and each other stream's earliest
+// if it is within same_step_s of it. Empty when every stream has ended.
+std::vector<DetectedFrame> next_step(std::vector<TimeOrder>& order, double same_step_s) {
+  std::optional<double> t;
+  std::vector<std::optional<double>> heads;
+  for (TimeOrder& o : order) {
+    heads.push_back(o.head());
+    if (heads.back() && (!t || *heads.back() < *t)) t = heads.back();
+  }
+  std::vector<DetectedFrame> step;
+  for (size_t s = 0; s < order.size(); ++s)
+    if (heads[s] && *heads[s] - *t <= same_step_s) step.push_back(order[s].take());
+  return step;
+}
+
+}  // namespace
+
+RunResult run_streams(const std::vector<StreamSpec>& streams, const SchedulerOptions& options) {
+  require(!streams.empty(), "run_streams: no input stream");
+  StageTelemetry telemetry;
+  std::vector<std::unique_ptr<StreamRun>> runs;
+  size_t total = 0;
+  for (size_t s = 0; s < streams.size(); ++s) {
+    runs.push_back(std::make_unique<StreamRun>(static_cast<int>(s), streams[s], options, telemetry));
+    total += runs.back()->size();
+  }
+  const Clock::time_point started = Clock::now();
+  for (auto& r : runs) r->start();
+  std::vector<TimeOrder> order;
+  for (auto& r : runs) order.emplace_back(*r, options.reorder_window_s);
+  const bool world = runs.size() > 1;
+  StepTracker tracker(options, world);
+  RunResult result{file_header(runs), {}};
+  Progress progress{0, 0, total, 0, 0};
+  for (std::vector<DetectedFrame> step = next_step(order, options.same_step_s); !step.empty();
+       step = next_step(order, options.same_step_s)) {
+    for (const DetectedFrame& f : step)
+      require(!world || f.camera_to_world, streams[f.stream].input + ": frame " + std::to_string(f.number) +
+                                               " has no camera_to_world; several streams are fused in the world "
+                                               "frame, so each camera needs its pose");
+    const Clock::time_point t0 = Clock::now();
+    result.tracks.frames.push_back(tracker.step(step));
+    telemetry.record("track", ms_since(t0));
+    if (options.on_step) options.on_step(result.tracks.frames.back(), step.front().depth.get());
+    for (const DetectedFrame& f : step) {
+      telemetry.record("latency", ms_since(f.loaded_at));
+      if (!result.tracks.camera && f.depth && f.depth->camera && !world) result.tracks.camera = *f.depth->camera;
+      for (const Detections& d : f.by_method)
+        if (!world && !result.tracks.ground_plane && d.floor_origin != FloorOrigin::Missing) result.tracks.ground_plane = d.floor;
+    }
+    progress.steps += 1;
+    progress.frames += step.size();
+    const double wall = ms_since(started) / 1000;
+    progress.fps = wall > 0 ? static_cast<double>(progress.steps) / wall : 0;
+    progress.tracks_alive = tracker.alive();
+    if (options.on_progress) options.on_progress(progress);
+  }
+  const double wall_s = ms_since(started) / 1000;
+  result.telemetry = telemetry.to_json(progress.frames, wall_s);
+  size_t late = 0, dropped = 0;
+  for (size_t s = 0; s < runs.size(); ++s) {
+    late += order[s].late();
+    dropped += runs[s]->dropped();
+  }
+  result.telemetry["steps"] = progress.steps;
+  result.telemetry["late_frames"] = late;
+  result.telemetry["dropped_frames"] = dropped;
+  result.telemetry["in_flight"] = options.in_flight;
+  result.telemetry["streams"] = runs.size();
+  return result;
+}
+
+}  // namespace vkp::scheduler

@@ -1,0 +1,135 @@
+#include "host/scheduler/stream_run.h"
+
+#include <string>
+
+#include "engine/core/error.h"
+
+namespace vkp::scheduler {
+
+namespace {
+
+double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+
+std::vector<std::unique_ptr<PeopleDetector>> make_detectors(const SchedulerOptions& o) {
+  require(!o.methods.empty(), "SchedulerOptions::methods: no detector named");
+  std::vector<std::unique_ptr<PeopleDetector>> out;
+  for (const std::string& m : o.methods) {
+    DetectorParams p = o.detector;
+    p.backend = o.make_backend ? o.make_backend() : create_backend(BackendKind::Auto).backend;
+    out.push_back(PeopleDetector::create(m, p));
+  }
+  return out;
+}
+
+}  // namespace
+
+StreamRun::StreamRun(int id, const StreamSpec& spec, const SchedulerOptions& options, StageTelemetry& telemetry)
+    : id_(id), spec_(spec), options_(options), telemetry_(telemetry), source_(spec.input, spec.camera),
+      detectors_(make_detectors(options)), loaded_(static_cast<size_t>(options.in_flight)),
+      detected_(static_cast<size_t>(options.in_flight)) {
+  require(options.in_flight >= 1, "SchedulerOptions::in_flight: must be at least 1");
+}
+
+StreamRun::~StreamRun() { stop(); }
+
+void StreamRun::start() {
+  loader_ = std::thread([this] { load_all(); });
+  lane_ = std::thread([this] { detect_all(); });
+}
+
+void StreamRun::stop() {
+  loaded_.close();
+  detected_.close();
+  if (loader_.joinable()) loader_.join();
+  if (lane_.joinable()) lane_.join();
+}
+
+std::string StreamRun::backend_description() const { return detectors_.front()->backend().description; }
+
+void StreamRun::fail(std::exception_ptr e) {
+  {
+    std::lock_guard lock(error_mutex_);
+    if (!error_) error_ = e;
+  }
+  loaded_.close();
+  detected_.close();
+}
+
+std::optional<DetectedFrame> StreamRun::next() {
+  std::optional<DetectedFrame> f = detected_.pop();
+  if (!f) {
+    stop();
+    std::lock_guard lock(error_mutex_);
+    if (error_) std::rethrow_exception(error_);
+  }
+  return f;
+}
+
+void StreamRun::load_all() {
+  try {
+    for (size_t i = 0; i < source_.size(); ++i) {
+      const Clock::time_point t0 = Clock::now();
+      Loaded l{{}, source_.load_frame(i)};
+      l.meta.stream = id_;
+      l.meta.number = source_.frame_number(i);
+      l.meta.name = source_.name(i);
+      const std::optional<double> t = source_.time_s(i);
+      const std::optional<double>& fps = options_.tracking.fps;
+      require(t || (fps && *fps > 0), spec_.input + ": frame " + std::to_string(l.meta.number) +
+                                          " has no time; give the frame rate (TrackingOptions::fps)");
+      l.meta.time_s = t ? *t : l.meta.number / *fps;
+      l.frame.timestamp_s = l.meta.time_s;
+      l.meta.camera_to_world = l.frame.camera.camera_to_world;
+      if (l.frame.depth) l.meta.depth = std::make_shared<const DepthFrame>(*l.frame.depth);
+      l.meta.loaded_at = t0;
+      telemetry_.record("load", ms_since(t0));
+      if (spec_.live) {
+        dropped_ += loaded_.push_dropping_oldest(std::move(l));
+      } else if (!loaded_.push(std::move(l))) {
+        return;  // stopped
+      }
+    }
+    loaded_.close();
+  } catch (...) {
+    fail(std::current_exception());
+  }
+}
+
+StreamRun::InFlight StreamRun::submit(Loaded l) {
+  const Clock::time_point t0 = Clock::now();
+  InFlight f{std::move(l.meta), {}};
+  for (size_t m = 0; m < detectors_.size(); ++m)
+    f.pending.push_back(detectors_[m]->submit(m + 1 == detectors_.size() ? std::move(l.frame) : l.frame));
+  telemetry_.record("detect_submit", ms_since(t0));
+  return f;
+}
+
+void StreamRun::finish(InFlight f) {
+  const Clock::time_point t0 = Clock::now();
+  for (PendingDetections& p : f.pending) {
+    f.meta.by_method.push_back(p.wait());
+    for (const KernelTime& k : f.meta.by_method.back().kernel_times) telemetry_.add_device_ms(k.ms);
+  }
+  telemetry_.record("detect_finish", ms_since(t0));
+  detected_.push(std::move(f.meta));
+}
+
+// Frame i is submitted before frame i-1 is finished, so that i-1's host work runs while the
+// device works on i; with in_flight 1 each frame is finished before the next is submitted.
+void StreamRun::detect_all() {
+  try {
+    std::optional<InFlight> previous;
+    while (std::optional<Loaded> l = loaded_.pop()) {
+      InFlight current = submit(std::move(*l));
+      if (previous) finish(std::move(*std::exchange(previous, std::nullopt)));
+      if (options_.in_flight == 1) finish(std::move(current));
+      else previous = std::move(current);
+    }
+    if (previous) finish(std::move(*previous));
+    detected_.close();
+  } catch (...) {
+    fail(std::current_exception());
+  }
+}
+
+}  // namespace vkp::scheduler

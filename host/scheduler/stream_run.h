@@ -1,0 +1,81 @@
+// One stream of the scheduler: its loader thread (reads and decodes frames) and its lane thread
+// (its detectors, each on its own backend), joined by bounded queues; the detected frames come
+// out of next() in the stream's own order.
+#pragma once
+#include <atomic>
+#include <chrono>
+#include <exception>
+#include <memory>
+#include <optional>
+#include <thread>
+#include <vector>
+
+#include <vkpeople/detector.hpp>
+#include <vkpeople/io.hpp>
+
+#include "host/scheduler/bounded_queue.h"
+#include "host/scheduler/scheduler.h"
+#include "host/scheduler/stage_telemetry.h"
+
+namespace vkp::scheduler {
+
+using Clock = std::chrono::steady_clock;
+
+// A frame after its detectors.
+struct DetectedFrame {
+  int stream = 0;
+  int number = 0;
+  std::string name;
+  double time_s = 0;
+  std::optional<Pose> camera_to_world;
+  std::shared_ptr<const DepthFrame> depth;  // for the occlusion test; null without depth
+  std::vector<Detections> by_method;        // SchedulerOptions::methods' order
+  Clock::time_point loaded_at;
+};
+
+class StreamRun {
+ public:
+  StreamRun(int id, const StreamSpec& spec, const SchedulerOptions& options, StageTelemetry& telemetry);
+  ~StreamRun();
+  StreamRun(const StreamRun&) = delete;
+  StreamRun& operator=(const StreamRun&) = delete;
+
+  void start();
+  // The next detected frame; nullopt at the end. Rethrows a loader's or lane's error.
+  std::optional<DetectedFrame> next();
+  size_t size() const { return source_.size(); }
+  size_t dropped() const { return dropped_; }
+  std::string backend_description() const;
+
+ private:
+  struct Loaded {
+    DetectedFrame meta;
+    SensorFrame frame;
+  };
+  struct InFlight {
+    DetectedFrame meta;
+    std::vector<PendingDetections> pending;
+  };
+
+  void load_all();
+  void detect_all();
+  InFlight submit(Loaded loaded);
+  void finish(InFlight in_flight);
+  void fail(std::exception_ptr e);
+  void stop();
+
+  int id_;
+  StreamSpec spec_;
+  const SchedulerOptions& options_;
+  StageTelemetry& telemetry_;
+  FrameSource source_;
+  std::vector<std::unique_ptr<PeopleDetector>> detectors_;
+  BoundedQueue<Loaded> loaded_;
+  BoundedQueue<DetectedFrame> detected_;
+  std::thread loader_, lane_;
+  std::exception_ptr error_;
+  std::mutex error_mutex_;
+  std::atomic<size_t> dropped_{0};
+};
+
+}  // namespace vkp::scheduler
