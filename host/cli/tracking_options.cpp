@@ -24,6 +24,17 @@ void add_tracking_options(CLI::App* cmd, TrackingFlags& f) {
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--max-occluded", k.max_occluded_s, "seconds a hidden track lives unseen (default 3)")
       ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--coast", k.coast_report_s, "seconds an unseen track is still reported, predicted (default 0.3)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--accel-sigma", k.accel_sigma, "white-noise acceleration of the motion model, m/s^2 (default 2)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--noise-base", f.defaults.noise.base_m,
+                  "a detection's floor position error across the line of sight, metres (default 0.08)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--noise-range2", f.defaults.noise.per_range2,
+                  "its growth along the line of sight with the squared range, m per m^2 (default 0.004)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--gate", k.gate, "squared Mahalanobis gate for pairing (default 13.8)")->check(CLI::PositiveNumber);
 }
 
 }  // namespace vkp::cli
