@@ -5,12 +5,13 @@ add_executable(vkpeople_bench bench_main.cpp bench_support.cpp
   rdsf_detector_bench.cpp
   rdsf_search_bench.cpp
   rect_histogram_bench.cpp
+  scheduler_bench.cpp
   stereo_bm_bench.cpp
   stereo_sgm_bench.cpp
   yd_plane_bench.cpp
 )
 target_compile_definitions(vkpeople_bench PRIVATE VKP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(vkpeople_bench PRIVATE vkpeople_lib vkp_sim vkp_eval benchmark::benchmark opencv_core opencv_imgproc opencv_calib3d opencv_video opencv_objdetect)
+target_link_libraries(vkpeople_bench PRIVATE vkpeople_lib vkp_scheduler vkp_sim vkp_eval benchmark::benchmark opencv_core opencv_imgproc opencv_calib3d opencv_video opencv_objdetect)
 
 # PCL's people detector, the RDSF benchmark's peer, when PCL is installed (Debian: libpcl-dev,
 # not in scripts/setup: it pulls in VTK, Qt and Boost). Its headers stay in one library of their
