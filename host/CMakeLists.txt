@@ -25,9 +25,11 @@ target_link_libraries(vkp_vulkan PUBLIC vkp_engine vkp_kernels_cpu vkp_shaders V
 
 # People tracking on the floor plane: beside the runtime, which does not know it.
 add_library(vkp_tracking STATIC
+  tracking/colour_tracker.cpp
   tracking/depth_occlusion.cpp
   tracking/fusion.cpp
   tracking/greedy_tracker.cpp
+  tracking/hue_histogram.cpp
   tracking/kalman_cv.cpp
   tracking/kalman_tracker.cpp
   tracking/mot_csv.cpp

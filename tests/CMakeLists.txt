@@ -11,6 +11,7 @@ add_executable(vkpeople_tests test_main.cpp test_support.cpp equivalence_support
   camera_file_test.cpp
   census_transform_equivalence_test.cpp
   cli_test.cpp
+  colour_tracker_test.cpp
   copy_buffer_equivalence_test.cpp
   depth_png_test.cpp
   depth_quantize_equivalence_test.cpp

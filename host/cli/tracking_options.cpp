@@ -4,15 +4,21 @@ namespace vkp::cli {
 
 tracking::TrackingOptions TrackingFlags::options() const {
   tracking::TrackingOptions o = defaults;
-  o.greedy = tracker == "greedy";
+  o.kind = tracker == "greedy"   ? tracking::TrackerKind::Greedy
+           : tracker == "colour" ? tracking::TrackerKind::Colour
+                                 : tracking::TrackerKind::Kalman;
   o.fps = fps;
   return o;
 }
 
 void add_tracking_options(CLI::App* cmd, TrackingFlags& f) {
   tracking::TrackerOptions& k = f.defaults.kalman;
-  cmd->add_option("--tracker", f.tracker, "kalman (default) or greedy (the nearest-neighbour baseline)")
-      ->check(CLI::IsMember({"kalman", "greedy"}));
+  cmd->add_option("--tracker", f.tracker,
+                  "kalman (default), greedy (the nearest-neighbour baseline) or colour (seed 003: hue alone)")
+      ->check(CLI::IsMember({"kalman", "greedy", "colour"}));
+  cmd->add_option("--appearance-weight", k.appearance_weight,
+                  "kalman: weight of the hue difference in the pairing cost, where frames have colour (default 0)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--fps", f.fps, "frame rate, for frames that carry no time_s")->check(CLI::PositiveNumber);
   cmd->add_option("--high-score", k.high_score, "detections scored at least this may start tracks (default 0)");
   cmd->add_option("--low-score", k.low_score, "detections from this up to --high-score only keep tracks alive");

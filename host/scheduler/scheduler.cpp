@@ -83,7 +83,8 @@ class StepTracker {
       if (!tf) continue;
       views.emplace_back(&f, *tf);
       for (const Detections& d : f.by_method)
-        sources.push_back({&d.people, *tf, options_.tracking.noise, tracker_.min_score()});
+        sources.push_back({&d.people, *tf, options_.tracking.noise, tracker_.min_score(),
+                           f.depth && f.depth->has_rgb() ? f.depth.get() : nullptr});
     }
     const auto fused = tracking::fuse(sources, options_.tracking.kalman.gate);
     std::vector<tracking::Measurement> z;

@@ -19,7 +19,7 @@ std::vector<Candidate> candidates_of(const std::vector<FusionSource>& sources) {
   std::vector<Candidate> out;
   for (size_t s = 0; s < sources.size(); ++s) {
     const FusionSource& src = sources[s];
-    for (const Measurement& m : measurements_of(*src.detections, src.frame, src.noise, src.min_score)) {
+    for (const Measurement& m : measurements_of(*src.detections, src.frame, src.noise, src.min_score, src.image)) {
       const double h = src.frame.camera_to_track.apply((*src.detections)[m.index].center).z();
       out.push_back({m, h, static_cast<int>(s), m.index});
     }

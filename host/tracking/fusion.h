@@ -17,6 +17,7 @@ struct FusionSource {
   TrackFrame frame;
   MeasurementNoise noise;
   double min_score = 0;
+  const DepthFrame* image = nullptr;  // the detections' frame, for their colour (where it has any)
 };
 
 struct FusedDetection {

@@ -9,6 +9,7 @@
 
 #include "engine/core/assignment.h"
 #include "engine/core/error.h"
+#include "host/tracking/hue_histogram.h"
 
 namespace vkp::tracking {
 
@@ -24,6 +25,16 @@ std::vector<int> where(size_t n, const std::function<bool(int)>& keep) {
 }
 
 }  // namespace
+
+void KalmanTracker::follow_colour(std::vector<float>& track, const std::vector<float>& seen) const {
+  if (seen.empty()) return;
+  if (track.size() != seen.size()) {
+    track = seen;
+    return;
+  }
+  const double m = options_.colour_memory;
+  for (size_t b = 0; b < track.size(); ++b) track[b] = static_cast<float>(m * track[b] + (1 - m) * seen[b]);
+}
 
 KalmanTracker::KalmanTracker(TrackerOptions options) : options_(options) {
   require(options_.accel_sigma > 0 && options_.initial_velocity_sigma > 0 && options_.gate > 0,
@@ -65,6 +76,9 @@ void KalmanTracker::associate(std::vector<int> tracks, const std::vector<Measure
       const Measurement& m = z[dets[j]];
       const double d2 = f.mahalanobis2(m.position, m.covariance);
       cost(i, j) = d2 > options_.gate ? kInf : d2 + std::log(f.innovation_cov(m.covariance).determinant());
+      const std::vector<float>& hue = tracks_[tracks[i]].hue;
+      if (cost(i, j) != kInf && options_.appearance_weight > 0 && !hue.empty() && !m.hue.empty())
+        cost(i, j) += options_.appearance_weight * hue_difference(hue, m.hue);
     }
   for (const auto& [i, j] : max_matching_min_cost(cost)) {
     track_of_det[dets[j]] = tracks[i];
@@ -106,6 +120,7 @@ std::vector<int> KalmanTracker::update_and_age(double t, const std::vector<Measu
     tr.hits += 1;
     tr.last_seen_s = t;
     tr.occluded = false;
+    follow_colour(tr.hue, z[j].hue);
   }
   std::vector<Track> kept;
   std::vector<int> det_of_track;
@@ -123,7 +138,7 @@ std::vector<int> KalmanTracker::update_and_age(double t, const std::vector<Measu
   for (size_t j = 0; j < z.size(); ++j)
     if (track_of_det[j] < 0 && z[j].score >= options_.high_score) {
       tracks_.push_back({KalmanCv(z[j].position, z[j].covariance, options_.initial_velocity_sigma), std::nullopt, t, t,
-                         t, 1, false});
+                         t, 1, false, z[j].hue});
       det_of_track.push_back(static_cast<int>(j));
     }
   for (Track& tr : tracks_)

@@ -24,6 +24,11 @@ struct TrackerOptions {
   double max_unseen_s = 1.0;            // a confirmed track in plain view dies after this time unseen
   double max_occluded_s = 3.0;          // ... and one whose person is hidden, after this
   double coast_report_s = 0.3;          // unseen tracks are still reported (predicted) for this long
+  // Where detections carry hue histograms: the pairing cost adds appearance_weight times the
+  // hue difference (0..2, hue_histogram.h) between the detection and the track's colour, which
+  // follows its detections as colour_memory · old + (1 − colour_memory) · new.
+  double appearance_weight = 0;
+  double colour_memory = 0.7;
 };
 
 class KalmanTracker {
@@ -45,9 +50,11 @@ class KalmanTracker {
     double first_s = 0, last_seen_s = 0, predicted_s = 0;
     int hits = 1;
     bool occluded = false;
+    std::vector<float> hue;
   };
 
   void predict(double t);
+  void follow_colour(std::vector<float>& track, const std::vector<float>& seen) const;
   void associate(std::vector<int> tracks, const std::vector<Measurement>& z, std::vector<int> dets,
                  std::vector<int>& track_of_det, std::vector<bool>& matched_track) const;
   // Updates the matched tracks, drops the dead, starts tentative tracks and confirms them;

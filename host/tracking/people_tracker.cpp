@@ -9,25 +9,27 @@
 namespace vkp::tracking {
 
 PeopleTracker::PeopleTracker(const TrackingOptions& options)
-    : options_(options), kalman_(options.kalman), greedy_(options.greedy_options) {}
+    : options_(options), kalman_(options.kalman), greedy_(options.greedy_options), colour_(options.colour_options) {}
 
 std::vector<TrackReport> PeopleTracker::step(double t, const std::vector<Measurement>& z,
                                              const OcclusionTest& occluded) {
-  if (!options_.greedy) return kalman_.step(t, z, occluded);
-  auto reports = greedy_.step(t, z);
-  greedy_alive_ = reports.size();
+  if (options_.kind == TrackerKind::Kalman) return kalman_.step(t, z, occluded);
+  auto reports = options_.kind == TrackerKind::Greedy ? greedy_.step(t, z) : colour_.step(t, z);
+  reported_ = reports.size();
   return reports;
 }
 
 std::vector<Detection> PeopleTracker::step(double t, const std::vector<Detection>& detections, const TrackFrame& frame,
-                                           const OcclusionTest& occluded) {
-  const auto z = measurements_of(detections, frame, options_.noise, min_score());
+                                           const OcclusionTest& occluded, const DepthFrame* image) {
+  const auto z = measurements_of(detections, frame, options_.noise, min_score(), image);
   return detections_with_tracks(detections, step(t, z, occluded), frame);
 }
 
-size_t PeopleTracker::alive() const { return options_.greedy ? greedy_alive_ : kalman_.alive(); }
+size_t PeopleTracker::alive() const { return options_.kind == TrackerKind::Kalman ? kalman_.alive() : reported_; }
 
-double PeopleTracker::min_score() const { return options_.greedy ? options_.kalman.high_score : options_.kalman.low_score; }
+double PeopleTracker::min_score() const {
+  return options_.kind == TrackerKind::Kalman ? options_.kalman.low_score : options_.kalman.high_score;
+}
 
 double frame_time(const FrameDetections& frame, const std::optional<double>& fps, const std::string& where) {
   if (frame.time_s) return *frame.time_s;

@@ -7,16 +7,24 @@
 
 #include <vkpeople/detections.hpp>
 
+#include "host/tracking/colour_tracker.h"
 #include "host/tracking/greedy_tracker.h"
 #include "host/tracking/kalman_tracker.h"
 #include "host/tracking/track_frame.h"
 
 namespace vkp::tracking {
 
+enum class TrackerKind {
+  Kalman,  // kalman_tracker.h
+  Greedy,  // the nearest-neighbour baseline, greedy_tracker.h
+  Colour,  // seed 003's colour-only tracker, colour_tracker.h
+};
+
 struct TrackingOptions {
-  bool greedy = false;  // the greedy nearest-neighbour baseline instead of the Kalman tracker
+  TrackerKind kind = TrackerKind::Kalman;
   TrackerOptions kalman;
   GreedyOptions greedy_options;
+  ColourOptions colour_options;
   MeasurementNoise noise;
   std::optional<double> fps;  // the time of frames without time_s: frame number / fps
 };
@@ -30,7 +38,7 @@ class PeopleTracker {
                                 const OcclusionTest& occluded = {});
   // One frame of one camera: its detections with track ids (track_frame.h).
   std::vector<Detection> step(double t, const std::vector<Detection>& detections, const TrackFrame& frame,
-                              const OcclusionTest& occluded = {});
+                              const OcclusionTest& occluded = {}, const DepthFrame* image = nullptr);
   size_t alive() const;
   double min_score() const;  // detections below this are not measured at all
 
@@ -38,7 +46,8 @@ class PeopleTracker {
   TrackingOptions options_;
   KalmanTracker kalman_;
   GreedyTracker greedy_;
-  size_t greedy_alive_ = 0;
+  ColourTracker colour_;
+  size_t reported_ = 0;  // tracks reported at the last step (the baselines' count of live tracks)
 };
 
 // The frame's time: time_s, else frame / fps; Error naming `where` when it has neither.

@@ -2,6 +2,7 @@
 
 #include "engine/core/error.h"
 #include "engine/geometry/projection.h"
+#include "host/tracking/hue_histogram.h"
 
 namespace vkp::tracking {
 
@@ -23,13 +24,14 @@ Eigen::Matrix2d MeasurementNoise::covariance(const Eigen::Vector2d& p, const Eig
 }
 
 std::vector<Measurement> measurements_of(const std::vector<Detection>& dets, const TrackFrame& frame,
-                                         const MeasurementNoise& noise, double min_score) {
+                                         const MeasurementNoise& noise, double min_score, const DepthFrame* image) {
   const Eigen::Vector2d foot = frame.camera_to_track.translation.head<2>();
   std::vector<Measurement> out;
   for (size_t i = 0; i < dets.size(); ++i) {
     if (dets[i].score < min_score) continue;
     const Eigen::Vector2d p = frame.camera_to_track.apply(dets[i].center).head<2>();
-    out.push_back({p, noise.covariance(p, foot), dets[i].score, static_cast<int>(i)});
+    out.push_back({p, noise.covariance(p, foot), dets[i].score, static_cast<int>(i), {}});
+    if (image) out.back().hue = hue_histogram(*image, dets[i].box, dets[i].center.z());
   }
   return out;
 }

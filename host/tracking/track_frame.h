@@ -7,6 +7,7 @@
 #include <vector>
 
 #include <vkpeople/detections.hpp>
+#include <vkpeople/frames.hpp>
 #include <vkpeople/geometry.hpp>
 
 #include "host/tracking/tracker_types.h"
@@ -31,9 +32,11 @@ struct MeasurementNoise {
   Eigen::Matrix2d covariance(const Eigen::Vector2d& floor_point, const Eigen::Vector2d& camera_foot) const;
 };
 
-// One measurement per detection at or above min_score, Measurement::index = its index in dets.
+// One measurement per detection at or above min_score, Measurement::index = its index in dets;
+// with `image` (the detections' frame, with registered colour) each carries its hue histogram.
 std::vector<Measurement> measurements_of(const std::vector<Detection>& dets, const TrackFrame& frame,
-                                         const MeasurementNoise& noise, double min_score);
+                                         const MeasurementNoise& noise, double min_score,
+                                         const DepthFrame* image = nullptr);
 
 // The detections with the tracks' ids and velocities (camera frame), and one predicted
 // detection (method "track", score 0) for each track reported without a detection.

@@ -4,6 +4,7 @@
 // floor, metres.
 #pragma once
 #include <functional>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -14,6 +15,7 @@ struct Measurement {
   Eigen::Matrix2d covariance = Eigen::Matrix2d::Identity() * 0.01;  // m²: the sensor's and method's uncertainty
   double score = 0;                                                 // the detector's confidence
   int index = -1;                                                   // the caller's own index for it
+  std::vector<float> hue;  // its hue histogram (hue_histogram.h) where the frame has colour; else empty
 };
 
 // Whether a person standing at this floor point is hidden from the sensors in the current time
