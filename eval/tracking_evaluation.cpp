@@ -17,30 +17,6 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 double ratio(double num, double den) { return den > 0 ? num / den : kNaN; }
 
-std::optional<std::string> reason_to_skip(const EvalFrames& frames, const EvalSources& s) {
-  bool tracked = false;
-  for (const auto& f : frames.frames)
-    for (const auto& p : f.preds) tracked = tracked || p.track_id.has_value();
-  if (!tracked) return "no prediction in " + s.pred + " has a track_id";
-  for (const auto& f : frames.frames)
-    for (size_t t = 0; t < f.truths.size(); ++t)
-      if (!f.dont_care[t] && !f.truths[t].id)
-        return s.truth + ": frame " + std::to_string(f.frame) + ": detections[" + std::to_string(t) +
-               "] has no \"id\", which tracking scores need";
-  return std::nullopt;
-}
-
-void check_unique_ids(const EvalFrame& f, const EvalSources& s) {
-  std::set<int> ids, tracks;
-  for (const auto& t : f.truths)
-    require(!t.id || ids.insert(*t.id).second,
-            s.truth + ": frame " + std::to_string(f.frame) + ": id " + std::to_string(*t.id) + " appears twice");
-  for (const auto& p : f.preds)
-    require(!p.track_id || tracks.insert(*p.track_id).second, s.pred + ": frame " + std::to_string(f.frame) +
-                                                                  ": track_id " + std::to_string(*p.track_id) +
-                                                                  " appears twice");
-}
-
 // CLEAR MOT's per-frame procedure, frame after frame, plus the id-overlap counts for IDF1.
 class ClearMot {
  public:
@@ -157,9 +133,33 @@ class ClearMot {
 
 }  // namespace
 
+std::optional<std::string> tracking_skip_reason(const EvalFrames& frames, const EvalSources& s) {
+  bool tracked = false;
+  for (const auto& f : frames.frames)
+    for (const auto& p : f.preds) tracked = tracked || p.track_id.has_value();
+  if (!tracked) return "no prediction in " + s.pred + " has a track_id";
+  for (const auto& f : frames.frames)
+    for (size_t t = 0; t < f.truths.size(); ++t)
+      if (!f.dont_care[t] && !f.truths[t].id)
+        return s.truth + ": frame " + std::to_string(f.frame) + ": detections[" + std::to_string(t) +
+               "] has no \"id\", which tracking scores need";
+  return std::nullopt;
+}
+
+void check_unique_ids(const EvalFrame& f, const EvalSources& s) {
+  std::set<int> ids, tracks;
+  for (const auto& t : f.truths)
+    require(!t.id || ids.insert(*t.id).second,
+            s.truth + ": frame " + std::to_string(f.frame) + ": id " + std::to_string(*t.id) + " appears twice");
+  for (const auto& p : f.preds)
+    require(!p.track_id || tracks.insert(*p.track_id).second, s.pred + ": frame " + std::to_string(f.frame) +
+                                                                  ": track_id " + std::to_string(*p.track_id) +
+                                                                  " appears twice");
+}
+
 TrackingResult evaluate_tracking(const EvalFrames& frames, const EvalSources& sources) {
   TrackingResult r;
-  if (auto why = reason_to_skip(frames, sources)) {
+  if (auto why = tracking_skip_reason(frames, sources)) {
     r.skipped_because = *why;
     return r;
   }

@@ -21,6 +21,13 @@ struct TrackingResult {
   std::string skipped_because;  // set when scores is empty
 };
 
+// Why tracking scores cannot be given (no prediction has a track id, or a cared-for truth
+// person has no id), or nothing when they can. HOTA shares it.
+std::optional<std::string> tracking_skip_reason(const EvalFrames& frames, const EvalSources& sources);
+
+// Throws Error naming the file and frame when an id or a track id appears twice in the frame.
+void check_unique_ids(const EvalFrame& f, const EvalSources& sources);
+
 // Scores the predictions with a track_id (those without one are left out: a tracker's
 // unconfirmed detections). Skipped (with the reason) when no prediction has a track id or a
 // cared-for truth person has no id; throws Error naming the file and frame when an id or a
