@@ -1,5 +1,6 @@
 // Tracking scores of `eval` on hand-worked sequences: ID switches (a track swap mid-sequence,
-// a person's last match across a gap), CLEAR MOT's kept correspondences, MOTA, MOTP and IDF1.
+// a person's last match across a gap), CLEAR MOT's kept correspondences, MOTA, MOTP and IDF1,
+// and one sequence scored by hand from the published definitions.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -64,6 +65,46 @@ TEST(TrackingScores, TrackSwapMidSequence) {
   EXPECT_DOUBLE_EQ(s.idf1, 0.5);
   EXPECT_DOUBLE_EQ(s.idp, 0.5);
   EXPECT_DOUBLE_EQ(s.idr, 0.5);
+}
+
+TEST(TrackingScores, HandWorkedSequenceGivesThePublishedScores) {
+  // Persons 1, 2, 3 at x = -2, 0, +2 in frames 0..3 (match distance 0.5 m); each prediction's
+  // floor distance from its person in brackets.
+  //   f0: 10 on 1 (0.1), 20 on 2 (0.2), 30 on 3 (0.0)
+  //   f1: 10 on 1 (0.1), 20 on 2 (0.1), 30 on 3 (0.3)
+  //   f2: 10 on 1 (0.0), 40 on 2 (0.2), 30 on 3 (0.1), and 50 at x = 5, near no one
+  //   f3: 10 on 1 (0.2), 40 on 2 (0.1); person 3 not found
+  // CLEAR MOT (Bernardin and Stiefelhagen 2008): GT = sum of g_t = 12; c_t = 3, 3, 3, 2, so
+  // 11 matches; misses m = 1 (person 3 in f3), false positives fp = 1 (50 in f2), mismatches
+  // mme = 1 (person 2's correspondence changes from 20 to 40 in f2, contradicting f1's).
+  //   MOTA = 1 - (m + fp + mme) / GT = 1 - 3/12 = 0.75
+  //   MOTP = sum of d / sum of c_t = (0.3 + 0.5 + 0.3 + 0.3) / 11 = 1.4 / 11
+  // Identity scores (Ristani et al. 2016): truth trajectories 1, 2, 3 of 4 frames each (12);
+  // computed trajectories 10 (4 frames), 20 (2), 30 (3), 40 (2), 50 (1): 12. The bipartite
+  // match of most agreeing frames is 1-10 (4), 3-30 (3) and 2 with 20 or 40 (2): IDTP = 9,
+  // IDFN = 12 - 9 = 3, IDFP = 12 - 9 = 3.
+  //   IDF1 = 2 IDTP / (2 IDTP + IDFP + IDFN) = 18 / 24 = 0.75, IDP = 9/12, IDR = 9/12
+  const auto truth = file({{person(-2, 1), person(0, 2), person(2, 3)},
+                           {person(-2, 1), person(0, 2), person(2, 3)},
+                           {person(-2, 1), person(0, 2), person(2, 3)},
+                           {person(-2, 1), person(0, 2), person(2, 3)}});
+  const auto pred = file({{track(-1.9, 10), track(0.2, 20), track(2.0, 30)},
+                          {track(-2.1, 10), track(-0.1, 20), track(2.3, 30)},
+                          {track(-2.0, 10), track(0.2, 40), track(1.9, 30), track(5, 50)},
+                          {track(-1.8, 10), track(0.1, 40)}});
+  const TrackingScores s = scores(truth, pred);
+  EXPECT_EQ(s.gt, 12);
+  EXPECT_EQ(s.matches, 11);
+  EXPECT_EQ(s.fn, 1);
+  EXPECT_EQ(s.fp, 1);
+  EXPECT_EQ(s.id_switches, 1);
+  EXPECT_DOUBLE_EQ(s.mota, 0.75);
+  EXPECT_NEAR(s.motp, 1.4 / 11, 1e-12);
+  EXPECT_EQ(s.hypotheses, 12);
+  EXPECT_EQ(s.idtp, 9);
+  EXPECT_DOUBLE_EQ(s.idf1, 0.75);
+  EXPECT_DOUBLE_EQ(s.idp, 0.75);
+  EXPECT_DOUBLE_EQ(s.idr, 0.75);
 }
 
 TEST(TrackingScores, KeepsThePreviousCorrespondenceWhileWithinDistance) {
