@@ -1,5 +1,6 @@
-# The evaluator: matching detections to truth, precision/recall/AP, tracking scores, the
-# Middlebury stereo metric and foreground-mask scores. Linked by the CLI, tests and benchmarks.
+# The evaluator: matching detections to truth, precision/recall/AP, tracking scores (CLEAR MOT,
+# IDF1, HOTA), the Middlebury stereo metric and foreground-mask scores. Linked by the CLI, tests
+# and benchmarks.
 add_library(vkp_eval STATIC
   assignment.cpp
   average_precision.cpp
@@ -7,6 +8,7 @@ add_library(vkp_eval STATIC
   evaluation.cpp
   evaluation_frames.cpp
   frame_matching.cpp
+  hota.cpp
   mask_score.cpp
   recorded_truth.cpp
   tracking_evaluation.cpp

@@ -88,6 +88,7 @@ Evaluation evaluate(const DetectionsFile& truth, const DetectionsFile& pred, con
   e.pr_curve = precision_recall_curve(frames);
   e.ap = average_precision(e.pr_curve, e.truths);
   e.tracking = evaluate_tracking(frames, sources);
+  e.hota = evaluate_hota(frames, options.rule, sources);
   return e;
 }
 

@@ -8,6 +8,7 @@
 #include "eval/average_precision.h"
 #include <vkpeople/io.hpp>
 #include "eval/evaluation_frames.h"
+#include "eval/hota.h"
 #include "eval/tracking_evaluation.h"
 
 namespace vkp {
@@ -35,6 +36,7 @@ struct Evaluation {
   std::vector<PrPoint> pr_curve;
   std::vector<DistanceBin> by_distance;  // non-empty bins, nearest first
   TrackingResult tracking;
+  HotaResult hota;
   std::string floor_source;
 };
 

@@ -26,6 +26,7 @@ add_executable(vkpeople_tests test_main.cpp test_support.cpp equivalence_support
   frame_loader_test.cpp
   geometry_test.cpp
   ground_cli_test.cpp
+  hota_test.cpp
   integral_histogram_equivalence_test.cpp
   intrinsics_recovery_test.cpp
   kernel_suites_test.cpp
