@@ -96,6 +96,13 @@ TEST(EvalCli, TruthAgainstItselfIsPerfect) {
     EXPECT_EQ(j["tracking"]["id_switches"], 0);
     EXPECT_NEAR(j["tracking"]["motp"].get<double>(), 0.0, 1e-12);
     EXPECT_TRUE(j["by_distance"].is_array());
+    ASSERT_TRUE(j["hota"].is_object()) << j.dump();
+    for (const char* key : {"hota", "deta", "assa", "loca", "detre", "detpr", "assre", "asspr"})
+      EXPECT_DOUBLE_EQ(j["hota"][key].get<double>(), 1.0) << key << " " << rule;
+    EXPECT_EQ(j["hota"]["similarity"], rule.empty() ? "floor_distance" : "iou");
+    ASSERT_EQ(j["hota"]["by_alpha"].size(), 19u);
+    EXPECT_DOUBLE_EQ(j["hota"]["by_alpha"][0]["alpha"].get<double>(), 0.05);
+    EXPECT_EQ(j["hota"]["by_alpha"][18]["tp"], 18);
   }
 }
 
@@ -109,6 +116,8 @@ TEST(EvalCli, ACopyShiftedByOneMetreIsAllMisses) {
   EXPECT_EQ(j["fp"], 18);
   EXPECT_EQ(j["fn"], 18);
   EXPECT_DOUBLE_EQ(j["match_distance"].get<double>(), 0.5);
+  EXPECT_DOUBLE_EQ(j["hota"]["hota"].get<double>(), 0.0);
+  EXPECT_TRUE(j["hota"]["loca"].is_null());  // nothing matched at any alpha
   // A match distance past the shift finds everyone again.
   const auto wide = eval_json("--truth " + f.truth + " --pred " + f.shifted + " --match-distance 1.2");
   EXPECT_DOUBLE_EQ(wide["recall"].get<double>(), 1.0);
@@ -121,6 +130,19 @@ TEST(EvalCli, TextSummaryWithoutJson) {
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_NE(r.out.find("precision 1.000  recall 1.000"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("MOTA 1.000"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("HOTA 1.000  DetA 1.000  AssA 1.000"), std::string::npos) << r.out;
+}
+
+TEST(EvalCli, HotaSkippedWithItsReasonWithoutTrackIds) {
+  const Files f = write_files("eval_untracked");
+  DetectionsFile untracked = as_predictions(truth_file(), 0.0);
+  for (auto& fr : untracked.frames)
+    for (auto& d : fr.detections) d.track_id.reset();
+  const std::string pred = f.dir + "/untracked.json";
+  write_detections(pred, untracked);
+  const auto j = eval_json("--truth " + f.truth + " --pred " + pred);
+  EXPECT_TRUE(j["hota"].is_null());
+  EXPECT_NE(j["hota_skipped"].get<std::string>().find("track_id"), std::string::npos) << j.dump();
 }
 
 TEST(EvalCli, PlotWritesAPngThatOpenCvReads) {

@@ -81,7 +81,7 @@ CommandRunner add_eval_command(CLI::App& app) {
   cmd->add_option("--pred", o->pred, "predictions (a detections file, as `detect` writes it)")->required();
   auto* distance = cmd->add_option("--match-distance", o->match_distance,
                                    "metres between the floor points of a truth and a prediction that still match "
-                                   "(default 0.5)")
+                                   "(default 0.5); HOTA's similarity 1 - d / M falls to 0 there")
                        ->check(CLI::Validator(finite_non_negative, "METRES", "finite_non_negative"));
   cmd->add_flag("--iou", o->iou, "match image boxes at IoU >= 0.5 instead of floor distance")->excludes(distance);
   cmd->add_option("--min-visible", o->min_visible,

@@ -48,6 +48,45 @@ json tracking_json(const TrackingResult& t) {
           {"fn", s.fn}, {"idtp", s.idtp}};
 }
 
+json hota_scores_json(const auto& h) {
+  return {{"hota", number(h.hota)},   {"deta", number(h.deta)},   {"assa", number(h.assa)},
+          {"loca", number(h.loca)},   {"detre", number(h.detre)}, {"detpr", number(h.detpr)},
+          {"assre", number(h.assre)}, {"asspr", number(h.asspr)}};
+}
+
+const char* hota_similarity_name(const EvalOptions& o) { return by_iou(o) ? "iou" : "floor_distance"; }
+
+json hota_json(const HotaResult& r, const EvalOptions& o) {
+  if (!r.scores) return nullptr;
+  json j = hota_scores_json(*r.scores);
+  j["similarity"] = hota_similarity_name(o);
+  json by_alpha = json::array();
+  for (const auto& a : r.scores->by_alpha) {
+    json entry = hota_scores_json(a);
+    entry.update({{"alpha", a.alpha}, {"tp", a.tp}, {"fn", a.fn}, {"fp", a.fp}});
+    by_alpha.push_back(entry);
+  }
+  j["by_alpha"] = by_alpha;
+  return j;
+}
+
+std::string hota_summary(const HotaResult& r, const EvalOptions& o) {
+  if (!r.scores) return "tracking: HOTA not scored (" + r.skipped_because + ")\n";
+  const HotaScores& h = *r.scores;
+  const std::string similarity = by_iou(o) ? "box IoU" : "1 - d / " + fixed(o.rule.max_distance_m, 2) + " m";
+  return "tracking: HOTA " + fixed(h.hota, 3) + "  DetA " + fixed(h.deta, 3) + "  AssA " + fixed(h.assa, 3) +
+         "  LocA " + fixed(h.loca, 3) + "  (DetRe " + fixed(h.detre, 3) + ", DetPr " + fixed(h.detpr, 3) + ", AssRe " +
+         fixed(h.assre, 3) + ", AssPr " + fixed(h.asspr, 3) + "; similarity " + similarity + ")\n";
+}
+
+// HOTA is skipped whenever the other tracking scores are, for the same reason: one line then.
+std::string tracking_summary(const Evaluation& e, const EvalOptions& o) {
+  const auto& t = e.tracking.scores;
+  if (!t) return "tracking: not scored (" + e.tracking.skipped_because + ")\n";
+  return "tracking: MOTA " + fixed(t->mota, 3) + "  MOTP " + fixed(t->motp, 3) + " m  IDF1 " + fixed(t->idf1, 3) +
+         "  ID switches " + std::to_string(t->id_switches) + "\n" + hota_summary(e.hota, o);
+}
+
 }  // namespace
 
 json eval_json(const Evaluation& e, const EvalOptions& o) {
@@ -55,13 +94,14 @@ json eval_json(const Evaluation& e, const EvalOptions& o) {
             {"ap", number(e.ap)}, {"tp", e.tp}, {"fp", e.fp}, {"fn", e.fn},
             {"tp_rate", number(e.tp_rate)}, {"fd_rate", number(e.fd_rate)},
             {"seed_precision", number(e.seed_precision)}, {"by_distance", bins_json(e.by_distance)},
-            {"tracking", tracking_json(e.tracking)}, {"frames", e.frames},
+            {"tracking", tracking_json(e.tracking)}, {"hota", hota_json(e.hota, o)}, {"frames", e.frames},
             {"match_distance", by_distance(o) ? json(o.rule.max_distance_m) : json(nullptr)},
             {"matching", matching_name(o)},
             {"min_iou", by_distance(o) ? json(nullptr) : json(o.rule.min_iou)},
             {"min_visible", o.min_visible}, {"truths", e.truths}, {"dont_care", e.dont_care},
             {"preds", e.preds}, {"ignored", e.ignored}, {"ground_plane_from", e.floor_source}};
   if (!e.tracking.scores) j["tracking_skipped"] = e.tracking.skipped_because;
+  if (!e.hota.scores) j["hota_skipped"] = e.hota.skipped_because;
   return j;
 }
 
@@ -86,11 +126,7 @@ std::string eval_summary(const Evaluation& e, const EvalOptions& o, const EvalSo
     s << "  " << b.min_m << "-" << b.min_m + 1 << " m: recall " << fixed(b.recall, 3) << "  precision "
       << fixed(b.precision, 3) << "  (" << b.truths << " persons, TP " << b.tp << ", FP " << b.fp << ", FN " << b.fn
       << ")\n";
-  if (const auto& t = e.tracking.scores)
-    s << "tracking: MOTA " << fixed(t->mota, 3) << "  MOTP " << fixed(t->motp, 3) << " m  IDF1 " << fixed(t->idf1, 3)
-      << "  ID switches " << t->id_switches << "\n";
-  else
-    s << "tracking: not scored (" << e.tracking.skipped_because << ")\n";
+  s << tracking_summary(e, o);
   return s.str();
 }
 
