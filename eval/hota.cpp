@@ -9,7 +9,7 @@
 #include <utility>
 
 #include "engine/core/error.h"
-#include "eval/assignment.h"
+#include "engine/core/assignment.h"
 #include "eval/tracking_evaluation.h"
 
 namespace vkp {

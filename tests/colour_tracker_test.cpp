@@ -74,7 +74,9 @@ TEST(ColourTracker, FollowsColoursWhenPeopleSwapPlaces) {
   ASSERT_EQ(second.size(), 2u);
   for (const TrackReport& a : first)
     for (const TrackReport& b : second)
-      if (a.measurement == b.measurement) EXPECT_EQ(a.id, b.id) << "the same colour keeps its id";
+      if (a.measurement == b.measurement) {
+        EXPECT_EQ(a.id, b.id) << "the same colour keeps its id";
+      }
 }
 
 TEST(KalmanTracker, TheAppearanceTermKeepsIdsThroughAnAmbiguousCrossing) {
