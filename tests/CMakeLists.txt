@@ -67,6 +67,7 @@ add_executable(vkpeople_tests test_main.cpp test_support.cpp equivalence_support
   stereo_unseen_pairs_test.cpp
   subtraction_stereo_test.cpp
   thread_pool_test.cpp
+  track_cli_test.cpp
   tracking_evaluation_test.cpp
   vulkan_runtime_test.cpp
   yd_histogram_equivalence_test.cpp

@@ -47,7 +47,7 @@ struct SchedulerOptions {
   DetectorParams detector;  // its backend is ignored: make_backend gives each stream its own
   tracking::TrackingOptions tracking;
   double same_step_s = 1e-3;     // frames of different streams this close in time are one time step
-  double reorder_window_s = 0.5;  // a stream's frames are put in time order within this window
+  double reorder_window_s = 0.2;  // a stream's frames are put in time order within this window
   std::function<void(const Progress&)> on_progress;
   // After each time step: the tracked frame and the depth frame of its first stream (null if none).
   std::function<void(const FrameDetections&, const DepthFrame*)> on_step;
