@@ -73,7 +73,7 @@ TEST(TrackCli, TheKalmanTrackerBeatsTheGreedyBaselineOnPerturbedTruth) {
   int k = 0;
   for (const char* tracker : {"kalman", "greedy"}) {
     const auto out = dir / (std::string(tracker) + ".json");
-    const auto r = test::run_vkpeople("track --detections " + pert.string() + " --tracker " + tracker +
+    const auto r = test::run_vkpeople("track --detections " + pert.string() + " --fps 10 --tracker " + tracker +
                                       " --noise-base 0.08 --noise-range2 0 --out " + out.string());
     ASSERT_EQ(r.status, 0) << r.out;
     idf1[k++] = tracking_score(office() / "truth.json", out, "idf1");
