@@ -29,6 +29,15 @@ namespace {
 
 json read_scenario(const fs::path& path) {
   const json j = read_json_file(path.string());
+  if (j.is_object() && j.contains("cameras") && j["cameras"].is_array()) {
+    std::string folders;
+    for (const auto& c : j["cameras"]) {
+      const std::string name = c.is_string() ? c.get<std::string>() : c.dump();
+      folders += (folders.empty() ? "" : ", ") + (path.parent_path() / name).string();
+    }
+    throw io_error(path.parent_path().string() + ": a dataset of " + std::to_string(j["cameras"].size()) +
+                   " cameras; each camera's folder is a dataset of its own (" + folders + ")");
+  }
   for (const char* key : {"scenario", "seed", "frames", "fps", "sensors", "frame_files"})
     require_io(j.contains(key), path.string() + ": missing \"" + key + "\"");
   require_io(j["frames"].is_number_integer() && j["frames"].get<int>() >= 1,

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <map>
 
 #include "engine/core/error.h"
 #include "engine/io/file_io.h"
@@ -38,6 +39,12 @@ std::vector<std::string> pattern_frames(const std::string& pattern) {
   return out;  // glob sorts
 }
 
+std::optional<double> list_time(const nlohmann::json& frame, const std::string& where) {
+  if (!frame.contains("time_s") || frame["time_s"].is_null()) return std::nullopt;
+  require_io(frame["time_s"].is_number(), where + ": \"time_s\" must be a number (seconds) or null");
+  return frame["time_s"].get<double>();
+}
+
 std::string list_string(const nlohmann::json& frame, const char* key, const std::string& where) {
   require_io(frame.contains(key) && frame[key].is_string() && !frame[key].get<std::string>().empty(),
              where + ": \"" + key + "\" must be a non-empty string");
@@ -59,7 +66,28 @@ void FrameSource::read_frame_list(const std::string& list) {
     cameras_.push_back((dir / list_string(f, "camera", where)).string());
     names_.push_back(f.contains("name") && f["name"].is_string() ? f["name"].get<std::string>()
                                                                    : fs::path(paths_.back()).filename().string());
+    times_.push_back(list_time(f, where));
   }
+  if (std::none_of(times_.begin(), times_.end(), [](const auto& t) { return t.has_value(); })) times_.clear();
+}
+
+// Each depth frame's time and, for a camera that moves, its pose, from the dataset's truth.
+void FrameSource::read_dataset_frames(const SimDataset& d) {
+  std::map<int, const FrameDetections*> truth;
+  for (const auto& f : d.truth.frames) truth[f.frame] = &f;
+  for (const auto& f : d.frames) {
+    if (!f.has("depth")) continue;
+    paths_.push_back(f.path("depth"));
+    numbers_.push_back(f.index);
+    const auto it = truth.find(f.index);
+    // Datasets written before truth carried time_s: the simulator's frame / fps.
+    const std::optional<double> by_rate = d.fps > 0 ? std::optional<double>(f.index / d.fps) : std::nullopt;
+    times_.push_back(it != truth.end() && it->second->time_s ? it->second->time_s : by_rate);
+    poses_.push_back(it == truth.end() ? std::nullopt : it->second->camera_to_world);
+  }
+  const auto given = [](const auto& v) { return v.has_value(); };
+  if (std::none_of(times_.begin(), times_.end(), given)) times_.clear();
+  if (std::none_of(poses_.begin(), poses_.end(), given)) poses_.clear();
 }
 
 FrameSource::FrameSource(const std::string& input, const std::optional<std::string>& camera_path)
@@ -67,12 +95,7 @@ FrameSource::FrameSource(const std::string& input, const std::optional<std::stri
   std::error_code ec;
   if (fs::is_directory(input, ec) && is_dataset_dir(input)) {
     const SimDataset d = open_dataset(input);
-    for (const auto& f : d.frames) {
-      if (!f.has("depth")) continue;
-      paths_.push_back(f.path("depth"));
-      numbers_.push_back(f.index);
-      if (d.fps > 0) times_.push_back(f.index / d.fps);
-    }
+    read_dataset_frames(d);
     require_io(!paths_.empty(), input + ": the dataset has no depth frames (scenario " + d.scenario + ")");
     if (!camera_) camera_ = (fs::path(input) / "camera.yml").string();
   } else if (fs::is_directory(input, ec)) {
@@ -100,14 +123,25 @@ std::string FrameSource::name(size_t i) const {
 
 DepthFrame FrameSource::load(size_t i) const { return load_depth_frame(paths_.at(i), camera_of(i)); }
 
+std::optional<double> FrameSource::time_s(size_t i) const {
+  if (times_.empty()) return std::nullopt;
+  return times_.at(i);
+}
+
+std::optional<Pose> FrameSource::camera_to_world(size_t i) const {
+  if (poses_.empty()) return std::nullopt;
+  return poses_.at(i);
+}
+
 SensorFrame FrameSource::load_frame(size_t i) const {
   const std::optional<std::string> camera = camera_of(i);
-  SensorFrame f = SensorFrame::from_depth(load(i));
+  SensorFrame f = SensorFrame::from_depth(load(i), time_s(i).value_or(0.0));
   if (camera) {
     CameraSetup setup = read_camera_setup(*camera);
     setup.depth = f.camera.depth;  // the intrinsics the frame was read with
     f.camera = std::move(setup);
   }
+  if (const std::optional<Pose> pose = camera_to_world(i)) f.camera.camera_to_world = *pose;
   return f;
 }
 

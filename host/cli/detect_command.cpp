@@ -114,7 +114,7 @@ int run_detect(const DetectOptions& o) {
     }
     if (i == 0) out.camera = *depth.camera;
     if (!out.ground_plane && d.floor_origin != FloorOrigin::Missing) out.ground_plane = d.floor;
-    out.frames.push_back({source.frame_number(i), source.name(i), d.people});
+    out.frames.push_back({source.frame_number(i), source.name(i), d.people, source.time_s(i), source.camera_to_world(i)});
     if (!o.windows.empty()) write_windows(numbered(o.windows, source.frame_number(i), source.size() > 1), d.windows);
     if (!o.draw.empty()) draw_detections(numbered(o.draw, source.frame_number(i), source.size() > 1), depth, d.people);
     double kernel_ms = 0;

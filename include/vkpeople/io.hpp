@@ -64,11 +64,14 @@ void write_depth_png(const std::string& path, const DepthFrame& frame);
 // camera_path. Anything else: Error naming the file.
 DepthFrame load_depth_frame(const std::string& path, const std::optional<std::string>& camera_path);
 
+struct SimDataset;
+
 // A list of depth frames named by one path: a single .pcd or depth .png, a folder of them, a
 // shell pattern (frames/*.png), a dataset folder made by `vkpeople simulate` (its depth frames
-// with its camera file), or a frame list: a .json file whose "frames" array names each frame's
-// "depth" and "camera" files (paths relative to the list) and its "name" (docs/formats.md; the
-// truth files of recorded frames have this shape).
+// with its camera file, and per frame the time and camera pose of its truth), or a frame list: a
+// .json file whose "frames" array names each frame's "depth" and "camera" files (paths relative
+// to the list), its "name" and its "time_s" (docs/formats.md; the truth files of recorded frames
+// have this shape).
 class FrameSource {
  public:
   // Throws Error naming `input` when it matches nothing loadable. camera_path, when given,
@@ -82,24 +85,31 @@ class FrameSource {
   // Frame i with its camera; Error naming the file on bad input.
   DepthFrame load(size_t i) const;
   // Frame i with the whole camera setup of its camera file (stereo, thermal, camera_to_world),
-  // where it has one.
+  // where it has one; timestamp_s from time_s(i) (0 without one), and the frame's own
+  // camera_to_world(i) in place of the camera file's where the input gives one.
   SensorFrame load_frame(size_t i) const;
+  // Frame i's time in seconds where the input says it: a dataset's truth time_s (frame / fps for
+  // a dataset whose truth has none), a frame list's "time_s"; nullopt for plain files, folders
+  // and patterns.
+  std::optional<double> time_s(size_t i) const;
+  // Where the camera was at frame i (p_world = R p_camera + t) where the input gives a pose per
+  // frame: a dataset whose camera moves (its truth's per-frame camera_to_world); nullopt otherwise
+  // (a fixed camera's pose is its camera file's camera_to_world).
+  std::optional<Pose> camera_to_world(size_t i) const;
   // Frame number to report: the dataset's own index, else the position in the list.
   int frame_number(size_t i) const { return numbers_.empty() ? static_cast<int>(i) : numbers_.at(i); }
-  // Frame i's time in seconds where the input says it (a dataset's frame times); else nullopt.
-  std::optional<double> time_s(size_t i) const {
-    return times_.empty() ? std::nullopt : std::optional<double>(times_.at(i));
-  }
 
  private:
   std::optional<std::string> camera_of(size_t i) const;
   void read_frame_list(const std::string& list);
+  void read_dataset_frames(const SimDataset& d);
 
   std::vector<std::string> paths_;
   std::vector<int> numbers_;
-  std::vector<double> times_;         // datasets only
   std::vector<std::string> names_;    // frame lists only
   std::vector<std::string> cameras_;  // frame lists only: each frame's camera file
+  std::vector<std::optional<double>> times_;  // per frame, or empty when the input has no times
+  std::vector<std::optional<Pose>> poses_;    // per frame, or empty when the camera does not move
   std::optional<std::string> camera_;
 };
 
@@ -135,7 +145,9 @@ struct SimDataset {
   std::map<std::string, std::string> background;
 };
 
-// Throws Error naming the folder, or the file that is missing or malformed.
+// Throws Error naming the folder, or the file that is missing or malformed. A folder of several
+// cameras (office_two_cameras: DIR/cam0, DIR/cam1, ...) is refused with a message naming them:
+// each camera's folder is a dataset of its own.
 SimDataset open_dataset(const std::string& dir);
 
 // Whether dir looks like a simulate dataset (has scenario.json): `detect` can tell it from a
