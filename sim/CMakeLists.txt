@@ -11,6 +11,7 @@ add_library(vkp_sim STATIC
   primitives.cpp
   random.cpp
   renderer.cpp
+  robot_path.cpp
   scenarios.cpp
   scene.cpp
   scene_objects.cpp

@@ -15,6 +15,7 @@
 #include "engine/io/file_io.h"
 #include "sim/background_views.h"
 #include "sim/simulator.h"
+#include "sim/truth.h"
 
 namespace vkp::sim {
 
@@ -144,17 +145,61 @@ void write_background(const Scenario& s, const fs::path& dir) {
   for (const auto& [kind, name] : background_files(s)) write_png(dir / name, kind == "background_left" ? v.left : v.right);
 }
 
-void write_metadata(const Scenario& s, const fs::path& dir, std::vector<FrameDetections> frames) {
+void write_text(const fs::path& path, const std::string& text) {
+  replace_file_atomically(path, fs::path(path.string() + ".tmp"), [&](const fs::path& tmp) { write_file_bytes(tmp, text); });
+}
+
+void write_metadata(const Scenario& s, const fs::path& dir, const std::vector<FrameDetections>& frames) {
   write_camera_setup((dir / "camera.yml").string(), s.setup);
   DetectionsFile truth;
   truth.camera = s.setup.depth.intrinsics();
   truth.ground_plane = ground_plane_of(s);
   truth.backend = "simulate";
-  truth.frames = std::move(frames);
+  truth.frames = frames;
   write_detections((dir / "truth.json").string(), truth);
-  const std::string text = scenario_json(s);
-  replace_file_atomically(dir / "scenario.json", dir / "scenario.json.tmp",
-                          [&](const fs::path& tmp) { write_file_bytes(tmp, text); });
+  write_text(dir / "scenario.json", scenario_json(s));
+}
+
+// One camera's dataset folder; returns its truth frames.
+std::vector<FrameDetections> write_camera_dataset(const Scenario& s, const fs::path& dir, const WriteOptions& o) {
+  write_background(s, dir);
+  const std::vector<FrameDetections> truth = write_frames(s, dir, o);
+  write_metadata(s, dir, truth);
+  return truth;
+}
+
+// The scenario.json of a multi-camera dataset: what the run was and where its cameras' folders are.
+std::string cameras_json(const Scenario& s) {
+  json j;
+  j["scenario"] = s.name;
+  j["seed"] = s.seed;
+  j["frames"] = s.frames;
+  j["fps"] = s.fps;
+  json folders = json::array();
+  for (int k = 0; k < s.cameras; ++k) folders.push_back(camera_folder(k));
+  j["cameras"] = folders;
+  j["truth_world"] = "truth_world.json";
+  j["people"] = s.people.size();
+  return j.dump(1) + "\n";
+}
+
+// DIR/camK/ per camera, each an ordinary dataset of its own, and DIR/truth_world.json.
+void write_cameras(const Scenario& s, const fs::path& dir, const WriteOptions& o) {
+  std::vector<std::vector<FrameDetections>> truth;
+  std::vector<Pose> poses;
+  for (int k = 0; k < s.cameras; ++k) {
+    const Scenario camera = camera_scenario(s, k);
+    const fs::path folder = dir / camera_folder(k);
+    std::error_code ec;
+    fs::create_directory(folder, ec);
+    require(!ec, "write_dataset out_dir: cannot create " + folder.string() + ": " + ec.message());
+    WriteOptions part = o;
+    if (o.progress) part.progress = [&o, k, n = s.cameras](int done, int total) { o.progress(k * total + done, n * total); };
+    truth.push_back(write_camera_dataset(camera, folder, part));
+    poses.push_back(*camera.setup.camera_to_world);
+  }
+  write_detections((dir / "truth_world.json").string(), world_truth(truth, poses));
+  write_text(dir / "scenario.json", cameras_json(s));
 }
 
 // DIR.tmp-* becomes DIR; a dataset already at DIR moves aside first and is removed after.
@@ -175,6 +220,8 @@ void move_into_place(const fs::path& tmp, const fs::path& out) {
 }
 
 }  // namespace
+
+std::string camera_folder(int k) { return "cam" + std::to_string(k); }
 
 FloorPlane ground_plane_of(const Scenario& s) {
   const Pose& p = *s.setup.camera_to_world;
@@ -203,6 +250,21 @@ std::string scenario_json(const Scenario& s) {
     j["background_files"] = bg;
   }
   j["people"] = s.people.size();
+  if (s.path) {
+    const RobotPath& p = *s.path;
+    j["camera_path"] = {{"model", "ellipse, facing the way it drives"},
+                        {"centre", {p.centre.x(), p.centre.y()}},
+                        {"radius_x", p.radius_x},
+                        {"radius_y", p.radius_y},
+                        {"phase_rad", p.phase},
+                        {"rate_rad_s", p.rate},
+                        {"height_m", p.height},
+                        {"tilt_rad", p.tilt}};
+  }
+  if (s.cameras > 1) {
+    j["camera"] = camera_folder(s.camera);
+    j["camera_count"] = s.cameras;
+  }
   return j.dump(1) + "\n";
 }
 
@@ -218,8 +280,8 @@ void write_dataset(const Scenario& s, const std::string& out_dir, const WriteOpt
   fs::create_directory(tmp, ec);
   require(!ec, "write_dataset out_dir: cannot create " + tmp.string() + ": " + ec.message());
   try {
-    write_background(s, tmp);
-    write_metadata(s, tmp, write_frames(s, tmp, o));
+    if (s.cameras > 1) write_cameras(s, tmp, o);
+    else write_camera_dataset(s, tmp, o);
     move_into_place(tmp, out);
   } catch (...) {
     fs::remove_all(tmp, ec);

@@ -21,6 +21,8 @@ enum class Stream : uint64_t {
   kAir,             // the room air temperature
   kMargin,          // the Kinect's registration borders
   kObjects,         // the negatives scattered per seed (partitions, robots, screens, ...)
+  kPath,            // a moving sensor head's path
+  kMounts,          // where the cameras of a multi-camera scenario hang
 };
 
 // Frame index for draws that belong to the whole run rather than one frame.

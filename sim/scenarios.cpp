@@ -1,5 +1,6 @@
 #include "sim/scenarios.h"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 
@@ -39,7 +40,7 @@ void place_head(Scenario& s, const Vector3d& position, double yaw, double tilt) 
 // the real Kinect frames of ../shared/data/real_depth_dev: left 19-20, right 27-47, top 20-35 and
 // bottom 2-13 columns/rows.
 void add_registration_margin(Scenario& s) {
-  std::mt19937_64 g = make_rng(s.seed, kWholeRun, Stream::kMargin);
+  std::mt19937_64 g = make_rng(sensor_seed(s), kWholeRun, Stream::kMargin);
   s.kinect.margin = {uniform_int(g, 16, 22), uniform_int(g, 18, 36), uniform_int(g, 25, 48), uniform_int(g, 2, 14)};
 }
 
@@ -145,12 +146,61 @@ void add_seat(Scenario& s, const Vector2d& chair, double yaw, std::mt19937_64& g
   s.layout.seats.push_back({chair - 0.1 * Vector2d(std::cos(yaw), std::sin(yaw)), yaw});
 }
 
-void build_office(Scenario& s) {
+// The office's Kinect on a robot at the room's short wall, looking along it.
+void place_robot_head(Scenario& s, std::mt19937_64& rig) {
+  place_head(s, {0.4, 3.0 + uniform(rig, -0.4, 0.4), uniform(rig, 0.8, 1.2)}, uniform(rig, -0.12, 0.12),
+             uniform(rig, 0.0, 12.0) * kDeg);
+}
+
+// Two Kinects high in opposite corners of the office, each tilted down across the room towards
+// the middle of the walk area: each sees most of the room, the other one the part below it.
+void place_corner_cameras(Scenario& s, std::mt19937_64& rig) {
+  const Vector2d corners[2] = {{0.15, 5.85}, {7.85, 0.15}};
+  const Vector2d aim(4.5, 3.05);
+  for (int k = 0; k < 2; ++k) {
+    const double height = uniform(rig, 2.2, 2.6);
+    const double tilt = uniform(rig, 18.0, 24.0) * kDeg;
+    const Vector2d to = aim - corners[k];
+    const double yaw = std::atan2(to.y(), to.x()) + uniform(rig, -0.08, 0.08);
+    const Vector3d at(corners[k].x(), corners[k].y(), height);
+    if (k == 0) {
+      place_head(s, at, yaw, tilt);
+    } else {
+      CameraSetup other;
+      other.depth = s.setup.depth;
+      other.camera_to_world = head_pose(at, yaw, tilt);
+      s.more_cameras.push_back(other);
+    }
+  }
+  s.cameras = 1 + static_cast<int>(s.more_cameras.size());
+}
+
+// The spots of `spots` farther than `clear` metres from every camera of the scenario.
+std::vector<Spot> away_from_cameras(const Scenario& s, std::vector<Spot> spots, double clear) {
+  std::vector<Vector2d> cameras = {s.setup.camera_to_world->translation.head<2>()};
+  for (const CameraSetup& c : s.more_cameras) cameras.push_back(c.camera_to_world->translation.head<2>());
+  std::erase_if(spots, [&](const Spot& spot) {
+    const Vector2d mid = (spot.lo + spot.hi) / 2;
+    return std::any_of(cameras.begin(), cameras.end(), [&](const Vector2d& c) { return (mid - c).norm() < clear; });
+  });
+  return spots;
+}
+
+// How the office's variants differ: where the cameras are, whether a wall may stand close in
+// front of camera 0 (a robot's view, not a corner's), and how far from the cameras the
+// negatives must stand (0: anywhere; cameras high in a corner see over the walk area only
+// when nothing tall stands just below them).
+struct OfficeVariant {
+  void (*place)(Scenario&, std::mt19937_64& rig) = place_robot_head;
+  bool near_wall = true;
+  double negatives_clear_of_cameras = 0;
+};
+
+void build_office_with(Scenario& s, const OfficeVariant& variant) {
   std::mt19937_64 g = make_rng(s.seed, kWholeRun, Stream::kScene);
   std::mt19937_64 rig = make_rng(s.seed, kWholeRun, Stream::kRig);
   s.setup.depth = PinholeCamera(kinect_intrinsics());
-  place_head(s, {0.4, 3.0 + uniform(rig, -0.4, 0.4), uniform(rig, 0.8, 1.2)}, uniform(rig, -0.12, 0.12),
-             uniform(rig, 0.0, 12.0) * kDeg);
+  variant.place(s, rig);
   add_registration_margin(s);
   add_room(s.scene, {0, 0}, {8, 6}, 2.7, g);
   add_door(s.scene, {8, 3.2}, {-1, 0}, g);
@@ -174,14 +224,76 @@ void build_office(Scenario& s) {
   s.layout.walk_max = {7.2, 4.4};
   s.layout.entries = {{7.8, 3.2}, {2.2, 5.8}};
   // Beside the walk area, clear of the desks, boxes, plant and coat stand.
-  scatter_negatives(s, {{{2.2, 1.3}, {2.9, 1.45}}, {{5.4, 1.25}, {6.9, 1.5}}, {{2.8, 4.65}, {4.6, 5.0}},
-                        {{7.2, 2.0}, {7.5, 2.5}}, {{1.0, 0.5}, {1.6, 1.2}}, {{1.0, 4.8}, {1.6, 5.5}}},
-                    uniform_int(g, 2, 4));
-  if (chance(g, 0.3)) add_near_wall(s, g);
+  const std::vector<Spot> spots = {{{2.2, 1.3}, {2.9, 1.45}}, {{5.4, 1.25}, {6.9, 1.5}}, {{2.8, 4.65}, {4.6, 5.0}},
+                                   {{7.2, 2.0}, {7.5, 2.5}},  {{1.0, 0.5}, {1.6, 1.2}},  {{1.0, 4.8}, {1.6, 5.5}}};
+  scatter_negatives(s, away_from_cameras(s, spots, variant.negatives_clear_of_cameras), uniform_int(g, 2, 4));
+  if (chance(g, 0.3) && variant.near_wall) add_near_wall(s, g);
   Habits h;
   h.sit_probability = 0.3;
   populate(s, 3, 4.0, 0.2, h, {0.15, 1.2, 2.4});
 }
+
+void build_office(Scenario& s) { build_office_with(s, OfficeVariant{}); }
+
+// Ramanujan's approximation, within 0.01% for these shapes.
+double ellipse_perimeter(double a, double b) { return M_PI * (3 * (a + b) - std::sqrt((3 * a + b) * (a + 3 * b))); }
+
+// By how much the robot's path keeps clear of everything but the people, metres: 0.45 m from the
+// furniture's floor footprints and 0.65 m from the seats' hips (seated people cannot step aside;
+// their backs lean 0.2 m behind the hips); negative where it comes nearer.
+double path_margin(const RobotPath& p, const Scenario& s) {
+  constexpr double kFurniture = 0.45, kSeat = 0.65;
+  double margin = path_clearance(p, s.scene) - kFurniture;
+  for (const Seat& seat : s.layout.seats) margin = std::min(margin, path_distance(p, seat.hips) - kSeat);
+  return margin;
+}
+
+// The first (largest, most central) of a few ellipses through the walk area that keeps clear of
+// the furniture, the pole and the seats; the one with the most margin when none does.
+RobotPath clear_ellipse(const Scenario& s) {
+  RobotPath best;
+  double best_margin = -1e9;
+  for (double radius_x : {2.4, 2.1, 1.8, 1.5, 1.2})
+    for (double radius_y : {1.05, 0.85, 0.65})
+      for (double centre_x : {4.5, 4.0, 5.0, 3.5})
+        for (double centre_y : {3.0, 2.8, 3.2}) {
+          if (radius_x > 2.5 * radius_y) continue;  // the turns at the ends keep a radius b²/a >= 0.26 m
+          RobotPath p;
+          p.centre = {centre_x, centre_y};
+          p.radius_x = radius_x;
+          p.radius_y = radius_y;
+          const double margin = path_margin(p, s);
+          if (margin >= 0) return p;
+          if (margin > best_margin) best = p, best_margin = margin;
+        }
+  return best;
+}
+
+// The office's robot drives round the room at walking pace, at the height and tilt office drew,
+// on an ellipse clear of the furniture and the seats; the people are office's, and step round it
+// (person_at).
+void drive_round_the_room(Scenario& s) {
+  std::mt19937_64 g = make_rng(s.seed, kWholeRun, Stream::kPath);
+  const Pose& mount = *s.setup.camera_to_world;
+  RobotPath p = clear_ellipse(s);
+  p.height = mount.translation.z();
+  p.tilt = std::asin(-mount.rotation(2, 2));  // the optical axis' z is -sin(tilt)
+  p.phase = uniform(g, 0.0, 2 * M_PI);
+  const double speed = uniform(g, 0.6, 0.9);  // mean over a lap, m/s
+  const double direction = chance(g, 0.5) ? 1.0 : -1.0;
+  p.rate = direction * 2 * M_PI * speed / ellipse_perimeter(p.radius_x, p.radius_y);
+  s.path = p;
+  s.setup.camera_to_world = camera_pose(s, 0);
+  s.layout.camera = path_position(p, 0);
+  s.layout.camera_yaw = path_heading(p, 0);
+}
+
+void build_office_moving(Scenario& s) {
+  build_office(s);
+  drive_round_the_room(s);
+}
+
+void build_office_two_cameras(Scenario& s) { build_office_with(s, {place_corner_cameras, false, 2.5}); }
 
 void build_corridor(Scenario& s) {
   std::mt19937_64 g = make_rng(s.seed, kWholeRun, Stream::kScene);
@@ -302,6 +414,13 @@ const std::vector<Entry>& registry() {
       {"robot-thermal", "stereo + thermal on a robot among human-shaped and warm distractors (like seed 002)",
        build_robot_thermal},
       {"crowd", "Kinect v1 2.2-3 m up over a hall with many overlapping people", build_crowd},
+      {"office_moving",
+       "office's Kinect on a robot driving round the room at 0.3-1.2 m/s: the camera pose changes every frame",
+       build_office_moving},
+      {"office_two_cameras",
+       "two Kinects 2.2-2.6 m up in opposite corners of the office, overlapping views in one world frame "
+       "(DIR/cam0, DIR/cam1, DIR/truth_world.json)",
+       build_office_two_cameras},
   };
   return r;
 }
@@ -348,11 +467,53 @@ Scenario make_scenario(const std::string& name, uint64_t seed, int frames) {
   throw Error("make_scenario name: unknown scenario '" + name + "' (valid: " + names + ")");
 }
 
+double frame_time(const Scenario& s, int frame) { return frame / s.fps; }
+
+std::optional<BodyState> person_at(const Scenario& s, const PersonPlan& plan, double t) {
+  std::optional<BodyState> state = state_at(plan, t);
+  if (state && s.path && state->activity != Activity::kSit)
+    state->position = step_aside(state->position, path_position(*s.path, t), kRobotRoom);
+  return state;
+}
+
+Pose camera_pose(const Scenario& s, int frame) {
+  if (!s.path) return *s.setup.camera_to_world;
+  const double t = frame_time(s, frame);
+  const Eigen::Vector2d at = path_position(*s.path, t);
+  return head_pose({at.x(), at.y(), s.path->height}, path_heading(*s.path, t), s.path->tilt);
+}
+
 View depth_view(const Scenario& s) { return {s.setup.depth.intrinsics(), *s.setup.camera_to_world}; }
 
-View thermal_view(const Scenario& s) {
+View depth_view(const Scenario& s, int frame) { return {s.setup.depth.intrinsics(), camera_pose(s, frame)}; }
+
+namespace {
+View thermal_view_from(const Scenario& s, const Pose& camera_to_world) {
   require(s.setup.thermal.has_value(), "scenario " + s.name + " has no thermal camera");
-  return {s.setup.thermal->camera.intrinsics(), s.setup.thermal->to_thermal.inverse().then(*s.setup.camera_to_world)};
+  return {s.setup.thermal->camera.intrinsics(), s.setup.thermal->to_thermal.inverse().then(camera_to_world)};
+}
+}  // namespace
+
+View thermal_view(const Scenario& s) { return thermal_view_from(s, *s.setup.camera_to_world); }
+
+View thermal_view(const Scenario& s, int frame) { return thermal_view_from(s, camera_pose(s, frame)); }
+
+uint64_t sensor_seed(const Scenario& s) {
+  return s.camera == 0 ? s.seed : s.seed ^ (0x9e3779b97f4a7c15ull * static_cast<uint64_t>(s.camera));
+}
+
+Scenario camera_scenario(const Scenario& s, int k) {
+  require(k >= 0 && k < s.cameras, "camera_scenario k: scenario " + s.name + " has " + std::to_string(s.cameras) +
+                                       " cameras, asked for camera " + std::to_string(k));
+  Scenario c = s;
+  if (k > 0) c.setup = s.more_cameras.at(k - 1);
+  c.more_cameras.clear();
+  c.camera = k;
+  const Pose& p = *c.setup.camera_to_world;
+  c.layout.camera = p.translation.head<2>();
+  c.layout.camera_yaw = std::atan2(p.rotation(1, 2), p.rotation(0, 2));
+  if (c.depth_sensor == DepthSensor::kKinect && k > 0) add_registration_margin(c);
+  return c;
 }
 
 }  // namespace vkp::sim

@@ -9,9 +9,10 @@ namespace vkp::sim {
 
 Scene scene_at(const Scenario& s, int frame) {
   Scene scene = s.scene;
-  const double t = frame / s.fps;
+  const double t = frame_time(s, frame);
+  const Eigen::Vector2d camera = camera_pose(s, frame).translation.head<2>();
   for (const PersonPlan& plan : s.people) {
-    const auto state = state_at(plan, t);
+    const auto state = person_at(s, plan, t);
     if (!state) continue;
     const int owner = static_cast<int>(scene.people.size());
     scene.people.push_back({});
@@ -22,7 +23,7 @@ Scene scene_at(const Scenario& s, int frame) {
     p.first_prim = body.first;
     p.end_prim = body.end;
     p.extent = body.extent;
-    p.pose = pose_name(*state, s.layout.camera);
+    p.pose = pose_name(*state, camera);
   }
   return scene;
 }
@@ -44,29 +45,30 @@ std::string name(int frame, const char* kind) {
   return buf;
 }
 
-void render_depth_sensor(const Scenario& s, RenderedFrame& out) {
+void render_depth_sensor(const Scenario& s, const View& view, RenderedFrame& out) {
   const Intrinsics& k = s.setup.depth.intrinsics();
+  const uint64_t seed = sensor_seed(s);
   switch (s.depth_sensor) {
     case DepthSensor::kKinect: {
-      std::mt19937_64 noise = make_rng(s.seed, out.index, Stream::kDepthNoise);
-      std::mt19937_64 colour = make_rng(s.seed, out.index, Stream::kColorNoise);
+      std::mt19937_64 noise = make_rng(seed, out.index, Stream::kDepthNoise);
+      std::mt19937_64 colour = make_rng(seed, out.index, Stream::kColorNoise);
       out.depth = to_depth_frame(kinect_depth(out.scene, out.view, k.fx, s.kinect, noise), k);
       out.color = color_image(out.scene, out.view, s.shading, colour);
       break;
     }
     case DepthSensor::kTof: {
-      std::mt19937_64 noise = make_rng(s.seed, out.index, Stream::kDepthNoise);
-      TofFrame t = tof_measure(out.scene, out.view, depth_view(s), s.tof, noise);
+      std::mt19937_64 noise = make_rng(seed, out.index, Stream::kDepthNoise);
+      TofFrame t = tof_measure(out.scene, out.view, view, s.tof, noise);
       out.depth = to_depth_frame(std::move(t.depth_m), k);
       out.amplitude = cv::Mat(k.height, k.width, CV_16UC1, t.amplitude.data()).clone();
       break;
     }
     case DepthSensor::kStereo: {
-      std::mt19937_64 ln = make_rng(s.seed, out.index, Stream::kLeftNoise);
-      std::mt19937_64 rn = make_rng(s.seed, out.index, Stream::kRightNoise);
+      std::mt19937_64 ln = make_rng(seed, out.index, Stream::kLeftNoise);
+      std::mt19937_64 rn = make_rng(seed, out.index, Stream::kRightNoise);
       out.depth = to_depth_frame(out.view.depth, k);
       out.left = grey_image(out.scene, out.view, s.shading, ln);
-      const GBuffer right = render(out.scene, right_view(depth_view(s), s.stereo.baseline_m));
+      const GBuffer right = render(out.scene, right_view(view, s.stereo.baseline_m));
       out.right = grey_image(out.scene, right, s.shading, rn);
       out.right_labels = person_labels(out.scene, right);
       out.disparity = true_disparity16(out.view, k.fx, s.stereo.baseline_m);
@@ -81,16 +83,18 @@ RenderedFrame render_frame(const Scenario& s, int frame) {
   RenderedFrame out;
   out.index = frame;
   out.scene = scene_at(s, frame);
-  const View view = depth_view(s);
+  const View view = depth_view(s, frame);
   out.view = render(out.scene, view);
-  render_depth_sensor(s, out);
+  render_depth_sensor(s, view, out);
   if (s.has_thermal) {
-    std::mt19937_64 pattern = make_rng(s.seed, kWholeRun, Stream::kThermalPattern);
-    std::mt19937_64 noise = make_rng(s.seed, frame, Stream::kThermalNoise);
-    out.thermal = thermal_image(out.scene, render(out.scene, thermal_view(s)), s.thermal, pattern, noise);
+    std::mt19937_64 pattern = make_rng(sensor_seed(s), kWholeRun, Stream::kThermalPattern);
+    std::mt19937_64 noise = make_rng(sensor_seed(s), frame, Stream::kThermalNoise);
+    out.thermal = thermal_image(out.scene, render(out.scene, thermal_view(s, frame)), s.thermal, pattern, noise);
   }
   out.labels = person_labels(out.scene, out.view);
   out.truth = frame_truth(out.scene, out.view, out.depth.depth_m, view, frame, name(frame, "depth"));
+  out.truth.time_s = frame_time(s, frame);
+  if (s.path) out.truth.camera_to_world = view.camera_to_world;  // a fixed camera's pose is in camera.yml
   return out;
 }
 

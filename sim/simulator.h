@@ -17,7 +17,7 @@ struct RenderedFrame {
   int index = 0;
   Scene scene;          // the frame's whole scene
   GBuffer view;         // the depth (or stereo left) camera's G-buffer
-  FrameDetections truth;
+  FrameDetections truth;  // with time_s, and camera_to_world when the camera moves
   DepthFrame depth;     // metres: the sensor's reading, or for stereo the left view's true depth
   cv::Mat color;        // Kinect: 8-bit BGR registered to depth
   cv::Mat amplitude;    // ToF: 16-bit return amplitude
@@ -28,7 +28,7 @@ struct RenderedFrame {
   cv::Mat right_labels; // stereo: the same for the right view (not written; for evaluations)
 };
 
-// Static scene plus the people present at frame's time.
+// Static scene plus the people present at the frame's time (frame_time).
 Scene scene_at(const Scenario& s, int frame);
 
 RenderedFrame render_frame(const Scenario& s, int frame);

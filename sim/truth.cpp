@@ -1,5 +1,6 @@
 #include "sim/truth.h"
 
+#include <map>
 #include <vector>
 
 #include "engine/core/error.h"
@@ -48,6 +49,36 @@ cv::Mat person_labels(const Scene& scene, const GBuffer& g) {
     }
   }
   return labels;
+}
+
+DetectionsFile world_truth(const std::vector<std::vector<FrameDetections>>& per_camera,
+                           const std::vector<Pose>& camera_to_world) {
+  require(!per_camera.empty() && per_camera.size() == camera_to_world.size(),
+          "world_truth: " + std::to_string(per_camera.size()) + " cameras' truth for " +
+              std::to_string(camera_to_world.size()) + " poses");
+  DetectionsFile out;
+  out.ground_plane = FloorPlane{{0, 0, 1, 0}};
+  out.backend = "simulate";
+  for (size_t i = 0; i < per_camera[0].size(); ++i) {
+    std::map<int, Detection> people;  // by id
+    for (size_t k = 0; k < per_camera.size(); ++k) {
+      const FrameDetections& f = per_camera[k].at(i);
+      require(f.frame == per_camera[0][i].frame, "world_truth: the cameras' truth frames differ");
+      for (Detection d : f.detections) {
+        d.center = camera_to_world[k].apply(d.center);
+        d.box = {};
+        const auto seen = people.find(*d.id);
+        if (seen == people.end() || *d.visible > *seen->second.visible) people[*d.id] = d;
+      }
+    }
+    FrameDetections w;
+    w.frame = per_camera[0][i].frame;
+    w.source = per_camera[0][i].source;
+    w.time_s = per_camera[0][i].time_s;
+    for (auto& [id, d] : people) w.detections.push_back(d);
+    out.frames.push_back(std::move(w));
+  }
+  return out;
 }
 
 }  // namespace vkp::sim

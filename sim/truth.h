@@ -25,4 +25,13 @@ FrameDetections frame_truth(const Scene& scene, const GBuffer& g, const std::vec
 // 16-bit: person id + 1 where a body is the nearest surface, 0 elsewhere.
 cv::Mat person_labels(const Scene& scene, const GBuffer& g);
 
+// One truth in the world frame (z up, floor z = 0) for the people that several fixed cameras of
+// one scene see: per frame every person some camera's truth holds, its center in world
+// coordinates, visible the largest over the cameras, and the center, pose word and height of the
+// camera that sees it most (the first on a tie); box [0, 0, 0, 0], as there is no one image.
+// per_camera[k] holds camera k's truth frames (the same frames in the same order), whose pose is
+// camera_to_world[k]. No camera; ground_plane (0, 0, 1, 0).
+DetectionsFile world_truth(const std::vector<std::vector<FrameDetections>>& per_camera,
+                           const std::vector<Pose>& camera_to_world);
+
 }  // namespace vkp::sim

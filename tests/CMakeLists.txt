@@ -59,6 +59,7 @@ add_executable(vkpeople_tests test_main.cpp test_support.cpp equivalence_support
   shader_interface_test.cpp
   sim_dataset_test.cpp
   sim_geometry_test.cpp
+  sim_moving_cameras_test.cpp
   sim_noise_test.cpp
   sim_truth_test.cpp
   stereo_bm_accuracy_test.cpp

@@ -37,7 +37,7 @@ fs::path write(const std::string& scenario, uint64_t seed, int frames, const std
 }
 
 TEST(SimDataset, SameSeedGivesIdenticalBytesWhateverTheThreads) {
-  for (const char* scenario : {"robot-thermal", "office", "corridor"}) {
+  for (const char* scenario : {"robot-thermal", "office", "corridor", "office_moving"}) {
     const auto a = contents(write(scenario, 42, 4, std::string(scenario) + "-a", 2));
     const auto b = contents(write(scenario, 42, 4, std::string(scenario) + "-b", 1));
     ASSERT_EQ(a.size(), b.size());
@@ -58,8 +58,10 @@ TEST(SimDataset, EveryScenarioWritesAllItsFilesAndReadsBack) {
       {"corridor", {"depth", "amplitude", "labels"}},
       {"overhead", {"depth", "left", "right", "disparity", "labels"}},
       {"robot-thermal", {"depth", "left", "right", "disparity", "thermal", "labels"}},
-      {"crowd", {"depth", "color", "labels"}}};
+      {"crowd", {"depth", "color", "labels"}},
+      {"office_moving", {"depth", "color", "labels"}}};
   for (const auto& name : scenario_names()) {
+    if (make_scenario(name, 5, 3).cameras > 1) continue;  // a folder per camera: sim_moving_cameras_test
     const fs::path dir = write(name, 5, 3, "all-" + name);
     const SimDataset d = open_dataset(dir.string());
     EXPECT_EQ(d.scenario, name);

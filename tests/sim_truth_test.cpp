@@ -28,7 +28,8 @@ double quantile(std::vector<double> v, double q) {
 class SimTruth : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(SimTruth, VisiblePixelsLieInTheBoxAtTheBodysPosition) {
-  const Scenario s = make_scenario(GetParam(), 21, 30);
+  // office_moving's robot of seed 21 looks away from everyone in these frames.
+  const Scenario s = make_scenario(GetParam(), GetParam() == "office_moving" ? 22 : 21, 30);
   const FloorPlane floor = ground_plane_of(s);
   const PinholeCamera& cam = s.setup.depth;
   int people_checked = 0;
