@@ -78,6 +78,7 @@ void FrameSource::read_dataset_frames(const SimDataset& d) {
   for (const auto& f : d.frames) {
     if (!f.has("depth")) continue;
     paths_.push_back(f.path("depth"));
+    colours_.push_back(f.has("color") ? f.path("color") : "");
     numbers_.push_back(f.index);
     const auto it = truth.find(f.index);
     // Datasets written before truth carried time_s: the simulator's frame / fps.
@@ -128,6 +129,18 @@ std::optional<double> FrameSource::time_s(size_t i) const {
   return times_.at(i);
 }
 
+namespace {
+
+// A dataset's colour image, rendered from the depth camera itself, as the depth's registered RGB.
+void add_registered_colour(DepthFrame& depth, const std::string& path) {
+  ColorImage c = read_color_image(path);
+  require_io(c.shape.width == depth.width && c.shape.height == depth.height,
+             path + ": the colour image is not the depth frame's size");
+  depth.rgb = std::move(c.rgb);
+}
+
+}  // namespace
+
 std::optional<Pose> FrameSource::camera_to_world(size_t i) const {
   if (poses_.empty()) return std::nullopt;
   return poses_.at(i);
@@ -142,6 +155,7 @@ SensorFrame FrameSource::load_frame(size_t i) const {
     f.camera = std::move(setup);
   }
   if (const std::optional<Pose> pose = camera_to_world(i)) f.camera.camera_to_world = *pose;
+  if (!colours_.empty() && !colours_.at(i).empty()) add_registered_colour(*f.depth, colours_[i]);
   return f;
 }
 

@@ -86,7 +86,8 @@ class FrameSource {
   DepthFrame load(size_t i) const;
   // Frame i with the whole camera setup of its camera file (stereo, thermal, camera_to_world),
   // where it has one; timestamp_s from time_s(i) (0 without one), and the frame's own
-  // camera_to_world(i) in place of the camera file's where the input gives one.
+  // camera_to_world(i) in place of the camera file's where the input gives one; a dataset's
+  // colour image (rendered from the depth camera) as the depth frame's registered rgb.
   SensorFrame load_frame(size_t i) const;
   // Frame i's time in seconds where the input says it: a dataset's truth time_s (frame / fps for
   // a dataset whose truth has none), a frame list's "time_s"; nullopt for plain files, folders
@@ -105,6 +106,7 @@ class FrameSource {
   void read_dataset_frames(const SimDataset& d);
 
   std::vector<std::string> paths_;
+  std::vector<std::string> colours_;  // datasets only: each frame's registered colour image, or ""
   std::vector<int> numbers_;
   std::vector<std::string> names_;    // frame lists only
   std::vector<std::string> cameras_;  // frame lists only: each frame's camera file
