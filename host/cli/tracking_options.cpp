@@ -17,7 +17,7 @@ void add_tracking_options(CLI::App* cmd, TrackingFlags& f) {
                   "kalman (default), greedy (the nearest-neighbour baseline) or colour (seed 003: hue alone)")
       ->check(CLI::IsMember({"kalman", "greedy", "colour"}));
   cmd->add_option("--appearance-weight", k.appearance_weight,
-                  "kalman: weight of the hue difference in the pairing cost, where frames have colour (default 0)")
+                  "kalman: weight of the hue difference in the pairing cost, where frames have colour (default 2)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--fps", f.fps, "frame rate, for frames that carry no time_s")->check(CLI::PositiveNumber);
   cmd->add_option("--high-score", k.high_score, "detections scored at least this may start tracks (default 0)");

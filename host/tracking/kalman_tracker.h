@@ -27,7 +27,7 @@ struct TrackerOptions {
   // Where detections carry hue histograms: the pairing cost adds appearance_weight times the
   // hue difference (0..2, hue_histogram.h) between the detection and the track's colour, which
   // follows its detections as colour_memory · old + (1 − colour_memory) · new.
-  double appearance_weight = 0;
+  double appearance_weight = 2;
   double colour_memory = 0.7;
 };
 
