@@ -230,6 +230,10 @@ TEST(PublicApi, SubmittedFramesGiveWhatDetectGives) {
     }
   }
   EXPECT_EQ(got[0].people.size(), 5u);
+  // A detector destroyed with a frame on the device, its handle never waited on: no crash.
+  auto dropped = PeopleDetector::create("rdsf", p);
+  { PendingDetections never = dropped->submit(frames[0]); }
+  dropped.reset();
 }
 
 TEST(PublicApi, DecimationDetectsAtLowerResolutionAndReportsFramePixels) {

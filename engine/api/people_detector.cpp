@@ -85,6 +85,14 @@ class DoneJob final : public PendingDetections::Job {
 
 }  // namespace
 
+void PeopleDetector::settle() noexcept {
+  try {
+    if (on_device_) std::exchange(on_device_, nullptr)->fetch();
+  } catch (...) {
+    // The error was, or will be, thrown by the frame's own wait(); nothing is left on the device.
+  }
+}
+
 std::shared_ptr<PendingDetections::Job> PeopleDetector::run_submit(SensorFrame frame) {
   return std::make_shared<DoneJob>(run_detect(frame));
 }

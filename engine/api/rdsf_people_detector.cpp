@@ -127,6 +127,7 @@ class RdsfPeopleDetector final : public PeopleDetector {
         fixed_floor_(p.floor),
         keep_windows_(p.keep_windows),
         decimation_(p.rdsf.decimation) {}
+  ~RdsfPeopleDetector() override { settle(); }
 
   std::string name() const override { return "rdsf"; }
   std::vector<Sensor> required_sensors() const override { return {Sensor::Depth}; }

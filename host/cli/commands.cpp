@@ -50,7 +50,7 @@ std::string in_flag_terms(std::string message) {
       {"(TrackingOptions::fps)", "(--fps)"},
       {"TrackerOptions::low_score", "--low-score"},
       {"TrackerOptions::birth_hits", "--birth-hits"},
-      {"TrackerOptions::max_occluded_s", "--max-occluded"},
+      {"TrackerOptions::birth_window_s", "--birth-window"},
       {"SchedulerOptions::in_flight", "--in-flight"},
       {"RdsfParams::grid_step_m", "--grid-step"},
       {"StereoParams::max_disparity", "--max-disparity"},

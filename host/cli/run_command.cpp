@@ -62,7 +62,6 @@ std::function<void(const scheduler::Progress&)> progress_bar() {
   return [](const scheduler::Progress& p) {
     std::fprintf(stderr, "\rvkpeople run: %zu/%zu frames, %.1f steps/s, %zu tracks alive   ", p.frames, p.frames_total,
                  p.fps, p.tracks_alive);
-    if (p.frames == p.frames_total) std::fprintf(stderr, "\n");
   };
 }
 
@@ -86,6 +85,7 @@ int run_run(const RunOptions& o) {
   std::vector<scheduler::StreamSpec> streams;
   for (const std::string& in : o.inputs) streams.push_back({in, o.camera, false});
   const scheduler::RunResult r = scheduler::run_streams(streams, s);
+  if (s.on_progress) std::fprintf(stderr, "\n");
   if (!o.mot.empty()) tracking::write_mot_csv(o.mot, r.tracks);
   nlohmann::json j = nlohmann::json::parse(detections_to_json(r.tracks));
   j["telemetry"] = r.telemetry;

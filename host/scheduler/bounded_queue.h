@@ -26,9 +26,11 @@ class BoundedQueue {
     return true;
   }
 
-  // Never waits: when full, the oldest item goes. Returns how many were dropped (0 or 1).
-  size_t push_dropping_oldest(T item) {
+  // Never waits: when full, the oldest item goes. Returns how many were dropped (0 or 1);
+  // nullopt (item not taken) once the queue is closed.
+  std::optional<size_t> push_dropping_oldest(T item) {
     std::lock_guard lock(mutex_);
+    if (closed_) return std::nullopt;
     size_t dropped = 0;
     if (items_.size() >= capacity_) {
       items_.pop_front();
@@ -53,6 +55,15 @@ class BoundedQueue {
   void close() {
     std::lock_guard lock(mutex_);
     closed_ = true;
+    not_empty_.notify_all();
+    not_full_.notify_all();
+  }
+
+  // Closes the queue and forgets what it holds: the consumer stops at once.
+  void abort() {
+    std::lock_guard lock(mutex_);
+    closed_ = true;
+    items_.clear();
     not_empty_.notify_all();
     not_full_.notify_all();
   }

@@ -20,7 +20,8 @@ double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std
 // least reorder_window_s newer (or ended), and one older than a frame already released is late.
 class TimeOrder {
  public:
-  TimeOrder(StreamRun& run, double window_s) : run_(run), window_s_(window_s) {}
+  TimeOrder(StreamRun& run, std::string input, double window_s)
+      : run_(run), input_(std::move(input)), window_s_(window_s) {}
 
   // The earliest held frame's time once the window allows its release; nullopt when none is left.
   std::optional<double> head() {
@@ -32,7 +33,7 @@ class TimeOrder {
       }
       if (released_ && f->time_s < *released_) {
         ++late_;
-        log_message(LogLevel::Warning, f->name + ": arrived " + std::to_string(*released_ - f->time_s) +
+        log_message(LogLevel::Warning, input_ + ": " + f->name + ": arrived " + std::to_string(*released_ - f->time_s) +
                                            " s after a later frame, outside the reordering window; not tracked");
         continue;
       }
@@ -54,6 +55,7 @@ class TimeOrder {
 
  private:
   StreamRun& run_;
+  std::string input_;
   double window_s_;
   std::multimap<double, DetectedFrame> held_;  // equal times keep their arrival order
   double newest_ = -1e300;
@@ -75,7 +77,9 @@ class StepTracker {
  public:
   StepTracker(const SchedulerOptions& o, bool world) : options_(o), world_(world), tracker_(o.tracking) {}
 
-  FrameDetections step(const std::vector<DetectedFrame>& frames) {
+  // The frames of one time step at time t, the earliest of theirs; `number` is the output frame's
+  // number where the output is the world frame.
+  FrameDetections step(double t, int number, const std::vector<DetectedFrame>& frames) {
     std::vector<tracking::FusionSource> sources;
     std::vector<std::pair<const DetectedFrame*, tracking::TrackFrame>> views;
     for (const DetectedFrame& f : frames) {
@@ -86,18 +90,22 @@ class StepTracker {
         sources.push_back({&d.people, *tf, options_.tracking.noise, tracker_.min_score(),
                            f.depth && f.depth->has_rgb() ? f.depth.get() : nullptr});
     }
-    const auto fused = tracking::fuse(sources, options_.tracking.kalman.gate);
+    const auto fused = tracking::fuse(sources, options_.tracking.fusion_gate);
     std::vector<tracking::Measurement> z;
     for (const auto& f : fused) z.push_back(f.measurement);
+    // Hidden from every camera that has depth; with none, nothing is known to be hidden.
     const auto hidden = [&](const Eigen::Vector2d& p) {
-      return std::all_of(views.begin(), views.end(), [&](const auto& v) {
-        return !v.first->depth || tracking::hidden_from(*v.first->depth, v.second, p);
-      });
+      bool any = false;
+      for (const auto& [f, tf] : views) {
+        if (!f->depth) continue;
+        if (!tracking::hidden_from(*f->depth, tf, p)) return false;
+        any = true;
+      }
+      return any;
     };
-    const auto reports =
-        tracker_.step(frames.front().time_s, z, views.empty() ? tracking::OcclusionTest{} : tracking::OcclusionTest(hidden));
+    const auto reports = tracker_.step(t, z, hidden);
     const tracking::TrackFrame out_frame = world_ || views.empty() ? tracking::TrackFrame{} : views.front().second;
-    FrameDetections out{frames.front().number, frames.front().name, {}, frames.front().time_s, std::nullopt};
+    FrameDetections out{world_ ? number : frames.front().number, frames.front().name, {}, t, std::nullopt};
     if (!world_) out.camera_to_world = frames.front().camera_to_world;
     out.detections = tracking::detections_with_tracks(detections_of(fused, sources, frames, out_frame), reports, out_frame);
     return out;
@@ -161,6 +169,26 @@ std::vector<DetectedFrame> next_step(std::vector<TimeOrder>& order, double same_
   return step;
 }
 
+// Frames older than the last tracked step cannot be tracked any more (another stream's later
+// frame was tracked first): counted late, with a warning naming their stream.
+size_t drop_late(std::vector<DetectedFrame>& step, const std::optional<double>& last_t,
+                 const std::vector<StreamSpec>& streams) {
+  const size_t before = step.size();
+  std::erase_if(step, [&](const DetectedFrame& f) {
+    if (!last_t || f.time_s >= *last_t) return false;
+    log_message(LogLevel::Warning, streams[f.stream].input + ": " + f.name + " at " + std::to_string(f.time_s) +
+                                       " s came after a step at " + std::to_string(*last_t) + " s; not tracked");
+    return true;
+  });
+  return before - step.size();
+}
+
+double earliest(const std::vector<DetectedFrame>& step) {
+  double t = step.front().time_s;
+  for (const DetectedFrame& f : step) t = std::min(t, f.time_s);
+  return t;
+}
+
 }  // namespace
 
 RunResult run_streams(const std::vector<StreamSpec>& streams, const SchedulerOptions& options) {
@@ -175,19 +203,24 @@ RunResult run_streams(const std::vector<StreamSpec>& streams, const SchedulerOpt
   const Clock::time_point started = Clock::now();
   for (auto& r : runs) r->start();
   std::vector<TimeOrder> order;
-  for (auto& r : runs) order.emplace_back(*r, options.reorder_window_s);
+  for (size_t s = 0; s < runs.size(); ++s) order.emplace_back(*runs[s], streams[s].input, options.reorder_window_s);
   const bool world = runs.size() > 1;
   StepTracker tracker(options, world);
   RunResult result{file_header(runs), {}};
   Progress progress{0, 0, total, 0, 0};
+  std::optional<double> last_t;
+  size_t late = 0;
   for (std::vector<DetectedFrame> step = next_step(order, options.same_step_s); !step.empty();
        step = next_step(order, options.same_step_s)) {
+    late += drop_late(step, last_t, streams);
+    if (step.empty()) continue;
     for (const DetectedFrame& f : step)
       require(!world || f.camera_to_world, streams[f.stream].input + ": frame " + std::to_string(f.number) +
                                                " has no camera_to_world; several streams are fused in the world "
                                                "frame, so each camera needs its pose");
     const Clock::time_point t0 = Clock::now();
-    result.tracks.frames.push_back(tracker.step(step));
+    last_t = earliest(step);
+    result.tracks.frames.push_back(tracker.step(*last_t, static_cast<int>(progress.steps), step));
     telemetry.record("track", ms_since(t0));
     if (options.on_step) options.on_step(result.tracks.frames.back(), step.front().depth.get());
     for (const DetectedFrame& f : step) {
@@ -205,7 +238,7 @@ RunResult run_streams(const std::vector<StreamSpec>& streams, const SchedulerOpt
   }
   const double wall_s = ms_since(started) / 1000;
   result.telemetry = telemetry.to_json(progress.frames, wall_s);
-  size_t late = 0, dropped = 0;
+  size_t dropped = 0;
   for (size_t s = 0; s < runs.size(); ++s) {
     late += order[s].late();
     dropped += runs[s]->dropped();

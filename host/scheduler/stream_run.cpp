@@ -38,8 +38,8 @@ void StreamRun::start() {
 }
 
 void StreamRun::stop() {
-  loaded_.close();
-  detected_.close();
+  loaded_.abort();
+  detected_.abort();
   if (loader_.joinable()) loader_.join();
   if (lane_.joinable()) lane_.join();
 }
@@ -51,8 +51,8 @@ void StreamRun::fail(std::exception_ptr e) {
     std::lock_guard lock(error_mutex_);
     if (!error_) error_ = e;
   }
-  loaded_.close();
-  detected_.close();
+  loaded_.abort();
+  detected_.abort();
 }
 
 std::optional<DetectedFrame> StreamRun::next() {
@@ -84,7 +84,9 @@ void StreamRun::load_all() {
       l.meta.loaded_at = t0;
       telemetry_.record("load", ms_since(t0));
       if (spec_.live) {
-        dropped_ += loaded_.push_dropping_oldest(std::move(l));
+        const std::optional<size_t> dropped = loaded_.push_dropping_oldest(std::move(l));
+        if (!dropped) return;  // stopped
+        dropped_ += *dropped;
       } else if (!loaded_.push(std::move(l))) {
         return;  // stopped
       }
@@ -104,14 +106,14 @@ StreamRun::InFlight StreamRun::submit(Loaded l) {
   return f;
 }
 
-void StreamRun::finish(InFlight f) {
+bool StreamRun::finish(InFlight f) {
   const Clock::time_point t0 = Clock::now();
   for (PendingDetections& p : f.pending) {
     f.meta.by_method.push_back(p.wait());
     for (const KernelTime& k : f.meta.by_method.back().kernel_times) telemetry_.add_device_ms(k.ms);
   }
   telemetry_.record("detect_finish", ms_since(t0));
-  detected_.push(std::move(f.meta));
+  return detected_.push(std::move(f.meta));
 }
 
 // Frame i is submitted before frame i-1 is finished, so that i-1's host work runs while the
@@ -121,9 +123,9 @@ void StreamRun::detect_all() {
     std::optional<InFlight> previous;
     while (std::optional<Loaded> l = loaded_.pop()) {
       InFlight current = submit(std::move(*l));
-      if (previous) finish(std::move(*std::exchange(previous, std::nullopt)));
-      if (options_.in_flight == 1) finish(std::move(current));
-      else previous = std::move(current);
+      if (previous && !finish(std::move(*std::exchange(previous, std::nullopt)))) return;  // stopped
+      if (options_.in_flight > 1) previous = std::move(current);
+      else if (!finish(std::move(current))) return;
     }
     if (previous) finish(std::move(*previous));
     detected_.close();

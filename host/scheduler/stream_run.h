@@ -60,7 +60,7 @@ class StreamRun {
   void load_all();
   void detect_all();
   InFlight submit(Loaded loaded);
-  void finish(InFlight in_flight);
+  bool finish(InFlight in_flight);  // false: the stream was stopped
   void fail(std::exception_ptr e);
   void stop();
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <set>
 
+#include "engine/core/log.h"
 #include "host/tracking/hue_histogram.h"
 
 namespace vkp::tracking {
@@ -45,6 +46,11 @@ std::vector<TrackReport> ColourTracker::step(double t, const std::vector<Measure
   std::vector<size_t> coloured;
   for (size_t j = 0; j < z.size(); ++j)
     if (!z[j].hue.empty()) coloured.push_back(j);
+  if (!z.empty() && coloured.empty() && !warned_) {
+    log_message(LogLevel::Warning, "the colour tracker got detections without colour (the frames have no registered "
+                                   "RGB, or the regions too few coloured pixels); they are not tracked");
+    warned_ = true;
+  }
   std::vector<std::vector<double>> d(tracks_.size(), std::vector<double>(coloured.size()));
   for (size_t i = 0; i < tracks_.size(); ++i)
     for (size_t k = 0; k < coloured.size(); ++k) d[i][k] = hue_difference(tracks_[i].hue, z[coloured[k]].hue);

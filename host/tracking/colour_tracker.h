@@ -40,6 +40,7 @@ class ColourTracker {
   ColourOptions options_;
   std::vector<Track> tracks_;
   int next_id_ = 1;
+  bool warned_ = false;  // about detections without colour, once
 };
 
 }  // namespace vkp::tracking

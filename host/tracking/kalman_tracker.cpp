@@ -41,8 +41,10 @@ KalmanTracker::KalmanTracker(TrackerOptions options) : options_(options) {
           "TrackerOptions: accel_sigma, initial_velocity_sigma and gate must be positive");
   require(options_.birth_hits >= 1, "TrackerOptions::birth_hits: must be at least 1");
   require(options_.low_score <= options_.high_score, "TrackerOptions::low_score: must not exceed high_score");
-  require(options_.max_unseen_s >= 0 && options_.max_occluded_s >= options_.max_unseen_s,
-          "TrackerOptions::max_occluded_s: must be at least max_unseen_s, both non-negative");
+  require(options_.max_unseen_s >= 0, "TrackerOptions::max_unseen_s: must not be negative");
+  require(options_.max_occluded_s >= 0, "TrackerOptions::max_occluded_s: must not be negative");
+  require(options_.birth_hits == 1 || options_.birth_window_s > 0,
+          "TrackerOptions::birth_window_s: must be positive when a track needs more than one hit");
 }
 
 void KalmanTracker::reset() {
@@ -123,24 +125,31 @@ std::vector<int> KalmanTracker::update_and_age(double t, const std::vector<Measu
     follow_colour(tr.hue, z[j].hue);
   }
   std::vector<Track> kept;
-  std::vector<int> det_of_track;
+  std::vector<int> det_of_track, free_dets;
   for (size_t i = 0; i < tracks_.size(); ++i) {
     Track& tr = tracks_[i];
     if (!matched[i] && tr.id) tr.occluded = occluded && occluded(tr.filter.position());
-    const double unseen = t - tr.last_seen_s;
-    const bool dead = tr.id ? unseen > (tr.occluded ? options_.max_occluded_s : options_.max_unseen_s)
-                            : t - tr.first_s > options_.birth_window_s;
-    if (dead) continue;
+    // A hidden person's track lives at least as long as one in plain view.
+    const double life = tr.occluded ? std::max(options_.max_occluded_s, options_.max_unseen_s) : options_.max_unseen_s;
+    const bool dead = tr.id ? t - tr.last_seen_s > life : t - tr.first_s > options_.birth_window_s;
+    if (dead) {
+      // A tentative track too slow to be confirmed gives its detection back: it may start anew.
+      if (det_of_old[i] >= 0) free_dets.push_back(det_of_old[i]);
+      continue;
+    }
     kept.push_back(std::move(tr));
     det_of_track.push_back(det_of_old[i]);
   }
   tracks_ = std::move(kept);
-  for (size_t j = 0; j < z.size(); ++j)
-    if (track_of_det[j] < 0 && z[j].score >= options_.high_score) {
+  for (size_t j = 0; j < z.size(); ++j) {
+    const bool free =
+        track_of_det[j] < 0 || std::find(free_dets.begin(), free_dets.end(), static_cast<int>(j)) != free_dets.end();
+    if (free && z[j].score >= options_.high_score) {
       tracks_.push_back({KalmanCv(z[j].position, z[j].covariance, options_.initial_velocity_sigma), std::nullopt, t, t,
                          t, 1, false, z[j].hue});
       det_of_track.push_back(static_cast<int>(j));
     }
+  }
   for (Track& tr : tracks_)
     if (!tr.id && tr.hits >= options_.birth_hits) tr.id = next_id_++;
   return det_of_track;

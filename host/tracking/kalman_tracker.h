@@ -22,7 +22,7 @@ struct TrackerOptions {
   int birth_hits = 3;                   // a track is confirmed after this many detections ...
   double birth_window_s = 1.0;          // ... within this time of its first one
   double max_unseen_s = 1.0;            // a confirmed track in plain view dies after this time unseen
-  double max_occluded_s = 3.0;          // ... and one whose person is hidden, after this
+  double max_occluded_s = 3.0;          // ... and one whose person is hidden, after this (or max_unseen_s if longer)
   double coast_report_s = 0.3;          // unseen tracks are still reported (predicted) for this long
   // Where detections carry hue histograms: the pairing cost adds appearance_weight times the
   // hue difference (0..2, hue_histogram.h) between the detection and the track's colour, which

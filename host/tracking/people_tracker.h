@@ -26,6 +26,7 @@ struct TrackingOptions {
   GreedyOptions greedy_options;
   ColourOptions colour_options;
   MeasurementNoise noise;
+  double fusion_gate = 9.21;  // squared Mahalanobis distance under which detections of two sources fuse (χ²₂, 99 %)
   std::optional<double> fps;  // the time of frames without time_s: frame number / fps
 };
 

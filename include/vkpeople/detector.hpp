@@ -6,6 +6,7 @@
 //   vkp::Detections d = detector->detect(vkp::SensorFrame::from_depth(vkp::load_depth_frame(path, {})));
 //   for (const vkp::Detection& p : d.people) ...                  // p.center: metres, camera frame
 #pragma once
+#include <exception>
 #include <filesystem>
 #include <functional>
 #include <memory>
@@ -85,10 +86,19 @@ class PendingDetections {
   class Job {
    public:
     virtual ~Job() = default;
+    // Once; a failure is kept and thrown again by every later call.
     void fetch() {
-      if (fetched_) return;
+      if (fetched_) {
+        if (failure_) std::rethrow_exception(failure_);
+        return;
+      }
       fetched_ = true;
-      run_fetch();
+      try {
+        run_fetch();
+      } catch (...) {
+        failure_ = std::current_exception();
+        throw;
+      }
     }
     virtual Detections finish() = 0;
 
@@ -97,6 +107,7 @@ class PendingDetections {
 
    private:
     bool fetched_ = false;
+    std::exception_ptr failure_;
   };
 
   explicit PendingDetections(std::shared_ptr<Job> job) : job_(std::move(job)) {}
@@ -143,6 +154,9 @@ class PeopleDetector {
   // Detectors that split their work between device and host override this; the default runs
   // run_detect at once and leaves nothing to fetch.
   virtual std::shared_ptr<PendingDetections::Job> run_submit(SensorFrame frame);
+  // Collects the frame still on the device, if any. A detector whose jobs use its own members
+  // calls this from its destructor, so that no device work outlives what it uses.
+  void settle() noexcept;
 
  private:
   void require_sensors(const SensorFrame& frame) const;
