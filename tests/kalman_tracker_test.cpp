@@ -9,6 +9,9 @@
 #include "engine/core/error.h"
 #include "host/tracking/greedy_tracker.h"
 #include "host/tracking/kalman_tracker.h"
+#include "host/tracking/people_tracker.h"
+
+#include <vkpeople/io.hpp>
 
 namespace vkp::tracking {
 namespace {
@@ -152,6 +155,48 @@ TEST(KalmanTracker, OneFrameAndNoDetections) {
   o.birth_hits = 1;
   KalmanTracker at_once(o);
   EXPECT_EQ(at_once.step(0, {at(0, 2)}).size(), 1u) << "birth_hits 1 confirms at the first hit";
+}
+
+}  // namespace
+}  // namespace vkp::tracking
+
+namespace vkp::tracking {
+namespace {
+
+// A detections file whose frames are stored out of time order is tracked in time order: the
+// same tracks as the ordered file.
+TEST(TrackDetections, FramesOutOfOrderAreTrackedInTimeOrder) {
+  DetectionsFile ordered;
+  ordered.ground_plane = FloorPlane{{0, -1, 0, 1}};
+  for (int k = 0; k < 12; ++k) {
+    FrameDetections f;
+    f.frame = k;
+    f.time_s = 0.1 * k;
+    Detection d;
+    d.center = {-1 + 0.1 * k, 0.15, 3};  // 0.85 m above a floor 1 m below the camera
+    d.score = 1;
+    f.detections = {d};
+    ordered.frames.push_back(f);
+  }
+  DetectionsFile shuffled = ordered;
+  std::swap(shuffled.frames[3], shuffled.frames[7]);
+  std::swap(shuffled.frames[0], shuffled.frames[11]);
+  const DetectionsFile a = track_detections(ordered, {}, "ordered");
+  const DetectionsFile b = track_detections(shuffled, {}, "shuffled");
+  EXPECT_EQ(detections_to_json(a), detections_to_json(b));
+  ASSERT_EQ(b.frames.size(), 12u);
+  EXPECT_EQ(b.frames[5].frame, 5);
+  EXPECT_EQ(b.frames[5].detections.at(0).track_id, 1);
+}
+
+TEST(TrackDetections, AFrameWithoutTimeNeedsTheFrameRate) {
+  DetectionsFile f;
+  f.ground_plane = FloorPlane{};
+  f.frames.push_back({});
+  EXPECT_THROW(track_detections(f, {}, "file"), Error);
+  TrackingOptions o;
+  o.fps = 10;
+  EXPECT_EQ(track_detections(f, o, "file").frames.at(0).time_s, 0.0);
 }
 
 }  // namespace
