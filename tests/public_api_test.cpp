@@ -236,6 +236,24 @@ TEST(PublicApi, SubmittedFramesGiveWhatDetectGives) {
   dropped.reset();
 }
 
+// DetectorParams::min_score: below the model's threshold the detector reports weaker people too,
+// and every one it reports at its own threshold is among them.
+TEST(PublicApi, AMinScoreBelowTheThresholdReportsWeakerPeopleToo) {
+  VKP_REQUIRE_DATA(pcd, "five_people/five_people.pcd");
+  const SensorFrame frame = SensorFrame::from_depth(load_depth_frame(pcd.string(), std::nullopt));
+  DetectorParams p{.backend = cpu(), .model_path = default_model_path("rdsf.json")};
+  auto own = PeopleDetector::create("rdsf", p);
+  ASSERT_GT(own->detection_threshold(), 0);
+  const Detections strong = own->detect(frame);
+  p.min_score = 0.0;
+  const Detections all = PeopleDetector::create("rdsf", p)->detect(frame);
+  EXPECT_GE(all.people.size(), strong.people.size());
+  for (const Detection& s : strong.people)
+    EXPECT_TRUE(std::any_of(all.people.begin(), all.people.end(), [&](const Detection& a) { return a.center == s.center; }));
+  p.min_score = -1.0;
+  EXPECT_TRUE(contains(error_of([&] { PeopleDetector::create("rdsf", p); }).what(), "DetectorParams::min_score"));
+}
+
 TEST(PublicApi, DecimationDetectsAtLowerResolutionAndReportsFramePixels) {
   VKP_REQUIRE_DATA(pcd, "five_people/five_people.pcd");
   const SensorFrame frame = SensorFrame::from_depth(load_depth_frame(pcd.string(), std::nullopt));

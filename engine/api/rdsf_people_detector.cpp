@@ -1,5 +1,6 @@
 #include "engine/api/rdsf_people_detector.h"
 
+#include <cmath>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -31,7 +32,7 @@ rdsf::Model load_model(const DetectorParams& p) {
   }
 }
 
-rdsf::DetectorOptions options_of(const RdsfParams& p) {
+rdsf::DetectorOptions options_of(const RdsfParams& p, const std::optional<double>& min_score) {
   require(p.grid_step_m >= 0.02 && p.grid_step_m <= 0.5,
           "RdsfParams::grid_step_m: must be in 0.02..0.5 m, got " + std::to_string(p.grid_step_m));
   require(p.decimation >= 1 && p.decimation <= 4,
@@ -39,6 +40,11 @@ rdsf::DetectorOptions options_of(const RdsfParams& p) {
   rdsf::DetectorOptions o;
   o.grid_step_m = p.grid_step_m;
   o.occlusion = p.occlusion;
+  if (min_score) {
+    require(std::isfinite(*min_score) && *min_score >= 0,
+            "DetectorParams::min_score: must be a finite score >= 0, got " + std::to_string(*min_score));
+    o.min_score = static_cast<float>(*min_score);
+  }
   return o;
 }
 
@@ -123,7 +129,7 @@ class RdsfPeopleDetector final : public PeopleDetector {
  public:
   explicit RdsfPeopleDetector(const DetectorParams& p)
       : backend_(backend_or_default(p.backend)),
-        detector_(*backend_, load_model(p), options_of(p.rdsf)),
+        detector_(*backend_, load_model(p), options_of(p.rdsf, p.min_score)),
         fixed_floor_(p.floor),
         keep_windows_(p.keep_windows),
         decimation_(p.rdsf.decimation) {}
@@ -132,6 +138,7 @@ class RdsfPeopleDetector final : public PeopleDetector {
   std::string name() const override { return "rdsf"; }
   std::vector<Sensor> required_sensors() const override { return {Sensor::Depth}; }
   BackendInfo backend() const override { return describe(*backend_); }
+  double detection_threshold() const override { return detector_.model().detection_threshold; }
   void reset() override {
     tracker_.reset();
     mount_seeded_ = false;

@@ -220,7 +220,7 @@ FrameResult Detector::merge(const DepthFrame& frame, const PinholeCamera& camera
     // The mode's score is its mass, the sum of its windows' margins over the threshold: a person
     // is seen by many neighbouring windows, a stray false positive by few.
     // Compared as the float it is reported as: the trainer set the threshold on those floats.
-    if (!(static_cast<float>(m.mass) > model_.detection_threshold)) continue;
+    if (!(static_cast<float>(m.mass) > options_.min_score.value_or(model_.detection_threshold))) continue;
     const auto w = window_at(frame, camera, ground, m.position);
     if (!w) continue;  // the mode's own window falls off the image: no box to report
     Detection d;

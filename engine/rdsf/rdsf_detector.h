@@ -34,6 +34,7 @@ struct DetectorOptions {
   bool occlusion = true;            // seed 001 eq. 11
   double bandwidth_m = 0.3;         // seed 001 eq. 12: mean-shift bandwidth
   bool snap_votes = true;           // vote at the measured depth (vote_position.h), not the window's
+  std::optional<float> min_score;   // report modes above this, not above the model's detection_threshold
 };
 
 // One window of the scan: where it stands and what the classifier reads.

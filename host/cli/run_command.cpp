@@ -31,6 +31,7 @@ struct RunOptions {
   std::string methods = "rdsf";
   BackendChoice backend;
   int in_flight = 2;
+  double weak_fraction = 0;
   std::string out = "-", mot, model, draw_dir;
   TrackingFlags tracking;
 };
@@ -69,6 +70,7 @@ int run_run(const RunOptions& o) {
   scheduler::SchedulerOptions s;
   s.methods = split_methods(o.methods);
   s.in_flight = o.in_flight;
+  s.weak_fraction = o.weak_fraction;
   s.make_backend = backend_maker(o.backend);
   s.detector.model_path = o.model.empty() ? default_model_path("rdsf.json") : o.model;
   s.tracking = o.tracking.options();
@@ -109,6 +111,10 @@ CommandRunner add_run_command(CLI::App& app) {
   cmd->add_option("--model", o->model, "RDSF model file (default: models/rdsf.json)");
   cmd->add_option("--in-flight", o->in_flight, "frames per pipeline queue; 1 = no overlap (default 2)")
       ->check(CLI::Range(1, 64));
+  cmd->add_option("--weak", o->weak_fraction,
+                  "also detect down to this fraction of the detector's threshold; weak detections only keep tracks "
+                  "alive (default 0: none)")
+      ->check(CLI::Range(0.0, 0.99));
   cmd->add_option("--out", o->out, "tracks: the detections file with track_id, velocity and telemetry (default: stdout)");
   cmd->add_option("--mot", o->mot, "also write the tracks as a MOTChallenge CSV");
   cmd->add_option("--draw-dir", o->draw_dir, "write each frame's depth with the tracks' boxes and ids (one stream)");

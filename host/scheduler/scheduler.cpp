@@ -205,7 +205,12 @@ RunResult run_streams(const std::vector<StreamSpec>& streams, const SchedulerOpt
   std::vector<TimeOrder> order;
   for (size_t s = 0; s < runs.size(); ++s) order.emplace_back(*runs[s], streams[s].input, options.reorder_window_s);
   const bool world = runs.size() > 1;
-  StepTracker tracker(options, world);
+  SchedulerOptions tracked = options;
+  if (options.weak_fraction > 0) {
+    tracked.tracking.kalman.high_score = runs.front()->detection_threshold();
+    tracked.tracking.kalman.low_score = options.weak_fraction * tracked.tracking.kalman.high_score;
+  }
+  StepTracker tracker(tracked, world);
   RunResult result{file_header(runs), {}};
   Progress progress{0, 0, total, 0, 0};
   std::optional<double> last_t;

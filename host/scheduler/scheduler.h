@@ -46,6 +46,10 @@ struct SchedulerOptions {
   std::function<std::shared_ptr<Backend>()> make_backend;
   DetectorParams detector;  // its backend is ignored: make_backend gives each stream its own
   tracking::TrackingOptions tracking;
+  // > 0: the detectors also report people scored down to this fraction of their threshold, and
+  // the tracker takes those weak detections only to keep tracks alive (ByteTrack's second
+  // pass): its high_score becomes the first detector's threshold, its low_score that fraction of it.
+  double weak_fraction = 0;
   double same_step_s = 1e-3;     // frames of different streams this close in time are one time step
   double reorder_window_s = 0.2;  // a stream's frames are put in time order within this window
   std::function<void(const Progress&)> on_progress;

@@ -13,10 +13,15 @@ double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std
 std::vector<std::unique_ptr<PeopleDetector>> make_detectors(const SchedulerOptions& o) {
   require(!o.methods.empty(), "SchedulerOptions::methods: no detector named");
   std::vector<std::unique_ptr<PeopleDetector>> out;
+  require(o.weak_fraction >= 0 && o.weak_fraction < 1, "SchedulerOptions::weak_fraction: must be in [0, 1)");
   for (const std::string& m : o.methods) {
     DetectorParams p = o.detector;
     p.backend = o.make_backend ? o.make_backend() : create_backend(BackendKind::Auto).backend;
     out.push_back(PeopleDetector::create(m, p));
+    if (o.weak_fraction > 0) {
+      p.min_score = o.weak_fraction * out.back()->detection_threshold();
+      out.back() = PeopleDetector::create(m, p);
+    }
   }
   return out;
 }
@@ -45,6 +50,8 @@ void StreamRun::stop() {
 }
 
 std::string StreamRun::backend_description() const { return detectors_.front()->backend().description; }
+
+double StreamRun::detection_threshold() const { return detectors_.front()->detection_threshold(); }
 
 void StreamRun::fail(std::exception_ptr e) {
   {

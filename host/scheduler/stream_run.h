@@ -46,6 +46,7 @@ class StreamRun {
   size_t size() const { return source_.size(); }
   size_t dropped() const { return dropped_; }
   std::string backend_description() const;
+  double detection_threshold() const;  // the first detector's own
 
  private:
   struct Loaded {

@@ -53,6 +53,10 @@ struct DetectorParams {
   // Detections::windows gets every scanned window with its score (for looking at what the
   // classifier saw; costs a copy per window). Default off.
   bool keep_windows = false;
+  // Report people scored above this instead of above the detector's own threshold
+  // (PeopleDetector::detection_threshold()): a tracker keeps its tracks alive with the weak
+  // ones (and starts none from them). Default: the detector's threshold.
+  std::optional<double> min_score;
   RdsfParams rdsf;
 };
 
@@ -146,6 +150,8 @@ class PeopleDetector {
   virtual std::vector<Sensor> required_sensors() const = 0;
   // Where the kernels run.
   virtual BackendInfo backend() const = 0;
+  // The score above which this detector calls a detection a person (RDSF: its model's).
+  virtual double detection_threshold() const { return 0; }
   // Forgets what was learned from earlier frames (the tracked floor): for a new stream.
   virtual void reset() = 0;
 
