@@ -97,6 +97,15 @@ TEST(Scheduler, TwoStreamsOfOneSceneAreFusedInTheWorldFrame) {
   }
 }
 
+TEST(Scheduler, ALiveStreamDropsFramesItCannotKeepUpWithAndSaysHowMany) {
+  SchedulerOptions o = options(1, BackendKind::Cpu);
+  const RunResult r = run_streams({{office(), std::nullopt, true}}, o);
+  const size_t dropped = r.telemetry["dropped_frames"].get<size_t>();
+  EXPECT_EQ(r.tracks.frames.size() + dropped, 12u) << "every frame is tracked or counted as dropped";
+  const RunResult file = run_streams({{office()}}, o);
+  EXPECT_EQ(file.telemetry["dropped_frames"], 0) << "a file stream never drops";
+}
+
 TEST(Scheduler, ABadStreamIsAnErrorNamingIt) {
   try {
     run_streams({{office()}, {"/nonexistent/stream.pcd"}}, options(2, BackendKind::Cpu));

@@ -52,6 +52,7 @@ std::string in_flag_terms(std::string message) {
       {"TrackerOptions::birth_hits", "--birth-hits"},
       {"TrackerOptions::birth_window_s", "--birth-window"},
       {"SchedulerOptions::in_flight", "--in-flight"},
+      {"SchedulerOptions::weak_fraction", "--weak"},
       {"RdsfParams::grid_step_m", "--grid-step"},
       {"StereoParams::max_disparity", "--max-disparity"},
       {"StereoParams::block", "--block"},

@@ -32,6 +32,7 @@ struct RunOptions {
   BackendChoice backend;
   int in_flight = 2;
   double weak_fraction = 0;
+  bool live = false;
   std::string out = "-", mot, model, draw_dir;
   TrackingFlags tracking;
 };
@@ -85,7 +86,7 @@ int run_run(const RunOptions& o) {
     };
   }
   std::vector<scheduler::StreamSpec> streams;
-  for (const std::string& in : o.inputs) streams.push_back({in, o.camera, false});
+  for (const std::string& in : o.inputs) streams.push_back({in, o.camera, o.live});
   const scheduler::RunResult r = scheduler::run_streams(streams, s);
   if (s.on_progress) std::fprintf(stderr, "\n");
   if (!o.mot.empty()) tracking::write_mot_csv(o.mot, r.tracks);
@@ -115,6 +116,9 @@ CommandRunner add_run_command(CLI::App& app) {
                   "also detect down to this fraction of the detector's threshold; weak detections only keep tracks "
                   "alive (default 0: none)")
       ->check(CLI::Range(0.0, 0.99));
+  cmd->add_flag("--live", o->live,
+                "read the inputs as live sources: when the detectors fall behind, the oldest waiting frame is "
+                "dropped (counted in telemetry.dropped_frames); without it no frame is ever dropped");
   cmd->add_option("--out", o->out, "tracks: the detections file with track_id, velocity and telemetry (default: stdout)");
   cmd->add_option("--mot", o->mot, "also write the tracks as a MOTChallenge CSV");
   cmd->add_option("--draw-dir", o->draw_dir, "write each frame's depth with the tracks' boxes and ids (one stream)");
