@@ -201,3 +201,29 @@ TEST(TrackDetections, AFrameWithoutTimeNeedsTheFrameRate) {
 
 }  // namespace
 }  // namespace vkp::tracking
+
+namespace vkp::tracking {
+namespace {
+
+// A thermal camera's bearings keep a track alive with no detection and pull it sideways; a
+// bearing alone never starts a track.
+TEST(KalmanTracker, BearingsKeepATrackAliveAndPullItSideways) {
+  TrackerOptions o;
+  o.max_unseen_s = 0.3;
+  KalmanTracker tracker(o);
+  const Eigen::Vector2d sensor(0, 0);
+  for (int k = 0; k < 5; ++k) tracker.step(0.1 * k, {at(0, 3)});  // standing at (0, 3)
+  ASSERT_EQ(tracker.alive(), 1u);
+  // It steps to x = 0.5 and only bearings see it: atan2(3, 0.5).
+  std::vector<TrackReport> r;
+  for (int k = 5; k < 25; ++k) r = tracker.step(0.1 * k, {}, {}, {{sensor, std::atan2(3.0, 0.5), 0.01, 7}});
+  ASSERT_EQ(r.size(), 1u) << "alive after 2 s of bearings, though max_unseen_s is 0.3 s";
+  EXPECT_EQ(r[0].bearing, 7);
+  EXPECT_EQ(r[0].measurement, -1);
+  EXPECT_NEAR(std::atan2(r[0].position.y(), r[0].position.x()), std::atan2(3.0, 0.5), 0.02);
+  KalmanTracker fresh;
+  for (int k = 0; k < 10; ++k) EXPECT_TRUE(fresh.step(0.1 * k, {}, {}, {{sensor, 1.0, 0.01, 0}}).empty());
+}
+
+}  // namespace
+}  // namespace vkp::tracking

@@ -1,5 +1,8 @@
 #include "host/tracking/kalman_cv.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include <Eigen/LU>
 
 namespace vkp::tracking {
@@ -40,6 +43,42 @@ void KalmanCv::update(const Eigen::Vector2d& z, const Eigen::Matrix2d& r) {
   // Joseph form: stays symmetric and positive definite under rounding.
   const Eigen::Matrix4d a = Eigen::Matrix4d::Identity() - k * h;
   p_ = a * p_ * a.transpose() + k * r * k.transpose();
+}
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+double wrapped(double a) { return std::remainder(a, 2 * kPi); }
+
+// The bearing's Jacobian at position p seen from the sensor: [-dy/r², dx/r², 0, 0].
+Eigen::Matrix<double, 1, 4> bearing_jacobian(const Eigen::Vector2d& p, const Eigen::Vector2d& sensor) {
+  const Eigen::Vector2d d = p - sensor;
+  const double r2 = std::max(d.squaredNorm(), 1e-6);
+  Eigen::Matrix<double, 1, 4> h = Eigen::Matrix<double, 1, 4>::Zero();
+  h(0, 0) = -d.y() / r2;
+  h(0, 1) = d.x() / r2;
+  return h;
+}
+
+}  // namespace
+
+double KalmanCv::bearing_mahalanobis2(const Eigen::Vector2d& sensor, double bearing, double sigma) const {
+  const Eigen::Vector2d d = position() - sensor;
+  const auto h = bearing_jacobian(position(), sensor);
+  const double s = (h * p_ * h.transpose())(0, 0) + sigma * sigma;
+  const double e = wrapped(bearing - std::atan2(d.y(), d.x()));
+  return e * e / s;
+}
+
+void KalmanCv::update_bearing(const Eigen::Vector2d& sensor, double bearing, double sigma) {
+  const Eigen::Vector2d d = position() - sensor;
+  const auto h = bearing_jacobian(position(), sensor);
+  const double s = (h * p_ * h.transpose())(0, 0) + sigma * sigma;
+  const Eigen::Matrix<double, 4, 1> k = p_ * h.transpose() / s;
+  x_ += k * wrapped(bearing - std::atan2(d.y(), d.x()));
+  const Eigen::Matrix4d a = Eigen::Matrix4d::Identity() - k * h;
+  p_ = a * p_ * a.transpose() + k * (sigma * sigma) * k.transpose();
 }
 
 }  // namespace vkp::tracking

@@ -20,6 +20,10 @@ class KalmanCv {
   double mahalanobis2(const Eigen::Vector2d& z, const Eigen::Matrix2d& r) const;
   // The Kalman update with the position measurement z of covariance R.
   void update(const Eigen::Vector2d& z, const Eigen::Matrix2d& r);
+  // A bearing measured from `sensor` (radians, atan2 of the offset along y and along x), as an
+  // extended Kalman filter takes it: linearised at the predicted position.
+  double bearing_mahalanobis2(const Eigen::Vector2d& sensor, double bearing, double sigma) const;
+  void update_bearing(const Eigen::Vector2d& sensor, double bearing, double sigma);
 
   Eigen::Vector2d position() const { return x_.head<2>(); }
   Eigen::Vector2d velocity() const { return x_.tail<2>(); }

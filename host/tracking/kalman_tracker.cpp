@@ -63,6 +63,7 @@ void KalmanTracker::predict(double t) {
   for (Track& tr : tracks_) {
     tr.filter.predict(t - tr.predicted_s, options_.accel_sigma);
     tr.predicted_s = t;
+    tr.bearing = -1;
   }
 }
 
@@ -89,7 +90,8 @@ void KalmanTracker::associate(std::vector<int> tracks, const std::vector<Measure
 }
 
 std::vector<TrackReport> KalmanTracker::step(double t, const std::vector<Measurement>& z,
-                                             const OcclusionTest& occluded) {
+                                             const OcclusionTest& occluded,
+                                             const std::vector<BearingMeasurement>& bearings) {
   require(!last_t_ || t >= *last_t_, "KalmanTracker::step: time " + std::to_string(t) +
                                          " s is before the previous step's " + std::to_string(last_t_.value_or(0)) +
                                          " s (order the frames first)");
@@ -106,8 +108,32 @@ std::vector<TrackReport> KalmanTracker::step(double t, const std::vector<Measure
   associate(where(tracks_.size(), confirmed), z, where(z.size(), low), track_of_det, matched);
   associate(where(tracks_.size(), [&](int i) { return !tracks_[i].id && !matched[i]; }), z, where(z.size(), high),
             track_of_det, matched);
+  take_bearings(t, bearings, matched);
   const std::vector<int> det_of_track = update_and_age(t, z, track_of_det, matched, occluded);
   return reports(t, z, det_of_track);
+}
+
+// The confirmed tracks that took no detection, paired with the bearings inside the gate at the
+// least total squared Mahalanobis distance; each pair is an extended Kalman update.
+void KalmanTracker::take_bearings(double t, const std::vector<BearingMeasurement>& bearings,
+                                  std::vector<bool>& matched) {
+  const std::vector<int> free = where(tracks_.size(), [&](int i) { return tracks_[i].id.has_value() && !matched[i]; });
+  if (free.empty() || bearings.empty()) return;
+  Eigen::MatrixXd cost(free.size(), bearings.size());
+  for (size_t i = 0; i < free.size(); ++i)
+    for (size_t j = 0; j < bearings.size(); ++j) {
+      const BearingMeasurement& b = bearings[j];
+      const double d2 = tracks_[free[i]].filter.bearing_mahalanobis2(b.sensor, b.bearing_rad, b.sigma_rad);
+      cost(i, j) = d2 > options_.bearing_gate ? kInf : d2;
+    }
+  for (const auto& [i, j] : max_matching_min_cost(cost)) {
+    Track& tr = tracks_[free[i]];
+    tr.filter.update_bearing(bearings[j].sensor, bearings[j].bearing_rad, bearings[j].sigma_rad);
+    tr.last_seen_s = t;
+    tr.occluded = false;
+    tr.bearing = bearings[j].index;
+    matched[free[i]] = true;
+  }
 }
 
 std::vector<int> KalmanTracker::update_and_age(double t, const std::vector<Measurement>& z,
@@ -163,7 +189,7 @@ std::vector<TrackReport> KalmanTracker::reports(double t, const std::vector<Meas
     if (!tr.id || t - tr.last_seen_s > options_.coast_report_s) continue;
     const int det = det_of_track[i];
     out.push_back({*tr.id, tr.filter.position(), tr.filter.velocity(), det >= 0 ? z[det].index : -1,
-                   tr.occluded});
+                   tr.occluded, tr.bearing});
   }
   std::sort(out.begin(), out.end(), [](const TrackReport& a, const TrackReport& b) { return a.id < b.id; });
   return out;

@@ -29,6 +29,7 @@ struct TrackerOptions {
   // follows its detections as colour_memory · old + (1 − colour_memory) · new.
   double appearance_weight = 2;
   double colour_memory = 0.7;
+  double bearing_gate = 10.8;  // squared Mahalanobis distance of a bearing: χ² of 1 dof at 99.9%
 };
 
 class KalmanTracker {
@@ -36,9 +37,10 @@ class KalmanTracker {
   explicit KalmanTracker(TrackerOptions options = {});
 
   // One time step at t seconds (not before the previous step's: Error otherwise). Returns the
-  // confirmed tracks that took a detection, or were last seen within coast_report_s, by id.
+  // confirmed tracks that took a detection or a bearing, or were last seen within
+  // coast_report_s, by id. Bearings go to the confirmed tracks that took no detection.
   std::vector<TrackReport> step(double t, const std::vector<Measurement>& measurements,
-                                const OcclusionTest& occluded = {});
+                                const OcclusionTest& occluded = {}, const std::vector<BearingMeasurement>& bearings = {});
 
   size_t alive() const;  // confirmed tracks now
   void reset();
@@ -51,9 +53,11 @@ class KalmanTracker {
     int hits = 1;
     bool occluded = false;
     std::vector<float> hue;
+    int bearing = -1;  // the bearing taken this step
   };
 
   void predict(double t);
+  void take_bearings(double t, const std::vector<BearingMeasurement>& bearings, std::vector<bool>& matched);
   void follow_colour(std::vector<float>& track, const std::vector<float>& seen) const;
   void associate(std::vector<int> tracks, const std::vector<Measurement>& z, std::vector<int> dets,
                  std::vector<int>& track_of_det, std::vector<bool>& matched_track) const;

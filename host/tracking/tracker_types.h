@@ -18,6 +18,15 @@ struct Measurement {
   std::vector<float> hue;  // its hue histogram (hue_histogram.h) where the frame has colour; else empty
 };
 
+// A direction to a person without its range, as a thermal camera gives one: it keeps an
+// existing track alive and pulls it sideways, and never starts one.
+struct BearingMeasurement {
+  Eigen::Vector2d sensor = Eigen::Vector2d::Zero();  // where the sensor is, tracking frame
+  double bearing_rad = 0;                            // atan2(dy, dx) from the sensor, tracking frame
+  double sigma_rad = 0.02;                           // its standard deviation
+  int index = -1;                                    // the caller's own index for it
+};
+
 // Whether a person standing at this floor point is hidden from the sensors in the current time
 // step (behind nearer readings, or outside every field of view).
 using OcclusionTest = std::function<bool(const Eigen::Vector2d& floor_point)>;
@@ -28,6 +37,7 @@ struct TrackReport {
   Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  // m/s
   int measurement = -1;  // Measurement::index of the detection it took this step; -1: predicted only
   bool occluded = false;
+  int bearing = -1;  // BearingMeasurement::index of the bearing it took this step; -1: none
 };
 
 }  // namespace vkp::tracking
