@@ -146,7 +146,7 @@ void write_background(const Scenario& s, const fs::path& dir) {
 }
 
 void write_text(const fs::path& path, const std::string& text) {
-  replace_file_atomically(path, fs::path(path.string() + ".tmp"), [&](const fs::path& tmp) { write_file_bytes(tmp, text); });
+  write_file_atomically(path, text);
 }
 
 void write_metadata(const Scenario& s, const fs::path& dir, const std::vector<FrameDetections>& frames) {

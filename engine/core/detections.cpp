@@ -194,7 +194,7 @@ std::string detections_to_json(const DetectionsFile& f, int indent) {
 
 void write_detections(const std::string& path, const DetectionsFile& f) {
   const std::string text = detections_to_json(f, 1) + "\n";
-  replace_file_atomically(path, path + ".tmp", [&](const std::filesystem::path& tmp) { write_file_bytes(tmp, text); });
+  write_file_atomically(path, text);
 }
 
 }  // namespace vkp

@@ -46,6 +46,10 @@ void write_file_bytes(const fs::path& path, const std::string& bytes) {
   require_io(!out.fail(), path.string() + ": write failed");
 }
 
+void write_file_atomically(const fs::path& path, const std::string& bytes) {
+  replace_file_atomically(path, fs::path(path.string() + ".tmp"), [&](const fs::path& tmp) { write_file_bytes(tmp, bytes); });
+}
+
 void replace_file_atomically(const fs::path& path, const fs::path& temp,
                              const std::function<void(const fs::path&)>& write) {
   std::error_code ec;

@@ -29,4 +29,7 @@ std::filesystem::path temp_path_keeping_extension(const std::filesystem::path& p
 // Writes bytes to path (not atomically; use inside replace_file_atomically). Throws Error.
 void write_file_bytes(const std::filesystem::path& path, const std::string& bytes);
 
+// Writes bytes to "path.tmp" and renames it over path: never a partial file. Throws Error.
+void write_file_atomically(const std::filesystem::path& path, const std::string& bytes);
+
 }  // namespace vkp

@@ -121,7 +121,7 @@ std::string encode(const OrganizedCloud& c, PcdEncoding e, const std::string& pa
 
 void write_pcd(const std::string& path, const OrganizedCloud& cloud, PcdEncoding encoding) {
   const std::string bytes = encode(cloud, encoding, path);
-  replace_file_atomically(path, path + ".tmp", [&](const std::filesystem::path& temp) { write_file_bytes(temp, bytes); });
+  write_file_atomically(path, bytes);
 }
 
 }  // namespace vkp

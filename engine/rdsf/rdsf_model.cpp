@@ -100,7 +100,7 @@ void write_model(const std::string& path, const Model& m) {
                          {"lut", w.lut},
                          {"reject_below", std::isinf(w.reject_below) ? json(nullptr) : json(w.reject_below)}});
   const std::string text = j.dump(1) + "\n";
-  replace_file_atomically(path, path + ".tmp", [&](const std::filesystem::path& tmp) { write_file_bytes(tmp, text); });
+  write_file_atomically(path, text);
 }
 
 float lut_value(std::span<const float> lut, float s) {

@@ -79,7 +79,7 @@ void write_windows(const std::string& path, const std::vector<ScoredWindow>& win
         << ',' << static_cast<float>(w.score) << ',' << w.evaluated << ',' << (w.rejected ? 1 : 0) << '\n';
   }
   const std::string text = csv.str();
-  replace_file_atomically(path, path + ".tmp", [&](const std::filesystem::path& tmp) { write_file_bytes(tmp, text); });
+  write_file_atomically(path, text);
 }
 
 DetectorParams detector_params(const DetectOptions& o, std::shared_ptr<Backend> backend) {

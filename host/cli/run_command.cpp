@@ -96,7 +96,7 @@ int run_run(const RunOptions& o) {
   if (o.out == "-") {
     std::cout << text;
   } else {
-    replace_file_atomically(o.out, o.out + ".tmp", [&](const std::filesystem::path& tmp) { write_file_bytes(tmp, text); });
+    write_file_atomically(o.out, text);
   }
   return 0;
 }

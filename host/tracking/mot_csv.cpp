@@ -27,7 +27,7 @@ std::string mot_csv(const DetectionsFile& tracks) {
 
 void write_mot_csv(const std::string& path, const DetectionsFile& tracks) {
   const std::string text = mot_csv(tracks);
-  replace_file_atomically(path, path + ".tmp", [&](const std::filesystem::path& tmp) { write_file_bytes(tmp, text); });
+  write_file_atomically(path, text);
 }
 
 }  // namespace vkp::tracking
