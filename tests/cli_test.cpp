@@ -1,6 +1,9 @@
 // The vkpeople command as scripts call it: exit codes, one-line errors, JSON outputs.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+
 #include <array>
 #include <cstdio>
 #include <string>
@@ -49,6 +52,31 @@ TEST(Cli, BadInputGivesOneLineNamingIt) {
       {"frobnicate", "frobnicate"},
   };
   for (const auto& c : cases) test::expect_one_line_error(c.args, c.names);
+}
+
+// An output that cannot be written is refused when the options are read, before any work:
+// a missing folder, a file where a folder should be, a folder where a file should be.
+TEST(Cli, UnwritableOutputsAreRefusedBeforeTheWork) {
+  const auto dir = test::temp_dir("cli-outputs");
+  const auto file = dir / "a_file";
+  { std::ofstream(file) << "x"; }
+  const std::string missing = "/nonexistent/folder/out.json", under = (file / "out.json").string();
+  const std::string input = " --input /nonexistent/never-read.pcd";
+  const struct {
+    std::string args, names;
+  } cases[] = {
+      {"detect" + input + " --out " + missing, "--out"},
+      {"detect" + input + " --out " + under, "a_file"},
+      {"detect" + input + " --draw " + missing, "--draw"},
+      {"run" + input + " --out " + missing, "--out"},
+      {"run" + input + " --mot " + missing, "--mot"},
+      {"run" + input + " --draw-dir " + under, "--draw-dir"},
+      {"track --detections " + file.string() + " --out " + dir.string(), "is a folder"},
+      {"perturb --truth " + file.string() + " --out " + missing, "--out"},
+      {"simulate --scenario office --frames 1 --seed -1 --out " + (dir / "sim").string(), "--seed"},
+  };
+  for (const auto& c : cases) test::expect_one_line_error(c.args, c.names);
+  EXPECT_FALSE(std::filesystem::exists(dir / "sim"));
 }
 
 TEST(Cli, HelpExitsZero) {

@@ -1,6 +1,9 @@
 #include "host/cli/commands.h"
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <filesystem>
 #include <iostream>
 #include <utility>
 
@@ -31,6 +34,46 @@ void add_backend_options(CLI::App* cmd, BackendChoice& choice) {
   cmd->add_option("--device", choice.device, "Vulkan device index (see vkpeople info)")->check(CLI::NonNegativeNumber);
   cmd->add_option("--threads", choice.threads, "CPU backend threads (default 0: one per hardware thread)")
       ->check(CLI::Range(0, 1024));
+}
+
+namespace {
+
+// "" when `dir` is a folder this process may write into, else why not.
+std::string unwritable_folder(const std::filesystem::path& dir) {
+  std::error_code ec;
+  if (!std::filesystem::exists(dir, ec)) return "the folder " + dir.string() + " does not exist";
+  if (!std::filesystem::is_directory(dir, ec)) return dir.string() + " is not a folder";
+  if (::access(dir.c_str(), W_OK) != 0) return "the folder " + dir.string() + " cannot be written";
+  return "";
+}
+
+std::filesystem::path folder_of(const std::filesystem::path& p) {
+  return p.parent_path().empty() ? std::filesystem::path(".") : p.parent_path();
+}
+
+}  // namespace
+
+CLI::Validator writable_output_file() {
+  return CLI::Validator(
+      [](const std::string& path) -> std::string {
+        if (path == "-") return "";
+        std::error_code ec;
+        if (std::filesystem::is_directory(path, ec)) return path + " is a folder, not a file";
+        const std::string why = unwritable_folder(folder_of(path));
+        return why.empty() ? "" : "cannot write " + path + ": " + why;
+      },
+      "FILE");
+}
+
+CLI::Validator writable_output_folder() {
+  return CLI::Validator(
+      [](const std::string& path) -> std::string {
+        std::error_code ec;
+        const std::filesystem::path p(path);
+        const std::string why = unwritable_folder(std::filesystem::exists(p, ec) ? p : folder_of(p));
+        return why.empty() ? "" : "cannot write into " + path + ": " + why;
+      },
+      "DIR");
 }
 
 void write_detections_or_stdout(const std::string& path, const DetectionsFile& file) {

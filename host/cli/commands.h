@@ -32,6 +32,13 @@ std::vector<RegisteredCommand> registered_commands();
 // --backend auto|cpu|vulkan and --device N, as every command that runs kernels takes them.
 void add_backend_options(CLI::App* cmd, BackendChoice& choice);
 
+// An output file's path, checked when the options are parsed, before any work: its folder exists
+// and can be written, and the path is not a folder ("-", stdout, passes).
+CLI::Validator writable_output_file();
+// The same for an output folder: it exists and can be written, or it can be made in a folder
+// that exists and can be written.
+CLI::Validator writable_output_folder();
+
 // The detections file at path, or on stdout for "-".
 void write_detections_or_stdout(const std::string& path, const DetectionsFile& file);
 

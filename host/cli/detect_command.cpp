@@ -137,10 +137,12 @@ CommandRunner add_detect_command(CLI::App& app) {
   add_backend_options(cmd, o->backend);
   cmd->add_option("--ground", o->ground, "auto, or the floor plane a,b,c,d (normal up, d = camera height)");
   cmd->add_option("--model", o->model, "model file (default: models/rdsf.json)");
-  cmd->add_option("--out", o->out, "detections file (default: stdout)");
+  cmd->add_option("--out", o->out, "detections file (default: stdout)")->check(writable_output_file());
   cmd->add_option("--repeat", o->repeat, "detect N times per frame and report the timing")->check(CLI::Range(1, 100000));
-  cmd->add_option("--draw", o->draw, "write the depth image with boxes and distances (FILE.png; numbered per frame)");
-  cmd->add_option("--windows", o->windows, "write every scanned window and its score (FILE.csv; numbered per frame)");
+  cmd->add_option("--draw", o->draw, "write the depth image with boxes and distances (FILE.png; numbered per frame)")
+      ->check(writable_output_file());
+  cmd->add_option("--windows", o->windows, "write every scanned window and its score (FILE.csv; numbered per frame)")
+      ->check(writable_output_file());
   cmd->add_option("--grid-step", o->grid_step, "raster-scan step on the floor, metres")->check(CLI::Range(0.02, 0.5));
   cmd->add_flag("--no-occlusion", o->no_occlusion, "score without occlusion weighting (seed 001 eq. 6)");
   cmd->add_option("--decimate", o->decimation,

@@ -147,7 +147,9 @@ CommandRunner add_disparity_command(CLI::App& app) {
                   "L0.png,R0.png: person-free views; match only what the background model calls foreground");
   cmd->add_flag("--lr-check", o->lr_check, "drop disparities that the right view's map does not confirm");
   add_backend_options(cmd, o->backend);
-  cmd->add_option("--out", o->out, "disparity PNG: 16-bit, value = round(16 d), 0 = no match")->required();
+  cmd->add_option("--out", o->out, "disparity PNG: 16-bit, value = round(16 d), 0 = no match")
+      ->required()
+      ->check(writable_output_file());
   cmd->add_option("--repeat", o->repeat, "compute N times and report the median time")->check(CLI::Range(1, 100000));
   cmd->add_flag("--json", o->json, "print a JSON summary (size, method, valid fraction, timing, device)");
   return [o] { return run_disparity(*o); };

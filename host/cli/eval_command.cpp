@@ -89,7 +89,8 @@ CommandRunner add_eval_command(CLI::App& app) {
       ->check(CLI::Range(0.0, 1.0));
   cmd->add_flag("--json", o->json, "print one JSON object");
   cmd->add_option("--plot", o->plot, "write the precision-recall curve to this .png")
-      ->check(CLI::Validator(png_name, "FILE.png", "png_name"));
+      ->check(CLI::Validator(png_name, "FILE.png", "png_name"))
+      ->check(writable_output_file());
   return [o, distance] {
     o->distance_given = distance->count() > 0;
     return run_eval(*o);

@@ -20,7 +20,7 @@ CommandRunner add_perturb_command(CLI::App& app) {
   auto o = std::make_shared<PerturbCommandOptions>();
   CLI::App* cmd = app.add_subcommand("perturb", "detections made from a truth file with misses, jitter and false ones");
   cmd->add_option("--truth", o->truth, "truth file (as simulate writes it)")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--out", o->out, "detections file (default: stdout)");
+  cmd->add_option("--out", o->out, "detections file (default: stdout)")->check(writable_output_file());
   cmd->add_option("--drop", o->perturb.drop, "probability that a visible person is missed (default 0.2)")
       ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--false-per-frame", o->perturb.false_per_frame, "mean false detections per frame (default 0.3)")

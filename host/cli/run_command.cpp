@@ -119,9 +119,11 @@ CommandRunner add_run_command(CLI::App& app) {
   cmd->add_flag("--live", o->live,
                 "read the inputs as live sources: when the detectors fall behind, the oldest waiting frame is "
                 "dropped (counted in telemetry.dropped_frames); without it no frame is ever dropped");
-  cmd->add_option("--out", o->out, "tracks: the detections file with track_id, velocity and telemetry (default: stdout)");
-  cmd->add_option("--mot", o->mot, "also write the tracks as a MOTChallenge CSV");
-  cmd->add_option("--draw-dir", o->draw_dir, "write each frame's depth with the tracks' boxes and ids (one stream)");
+  cmd->add_option("--out", o->out, "tracks: the detections file with track_id, velocity and telemetry (default: stdout)")
+      ->check(writable_output_file());
+  cmd->add_option("--mot", o->mot, "also write the tracks as a MOTChallenge CSV")->check(writable_output_file());
+  cmd->add_option("--draw-dir", o->draw_dir, "write each frame's depth with the tracks' boxes and ids (one stream)")
+      ->check(writable_output_folder());
   add_tracking_options(cmd, o->tracking);
   return [o] { return run_run(*o); };
 }

@@ -77,7 +77,10 @@ CommandRunner add_simulate_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("simulate", "Render a deterministic labelled dataset of people (depth, stereo, thermal)");
   cmd->add_option("--scenario", o->scenario, "scenario name (see --list)");
   cmd->add_option("--frames", o->frames, "number of frames (>= 1, default 100)");
-  cmd->add_option("--seed", o->seed, "random seed: the same seed gives identical files (default 1)");
+  cmd->add_option("--seed", o->seed, "random seed: the same seed gives identical files (default 1)")
+      ->check(CLI::Validator(
+          [](const std::string& v) { return v.find('-') == std::string::npos ? "" : "must not be negative, got " + v; },
+          "UINT"));
   cmd->add_option("--out", o->out, "dataset folder to write (new, empty, or an earlier simulate output)");
   cmd->add_flag("--list", o->list, "print the scenarios and exit");
   cmd->add_option("--preview", o->preview, "also write a picture of the last frame with its truth boxes (.png)");

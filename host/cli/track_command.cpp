@@ -32,8 +32,9 @@ CommandRunner add_track_command(CLI::App& app) {
   auto o = std::make_shared<TrackCommandOptions>();
   CLI::App* cmd = app.add_subcommand("track", "tracks the people of a detections file over time");
   cmd->add_option("--detections", o->detections, "detections file (DESIGN.md format)")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--out", o->out, "tracks: the detections file with track_id and velocity (default: stdout)");
-  cmd->add_option("--mot", o->mot, "also write the tracks as a MOTChallenge CSV");
+  cmd->add_option("--out", o->out, "tracks: the detections file with track_id and velocity (default: stdout)")
+      ->check(writable_output_file());
+  cmd->add_option("--mot", o->mot, "also write the tracks as a MOTChallenge CSV")->check(writable_output_file());
   add_tracking_options(cmd, o->tracking);
   return [o] { return run_track(*o); };
 }

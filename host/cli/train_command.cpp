@@ -61,7 +61,9 @@ CommandRunner add_train_command(CLI::App& app) {
   CLI::App* cmd = train->add_subcommand("rdsf", "Real AdaBoost RDSF classifier with a soft cascade and mining");
   auto& t = o->train;
   cmd->add_option("--data", t.data, "training dataset folders (vkpeople simulate --out)")->required()->expected(1, -1);
-  cmd->add_option("--out", o->out, "model file to write (JSON); the report goes to MODEL.report.json")->required();
+  cmd->add_option("--out", o->out, "model file to write (JSON); the report goes to MODEL.report.json")
+      ->required()
+      ->check(writable_output_file());
   cmd->add_option("--held-out", t.held_out, "evaluation dataset folders (other seeds)")->expected(1, -1);
   cmd->add_option("--rounds", t.boost.rounds, "boosting rounds = weak classifiers")->capture_default_str();
   cmd->add_option("--seed", t.seed, "seed of sampling")->capture_default_str();
