@@ -16,6 +16,7 @@ add_library(vkp_engine STATIC
   floor/plane_band.cpp
   geometry/camera.cpp
   geometry/floor_plane.cpp
+  geometry/focal_length_check.cpp
   geometry/intrinsics_recovery.cpp
   geometry/projection.cpp
   histograms/depth_histograms.cpp

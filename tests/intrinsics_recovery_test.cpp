@@ -87,6 +87,28 @@ TEST(IntrinsicsRecovery, RefusesMirroredCloud) {
   expect_recovery_error(c, "not a pinhole projection");
 }
 
+// Points scattered at random fit no camera: a large reprojection error, or a focal length of
+// almost nothing, is refused rather than handed to the detector.
+TEST(IntrinsicsRecovery, RefusesAGarbageCloud) {
+  OrganizedCloud c = test::synthetic_cloud(test::small_camera(), false);
+  c.source = "garbage.pcd";
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> any(-2.0f, 2.0f), depth(0.5f, 5.0f);
+  for (std::size_t i = 0; i < c.z.size(); ++i) {
+    c.x[i] = any(rng);
+    c.y[i] = any(rng);
+    c.z[i] = depth(rng);
+  }
+  expect_recovery_error(c, "cannot recover intrinsics");
+  OrganizedCloud far = test::synthetic_cloud(test::small_camera(), false);
+  far.source = "splayed.pcd";
+  for (std::size_t i = 0; i < far.z.size(); ++i) {  // rays a hundred times as wide: fx of a pixel or less
+    far.x[i] *= 100.0f;
+    far.y[i] *= 100.0f;
+  }
+  expect_recovery_error(far, "not a focal length");
+}
+
 TEST(IntrinsicsRecovery, RefusesInconsistentCloud) {
   OrganizedCloud c = test::synthetic_cloud(test::small_camera(), false);
   c.source = "broken.pcd";

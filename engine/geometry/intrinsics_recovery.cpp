@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "engine/core/error.h"
+#include "engine/geometry/focal_length_check.h"
 
 namespace vkp {
 
@@ -65,6 +66,9 @@ std::size_t count_valid(const OrganizedCloud& cl) {
   return n;
 }
 
+// A real organized cloud reprojects to within a fraction of a pixel (five_people: 0.00 px).
+constexpr double kMaxRecoveryRmsPx = 2.0;
+
 }  // namespace
 
 RecoveredIntrinsics recover_intrinsics(const OrganizedCloud& cloud) {
@@ -82,6 +86,11 @@ RecoveredIntrinsics recover_intrinsics(const OrganizedCloud& cloud) {
                                     " fy=" + std::to_string(fv.f) + " (not a pinhole projection)");
   r.camera = Intrinsics{fu.f, fv.f, fu.c, fv.c, cloud.width, cloud.height};
   r.rms_px = std::sqrt((fu.sum_sq_residual + fv.sum_sq_residual) / (2.0 * static_cast<double>(r.points)));
+  // A cloud that is not one camera's projection fits badly or to a focal length no camera has.
+  require(r.rms_px <= kMaxRecoveryRmsPx, cloud.source + ": cannot recover intrinsics: the points do not fit a pinhole "
+                                                          "projection (rms " + std::to_string(r.rms_px) + " px)");
+  const std::string why = implausible_focal_length(r.camera);
+  require(why.empty(), cloud.source + ": cannot recover intrinsics: " + why);
   return r;
 }
 

@@ -8,6 +8,7 @@
 #include <opencv2/core.hpp>
 
 #include "engine/core/error.h"
+#include "engine/geometry/focal_length_check.h"
 #include "engine/io/file_io.h"
 
 namespace vkp {
@@ -78,6 +79,7 @@ void validate(const Intrinsics& k, const std::string& path) {
   if (!std::isfinite(k.cx) || !std::isfinite(k.cy)) fail(path, "cx and cy must be finite");
   if (k.width <= 0 || k.height <= 0 || k.width > kMaxSide || k.height > kMaxSide)
     fail(path, "width and height must be in 1.." + std::to_string(kMaxSide));
+  if (const std::string why = implausible_focal_length(k); !why.empty()) fail(path, why);
 }
 
 // cv::Exception::what() is a multi-line report naming OpenCV's own source; keep the part a
