@@ -4,8 +4,10 @@
 #include <bit>
 #include <cmath>
 #include <fstream>
+#include <tuple>
 
 #include "engine/core/error.h"
+#include "engine/io/file_io.h"
 #include "engine/rdsf/rdsf_model.h"
 #include "test_support.h"
 
@@ -55,6 +57,20 @@ TEST(RdsfModel, RefusesBadModels) {
   bad.weak[1].lut.pop_back();
   EXPECT_THROW(rdsf::write_model((dir / "short.json").string(), bad), Error);
   EXPECT_FALSE(std::filesystem::exists(dir / "short.json")) << "nothing half-written";
+
+  // Integers out of range are refused as read, not wrapped: 2^32 + 1 would be rectangle 1.
+  rdsf::write_model((dir / "good.json").string(), small_model());
+  const std::string good = read_file_bytes(dir / "good.json");
+  for (const auto& [from, to, why] : {std::tuple{"\"a\": 3", "\"a\": 4294967297", "key a must be in 0..65535"},
+                                      std::tuple{"\"a\": 3", "\"a\": -1", "key a must be in 0..65535"},
+                                      std::tuple{"\"a\": 3", "\"a\": 3.5", "key a must be an integer"}}) {
+    std::string text = good;
+    const size_t at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << "the written model has " << from;
+    text.replace(at, std::string(from).size(), to);
+    const auto path = write(std::string("wrapped") + std::to_string(at) + to + ".json", text);
+    test::expect_file_error([&] { rdsf::read_model(path.string()); }, path, why);
+  }
 }
 
 }  // namespace

@@ -30,6 +30,20 @@ T get(const json& j, const char* key, const std::string& name) {
   }
 }
 
+// An integer key within [lo, hi], read without wrapping (2^32 + 1 is not 1, -1 is not 65535).
+int get_int(const json& j, const char* key, long long lo, long long hi, const std::string& name) {
+  if (!j.contains(key)) fail(name, std::string("missing key ") + key);
+  const json& v = j[key];
+  const std::string range = std::to_string(lo) + ".." + std::to_string(hi);
+  if (!v.is_number_integer()) fail(name, std::string("key ") + key + " must be an integer in " + range);
+  const bool in_range = v.is_number_unsigned() ? v.get<unsigned long long>() <= static_cast<unsigned long long>(hi)
+                                               : v.get<long long>() >= lo && v.get<long long>() <= hi;
+  if (!in_range) fail(name, std::string("key ") + key + " must be in " + range + ", got " + v.dump());
+  return static_cast<int>(v.get<long long>());
+}
+
+constexpr long long kMaxCount = 1 << 20;  // bins and table sizes: far above any model's
+
 }  // namespace
 
 void Model::validate(const std::string& name) const {
@@ -60,22 +74,22 @@ void Model::validate(const std::string& name) const {
 Model read_model(const std::string& path) {
   const json j = read_json_file(path);
   if (!j.is_object() || j.value("format", "") != kFormat) fail(path, std::string("not a ") + kFormat + " model");
-  if (get<int>(j, "version", path) != kVersion) fail(path, "unsupported model version");
+  if (get_int(j, "version", 0, kMaxCount, path) != kVersion) fail(path, "unsupported model version");
   Model m;
-  m.binning = {get<int>(j, "bins", path), get<float>(j, "min_depth_m", path), get<float>(j, "bin_m", path)};
-  m.lut_bins = get<int>(j, "lut_bins", path);
+  m.binning = {get_int(j, "bins", 1, kMaxCount, path), get<float>(j, "min_depth_m", path), get<float>(j, "bin_m", path)};
+  m.lut_bins = get_int(j, "lut_bins", 1, kMaxCount, path);
   m.window_width_m = get<float>(j, "window_width_m", path);
   m.window_height_m = get<float>(j, "window_height_m", path);
   m.window_top_fraction = get<float>(j, "window_top_fraction", path);
   m.occlusion_margin_m = get<float>(j, "occlusion_margin_m", path);
   m.threshold = get<float>(j, "threshold", path);
   if (j.contains("detection_threshold")) m.detection_threshold = get<float>(j, "detection_threshold", path);
-  if (j.contains("relative_bins")) m.relative_bins = get<int>(j, "relative_bins", path);
+  if (j.contains("relative_bins")) m.relative_bins = get_int(j, "relative_bins", 0, kMaxCount, path);
   if (!j.contains("weak") || !j["weak"].is_array()) fail(path, "\"weak\" must be an array");
   for (const json& w : j["weak"]) {
     WeakClassifier c;
-    c.rect_a = static_cast<uint16_t>(std::min(get<int>(w, "a", path), 65535));
-    c.rect_b = static_cast<uint16_t>(std::min(get<int>(w, "b", path), 65535));
+    c.rect_a = static_cast<uint16_t>(get_int(w, "a", 0, 65535, path));
+    c.rect_b = static_cast<uint16_t>(get_int(w, "b", 0, 65535, path));
     c.lut = get<std::vector<float>>(w, "lut", path);
     if (w.contains("reject_below") && !w["reject_below"].is_null()) c.reject_below = get<float>(w, "reject_below", path);
     m.weak.push_back(std::move(c));
