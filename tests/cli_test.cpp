@@ -74,6 +74,7 @@ TEST(Cli, UnwritableOutputsAreRefusedBeforeTheWork) {
       {"track --detections " + file.string() + " --out " + dir.string(), "is a folder"},
       {"perturb --truth " + file.string() + " --out " + missing, "--out"},
       {"simulate --scenario office --frames 1 --seed -1 --out " + (dir / "sim").string(), "--seed"},
+      {"detect --input " + file.string() + " --ground 1e999,0,0,1", "--ground"},
   };
   for (const auto& c : cases) test::expect_one_line_error(c.args, c.names);
   EXPECT_FALSE(std::filesystem::exists(dir / "sim"));

@@ -1,6 +1,7 @@
 // vkpeople detect: people in depth frames (RDSF, seed 001), written as a detections file.
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <iostream>
 #include <optional>
 #include <regex>
@@ -48,7 +49,9 @@ std::optional<FloorPlane> parse_ground(const std::string& text) {
     const std::string part = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
     std::smatch m;
     require(std::regex_match(part, m, number), "--ground: expected auto or a,b,c,d, got '" + text + "'");
-    v.push_back(std::stod(m[1]));
+    const double x = std::strtod(m[1].str().c_str(), nullptr);  // no exception: range checked below
+    require(std::isfinite(x), "--ground: " + m[1].str() + " is not a finite number");
+    v.push_back(x);
     if (comma == std::string::npos) break;
     start = comma + 1;
   }
@@ -96,6 +99,7 @@ DetectorParams detector_params(const DetectOptions& o, std::shared_ptr<Backend> 
 
 int run_detect(const DetectOptions& o) {
   require(o.method == "rdsf", "--method: only rdsf is built so far, got '" + o.method + "'");
+  parse_ground(o.ground);  // the options first: a bad one is said before any file is read
   const FrameSource source(o.input, o.camera);
   std::shared_ptr<Backend> backend = make_backend(o.backend);
   auto detector = PeopleDetector::create(o.method, detector_params(o, backend));
