@@ -117,6 +117,7 @@ TEST(CameraFile, RefusesBadFiles) {
        "key width"},
       {"nan_cx.yml", "%YAML:1.0\n---\nfx: 525\nfy: 525\ncx: .nan\ncy: 239.5\nwidth: 640\nheight: 480\n", "finite"},
       {"malformed.yml", "%YAML:1.0\n---\nfx: [525, 1\nfy: {\n", "malformed camera file: line 4"},
+      {"nested.json", "{\"fx\": " + std::string(200000, '[') + std::string(200000, ']') + "}", "nested deeper than 32"},
       {"malformed.json", "{\"fx\": 525, \"fy\": ", "malformed camera file"},
       {"list.json", "[1, 2, 3]", "camera file"},
       {"empty.yml", "", "empty camera file"},

@@ -1,6 +1,7 @@
 #include <vkpeople/io.hpp>
 
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <sstream>
 #include <vector>
@@ -202,6 +203,33 @@ void write_storage(const std::filesystem::path& temp, const CameraSetup& setup, 
   if (!std::filesystem::exists(temp)) fail(path, "cannot write camera file");
 }
 
+// OpenCV's FileStorage parser recurses once per bracket, so a file of deeply nested brackets
+// overflows the stack before it can say anything: sizes and nesting are bounded here first.
+// A camera file is a few hundred bytes, nested three deep.
+constexpr std::uintmax_t kMaxCameraFileBytes = 1 << 20;
+constexpr int kMaxNesting = 32;
+
+void check_shape(const std::string& path) {
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (!ec && size > kMaxCameraFileBytes)
+    fail(path, "not a camera file: " + std::to_string(size) + " bytes (a camera file is under 1 MiB)");
+  const std::string text = read_file_bytes(path);
+  int depth = 0;
+  char quote = 0;
+  for (const char c : text) {
+    if (quote) {
+      if (c == quote) quote = 0;
+    } else if (c == '"' || c == '\'') {
+      quote = c;
+    } else if (c == '[' || c == '{') {
+      if (++depth > kMaxNesting) fail(path, "malformed camera file: brackets nested deeper than " + std::to_string(kMaxNesting));
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      --depth;
+    }
+  }
+}
+
 }  // namespace
 
 CameraSetup read_camera_setup(const std::string& path) {
@@ -209,6 +237,7 @@ CameraSetup read_camera_setup(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::is_regular_file(path, ec) && std::filesystem::file_size(path, ec) == 0)
     fail(path, "empty camera file");
+  check_shape(path);
   try {
     cv::FileStorage fs(path, cv::FileStorage::READ);
     if (!fs.isOpened()) fail(path, "cannot read as a camera file (YAML or JSON)");
