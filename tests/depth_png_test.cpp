@@ -102,6 +102,14 @@ TEST(DepthPng, RefusesTruncatedPng) {
     test::write_bytes(dir / "cut.png", bytes.substr(0, n));
     expect_png_error(dir / "cut.png", kCamera, "cut.png");
   }
+  // Cut before its end, a PNG is refused by its own structure, so libpng never gets to print
+  // its own line: the command says one line, ours.
+  test::write_bytes(dir / "half.png", bytes.substr(0, bytes.size() / 2));
+  expect_png_error(dir / "half.png", kCamera, "not a whole PNG");
+  write_camera_file((dir / "camera.yml").string(), kCamera);
+  test::expect_one_line_error("detect --input " + (dir / "half.png").string() + " --camera " +
+                                  (dir / "camera.yml").string(),
+                              "half.png");
 }
 
 TEST(DepthPng, WriteRefusesBadFrameOrExtension) {

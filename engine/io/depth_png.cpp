@@ -20,14 +20,7 @@ namespace {
 std::string size_text(int w, int h) { return std::to_string(w) + "x" + std::to_string(h); }
 
 cv::Mat read_image(const std::string& path) {
-  if (!file_exists(path)) fail(path, "no such file");
-  cv::Mat img;
-  try {
-    img = cv::imread(path, cv::IMREAD_UNCHANGED);
-  } catch (const cv::Exception& e) {
-    fail(path, "cannot read as an image: " + e.err);
-  }
-  if (img.empty()) fail(path, "cannot read as an image (empty, truncated or not a PNG)");
+  const cv::Mat img = read_image_file(path, cv::IMREAD_UNCHANGED);
   if (img.type() != CV_16UC1)
     fail(path, "depth PNG must be 16-bit single-channel (millimetres), is " + std::to_string(img.elemSize1() * 8) +
                    "-bit with " + std::to_string(img.channels()) + " channel(s)");
