@@ -14,8 +14,6 @@ namespace vkp::scheduler {
 
 namespace {
 
-double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
-
 // A stream's detected frames in time order: frames are held until the stream has shown one at
 // least reorder_window_s newer (or ended), and one older than a frame already released is late.
 class TimeOrder {
@@ -81,14 +79,17 @@ class StepTracker {
   // number where the output is the world frame.
   FrameDetections step(double t, int number, const std::vector<DetectedFrame>& frames) {
     std::vector<tracking::FusionSource> sources;
+    std::vector<int> stream_of_source;
     std::vector<std::pair<const DetectedFrame*, tracking::TrackFrame>> views;
     for (const DetectedFrame& f : frames) {
       const auto tf = track_frame(f);
       if (!tf) continue;
       views.emplace_back(&f, *tf);
-      for (const Detections& d : f.by_method)
+      for (const Detections& d : f.by_method) {
         sources.push_back({&d.people, *tf, options_.tracking.noise, tracker_.min_score(),
                            f.depth && f.depth->has_rgb() ? f.depth.get() : nullptr});
+        stream_of_source.push_back(f.stream);
+      }
     }
     const auto fused = tracking::fuse(sources, options_.tracking.fusion_gate);
     std::vector<tracking::Measurement> z;
@@ -107,7 +108,7 @@ class StepTracker {
     const tracking::TrackFrame out_frame = world_ || views.empty() ? tracking::TrackFrame{} : views.front().second;
     FrameDetections out{world_ ? number : frames.front().number, frames.front().name, {}, t, std::nullopt};
     if (!world_) out.camera_to_world = frames.front().camera_to_world;
-    out.detections = tracking::detections_with_tracks(detections_of(fused, sources, frames, out_frame), reports, out_frame);
+    out.detections = tracking::detections_with_tracks(detections_of(fused, sources, stream_of_source, out_frame), reports, out_frame);
     return out;
   }
 
@@ -118,12 +119,8 @@ class StepTracker {
   // with its members as sources where the run fuses several.
   std::vector<Detection> detections_of(const std::vector<tracking::FusedDetection>& fused,
                                        const std::vector<tracking::FusionSource>& sources,
-                                       const std::vector<DetectedFrame>& frames,
+                                       const std::vector<int>& stream_of_source,
                                        const tracking::TrackFrame& out_frame) const {
-    std::vector<int> stream_of_source;
-    for (const DetectedFrame& f : frames)
-      if (track_frame(f))
-        for (size_t m = 0; m < f.by_method.size(); ++m) stream_of_source.push_back(f.stream);
     const Pose to_out = out_frame.camera_to_track.inverse();
     std::vector<Detection> out;
     for (const auto& f : fused) {

@@ -1,6 +1,7 @@
 // What each stage of the pipeline took, frame by frame: latency percentiles per stage, frames
 // per second over the run, and the device's busy fraction from its kernel timestamps.
 #pragma once
+#include <chrono>
 #include <map>
 #include <mutex>
 #include <string>
@@ -9,6 +10,13 @@
 #include <nlohmann/json.hpp>
 
 namespace vkp::scheduler {
+
+using Clock = std::chrono::steady_clock;
+
+// Milliseconds from t0 to now.
+inline double ms_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
 
 class StageTelemetry {
  public:

@@ -8,8 +8,6 @@ namespace vkp::scheduler {
 
 namespace {
 
-double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
-
 std::vector<std::unique_ptr<PeopleDetector>> make_detectors(const SchedulerOptions& o) {
   require(!o.methods.empty(), "SchedulerOptions::methods: no detector named");
   std::vector<std::unique_ptr<PeopleDetector>> out;

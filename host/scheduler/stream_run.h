@@ -19,8 +19,6 @@
 
 namespace vkp::scheduler {
 
-using Clock = std::chrono::steady_clock;
-
 // A frame after its detectors.
 struct DetectedFrame {
   int stream = 0;
