@@ -33,6 +33,16 @@ const char* sensor_name(DepthSensor d) {
   return "";
 }
 
+// What every scenario.json starts with: which run of the simulator made the dataset.
+json run_json(const Scenario& s) {
+  json j;
+  j["scenario"] = s.name;
+  j["seed"] = s.seed;
+  j["frames"] = s.frames;
+  j["fps"] = s.fps;
+  return j;
+}
+
 json noise_json(const Scenario& s) {
   json n;
   switch (s.depth_sensor) {
@@ -170,11 +180,7 @@ std::vector<FrameDetections> write_camera_dataset(const Scenario& s, const fs::p
 
 // The scenario.json of a multi-camera dataset: what the run was and where its cameras' folders are.
 std::string cameras_json(const Scenario& s) {
-  json j;
-  j["scenario"] = s.name;
-  j["seed"] = s.seed;
-  j["frames"] = s.frames;
-  j["fps"] = s.fps;
+  json j = run_json(s);
   json folders = json::array();
   for (int k = 0; k < s.cameras; ++k) folders.push_back(camera_folder(k));
   j["cameras"] = folders;
@@ -230,11 +236,7 @@ FloorPlane ground_plane_of(const Scenario& s) {
 }
 
 std::string scenario_json(const Scenario& s) {
-  json j;
-  j["scenario"] = s.name;
-  j["seed"] = s.seed;
-  j["frames"] = s.frames;
-  j["fps"] = s.fps;
+  json j = run_json(s);
   j["depth_sensor"] = sensor_name(s.depth_sensor);
   json sensors = json::array({sensor_name(s.depth_sensor)});
   if (s.has_thermal) sensors.push_back("thermal");
