@@ -64,8 +64,7 @@ std::vector<TrackReport> ColourTracker::step(double t, const std::vector<Measure
       continue;
     }
     Track& tr = tracks_[choice[k]];
-    for (size_t b = 0; b < tr.hue.size(); ++b)
-      tr.hue[b] = static_cast<float>(options_.memory * tr.hue[b] + (1 - options_.memory) * m.hue[b]);
+    follow_hue(tr.hue, m.hue, options_.memory);
     const Eigen::Vector2d v = t > tr.last_seen_s ? Eigen::Vector2d((m.position - tr.position) / (t - tr.last_seen_s))
                                                  : Eigen::Vector2d::Zero();
     tr.position = m.position;

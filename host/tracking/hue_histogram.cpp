@@ -49,6 +49,15 @@ std::vector<float> hue_histogram(const DepthFrame& f, const ImageBox& box, doubl
   return hist;
 }
 
+void follow_hue(std::vector<float>& track, const std::vector<float>& seen, double memory) {
+  if (seen.empty()) return;
+  if (track.size() != seen.size()) {
+    track = seen;
+    return;
+  }
+  for (size_t b = 0; b < track.size(); ++b) track[b] = static_cast<float>(memory * track[b] + (1 - memory) * seen[b]);
+}
+
 double hue_difference(const std::vector<float>& a, const std::vector<float>& b) {
   require(a.size() == b.size(), "hue_difference: histograms of different sizes");
   double d = 0;

@@ -23,6 +23,10 @@ struct HueOptions {
 std::vector<float> hue_histogram(const DepthFrame& frame, const ImageBox& box, double depth_m,
                                  const HueOptions& options = {});
 
+// A track's colour following what it sees: memory · track + (1 − memory) · seen per bin; the
+// seen histogram itself where the track has none yet; unchanged where nothing was seen.
+void follow_hue(std::vector<float>& track, const std::vector<float>& seen, double memory);
+
 // Sum of |a_i - b_i| over the bins: 0 for the same colours, 2 for none in common.
 double hue_difference(const std::vector<float>& a, const std::vector<float>& b);
 

@@ -26,16 +26,6 @@ std::vector<int> where(size_t n, const std::function<bool(int)>& keep) {
 
 }  // namespace
 
-void KalmanTracker::follow_colour(std::vector<float>& track, const std::vector<float>& seen) const {
-  if (seen.empty()) return;
-  if (track.size() != seen.size()) {
-    track = seen;
-    return;
-  }
-  const double m = options_.colour_memory;
-  for (size_t b = 0; b < track.size(); ++b) track[b] = static_cast<float>(m * track[b] + (1 - m) * seen[b]);
-}
-
 KalmanTracker::KalmanTracker(TrackerOptions options) : options_(options) {
   require(options_.accel_sigma > 0 && options_.initial_velocity_sigma > 0 && options_.gate > 0,
           "TrackerOptions: accel_sigma, initial_velocity_sigma and gate must be positive");
@@ -148,7 +138,7 @@ std::vector<int> KalmanTracker::update_and_age(double t, const std::vector<Measu
     tr.hits += 1;
     tr.last_seen_s = t;
     tr.occluded = false;
-    follow_colour(tr.hue, z[j].hue);
+    follow_hue(tr.hue, z[j].hue, options_.colour_memory);
   }
   std::vector<Track> kept;
   std::vector<int> det_of_track, free_dets;

@@ -58,7 +58,6 @@ class KalmanTracker {
 
   void predict(double t);
   void take_bearings(double t, const std::vector<BearingMeasurement>& bearings, std::vector<bool>& matched);
-  void follow_colour(std::vector<float>& track, const std::vector<float>& seen) const;
   void associate(std::vector<int> tracks, const std::vector<Measurement>& z, std::vector<int> dets,
                  std::vector<int>& track_of_det, std::vector<bool>& matched_track) const;
   // Updates the matched tracks, drops the dead, starts tentative tracks and confirms them;
