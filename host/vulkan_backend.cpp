@@ -27,11 +27,11 @@ struct QuantizePush {
   uint32_t base, count, pixels, bins;
   float inv_bin_m;
 };
-struct GridPush {
-  uint32_t base, count, width, height, bins;
+struct LatticePush {  // an integral histogram's shape (IntegralHistogramShape)
+  uint32_t base, count, width, height, bins, step;
 };
 struct RdsfPush {
-  uint32_t base, count, width, height, bins, weak, lut_bins, occlusion;
+  uint32_t base, count, width, height, bins, weak, lut_bins, occlusion, step;
 };
 struct CopyPush {
   uint32_t base, count, vec4s;
@@ -158,18 +158,20 @@ void VulkanBackend::run_depth_quantize(const Buffer& depth, Buffer& bins, const 
 
 void VulkanBackend::run_integral_histogram(const Buffer& bins, Buffer& integral, const IntegralHistogramShape& s) {
   const auto w = static_cast<uint32_t>(s.width), h = static_cast<uint32_t>(s.height), nb = static_cast<uint32_t>(s.bins);
-  const GridPush rows{0, (h + 1) * nb, w, h, nb};
+  const auto step = static_cast<uint32_t>(s.step);
+  const auto lw = static_cast<uint32_t>(s.lattice_width()), lh = static_cast<uint32_t>(s.lattice_height());
+  const LatticePush rows{0, (lh + 1) * nb, w, h, nb, step};
   const vk::Binding rb[] = {{&dev(bins), vk::Access::Read}, {&dev(integral), vk::Access::Write}};
   dispatch(ShaderId::integral_histogram_rows, rb, rows);
-  const GridPush cols{0, (w + 1) * nb, w, h, nb};
+  const LatticePush cols{0, (lw + 1) * nb, w, h, nb, step};
   const vk::Binding cb[] = {{&dev(integral), vk::Access::ReadWrite}};
   dispatch(ShaderId::integral_histogram_cols, cb, cols);
 }
 
 void VulkanBackend::run_rect_histogram(const Buffer& integral, const IntegralHistogramShape& s, const Buffer& rects,
                                        int count, Buffer& counts) {
-  const GridPush push{0, static_cast<uint32_t>(count) * static_cast<uint32_t>(s.bins), static_cast<uint32_t>(s.width),
-                      static_cast<uint32_t>(s.height), static_cast<uint32_t>(s.bins)};
+  const LatticePush push{0, static_cast<uint32_t>(count) * static_cast<uint32_t>(s.bins), static_cast<uint32_t>(s.width),
+                         static_cast<uint32_t>(s.height), static_cast<uint32_t>(s.bins), static_cast<uint32_t>(s.step)};
   const vk::Binding b[] = {{&dev(integral), vk::Access::Read}, {&dev(rects), vk::Access::Read},
                            {&dev(counts), vk::Access::Write}};
   dispatch(ShaderId::rect_histogram, b, push);
@@ -194,7 +196,8 @@ void VulkanBackend::run_rdsf_score(const Buffer& integral, const IntegralHistogr
                       static_cast<uint32_t>(s.bins),
                       static_cast<uint32_t>(p.weak),
                       static_cast<uint32_t>(p.lut_bins),
-                      p.occlusion ? 1u : 0u};
+                      p.occlusion ? 1u : 0u,
+                      static_cast<uint32_t>(s.step)};
   const vk::Binding b[] = {{&dev(integral), vk::Access::Read}, {&dev(windows), vk::Access::Read},
                            {&weak_buf, vk::Access::Read},      {&rect_buf, vk::Access::Read},
                            {&dev(scores), vk::Access::Write}};

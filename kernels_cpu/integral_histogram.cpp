@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <vector>
 
 #include "engine/kernels/depth_binning.h"
 #include "engine/core/error.h"
@@ -10,7 +11,8 @@ namespace vkp::cpu {
 
 namespace {
 void check_sizes(std::span<const uint8_t> bins, const IntegralHistogramShape& s, std::span<uint32_t> integral) {
-  require(s.width > 0 && s.height > 0 && s.bins >= 1 && s.bins <= DepthBinning::kMaxBins,
+  require(s.width > 0 && s.height > 0 && s.bins >= 1 && s.bins <= DepthBinning::kMaxBins && s.step >= 1 &&
+              s.step <= IntegralHistogramShape::kMaxStep,
           "integral_histogram: bad shape");
   require(bins.size() >= static_cast<size_t>(s.width) * s.height, "integral_histogram: bins buffer too small");
   require(integral.size() >= s.words(), "integral_histogram: output buffer too small");
@@ -53,12 +55,52 @@ __attribute__((target_clones("avx2", "default"))) void band_rows(std::span<const
   }
 }
 
+// Step > 1: lattice columns [i0, i1) (1-based cells i0+1 .. i1) of every lattice row. Each
+// pixel of a row band is one increment into the strip of its lattice column; the strips' running
+// sum along the row, added to the lattice row above, is the integral. Pixels left of the band
+// are counted into strip 0 so that the running sum starts where the band does.
+void lattice_rows(std::span<const uint8_t> bins, const IntegralHistogramShape& s, std::span<uint32_t> integral,
+                  size_t i0, size_t i1) {
+  const size_t B = static_cast<size_t>(s.bins);
+  std::vector<uint32_t> strips((i1 - i0 + 1) * B);
+  std::array<uint32_t, DepthBinning::kMaxBins> run{};
+  const int x_left = s.pixel_x(static_cast<int>(i0));
+  for (int j = 1; j <= s.lattice_height(); ++j) {
+    std::fill(strips.begin(), strips.end(), 0u);
+    for (int y = s.pixel_y(j - 1); y < s.pixel_y(j); ++y) {
+      const uint8_t* src = bins.data() + static_cast<size_t>(y) * s.width;
+      for (int x = 0; x < x_left; ++x)
+        if (src[x] < B) ++strips[src[x]];
+      for (size_t k = 1; k <= i1 - i0; ++k) {
+        uint32_t* strip = strips.data() + k * B;
+        for (int x = s.pixel_x(static_cast<int>(i0 + k - 1)); x < s.pixel_x(static_cast<int>(i0 + k)); ++x)
+          if (src[x] < B) ++strip[src[x]];
+      }
+    }
+    const uint32_t* up = integral.data() + s.cell_offset(0, j - 1);
+    uint32_t* row = integral.data() + s.cell_offset(0, j);
+    if (i0 == 0) std::fill_n(row, B, 0u);
+    std::copy_n(strips.begin(), B, run.begin());
+    for (size_t k = 1; k <= i1 - i0; ++k) {
+      const size_t cell = (i0 + k) * B;
+      for (size_t b = 0; b < B; ++b) {
+        run[b] += strips[k * B + b];
+        row[cell + b] = up[cell + b] + run[b];
+      }
+    }
+  }
+}
+
 }  // namespace
 
 void integral_histogram_reference(std::span<const uint8_t> bins, const IntegralHistogramShape& s,
                                   std::span<uint32_t> integral) {
   check_sizes(bins, s, integral);
-  auto at = [&](int x, int y, int b) -> uint32_t& { return integral[s.cell_offset(x, y) + b]; };
+  // By the definition at every pixel edge, then the lattice's cells picked out of it.
+  IntegralHistogramShape full = s;
+  full.step = 1;
+  std::vector<uint32_t> all(full.words());
+  auto at = [&](int x, int y, int b) -> uint32_t& { return all[full.cell_offset(x, y) + b]; };
   for (int b = 0; b < s.bins; ++b) {
     for (int x = 0; x <= s.width; ++x) at(x, 0, b) = 0;
     for (int y = 1; y <= s.height; ++y) {
@@ -69,6 +111,9 @@ void integral_histogram_reference(std::span<const uint8_t> bins, const IntegralH
       }
     }
   }
+  for (int j = 0; j <= s.lattice_height(); ++j)
+    for (int i = 0; i <= s.lattice_width(); ++i)
+      for (int b = 0; b < s.bins; ++b) integral[s.cell_offset(i, j) + b] = at(s.pixel_x(i), s.pixel_y(j), b);
 }
 
 void integral_histogram(std::span<const uint8_t> bins, const IntegralHistogramShape& s,
@@ -78,8 +123,12 @@ void integral_histogram(std::span<const uint8_t> bins, const IntegralHistogramSh
   std::fill_n(integral.begin(), s.row_cells() * B, 0u);
   // Split over bands of columns: a cell needs the cell above it (in its own band) and the row's
   // running count, which a band recounts from the pixels left of it, so bands share nothing.
-  parallel_for(pool, static_cast<size_t>(s.width), 16,
-               [&](size_t x0, size_t x1) { band_rows(bins, s, integral, x0, x1); });
+  if (s.step == 1)
+    parallel_for(pool, static_cast<size_t>(s.width), 16,
+                 [&](size_t x0, size_t x1) { band_rows(bins, s, integral, x0, x1); });
+  else
+    parallel_for(pool, static_cast<size_t>(s.lattice_width()), 8,
+                 [&](size_t i0, size_t i1) { lattice_rows(bins, s, integral, i0, i1); });
 }
 
 }  // namespace vkp::cpu

@@ -14,11 +14,15 @@
 
 namespace vkp::cpu {
 
-float bhattacharyya(std::span<const uint32_t> a, std::span<const uint32_t> b) {
-  // The square roots in a loop of their own (this file is built with -fno-math-errno, so they
-  // vectorise), then added in index order, one by one, as the shader adds them.
+namespace {
+
+// Σ sqrt(a_i·b_i) / sqrt(A·B) over n bins. The square roots in a loop of their own (this file is
+// built with -fno-math-errno, so they vectorise), then added in index order, one by one, as the
+// shader adds them. N = n when known at compile time (0: n at run time).
+template <size_t N>
+[[gnu::always_inline]] inline float bhattacharyya_of(const uint32_t* a, const uint32_t* b, size_t n) {
+  if constexpr (N != 0) n = N;
   std::array<float, DepthBinning::kMaxBins> roots;
-  const size_t n = std::min(a.size(), roots.size());
   uint32_t na = 0, nb = 0;
   for (size_t i = 0; i < n; ++i) {
     na += a[i];
@@ -32,66 +36,87 @@ float bhattacharyya(std::span<const uint32_t> a, std::span<const uint32_t> b) {
   return sum / std::sqrt(ta * tb);
 }
 
+}  // namespace
+
+float bhattacharyya(std::span<const uint32_t> a, std::span<const uint32_t> b) {
+  return bhattacharyya_of<0>(a.data(), b.data(), std::min({a.size(), b.size(), size_t{DepthBinning::kMaxBins}}));
+}
+
 namespace {
 
-// The integral histogram's cells at the window's 9 x 17 cell-edge lattice, clamped to the image.
-// Every rectangle of the window has its corners on this lattice, and since the edges are
-// monotone, clamping the corners is the kernel's clipping of the rectangle. The 153 cells' 2-4
-// cache lines each stay in cache across the window's weak classifiers, so they are read in place.
+// The integral histogram's cells at the window's 9 x 17 cell-edge lattice, clamped to the image
+// and rounded to the integral's lattice. Every rectangle of the window has its corners on this
+// lattice, and since the edges are monotone, clamping the corners is the kernel's clipping of the
+// rectangle. The 153 cells' 2-4 cache lines each stay in cache across the window's weak
+// classifiers, so they are read in place.
 class Lattice {
  public:
   Lattice(const IntegralHistogramShape& shape, std::span<const uint32_t> integral, const rdsf::WindowCells& w)
       : shape_(shape), integral_(integral.data()) {
-    for (int i = 0; i <= rdsf::kCellsX; ++i) x_[i] = std::clamp(w.col[i], 0, shape.width);
-    for (int j = 0; j <= rdsf::kCellsY; ++j) y_[j] = std::clamp(w.row[j], 0, shape.height);
+    for (int i = 0; i <= rdsf::kCellsX; ++i) {
+      i_[i] = shape.lattice_x(w.col[i]);
+      x_[i] = shape.pixel_x(i_[i]);
+    }
+    for (int j = 0; j <= rdsf::kCellsY; ++j) {
+      j_[j] = shape.lattice_y(w.row[j]);
+      y_[j] = shape.pixel_y(j_[j]);
+    }
   }
-  const uint32_t* at(int i, int j) const { return integral_ + shape_.cell_offset(x_[i], y_[j]); }
+  const uint32_t* at(int i, int j) const { return integral_ + shape_.cell_offset(i_[i], j_[j]); }
   int x(int i) const { return x_[i]; }
   int y(int j) const { return y_[j]; }
 
  private:
   const IntegralHistogramShape& shape_;
   const uint32_t* integral_;
-  std::array<int, rdsf::kCellsX + 1> x_;
-  std::array<int, rdsf::kCellsY + 1> y_;
+  std::array<int, rdsf::kCellsX + 1> i_, x_;
+  std::array<int, rdsf::kCellsY + 1> j_, y_;
 };
 
 struct RectCounts {
-  std::array<uint32_t, DepthBinning::kMaxBins> storage;
-  std::span<uint32_t> counts;
+  std::array<uint32_t, DepthBinning::kMaxBins> counts;
   uint32_t area = 0;
 };
 
-void counts_of(const Lattice& l, const rdsf::CellRect& c, int bins, RectCounts& out) {
+// K = the bin count when known at compile time (0: `bins` at run time), so that the per-bin
+// loops of the shipped binning are straight vector code.
+template <size_t K>
+[[gnu::always_inline]] inline void counts_of(const Lattice& l, const rdsf::CellRect& c, size_t bins, RectCounts& out) {
+  if constexpr (K != 0) bins = K;
   const uint32_t *a = l.at(c.cx, c.cy), *b = l.at(c.cx + c.s, c.cy);
   const uint32_t *d = l.at(c.cx + c.s, c.cy + c.s), *e = l.at(c.cx, c.cy + c.s);
   // Unsigned wrap-around makes d - b - e + a exact even when intermediate values wrap.
-  for (int i = 0; i < bins; ++i) out.storage[i] = d[i] - b[i] - e[i] + a[i];
-  out.counts = std::span<uint32_t>(out.storage).first(bins);
+  for (size_t i = 0; i < bins; ++i) out.counts[i] = d[i] - b[i] - e[i] + a[i];
   out.area = static_cast<uint32_t>((l.x(c.cx + c.s) - l.x(c.cx)) * (l.y(c.cy + c.s) - l.y(c.cy)));
 }
 
-float occluded_fraction(const RectCounts& a, const RectCounts& b, uint32_t occluding_bins) {
+[[gnu::always_inline]] inline float occluded_fraction(const RectCounts& a, const RectCounts& b, uint32_t occluding_bins) {
   uint32_t occluded = 0;
   for (uint32_t i = 0; i < occluding_bins; ++i) occluded += a.counts[i] + b.counts[i];
   const uint32_t area = a.area + b.area;
   return area > 0 ? static_cast<float>(occluded) / static_cast<float>(area) : 0.0f;
 }
 
-rdsf::WindowScore score_window(const Lattice& lattice, int bins, const rdsf::WindowCells& w,
-                               std::span<const uint32_t> packed, std::span<const float> luts,
-                               const rdsf::ScoreParams& p) {
+template <size_t K>
+[[gnu::always_inline]] inline rdsf::WindowScore score_window_of(const Lattice& lattice, size_t bins,
+                                                                const rdsf::WindowCells& w,
+                                                                std::span<const uint32_t> packed,
+                                                                std::span<const float> luts,
+                                                                const rdsf::ScoreParams& p) {
   const auto& rects = rdsf::rectangles();
   const size_t stride = rdsf::packed_stride(p.lut_bins);
   const uint32_t first = rdsf::first_bin(w), n = rdsf::end_bin(w) - first;
+  // The whole histogram is the common case (Model::relative_bins 0), with its bin count fixed.
+  const bool whole = first == 0 && n == bins;
   rdsf::WindowScore out{0.0f, 0, 0, 0};
-  RectCounts a, b;
+  RectCounts a{}, b{};
   for (int t = 0; t < p.weak; ++t) {
     const uint32_t* wk = packed.data() + t * stride;
-    counts_of(lattice, rects[wk[0]], bins, a);
-    counts_of(lattice, rects[wk[1]], bins, b);
-    const std::span<const float> lut = luts.subspan(static_cast<size_t>(t) * p.lut_bins, p.lut_bins);
-    float h = rdsf::lut_value(lut, bhattacharyya(a.counts.subspan(first, n), b.counts.subspan(first, n)));
+    counts_of<K>(lattice, rects[wk[0]], bins, a);
+    counts_of<K>(lattice, rects[wk[1]], bins, b);
+    const float s = whole ? bhattacharyya_of<K>(a.counts.data(), b.counts.data(), bins)
+                          : bhattacharyya_of<0>(a.counts.data() + first, b.counts.data() + first, n);
+    float h = rdsf::lut_value(luts.subspan(static_cast<size_t>(t) * p.lut_bins, p.lut_bins), s);
     if (p.occlusion) h *= 1.0f - occluded_fraction(a, b, w.occluding_bins);  // eq. 11
     out.score += h;
     out.evaluated = static_cast<uint32_t>(t + 1);
@@ -101,6 +126,15 @@ rdsf::WindowScore score_window(const Lattice& lattice, int bins, const rdsf::Win
     }
   }
   return out;
+}
+
+// Compiled for AVX2 and for the baseline, picked at load time (GCC target_clones); the
+// arithmetic, and so every bit of the score, is the same. 25 bins is seed 001's binning.
+__attribute__((target_clones("avx2", "default"))) rdsf::WindowScore score_window(
+    const Lattice& lattice, int bins, const rdsf::WindowCells& w, std::span<const uint32_t> packed,
+    std::span<const float> luts, const rdsf::ScoreParams& p) {
+  if (bins == 25) return score_window_of<25>(lattice, 25, w, packed, luts, p);
+  return score_window_of<0>(lattice, static_cast<size_t>(bins), w, packed, luts, p);
 }
 
 }  // namespace

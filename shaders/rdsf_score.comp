@@ -6,6 +6,7 @@
 // past the rejection point are computed and dropped).
 #extension GL_GOOGLE_include_directive : require
 #include "common.glsl"
+#include "integral_lattice.glsl"
 layout(local_size_x_id = 0) in;
 // The window's 9 x 17 lattice of cell-edge corners, each with its `bins` integral counts, read once
 // into shared memory when it fits (the host sets kLattice = 1 and kLatticeWords = 153 x bins):
@@ -22,6 +23,7 @@ layout(push_constant) uniform Push {
   uint weak;
   uint lut_bins;
   uint occlusion;
+  uint step;
 } pc;
 layout(std430, set = 0, binding = 0) readonly buffer Integral { uint cells[]; };
 layout(std430, set = 0, binding = 1) readonly buffer Windows { int win[]; };   // 28 words each
@@ -38,19 +40,36 @@ shared uint lattice[kLatticeWords];
 const uint LATTICE_COLS = 9u;  // kCellsX + 1
 const uint LATTICE_POINTS = 153u;  // (kCellsX + 1) x (kCellsY + 1)
 
-uint cell(int x, int y, uint b) { return (uint(y) * (pc.width + 1u) + uint(x)) * pc.bins + b; }
+// The cell of lattice line (i, j).
+uint cell(uint i, uint j, uint b) { return (j * (lattice_cells(pc.width, pc.step) + 1u) + i) * pc.bins + b; }
 
-// Clipped pixel rectangle of a cell rectangle in the window, as kernels_cpu/rect_histogram.cpp clips.
-ivec4 pixel_rect(uint w, uint r) {
-  uint cx = r & 0xffu, cy = (r >> 8) & 0xffu, s = (r >> 16) & 0xffu;
-  int x0 = clamp(win[w + COL + cx], 0, int(pc.width));
-  int y0 = clamp(win[w + ROW + cy], 0, int(pc.height));
-  int x1 = clamp(win[w + COL + cx + s], x0, int(pc.width));
-  int y1 = clamp(win[w + ROW + cy + s], y0, int(pc.height));
-  return ivec4(x0, y0, x1, y1);
+// A window cell edge rounded to the integral's lattice: the lattice line and its pixel edge.
+uvec2 column_edge(uint w, uint k) {
+  uint i = lattice_line(win[w + COL + k], pc.step, pc.width);
+  return uvec2(i, lattice_pixel(i, pc.step, pc.width));
+}
+uvec2 row_edge(uint w, uint k) {
+  uint j = lattice_line(win[w + ROW + k], pc.step, pc.height);
+  return uvec2(j, lattice_pixel(j, pc.step, pc.height));
 }
 
-uint rect_count(ivec4 q, uint b) {
+// A cell rectangle of the window as lattice lines (x0, y0, x1, y1) and its clipped pixel area, as
+// kernels_cpu/rdsf_score.cpp clips and rounds.
+struct LatticeRect {
+  uvec4 lines;
+  uint area;
+};
+LatticeRect lattice_rect(uint w, uint r) {
+  uint cx = r & 0xffu, cy = (r >> 8) & 0xffu, s = (r >> 16) & 0xffu;
+  uvec2 x0 = column_edge(w, cx), x1 = column_edge(w, cx + s);
+  uvec2 y0 = row_edge(w, cy), y1 = row_edge(w, cy + s);
+  LatticeRect q;
+  q.lines = uvec4(x0.x, y0.x, x1.x, y1.x);
+  q.area = (x1.y - x0.y) * (y1.y - y0.y);
+  return q;
+}
+
+uint rect_count(uvec4 q, uint b) {
   return cells[cell(q.z, q.w, b)] - cells[cell(q.z, q.y, b)] - cells[cell(q.x, q.w, b)] + cells[cell(q.x, q.y, b)];
 }
 
@@ -66,8 +85,7 @@ void load_lattice(uint w, uint lane) {
   for (uint k = lane; k < LATTICE_POINTS * pc.bins; k += gl_WorkGroupSize.x) {
     uint point = k / pc.bins, b = k - point * pc.bins;
     uint i = point % LATTICE_COLS, j = point / LATTICE_COLS;
-    int x = clamp(win[w + COL + i], 0, int(pc.width)), y = clamp(win[w + ROW + j], 0, int(pc.height));
-    lattice[k] = cells[cell(x, y, b)];
+    lattice[k] = cells[cell(column_edge(w, i).x, row_edge(w, j).x, b)];
   }
 }
 
@@ -85,15 +103,15 @@ float lut_value(uint base, float s) {
 float weak_value(uint w, uint t) {
   uint base = t * (3u + pc.lut_bins);
   uint ra = rects[min(weak[base], 491u)], rb = rects[min(weak[base + 1u], 491u)];
-  ivec4 a = pixel_rect(w, ra);
-  ivec4 b = pixel_rect(w, rb);
+  LatticeRect a = lattice_rect(w, ra);
+  LatticeRect b = lattice_rect(w, rb);
   uint na = 0u, nb = 0u, occluded = 0u;
   uint occluding = uint(win[w + OCCLUDING]);
   uint range = uint(win[w + BIN_RANGE]), first = range & 0xffffu, end = range >> 16;
   precise float sum = 0.0;
   for (uint i = 0u; i < pc.bins; ++i) {
-    uint ca = kLattice != 0u ? lattice_count(ra, i) : rect_count(a, i);
-    uint cb = kLattice != 0u ? lattice_count(rb, i) : rect_count(b, i);
+    uint ca = kLattice != 0u ? lattice_count(ra, i) : rect_count(a.lines, i);
+    uint cb = kLattice != 0u ? lattice_count(rb, i) : rect_count(b.lines, i);
     if (i < occluding) occluded += ca + cb;
     if (i < first || i >= end) continue;  // outside the histogram (Model::relative_bins)
     na += ca;
@@ -103,7 +121,7 @@ float weak_value(uint w, uint t) {
   float s = (na == 0u || nb == 0u) ? 0.0 : sum / sqrt(float(na) * float(nb));
   float h = lut_value(base + 3u, s);
   if (pc.occlusion != 0u) {
-    uint area = uint((a.z - a.x) * (a.w - a.y) + (b.z - b.x) * (b.w - b.y));
+    uint area = a.area + b.area;
     float rate = area > 0u ? float(occluded) / float(area) : 0.0;
     h *= 1.0 - rate;  // seed 001 eq. 11
   }

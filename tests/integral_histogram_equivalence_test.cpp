@@ -1,7 +1,8 @@
 // integral_histogram (the rows and columns shaders): both backends against kernels_cpu's plain
 // reference, bit for bit, after depth_quantize in the same submission as a frame records them
 // (both outputs compared, so the kernel is checked on bins known to be right); on the real
-// frame, on the staging path that discrete GPUs take, and with dispatches split into many parts.
+// frame, on the staging path that discrete GPUs take, and with dispatches split into many parts;
+// at lattice steps 1 to 4, on sizes that the steps do and do not divide.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -24,6 +25,7 @@ struct HistogramCase {
   int width, height;
   uint64_t seed;
   bool other_binnings;
+  int step = 1;  // IntegralHistogramShape::step
 };
 
 std::vector<DepthBinning> binnings(const HistogramCase& c) {
@@ -33,7 +35,7 @@ std::vector<DepthBinning> binnings(const HistogramCase& c) {
 
 std::string case_name(const HistogramCase& c) {
   return std::to_string(c.width) + "x" + std::to_string(c.height) + "_seed" + std::to_string(c.seed) +
-         (c.other_binnings ? "_1_16_64bins" : "_25bins");
+         (c.other_binnings ? "_1_16_64bins" : "_25bins") + (c.step > 1 ? "_step" + std::to_string(c.step) : "");
 }
 
 void PrintTo(const HistogramCase& c, std::ostream* os) { *os << case_name(c); }
@@ -45,8 +47,8 @@ std::vector<uint32_t> reference_integral(const std::vector<uint8_t>& bins, const
 }
 
 // depth_quantize then integral_histogram in one frame: the barrier between them matters too.
-test::KernelCase chain_case(const DepthFrame& f, const DepthBinning& binning) {
-  const IntegralHistogramShape shape{f.width, f.height, binning.bins};
+test::KernelCase chain_case(const DepthFrame& f, const DepthBinning& binning, int step = 1) {
+  const IntegralHistogramShape shape{f.width, f.height, binning.bins, step};
   const int pixels = static_cast<int>(f.depth_m.size());
   test::KernelCase c;
   c.kernel = "depth_quantize + integral_histogram";
@@ -60,11 +62,12 @@ test::KernelCase chain_case(const DepthFrame& f, const DepthBinning& binning) {
   return c;
 }
 
-test::KernelRun chain_reference(const test::KernelCase& c, const DepthFrame& f, const DepthBinning& binning) {
+test::KernelRun chain_reference(const test::KernelCase& c, const DepthFrame& f, const DepthBinning& binning,
+                                int step = 1) {
   test::KernelRun want = test::reference_run(c);
   const auto bins = test::reference_depth_bins(f, binning);
   want.set(c, "bins", bins);
-  want.set(c, "integral", reference_integral(bins, {f.width, f.height, binning.bins}));
+  want.set(c, "integral", reference_integral(bins, {f.width, f.height, binning.bins, step}));
   return want;
 }
 
@@ -75,10 +78,10 @@ TEST_P(IntegralHistogramEquivalence, AfterDepthQuantizeMatchesTheReference) {
   const HistogramCase& p = GetParam();
   for (const DepthBinning& binning : binnings(p)) {
     const DepthFrame f = test::random_depth_frame(p.width, p.height, p.seed, binning);
-    test::KernelCase c = chain_case(f, binning);
-    c.kernel += ", " + std::to_string(binning.bins) + " bins";
+    test::KernelCase c = chain_case(f, binning, p.step);
+    c.kernel += ", " + std::to_string(binning.bins) + " bins, step " + std::to_string(p.step);
     const test::Equivalence e = test::expect_equivalent(*vulkan, c);
-    EXPECT_TRUE(test::outputs_match(c, chain_reference(c, f, binning), e.cpu));
+    EXPECT_TRUE(test::outputs_match(c, chain_reference(c, f, binning, p.step), e.cpu));
   }
 }
 
@@ -89,6 +92,12 @@ std::vector<HistogramCase> histogram_cases() {
     for (uint64_t seed : {1u, 2u}) out.push_back({w, h, seed, false});
     out.push_back({w, h, 7, true});
   }
+  const std::pair<int, int> lattice_sizes[] = {{1, 1}, {7, 5}, {177, 143}, {640, 480}};
+  for (int step : {2, 3, 4})
+    for (auto [w, h] : lattice_sizes) {
+      out.push_back({w, h, 3, false, step});
+      if (w < 200) out.push_back({w, h, 7, true, step});
+    }
   return out;
 }
 
@@ -111,6 +120,26 @@ TEST(IntegralHistogramEquivalenceReal, FivePeopleMatchesBitForBit) {
   uint32_t far = 0;
   for (int b = 15; b < 22; ++b) far += last[total + b];
   EXPECT_GT(far, 30000u) << "4.5-6.6 m bins";
+}
+
+// At step 2 the lattice holds the same counts at every second pixel edge and at the far edges.
+TEST(IntegralHistogramEquivalenceReal, FivePeopleAtStepTwoIsTheFullLatticeSubsampled) {
+  VKP_REQUIRE_DATA(pcd, "five_people/five_people.pcd");
+  VKP_REQUIRE_VULKAN(vulkan);
+  const DepthFrame f = load_depth_frame(pcd.string(), std::nullopt);
+  const DepthBinning binning;
+  const test::KernelCase c = chain_case(f, binning, 2);
+  const test::Equivalence e = test::expect_equivalent(*vulkan, c);
+  EXPECT_TRUE(test::outputs_match(c, chain_reference(c, f, binning, 2), e.cpu));
+  const IntegralHistogramShape full{f.width, f.height, binning.bins, 1}, half{f.width, f.height, binning.bins, 2};
+  const test::KernelCase full_case = chain_case(f, binning);
+  const auto all = chain_reference(full_case, f, binning).get<uint32_t>(full_case, "integral");
+  const auto got = e.cpu.get<uint32_t>(c, "integral");
+  for (int j : {0, 1, 57, half.lattice_height()})
+    for (int i : {0, 1, 100, half.lattice_width()})
+      for (int b = 0; b < binning.bins; ++b)
+        ASSERT_EQ(got[half.cell_offset(i, j) + b], all[full.cell_offset(half.pixel_x(i), half.pixel_y(j)) + b])
+            << "lattice (" << i << ", " << j << ") bin " << b;
 }
 
 // The device-local + staging path that discrete GPUs take, forced on lavapipe.

@@ -3,6 +3,7 @@
 // decisions identical), on a generated frame and the real five_people frame.
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
@@ -67,8 +68,8 @@ std::vector<rdsf::WindowCells> random_windows(int n, int width, int height, cons
 }
 
 std::vector<rdsf::WindowScore> score(Backend& be, const DepthFrame& f, const std::vector<rdsf::WindowCells>& windows,
-                                     const rdsf::Model& m, bool occlusion) {
-  DepthHistograms hist(be, f.width, f.height, m.binning);
+                                     const rdsf::Model& m, bool occlusion, int step = 1) {
+  DepthHistograms hist(be, f.width, f.height, m.binning, step);
   const auto packed = rdsf::pack_weak_classifiers(m);
   auto win_buf = be.create_buffer(windows.size() * sizeof(rdsf::WindowCells));
   auto weak_buf = be.create_buffer(std::max<size_t>(packed.size() * 4, 4));
@@ -89,8 +90,8 @@ std::vector<rdsf::WindowScore> score(Backend& be, const DepthFrame& f, const std
 // sums in another order where the work group splits the weak classifiers); the counts of weak
 // classifiers evaluated and the cascade's decisions exactly.
 test::KernelCase score_case(const DepthFrame& f, const std::vector<rdsf::WindowCells>& windows, const rdsf::Model& m,
-                            bool occlusion) {
-  const IntegralHistogramShape shape{f.width, f.height, m.binning.bins};
+                            bool occlusion, int step = 1) {
+  const IntegralHistogramShape shape{f.width, f.height, m.binning.bins, step};
   const int pixels = static_cast<int>(f.depth_m.size());
   const rdsf::ScoreParams params{static_cast<int>(windows.size()), static_cast<int>(m.weak.size()), m.lut_bins, occlusion};
   const DepthBinning binning = m.binning;
@@ -115,11 +116,12 @@ test::KernelCase score_case(const DepthFrame& f, const std::vector<rdsf::WindowC
 struct ScoreCase {
   int width, height;
   bool occlusion, cascade;
+  int step = 1;  // the integral's lattice (IntegralHistogramShape::step)
 };
 
 std::string case_name(const ScoreCase& c) {
   return std::to_string(c.width) + "x" + std::to_string(c.height) + (c.occlusion ? "_Weighted" : "_Plain") +
-         (c.cascade ? "_Cascade" : "_NoCascade");
+         (c.cascade ? "_Cascade" : "_NoCascade") + (c.step > 1 ? "_Step" + std::to_string(c.step) : "");
 }
 
 void PrintTo(const ScoreCase& c, std::ostream* os) { *os << case_name(c); }
@@ -137,7 +139,7 @@ TEST_P(RdsfScoreEquivalence, RandomModelsAndWindowsOnAGeneratedFrame) {
     m.relative_bins = relative;
     const int n = 300;
     const auto windows = random_windows(n, f.width, f.height, m, 9);
-    test::KernelCase c = score_case(f, windows, m, p.occlusion);
+    test::KernelCase c = score_case(f, windows, m, p.occlusion, p.step);
     c.kernel += ", relative bins " + std::to_string(relative);
     const auto cpu = test::expect_equivalent(*vulkan, c).cpu.get<rdsf::WindowScore>(c, "scores");
     if (p.cascade && p.width >= 320) {
@@ -156,7 +158,37 @@ std::vector<ScoreCase> score_cases() {
   // Frames smaller than most windows: nearly every cell is clipped.
   out.push_back({1, 1, true, true});
   out.push_back({37, 29, true, true});
+  // Window edges rounded to coarser lattices, on sizes the steps do and do not divide.
+  out.push_back({320, 240, true, true, 2});
+  out.push_back({321, 239, false, true, 3});
+  out.push_back({37, 29, true, true, 4});
   return out;
+}
+
+// Windows whose cell edges all lie on the coarser lattice read the very same counts from it, so
+// every bit of their scores is the same at step 1 and at step 2 on both backends; windows off the
+// lattice score otherwise, because their edges move.
+TEST(RdsfScoreLattice, WindowsOnTheLatticeScoreAlikeAtEveryStep) {
+  VKP_REQUIRE_VULKAN(vulkan);
+  const DepthFrame f = synthetic_depth_frame(320, 240, 3);
+  const rdsf::Model m = random_model(100, 5, true);
+  std::vector<rdsf::WindowCells> even = random_windows(200, f.width, f.height, m, 9), odd = even;
+  for (auto& w : even) {
+    for (auto& x : w.col) x &= ~1;
+    for (auto& y : w.row) y &= ~1;
+  }
+  for (auto& w : odd) w.col[3] |= 1;
+  for (Backend* be : {&test::cpu_backend(), &*vulkan}) {
+    const auto fine = score(*be, f, even, m, true, 1), coarse = score(*be, f, even, m, true, 2);
+    for (size_t i = 0; i < even.size(); ++i) {
+      ASSERT_EQ(std::bit_cast<uint32_t>(fine[i].score), std::bit_cast<uint32_t>(coarse[i].score)) << "window " << i;
+      ASSERT_EQ(fine[i].evaluated, coarse[i].evaluated);
+    }
+    const auto fine_odd = score(*be, f, odd, m, true, 1), coarse_odd = score(*be, f, odd, m, true, 2);
+    int differ = 0;
+    for (size_t i = 0; i < odd.size(); ++i) differ += fine_odd[i].score != coarse_odd[i].score;
+    EXPECT_GT(differ, 0) << "an edge off the lattice must move";
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Cases, RdsfScoreEquivalence, testing::ValuesIn(score_cases()),

@@ -41,7 +41,8 @@ struct Fixture {
   std::vector<uint32_t> integral;
   IntegralHistogramShape shape;
 
-  Fixture(int w, int h, uint64_t seed = 3) : frame(test::random_depth_frame(w, h, seed)), shape{w, h, 25} {
+  Fixture(int w, int h, uint64_t seed = 3, int step = 1)
+      : frame(test::random_depth_frame(w, h, seed)), shape{w, h, 25, step} {
     bins.resize(depth_bins_bytes(frame.depth_m.size()));
     cpu::depth_quantize(frame.depth_m, binning, bins);
     integral.resize(shape.words());
@@ -89,11 +90,18 @@ struct RectCase {
   int width, height;
   int rects;
   uint64_t seed;
+  int step = 1;  // IntegralHistogramShape::step
 };
+
+// A clipped rectangle's edges as the lattice rounds them.
+PixelRect on_lattice(const PixelRect& r, const IntegralHistogramShape& s) {
+  return {s.pixel_x(s.lattice_x(r.x0)), s.pixel_y(s.lattice_y(r.y0)), s.pixel_x(s.lattice_x(r.x1)),
+          s.pixel_y(s.lattice_y(r.y1))};
+}
 
 std::string case_name(const RectCase& c) {
   return std::to_string(c.width) + "x" + std::to_string(c.height) + "_" + std::to_string(c.rects) + "rects_seed" +
-         std::to_string(c.seed);
+         std::to_string(c.seed) + (c.step > 1 ? "_step" + std::to_string(c.step) : "");
 }
 
 void PrintTo(const RectCase& c, std::ostream* os) { *os << case_name(c); }
@@ -105,7 +113,7 @@ class RectHistogramEquivalence : public testing::TestWithParam<RectCase> {};
 TEST_P(RectHistogramEquivalence, BackendsMatchBruteForce) {
   VKP_REQUIRE_VULKAN(vulkan);
   const RectCase& p = GetParam();
-  Fixture fx(p.width, p.height, p.seed);
+  Fixture fx(p.width, p.height, p.seed, p.step);
   const auto rects = random_rects(p.width, p.height, p.rects, p.seed + 18);
   const int count = static_cast<int>(rects.size());
   test::KernelCase c;
@@ -118,7 +126,7 @@ TEST_P(RectHistogramEquivalence, BackendsMatchBruteForce) {
   test::KernelRun want = test::reference_run(c, "brute force");
   std::vector<uint32_t> counts;
   for (const PixelRect& r : rects) {
-    const auto one = brute_force(fx.bins, p.width, cpu::clip_rect(r, fx.shape), 25);
+    const auto one = brute_force(fx.bins, p.width, on_lattice(cpu::clip_rect(r, fx.shape), fx.shape), 25);
     counts.insert(counts.end(), one.begin(), one.end());
   }
   want.set(c, "counts", counts);
@@ -127,7 +135,9 @@ TEST_P(RectHistogramEquivalence, BackendsMatchBruteForce) {
 
 INSTANTIATE_TEST_SUITE_P(Sizes, RectHistogramEquivalence,
                          testing::Values(RectCase{1, 1, 3, 1}, RectCase{7, 5, 40, 2}, RectCase{97, 61, 300, 3},
-                                         RectCase{176, 144, 500, 3}, RectCase{640, 480, 2000, 4}),
+                                         RectCase{176, 144, 500, 3}, RectCase{640, 480, 2000, 4},
+                                         RectCase{7, 5, 40, 2, 2}, RectCase{97, 61, 300, 3, 2},
+                                         RectCase{97, 61, 300, 5, 3}, RectCase{640, 480, 2000, 4, 4}),
                          [](const testing::TestParamInfo<RectCase>& p) { return case_name(p.param); });
 
 // The whole stage in one submission: quantise, integrate, query, as a detector records it.

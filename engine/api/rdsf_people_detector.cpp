@@ -37,9 +37,13 @@ rdsf::DetectorOptions options_of(const RdsfParams& p, const std::optional<double
           "RdsfParams::grid_step_m: must be in 0.02..0.5 m, got " + std::to_string(p.grid_step_m));
   require(p.decimation >= 1 && p.decimation <= 4,
           "RdsfParams::decimation: must be 1..4, got " + std::to_string(p.decimation));
+  require(p.histogram_step >= 1 && p.histogram_step <= IntegralHistogramShape::kMaxStep,
+          "RdsfParams::histogram_step: must be 1.." + std::to_string(IntegralHistogramShape::kMaxStep) + ", got " +
+              std::to_string(p.histogram_step));
   rdsf::DetectorOptions o;
   o.grid_step_m = p.grid_step_m;
   o.occlusion = p.occlusion;
+  o.histogram_step = p.histogram_step;
   if (min_score) {
     require(std::isfinite(*min_score) && *min_score >= 0,
             "DetectorParams::min_score: must be a finite score >= 0, got " + std::to_string(*min_score));

@@ -6,11 +6,14 @@
 
 namespace vkp {
 
-DepthHistograms::DepthHistograms(Backend& backend, int width, int height, const DepthBinning& binning)
-    : backend_(backend), binning_(binning), shape_{width, height, binning.bins} {
+DepthHistograms::DepthHistograms(Backend& backend, int width, int height, const DepthBinning& binning, int step)
+    : backend_(backend), binning_(binning), shape_{width, height, binning.bins, step} {
   binning.validate();
   require(width > 0 && height > 0, "depth histograms: empty image (" + std::to_string(width) + "x" +
                                        std::to_string(height) + ")");
+  require(step >= 1 && step <= IntegralHistogramShape::kMaxStep,
+          "depth histograms: step must be 1.." + std::to_string(IntegralHistogramShape::kMaxStep) + ", got " +
+              std::to_string(step));
   const size_t pixels = static_cast<size_t>(width) * height;
   depth_ = backend.create_buffer(pixels * sizeof(float));
   bins_ = backend.create_buffer(depth_bins_bytes(pixels));

@@ -12,7 +12,8 @@ namespace vkp {
 
 class DepthHistograms {
  public:
-  DepthHistograms(Backend& backend, int width, int height, const DepthBinning& binning = {});
+  // step: the integral's lattice pitch in pixels (IntegralHistogramShape::step).
+  DepthHistograms(Backend& backend, int width, int height, const DepthBinning& binning = {}, int step = 1);
 
   // Records upload + depth_quantize + integral_histogram into the current frame; the caller
   // owns the Frame (Backend::begin_frame) so that later kernels can join the same submission.

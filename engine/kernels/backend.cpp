@@ -22,6 +22,9 @@ void check_shape(const IntegralHistogramShape& s, const std::string& kernel) {
   check_image_shape({s.width, s.height}, kernel);
   require(s.bins >= 1 && s.bins <= DepthBinning::kMaxBins,
           kernel + ": bins must be in [1, " + std::to_string(DepthBinning::kMaxBins) + "]");
+  require(s.step >= 1 && s.step <= IntegralHistogramShape::kMaxStep,
+          kernel + ": step must be in [1, " + std::to_string(IntegralHistogramShape::kMaxStep) + "], got " +
+              std::to_string(s.step));
   check_invocations(s.words(), kernel);
 }
 

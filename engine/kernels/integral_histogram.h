@@ -1,9 +1,13 @@
 // Integral histograms (Porikli 2005) of quantised depth: one integral image per bin, so a
 // rectangle's depth histogram costs 4 reads per bin whatever the rectangle's size.
 //
-// Layout (see docs/architecture.md for the measurements behind it): bin-interleaved,
-// (height+1) x (width+1) cells of `bins` uint32 counts, row-major, with a zero first row and
-// column so queries need no bounds branches. Cell (y, x) counts the pixels in [0,x) x [0,y).
+// Layout (see docs/architecture.md for the measurements behind it): bin-interleaved, a lattice
+// of cells of `bins` uint32 counts, row-major, with a zero first row and column so queries need
+// no bounds branches. At `step` 1 the lattice is every pixel edge: (height+1) x (width+1) cells,
+// cell (j, i) counting the pixels in [0,i) x [0,j). At step s the lattice keeps every s-th edge
+// and the image's far edges: cell (j, i) counts [0, min(i·s, width)) x [0, min(j·s, height)),
+// s² times less memory to write and to read, for rectangles whose edges are rounded to the
+// lattice (lattice_x, lattice_y).
 // Interleaving keeps the 4 corners' histograms contiguous: a query reads 4 runs of `bins`
 // words instead of 4*bins scattered words. uint32 because a 640x480 frame holds 307200 pixels,
 // past uint16's range, and a rectangle of a close window can hold more than 65535.
@@ -24,14 +28,35 @@ struct IntegralHistogramShape {
   int width = 0;   // image width in pixels
   int height = 0;  // image height in pixels
   int bins = 0;
+  int step = 1;    // lattice pitch in pixels, 1..kMaxStep
 
-  size_t row_cells() const { return static_cast<size_t>(width) + 1; }
-  size_t cells() const { return row_cells() * (static_cast<size_t>(height) + 1); }
+  static constexpr int kMaxStep = 8;
+
+  int lattice_width() const { return (width + step - 1) / step; }    // lattice columns past the first
+  int lattice_height() const { return (height + step - 1) / step; }  // lattice rows past the first
+  size_t row_cells() const { return static_cast<size_t>(lattice_width()) + 1; }
+  size_t cells() const { return row_cells() * (static_cast<size_t>(lattice_height()) + 1); }
   size_t words() const { return cells() * static_cast<size_t>(bins); }
   size_t bytes() const { return words() * sizeof(uint32_t); }
-  size_t cell_offset(int x, int y) const { return (static_cast<size_t>(y) * row_cells() + x) * bins; }
+  // Lattice cell (i, j), i in [0, lattice_width()], j in [0, lattice_height()]: at step 1 the
+  // pixel edge (x, y) itself.
+  size_t cell_offset(int i, int j) const { return (static_cast<size_t>(j) * row_cells() + i) * bins; }
+  // The lattice line nearest to pixel edge x (clamped to the image, halves rounded up); the far
+  // edge of the image is a line of its own. The shaders round alike.
+  int lattice_x(int x) const { return lattice_line(x, width); }
+  int lattice_y(int y) const { return lattice_line(y, height); }
+  // The pixel edge of lattice line i.
+  int pixel_x(int i) const { return i * step < width ? i * step : width; }
+  int pixel_y(int j) const { return j * step < height ? j * step : height; }
   bool contains(const PixelRect& r) const {
     return 0 <= r.x0 && r.x0 <= r.x1 && r.x1 <= width && 0 <= r.y0 && r.y0 <= r.y1 && r.y1 <= height;
+  }
+
+ private:
+  int lattice_line(int x, int limit) const {
+    if (x <= 0) return 0;
+    if (x >= limit) return (limit + step - 1) / step;
+    return (x + step / 2) / step;
   }
 };
 

@@ -113,7 +113,8 @@ std::vector<WindowScore> Detector::score(const DepthFrame& frame, const std::vec
 
 PendingFrame Detector::submit_scores(const DepthFrame& frame, const std::vector<Window>& windows) {
   if (!histograms_ || histograms_->shape().width != frame.width || histograms_->shape().height != frame.height)
-    histograms_ = std::make_unique<DepthHistograms>(backend_, frame.width, frame.height, model_.binning);
+    histograms_ = std::make_unique<DepthHistograms>(backend_, frame.width, frame.height, model_.binning,
+                                                    options_.histogram_step);
   if (!weak_) {
     const auto packed = pack_weak_classifiers(model_);
     weak_ = backend_.create_buffer(std::max<size_t>(packed.size() * 4, 4));

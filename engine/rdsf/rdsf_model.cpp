@@ -117,16 +117,6 @@ void write_model(const std::string& path, const Model& m) {
   write_file_atomically(path, text);
 }
 
-float lut_value(std::span<const float> lut, float s) {
-  const int k = static_cast<int>(lut.size());
-  const float x = s * static_cast<float>(k) - 0.5f;
-  if (!(x > 0.0f)) return lut[0];
-  const int i = static_cast<int>(x);
-  if (i >= k - 1) return lut[k - 1];
-  const float f = x - static_cast<float>(i);
-  return lut[i] * (1.0f - f) + lut[i + 1] * f;
-}
-
 std::vector<uint32_t> pack_weak_classifiers(const Model& m) {
   std::vector<uint32_t> out;
   out.reserve(m.weak.size() * packed_stride(m.lut_bins));

@@ -50,7 +50,15 @@ struct Model {
 // A weak classifier's value at feature s: linear interpolation between bin centres, clamped at
 // the ends. The scoring kernels and the trainer read tables through this one function (the shader
 // mirrors it line for line).
-float lut_value(std::span<const float> lut, float s);
+inline float lut_value(std::span<const float> lut, float s) {
+  const int k = static_cast<int>(lut.size());
+  const float x = s * static_cast<float>(k) - 0.5f;
+  if (!(x > 0.0f)) return lut[0];
+  const int i = static_cast<int>(x);
+  if (i >= k - 1) return lut[k - 1];
+  const float f = x - static_cast<float>(i);
+  return lut[i] * (1.0f - f) + lut[i + 1] * f;
+}
 
 // JSON, documented in docs/methods/rdsf.md. Both throw Error naming the file.
 Model read_model(const std::string& path);

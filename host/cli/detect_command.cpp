@@ -37,6 +37,7 @@ struct DetectOptions {
   bool no_occlusion = false;
   double grid_step = 0.1;
   int decimation = 1;
+  int histogram_step = 1;
 };
 
 std::optional<FloorPlane> parse_ground(const std::string& text) {
@@ -94,6 +95,7 @@ DetectorParams detector_params(const DetectOptions& o, std::shared_ptr<Backend> 
   p.rdsf.occlusion = !o.no_occlusion;
   p.rdsf.grid_step_m = o.grid_step;
   p.rdsf.decimation = o.decimation;
+  p.rdsf.histogram_step = o.histogram_step;
   return p;
 }
 
@@ -124,7 +126,10 @@ int run_detect(const DetectOptions& o) {
     double kernel_ms = 0;
     for (const auto& k : d.kernel_times) kernel_ms += k.ms;
     std::cerr << "vkpeople: " << source.path(i) << ": " << d.windows_scanned << " windows, " << d.people.size()
-              << " people, kernels " << kernel_ms << " ms\n";
+              << " people, kernels " << kernel_ms << " ms";
+    if (o.repeat > 1)
+      for (const auto& k : d.kernel_times) std::cerr << (&k == &d.kernel_times.front() ? " (" : ", ") << k.kernel << " " << k.ms;
+    std::cerr << (o.repeat > 1 && !d.kernel_times.empty() ? ")\n" : "\n");
   }
   out.timing_ms = timing_stats(ms);
   write_detections_or_stdout(o.out, out);
@@ -153,6 +158,9 @@ CommandRunner add_detect_command(CLI::App& app) {
                   "histograms and windows at 1/N of the frame's resolution (every N-th pixel; boxes in the "
                   "frame's pixels)")
       ->check(CLI::Range(1, 4));
+  cmd->add_option("--histogram-step", o->histogram_step,
+                  "integral histogram on every N-th pixel edge (window cells rounded to it; all pixels count)")
+      ->check(CLI::Range(1, 8));
   return [o] { return run_detect(*o); };
 }
 

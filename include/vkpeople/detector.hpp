@@ -37,6 +37,10 @@ struct RdsfParams {
   // in each direction, the intrinsics scaled with it); 1..4. Boxes are reported in the frame's
   // pixels. 1 (default): full resolution; docs/methods/rdsf.md measures 2.
   int decimation = 1;
+  // The integral histogram's lattice pitch in pixels, 1..8: every window cell edge is rounded to
+  // the nearest multiple of it, and the histogram to write and read shrinks by its square. The
+  // pixels all count, unlike decimation. docs/methods/rdsf.md measures 1 to 4.
+  int histogram_step = 1;
 };
 
 struct DetectorParams {
