@@ -40,6 +40,7 @@ target_link_libraries(vkp_tracking PUBLIC vkp_engine)
 
 # The scheduler: streams through detectors on one device, fused and tracked.
 add_library(vkp_scheduler STATIC
+  scheduler/process_usage.cpp
   scheduler/scheduler.cpp
   scheduler/stage_telemetry.cpp
   scheduler/stream_run.cpp

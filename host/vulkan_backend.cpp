@@ -85,6 +85,10 @@ DeviceInfo VulkanBackend::device() const {
   return {info.name(), description};
 }
 
+BackendUsage VulkanBackend::usage() const {
+  return {0, 0, device_->live_objects(), static_cast<int64_t>(cache_->data_bytes())};
+}
+
 std::unique_ptr<Buffer> VulkanBackend::create_buffer(size_t bytes) {
   return std::make_unique<vk::DeviceBuffer>(*device_, *allocator_, bytes, vk::MemoryUse::Device);
 }

@@ -38,6 +38,7 @@ class VulkanBackend final : public Backend {
   ~VulkanBackend() override;
 
   DeviceInfo device() const override;
+  BackendUsage usage() const override;
   std::unique_ptr<Buffer> create_buffer(size_t bytes) override;
 
   // The runtime underneath, for `vkpeople info`, benchmarks and tests.

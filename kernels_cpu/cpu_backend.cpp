@@ -17,11 +17,16 @@ namespace vkp {
 using cpu_internal::host;
 using cpu_internal::HostBuffer;
 
+CpuBackend::CpuBackend(unsigned threads)
+    : pool_(threads), census_(std::make_shared<cpu_internal::BufferCensus>()) {}
+
 DeviceInfo CpuBackend::device() const {
   return {"cpu", "cpu: reference kernels, " + std::to_string(pool_.size()) + (pool_.size() == 1 ? " thread" : " threads")};
 }
 
-std::unique_ptr<Buffer> CpuBackend::create_buffer(size_t bytes) { return std::make_unique<HostBuffer>(bytes); }
+std::unique_ptr<Buffer> CpuBackend::create_buffer(size_t bytes) { return std::make_unique<HostBuffer>(bytes, census_); }
+
+BackendUsage CpuBackend::usage() const { return {census_->buffers(), census_->bytes(), 0, 0}; }
 
 void CpuBackend::run_upload(Buffer& dst, const void* src, size_t bytes, size_t offset) {
   std::memcpy(host(dst).data() + offset, src, bytes);

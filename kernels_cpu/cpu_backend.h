@@ -1,20 +1,25 @@
 // The reference backend: every kernel of engine/kernels/backend.h on the host, run as it is
 // recorded, each split over the backend's one thread pool (kernels_cpu/thread_pool.h).
 #pragma once
+#include <memory>
 #include <vector>
 
 #include "engine/kernels/backend.h"
 #include "kernels_cpu/thread_pool.h"
 
 namespace vkp {
+namespace cpu_internal {
+class BufferCensus;
+}
 
 class CpuBackend final : public Backend {
  public:
   // `threads`: the pool's size, the calling thread included; 0 = hardware_concurrency.
-  explicit CpuBackend(unsigned threads = 0) : pool_(threads) {}
+  explicit CpuBackend(unsigned threads = 0);
 
   unsigned threads() const { return pool_.size(); }
   DeviceInfo device() const override;
+  BackendUsage usage() const override;
   std::unique_ptr<Buffer> create_buffer(size_t bytes) override;
 
  protected:
@@ -33,6 +38,7 @@ class CpuBackend final : public Backend {
 
   std::vector<KernelTime> times_;
   cpu::ThreadPool pool_;
+  std::shared_ptr<cpu_internal::BufferCensus> census_;
 };
 
 }  // namespace vkp

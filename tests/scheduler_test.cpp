@@ -106,6 +106,27 @@ TEST(Scheduler, ALiveStreamDropsFramesItCannotKeepUpWithAndSaysHowMany) {
   EXPECT_EQ(file.telemetry["dropped_frames"], 0) << "a file stream never drops";
 }
 
+// A run that keeps no frames still tracks every step (on_step sees them), and samples what the
+// process and its backends hold every few steps and after the last.
+TEST(Scheduler, ARunWithoutFramesSamplesItsResources) {
+  SchedulerOptions o = options(2, BackendKind::Cpu);
+  o.keep_frames = false;
+  o.resources_every = 5;
+  size_t seen = 0;
+  o.on_step = [&](const FrameDetections&, const DepthFrame*) { ++seen; };
+  const RunResult r = run_streams({{office()}}, o);
+  EXPECT_TRUE(r.tracks.frames.empty());
+  EXPECT_EQ(seen, 12u);
+  const auto& samples = r.telemetry.at("resources");
+  ASSERT_EQ(samples.size(), 3u) << samples.dump();  // after steps 5, 10 and 12
+  EXPECT_EQ(samples[2].at("steps"), 12);
+  for (const auto& s : samples) {
+    EXPECT_GT(s.at("resident_kib").get<int64_t>(), 0);
+    EXPECT_GT(s.at("open_files").get<int64_t>(), 0);
+    EXPECT_GT(s.at("buffers").get<int64_t>(), 0) << "the detector's histograms and windows";
+  }
+}
+
 TEST(Scheduler, ABadStreamIsAnErrorNamingIt) {
   try {
     run_streams({{office()}, {"/nonexistent/stream.pcd"}}, options(2, BackendKind::Cpu));

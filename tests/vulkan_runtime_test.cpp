@@ -146,6 +146,35 @@ TEST(BackendChecks, BadCallsAreRejectedAlikeOnBothBackends) {
   }
 }
 
+// usage() counts what a backend holds: a buffer made is counted until it is destroyed, and a
+// frame run and finished leaves the Vulkan device with the objects it had (pools and pipelines
+// are made once, then reused).
+TEST(BackendChecks, UsageCountsLiveBuffersAndObjects) {
+  VKP_REQUIRE_VULKAN(vulkan);
+  const BackendUsage cpu_before = test::cpu_backend().usage();
+  {
+    auto b = test::cpu_backend().create_buffer(1000);
+    EXPECT_EQ(test::cpu_backend().usage().buffers, cpu_before.buffers + 1);
+    EXPECT_EQ(test::cpu_backend().usage().buffer_bytes, cpu_before.buffer_bytes + 1000);
+  }
+  EXPECT_EQ(test::cpu_backend().usage().buffers, cpu_before.buffers);
+  const auto run_copy = [&] {
+    auto src = vulkan->create_buffer(256), dst = vulkan->create_buffer(256);
+    Frame recording = vulkan->begin_frame();
+    vulkan->copy_buffer(*src, *dst, 256);
+    recording.submit();
+  };
+  run_copy();  // the first run makes the pipeline and the descriptor pool
+  const int64_t settled = vulkan->usage().device_objects;
+  EXPECT_GT(settled, 0);
+  {
+    auto b = vulkan->create_buffer(1 << 20);
+    EXPECT_GE(vulkan->usage().device_objects, settled + 1) << "a buffer, and maybe a memory block";
+  }
+  for (int i = 0; i < 5; ++i) run_copy();
+  EXPECT_EQ(vulkan->usage().device_objects, settled);
+}
+
 // backend.h promises an upload takes effect before kernels recorded after it, not before.
 TEST(BackendChecks, UploadInsideAFrameDoesNotReachEarlierKernels) {
   VKP_REQUIRE_VULKAN(vulkan);

@@ -47,6 +47,14 @@ struct DeviceInfo {
   std::string description;  // what goes in outputs' "backend" field
 };
 
+// What a backend holds right now: a long run checks that it stops growing after warm-up.
+struct BackendUsage {
+  int64_t buffers = 0;               // live buffers made by create_buffer (CPU backend)
+  int64_t buffer_bytes = 0;          // their bytes (CPU backend)
+  int64_t device_objects = 0;        // live Vulkan objects of the backend's device (buffers included)
+  int64_t pipeline_cache_bytes = 0;  // the pipeline cache's data (Vulkan backend)
+};
+
 class Backend;
 class PendingFrame;
 
@@ -93,6 +101,7 @@ class Backend {
   virtual ~Backend() = default;
 
   virtual DeviceInfo device() const = 0;
+  virtual BackendUsage usage() const = 0;
 
   virtual std::unique_ptr<Buffer> create_buffer(size_t bytes) = 0;
   // Host -> device; takes effect before any kernel recorded after it.

@@ -33,6 +33,8 @@ struct RunOptions {
   int in_flight = 2;
   double weak_fraction = 0;
   bool live = false;
+  bool no_frames = false;
+  size_t resources_every = 0;
   std::string out = "-", mot, model, draw_dir;
   TrackingFlags tracking;
 };
@@ -76,6 +78,9 @@ int run_run(const RunOptions& o) {
   s.detector.model_path = o.model.empty() ? default_model_path("rdsf.json") : o.model;
   s.tracking = o.tracking.options();
   s.on_progress = progress_bar();
+  s.keep_frames = !o.no_frames;
+  s.resources_every = o.resources_every;
+  require(!o.no_frames || o.mot.empty(), "--mot: there are no frames to write with --no-frames");
   if (!o.draw_dir.empty()) {
     require(o.inputs.size() == 1, "--draw-dir: draws one stream's frames; give one --input");
     std::filesystem::create_directories(o.draw_dir);
@@ -124,6 +129,12 @@ CommandRunner add_run_command(CLI::App& app) {
   cmd->add_option("--mot", o->mot, "also write the tracks as a MOTChallenge CSV")->check(writable_output_file());
   cmd->add_option("--draw-dir", o->draw_dir, "write each frame's depth with the tracks' boxes and ids (one stream)")
       ->check(writable_output_folder());
+  cmd->add_flag("--no-frames", o->no_frames,
+                "keep no tracked frames: the output holds the header and telemetry only (runs of hours)");
+  cmd->add_option("--resources-every", o->resources_every,
+                  "every N steps, sample resident memory, open files and the backends' objects into "
+                  "telemetry.resources")
+      ->check(CLI::Range(size_t{1}, size_t{1} << 40));
   add_tracking_options(cmd, o->tracking);
   return [o] { return run_run(*o); };
 }

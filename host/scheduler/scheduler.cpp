@@ -6,6 +6,7 @@
 #include "engine/core/error.h"
 #include "engine/core/log.h"
 #include "host/scheduler/stage_telemetry.h"
+#include "host/scheduler/process_usage.h"
 #include "host/scheduler/stream_run.h"
 #include "host/tracking/depth_occlusion.h"
 #include "host/tracking/fusion.h"
@@ -180,6 +181,23 @@ size_t drop_late(std::vector<DetectedFrame>& step, const std::optional<double>& 
   return before - step.size();
 }
 
+// One sample of what the process and the streams' backends hold.
+nlohmann::json resource_sample(size_t steps, size_t frames, const std::vector<std::unique_ptr<StreamRun>>& runs) {
+  const ProcessUsage p = process_usage();
+  BackendUsage b;
+  for (const auto& r : runs) {
+    const BackendUsage u = r->usage();
+    b.buffers += u.buffers;
+    b.buffer_bytes += u.buffer_bytes;
+    b.device_objects += u.device_objects;
+    b.pipeline_cache_bytes += u.pipeline_cache_bytes;
+  }
+  return {{"steps", steps},           {"frames", frames},
+          {"resident_kib", p.resident_kib}, {"open_files", p.open_files},
+          {"buffers", b.buffers},       {"buffer_bytes", b.buffer_bytes},
+          {"device_objects", b.device_objects}, {"pipeline_cache_bytes", b.pipeline_cache_bytes}};
+}
+
 double earliest(const std::vector<DetectedFrame>& step) {
   double t = step.front().time_s;
   for (const DetectedFrame& f : step) t = std::min(t, f.time_s);
@@ -212,6 +230,7 @@ RunResult run_streams(const std::vector<StreamSpec>& streams, const SchedulerOpt
   Progress progress{0, 0, total, 0, 0};
   std::optional<double> last_t;
   size_t late = 0;
+  nlohmann::json resources = nlohmann::json::array();
   for (std::vector<DetectedFrame> step = next_step(order, options.same_step_s); !step.empty();
        step = next_step(order, options.same_step_s)) {
     late += drop_late(step, last_t, streams);
@@ -222,9 +241,10 @@ RunResult run_streams(const std::vector<StreamSpec>& streams, const SchedulerOpt
                                                "frame, so each camera needs its pose");
     const Clock::time_point t0 = Clock::now();
     last_t = earliest(step);
-    result.tracks.frames.push_back(tracker.step(*last_t, static_cast<int>(progress.steps), step));
+    const FrameDetections tracked_frame = tracker.step(*last_t, static_cast<int>(progress.steps), step);
     telemetry.record("track", ms_since(t0));
-    if (options.on_step) options.on_step(result.tracks.frames.back(), step.front().depth.get());
+    if (options.on_step) options.on_step(tracked_frame, step.front().depth.get());
+    if (options.keep_frames) result.tracks.frames.push_back(tracked_frame);
     for (const DetectedFrame& f : step) {
       telemetry.record("latency", ms_since(f.loaded_at));
       if (!result.tracks.camera && f.depth && f.depth->camera && !world) result.tracks.camera = *f.depth->camera;
@@ -237,7 +257,11 @@ RunResult run_streams(const std::vector<StreamSpec>& streams, const SchedulerOpt
     progress.fps = wall > 0 ? static_cast<double>(progress.steps) / wall : 0;
     progress.tracks_alive = tracker.alive();
     if (options.on_progress) options.on_progress(progress);
+    if (options.resources_every > 0 && progress.steps % options.resources_every == 0)
+      resources.push_back(resource_sample(progress.steps, progress.frames, runs));
   }
+  if (options.resources_every > 0 && progress.steps % options.resources_every != 0)
+    resources.push_back(resource_sample(progress.steps, progress.frames, runs));
   const double wall_s = ms_since(started) / 1000;
   result.telemetry = telemetry.to_json(progress.frames, wall_s);
   size_t dropped = 0;
@@ -250,6 +274,7 @@ RunResult run_streams(const std::vector<StreamSpec>& streams, const SchedulerOpt
   result.telemetry["dropped_frames"] = dropped;
   result.telemetry["in_flight"] = options.in_flight;
   result.telemetry["streams"] = runs.size();
+  if (options.resources_every > 0) result.telemetry["resources"] = std::move(resources);
   return result;
 }
 

@@ -55,6 +55,13 @@ struct SchedulerOptions {
   std::function<void(const Progress&)> on_progress;
   // After each time step: the tracked frame and the depth frame of its first stream (null if none).
   std::function<void(const FrameDetections&, const DepthFrame*)> on_step;
+  // > 0: every this many time steps (and after the last), the process's resident memory and open
+  // files and the streams' backends' usage go in the telemetry's "resources", so that a long run
+  // can be checked for growth (scripts/soak).
+  size_t resources_every = 0;
+  // false: RunResult::tracks keeps no frames (on_step still sees every one), so that a run of
+  // hours holds nothing per frame.
+  bool keep_frames = true;
 };
 
 struct RunResult {

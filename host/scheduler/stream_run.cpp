@@ -8,13 +8,15 @@ namespace vkp::scheduler {
 
 namespace {
 
-std::vector<std::unique_ptr<PeopleDetector>> make_detectors(const SchedulerOptions& o) {
+std::vector<std::unique_ptr<PeopleDetector>> make_detectors(const SchedulerOptions& o,
+                                                            std::vector<std::shared_ptr<Backend>>& backends) {
   require(!o.methods.empty(), "SchedulerOptions::methods: no detector named");
   std::vector<std::unique_ptr<PeopleDetector>> out;
   require(o.weak_fraction >= 0 && o.weak_fraction < 1, "SchedulerOptions::weak_fraction: must be in [0, 1)");
   for (const std::string& m : o.methods) {
     DetectorParams p = o.detector;
     p.backend = o.make_backend ? o.make_backend() : create_backend(BackendKind::Auto).backend;
+    backends.push_back(p.backend);
     out.push_back(PeopleDetector::create(m, p));
     if (o.weak_fraction > 0) {
       p.min_score = o.weak_fraction * out.back()->detection_threshold();
@@ -28,7 +30,7 @@ std::vector<std::unique_ptr<PeopleDetector>> make_detectors(const SchedulerOptio
 
 StreamRun::StreamRun(int id, const StreamSpec& spec, const SchedulerOptions& options, StageTelemetry& telemetry)
     : id_(id), spec_(spec), options_(options), telemetry_(telemetry), source_(spec.input, spec.camera),
-      detectors_(make_detectors(options)), loaded_(static_cast<size_t>(options.in_flight)),
+      detectors_(make_detectors(options, backends_)), loaded_(static_cast<size_t>(options.in_flight)),
       detected_(static_cast<size_t>(options.in_flight)) {
   require(options.in_flight >= 1, "SchedulerOptions::in_flight: must be at least 1");
 }
@@ -45,6 +47,18 @@ void StreamRun::stop() {
   detected_.abort();
   if (loader_.joinable()) loader_.join();
   if (lane_.joinable()) lane_.join();
+}
+
+BackendUsage StreamRun::usage() const {
+  BackendUsage sum;
+  for (const auto& b : backends_) {
+    const BackendUsage u = b->usage();
+    sum.buffers += u.buffers;
+    sum.buffer_bytes += u.buffer_bytes;
+    sum.device_objects += u.device_objects;
+    sum.pipeline_cache_bytes += u.pipeline_cache_bytes;
+  }
+  return sum;
 }
 
 std::string StreamRun::backend_description() const { return detectors_.front()->backend().description; }

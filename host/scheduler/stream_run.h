@@ -13,6 +13,7 @@
 #include <vkpeople/detector.hpp>
 #include <vkpeople/io.hpp>
 
+#include "engine/kernels/backend.h"
 #include "host/scheduler/bounded_queue.h"
 #include "host/scheduler/scheduler.h"
 #include "host/scheduler/stage_telemetry.h"
@@ -44,6 +45,7 @@ class StreamRun {
   size_t size() const { return source_.size(); }
   size_t dropped() const { return dropped_; }
   std::string backend_description() const;
+  BackendUsage usage() const;  // its detectors' backends together
   double detection_threshold() const;  // the first detector's own
 
  private:
@@ -68,6 +70,7 @@ class StreamRun {
   const SchedulerOptions& options_;
   StageTelemetry& telemetry_;
   FrameSource source_;
+  std::vector<std::shared_ptr<Backend>> backends_;  // before detectors_: made first, outlive them
   std::vector<std::unique_ptr<PeopleDetector>> detectors_;
   BoundedQueue<Loaded> loaded_;
   BoundedQueue<DetectedFrame> detected_;

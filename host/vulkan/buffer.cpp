@@ -14,6 +14,7 @@ DeviceBuffer::DeviceBuffer(const Device& device, MemoryAllocator& allocator, siz
   info.usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
   info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
   check(vkCreateBuffer(device.handle(), &info, nullptr, &buffer_), "vkCreateBuffer of " + std::to_string(bytes) + " bytes");
+  device.count_created();
   VkMemoryRequirements req;
   vkGetBufferMemoryRequirements(device.handle(), buffer_, &req);
   try {
@@ -21,12 +22,14 @@ DeviceBuffer::DeviceBuffer(const Device& device, MemoryAllocator& allocator, siz
     check(vkBindBufferMemory(device.handle(), buffer_, allocation_.memory, allocation_.offset), "vkBindBufferMemory");
   } catch (...) {
     allocator.release(allocation_);
+    device.count_destroyed(buffer_);
     vkDestroyBuffer(device.handle(), buffer_, nullptr);
     throw;
   }
 }
 
 DeviceBuffer::~DeviceBuffer() {
+  device_.count_destroyed(buffer_);
   vkDestroyBuffer(device_.handle(), buffer_, nullptr);
   allocator_.release(allocation_);
 }

@@ -29,6 +29,7 @@ void CommandRecorder::create() {
   pool.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
   pool.queueFamilyIndex = device.queue_family();
   check(vkCreateCommandPool(device.handle(), &pool, nullptr, &pool_), "vkCreateCommandPool");
+  device.count_created();
   VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
   alloc.commandPool = pool_;
   alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
@@ -36,6 +37,7 @@ void CommandRecorder::create() {
   check(vkAllocateCommandBuffers(device.handle(), &alloc, &cmd_), "vkAllocateCommandBuffers");
   VkFenceCreateInfo fence{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
   check(vkCreateFence(device.handle(), &fence, nullptr, &fence_), "vkCreateFence");
+  device.count_created();
 }
 
 CommandRecorder::~CommandRecorder() { destroy(); }
@@ -45,8 +47,13 @@ void CommandRecorder::destroy() {
   if (recording_) vkEndCommandBuffer(cmd_);
   vkDeviceWaitIdle(dev);
   keep_alive_.clear();
-  for (VkDescriptorPool p : descriptor_pools_) vkDestroyDescriptorPool(dev, p, nullptr);
+  for (VkDescriptorPool p : descriptor_pools_) {
+    device_.count_destroyed(p);
+    vkDestroyDescriptorPool(dev, p, nullptr);
+  }
+  device_.count_destroyed(fence_);
   vkDestroyFence(dev, fence_, nullptr);
+  device_.count_destroyed(pool_);
   vkDestroyCommandPool(dev, pool_, nullptr);
 }
 
@@ -93,6 +100,7 @@ VkDescriptorSet CommandRecorder::allocate_set(VkDescriptorSetLayout layout) {
       info.pPoolSizes = &size;
       VkDescriptorPool pool;
       check(vkCreateDescriptorPool(device_.handle(), &info, nullptr, &pool), "vkCreateDescriptorPool");
+      device_.count_created();
       descriptor_pools_.push_back(pool);
     }
     VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};

@@ -60,6 +60,7 @@ void ComputePipeline::create(VkPipelineCache cache) {
   module.codeSize = spirv.size_bytes();
   module.pCode = spirv.data();
   check(vkCreateShaderModule(dev, &module, nullptr, &module_), "vkCreateShaderModule for " + name);
+  device_.count_created();
 
   std::vector<VkDescriptorSetLayoutBinding> bindings(desc.storage_buffers);
   for (uint32_t i = 0; i < desc.storage_buffers; ++i)
@@ -68,6 +69,7 @@ void ComputePipeline::create(VkPipelineCache cache) {
   set.bindingCount = desc.storage_buffers;
   set.pBindings = bindings.data();
   check(vkCreateDescriptorSetLayout(dev, &set, nullptr, &set_layout_), "vkCreateDescriptorSetLayout for " + name);
+  device_.count_created();
 
   const VkPushConstantRange push{VK_SHADER_STAGE_COMPUTE_BIT, 0, desc.push_constant_bytes};
   VkPipelineLayoutCreateInfo layout{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
@@ -76,6 +78,7 @@ void ComputePipeline::create(VkPipelineCache cache) {
   layout.pushConstantRangeCount = desc.push_constant_bytes ? 1 : 0;
   layout.pPushConstantRanges = &push;
   check(vkCreatePipelineLayout(dev, &layout, nullptr, &layout_), "vkCreatePipelineLayout for " + name);
+  device_.count_created();
 
   std::vector<uint32_t> values{local_size_};
   values.insert(values.end(), desc.specialization.begin(), desc.specialization.end());
@@ -91,12 +94,16 @@ void ComputePipeline::create(VkPipelineCache cache) {
   info.stage.pSpecializationInfo = &spec;
   info.layout = layout_;
   check(vkCreateComputePipelines(dev, cache, 1, &info, nullptr, &pipeline_), "vkCreateComputePipelines for " + name);
+  device_.count_created();
 }
 
 ComputePipeline::~ComputePipeline() { destroy(); }
 
 void ComputePipeline::destroy() {
   const VkDevice dev = device_.handle();
+  for (const auto h : {static_cast<void*>(pipeline_), static_cast<void*>(layout_), static_cast<void*>(set_layout_),
+                       static_cast<void*>(module_)})
+    device_.count_destroyed(h);
   vkDestroyPipeline(dev, pipeline_, nullptr);
   vkDestroyPipelineLayout(dev, layout_, nullptr);
   vkDestroyDescriptorSetLayout(dev, set_layout_, nullptr);

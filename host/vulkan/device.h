@@ -1,5 +1,7 @@
 // Physical-device discovery and choice, and the logical device with its one compute queue.
 #pragma once
+#include <atomic>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -49,10 +51,21 @@ class Device {
   // Memory the host can map is as fast as device memory (lavapipe, integrated GPUs).
   bool unified_memory() const;
 
+  // Live objects that the runtime's wrappers made on this device (buffers, memory blocks,
+  // pipelines and their layouts, pools, fences, query pools, caches): a long run checks that
+  // they stop growing after its warm-up.
+  int64_t live_objects() const { return live_objects_.load(); }
+  void count_created() const { ++live_objects_; }
+  template <class Handle>
+  void count_destroyed(Handle h) const {
+    if (h != VK_NULL_HANDLE) --live_objects_;
+  }
+
  private:
   PhysicalDeviceInfo info_;
   VkDevice device_ = VK_NULL_HANDLE;
   VkQueue queue_ = VK_NULL_HANDLE;
+  mutable std::atomic<int64_t> live_objects_{0};
 };
 
 }  // namespace vkp::vk

@@ -20,6 +20,7 @@ MemoryAllocator::~MemoryAllocator() {
   for (auto& b : blocks_) {
     if (!b) continue;
     if (b->mapped) vkUnmapMemory(device_.handle(), b->memory);
+    device_.count_destroyed(b->memory);
     vkFreeMemory(device_.handle(), b->memory, nullptr);
   }
 }
@@ -53,6 +54,7 @@ uint32_t MemoryAllocator::new_block(uint32_t type, VkDeviceSize size, bool dedic
   info.memoryTypeIndex = type;
   check(vkAllocateMemory(device_.handle(), &info, nullptr, &b->memory),
         "vkAllocateMemory of " + std::to_string(size >> 20) + " MiB");
+  device_.count_created();
   b->size = size;
   b->type = type;
   b->dedicated = dedicated;
@@ -63,7 +65,10 @@ uint32_t MemoryAllocator::new_block(uint32_t type, VkDeviceSize size, bool dedic
   const bool mappable = (mem.memoryTypes[type].propertyFlags & kMappable) == kMappable;
   if (mappable && (host_use || unified_)) {
     const VkResult r = vkMapMemory(device_.handle(), b->memory, 0, VK_WHOLE_SIZE, 0, &b->mapped);
-    if (r != VK_SUCCESS) vkFreeMemory(device_.handle(), b->memory, nullptr);
+    if (r != VK_SUCCESS) {
+      device_.count_destroyed(b->memory);
+      vkFreeMemory(device_.handle(), b->memory, nullptr);
+    }
     check(r, "vkMapMemory");
   }
   for (uint32_t i = 0; i < blocks_.size(); ++i)
@@ -127,6 +132,7 @@ void MemoryAllocator::release(const Allocation& a) {
   auto& b = blocks_.at(a.block);
   if (b->dedicated) {
     if (b->mapped) vkUnmapMemory(device_.handle(), b->memory);
+    device_.count_destroyed(b->memory);
     vkFreeMemory(device_.handle(), b->memory, nullptr);
     b.reset();
     return;

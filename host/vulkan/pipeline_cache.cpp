@@ -42,6 +42,7 @@ PipelineCache::PipelineCache(const Device& device, std::filesystem::path path) :
   info.initialDataSize = data.size();
   info.pInitialData = data.empty() ? nullptr : data.data();
   check(vkCreatePipelineCache(device.handle(), &info, nullptr, &cache_), "vkCreatePipelineCache");
+  device.count_created();
 }
 
 PipelineCache::~PipelineCache() {
@@ -49,7 +50,14 @@ PipelineCache::~PipelineCache() {
     save();
   } catch (...) {
   }
+  device_.count_destroyed(cache_);
   vkDestroyPipelineCache(device_.handle(), cache_, nullptr);
+}
+
+size_t PipelineCache::data_bytes() const {
+  size_t size = 0;
+  check(vkGetPipelineCacheData(device_.handle(), cache_, &size, nullptr), "vkGetPipelineCacheData");
+  return size;
 }
 
 void PipelineCache::save() const {

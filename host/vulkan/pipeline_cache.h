@@ -21,6 +21,7 @@ class PipelineCache {
   const std::filesystem::path& path() const { return path_; }
   bool loaded_from_disk() const { return loaded_; }
   void save() const;  // atomically: temp file then rename
+  size_t data_bytes() const;  // what save() would write
 
   // $XDG_CACHE_HOME/vkpeople/, else ~/.cache/vkpeople/, file named after the device; empty when
   // neither variable is set.

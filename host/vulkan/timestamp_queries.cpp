@@ -14,9 +14,11 @@ TimestampQueries::TimestampQueries(const Device& device, uint32_t max_kernels) :
   info.queryType = VK_QUERY_TYPE_TIMESTAMP;
   info.queryCount = capacity_;
   check(vkCreateQueryPool(device.handle(), &info, nullptr, &pool_), "vkCreateQueryPool");
+  device.count_created();
 }
 
 TimestampQueries::~TimestampQueries() {
+  device_.count_destroyed(pool_);
   if (pool_ != VK_NULL_HANDLE) vkDestroyQueryPool(device_.handle(), pool_, nullptr);
 }
 
