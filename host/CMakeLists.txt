@@ -12,6 +12,7 @@ add_library(vkp_vulkan STATIC
   vulkan/pipeline_cache.cpp
   vulkan/spirv_reflect.cpp
   vulkan/timestamp_queries.cpp
+  vulkan/fault_injection.cpp
   vulkan/vk_check.cpp
   vulkan_backend.cpp
   vulkan_backend_background.cpp

@@ -53,6 +53,7 @@ add_executable(vkpeople_tests test_main.cpp test_support.cpp equivalence_support
   rect_histogram_equivalence_test.cpp
   scale_adaptive_filter_equivalence_test.cpp
   scheduler_test.cpp
+  device_fault_test.cpp
   sgm_accuracy_test.cpp
   sgm_cli_test.cpp
   sgm_equivalence_test.cpp

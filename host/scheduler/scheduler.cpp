@@ -264,14 +264,18 @@ RunResult run_streams(const std::vector<StreamSpec>& streams, const SchedulerOpt
     resources.push_back(resource_sample(progress.steps, progress.frames, runs));
   const double wall_s = ms_since(started) / 1000;
   result.telemetry = telemetry.to_json(progress.frames, wall_s);
-  size_t dropped = 0;
+  size_t dropped = 0, resets = 0, lost = 0;
   for (size_t s = 0; s < runs.size(); ++s) {
     late += order[s].late();
     dropped += runs[s]->dropped();
+    resets += runs[s]->device_resets();
+    lost += runs[s]->frames_lost();
   }
   result.telemetry["steps"] = progress.steps;
   result.telemetry["late_frames"] = late;
   result.telemetry["dropped_frames"] = dropped;
+  result.telemetry["device_resets"] = resets;
+  result.telemetry["frames_lost_to_devices"] = lost;
   result.telemetry["in_flight"] = options.in_flight;
   result.telemetry["streams"] = runs.size();
   if (options.resources_every > 0) result.telemetry["resources"] = std::move(resources);

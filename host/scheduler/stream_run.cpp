@@ -3,6 +3,7 @@
 #include <string>
 
 #include "engine/core/error.h"
+#include "engine/core/log.h"
 
 namespace vkp::scheduler {
 
@@ -50,6 +51,7 @@ void StreamRun::stop() {
 }
 
 BackendUsage StreamRun::usage() const {
+  std::lock_guard lock(backends_mutex_);
   BackendUsage sum;
   for (const auto& b : backends_) {
     const BackendUsage u = b->usage();
@@ -61,9 +63,15 @@ BackendUsage StreamRun::usage() const {
   return sum;
 }
 
-std::string StreamRun::backend_description() const { return detectors_.front()->backend().description; }
+std::string StreamRun::backend_description() const {
+  std::lock_guard lock(backends_mutex_);
+  return detectors_.front()->backend().description;
+}
 
-double StreamRun::detection_threshold() const { return detectors_.front()->detection_threshold(); }
+double StreamRun::detection_threshold() const {
+  std::lock_guard lock(backends_mutex_);
+  return detectors_.front()->detection_threshold();
+}
 
 void StreamRun::fail(std::exception_ptr e) {
   {
@@ -140,17 +148,42 @@ bool StreamRun::finish(InFlight f) {
 void StreamRun::detect_all() {
   try {
     std::optional<InFlight> previous;
+    int resets_in_a_row = 0;
     while (std::optional<Loaded> l = loaded_.pop()) {
-      InFlight current = submit(std::move(*l));
-      if (previous && !finish(std::move(*std::exchange(previous, std::nullopt)))) return;  // stopped
-      if (options_.in_flight > 1) previous = std::move(current);
-      else if (!finish(std::move(current))) return;
+      const int number = l->meta.number;
+      try {
+        InFlight current = submit(std::move(*l));
+        const bool finishes = previous || options_.in_flight == 1;
+        if (previous && !finish(std::move(*std::exchange(previous, std::nullopt)))) return;  // stopped
+        if (options_.in_flight > 1) previous = std::move(current);
+        else if (!finish(std::move(current))) return;
+        if (finishes) resets_in_a_row = 0;  // a frame got through
+      } catch (const Error& e) {
+        if (e.code() != ErrorCode::DeviceLost || ++resets_in_a_row > kMaxResetsInARow) throw;
+        const size_t lost = previous ? 2 : 1;
+        previous.reset();
+        recreate_detectors(e, number, lost);
+      }
     }
     if (previous) finish(std::move(*previous));
     detected_.close();
   } catch (...) {
     fail(std::current_exception());
   }
+}
+
+// The frames on the lost device are given up; the stream goes on from the next frame on a new
+// backend with new detectors (their floor trackers start again too).
+void StreamRun::recreate_detectors(const Error& e, int frame, size_t lost) {
+  log_message(LogLevel::Warning, spec_.input + ": frame " + std::to_string(frame) + ": " + e.what() +
+                                     "; the backend is made again and the stream goes on from the next frame");
+  std::vector<std::shared_ptr<Backend>> backends;
+  auto detectors = make_detectors(options_, backends);
+  std::lock_guard lock(backends_mutex_);
+  detectors_ = std::move(detectors);
+  backends_ = std::move(backends);
+  device_resets_ += 1;
+  frames_lost_ += lost;
 }
 
 }  // namespace vkp::scheduler

@@ -6,11 +6,13 @@
 #include <chrono>
 #include <exception>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <thread>
 #include <vector>
 
 #include <vkpeople/detector.hpp>
+#include <vkpeople/error.hpp>
 #include <vkpeople/io.hpp>
 
 #include "engine/kernels/backend.h"
@@ -46,6 +48,8 @@ class StreamRun {
   size_t dropped() const { return dropped_; }
   std::string backend_description() const;
   BackendUsage usage() const;  // its detectors' backends together
+  size_t device_resets() const { return device_resets_; }
+  size_t frames_lost() const { return frames_lost_; }  // to lost devices
   double detection_threshold() const;  // the first detector's own
 
  private:
@@ -63,6 +67,9 @@ class StreamRun {
   InFlight submit(Loaded loaded);
   bool finish(InFlight in_flight);  // false: the stream was stopped
   void fail(std::exception_ptr e);
+  void recreate_detectors(const Error& e, int frame, size_t lost);
+  // A device lost again before a frame gets through is not a fault to recover from.
+  static constexpr int kMaxResetsInARow = 3;
   void stop();
 
   int id_;
@@ -78,6 +85,8 @@ class StreamRun {
   std::exception_ptr error_;
   std::mutex error_mutex_;
   std::atomic<size_t> dropped_{0};
+  std::atomic<size_t> device_resets_{0}, frames_lost_{0};
+  mutable std::mutex backends_mutex_;  // backends_ and detectors_ change when a device is lost
 };
 
 }  // namespace vkp::scheduler

@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "engine/core/error.h"
+#include "host/vulkan/fault_injection.h"
 #include "host/vulkan/vk_check.h"
 
 namespace vkp::vk {
@@ -192,7 +193,8 @@ void CommandRecorder::submit() {
     VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
     submit.commandBufferCount = 1;
     submit.pCommandBuffers = &cmd_;
-    check(vkQueueSubmit(device_.queue(), 1, &submit, fence_), "vkQueueSubmit");
+    const std::optional<VkResult> fault = injected_fault("vkQueueSubmit");
+    check(fault ? *fault : vkQueueSubmit(device_.queue(), 1, &submit, fence_), "vkQueueSubmit");
   } catch (...) {
     reset();
     throw;
@@ -203,7 +205,8 @@ void CommandRecorder::submit() {
 std::vector<KernelTime> CommandRecorder::wait() {
   if (!in_flight_) return {};
   in_flight_ = false;
-  const VkResult waited = vkWaitForFences(device_.handle(), 1, &fence_, VK_TRUE, UINT64_MAX);
+  VkResult waited = vkWaitForFences(device_.handle(), 1, &fence_, VK_TRUE, UINT64_MAX);
+  if (const std::optional<VkResult> fault = injected_fault("vkWaitForFences"); fault && waited == VK_SUCCESS) waited = *fault;
   vkResetFences(device_.handle(), 1, &fence_);  // even on failure: the next submit needs an unsignalled fence
   if (waited != VK_SUCCESS) {
     reset();

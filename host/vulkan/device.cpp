@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "engine/core/error.h"
+#include "host/vulkan/fault_injection.h"
 #include "host/vulkan/vk_check.h"
 
 namespace vkp::vk {
@@ -121,7 +122,8 @@ Device::Device(const Instance&, PhysicalDeviceInfo info) : info_(std::move(info)
   VkDeviceCreateInfo create{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
   create.queueCreateInfoCount = 1;
   create.pQueueCreateInfos = &queue;
-  check(vkCreateDevice(info_.handle, &create, nullptr, &device_), "vkCreateDevice for " + info_.name());
+  const std::optional<VkResult> fault = injected_fault("vkCreateDevice");
+  check(fault ? *fault : vkCreateDevice(info_.handle, &create, nullptr, &device_), "vkCreateDevice for " + info_.name());
   vkGetDeviceQueue(device_, *info_.compute_family, 0, &queue_);
 }
 

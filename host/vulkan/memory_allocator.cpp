@@ -3,6 +3,7 @@
 #include <string>
 
 #include "engine/core/error.h"
+#include "host/vulkan/fault_injection.h"
 #include "host/vulkan/vk_check.h"
 
 namespace vkp::vk {
@@ -52,7 +53,8 @@ uint32_t MemoryAllocator::new_block(uint32_t type, VkDeviceSize size, bool dedic
   VkMemoryAllocateInfo info{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
   info.allocationSize = size;
   info.memoryTypeIndex = type;
-  check(vkAllocateMemory(device_.handle(), &info, nullptr, &b->memory),
+  const std::optional<VkResult> fault = injected_fault("vkAllocateMemory");
+  check(fault ? *fault : vkAllocateMemory(device_.handle(), &info, nullptr, &b->memory),
         "vkAllocateMemory of " + std::to_string(size >> 20) + " MiB");
   device_.count_created();
   b->size = size;
