@@ -75,9 +75,14 @@ TEST(Cli, UnwritableOutputsAreRefusedBeforeTheWork) {
       {"perturb --truth " + file.string() + " --out " + missing, "--out"},
       {"simulate --scenario office --frames 1 --seed -1 --out " + (dir / "sim").string(), "--seed"},
       {"detect --input " + file.string() + " --ground 1e999,0,0,1", "--ground"},
+      {"detect" + input + " --histogram-step 9", "--histogram-step"},
+      {"detect" + input + " --histogram-step 0", "--histogram-step"},
+      {"run" + input + " --resources-every 0", "--resources-every"},
+      {"run --input " + file.string() + " --no-frames --mot " + (dir / "t.csv").string(), "--mot"},
   };
   for (const auto& c : cases) test::expect_one_line_error(c.args, c.names);
   EXPECT_FALSE(std::filesystem::exists(dir / "sim"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "t.csv"));
 }
 
 TEST(Cli, HelpExitsZero) {
