@@ -14,8 +14,6 @@
 #include "host/vulkan/pipeline_cache.h"
 #include "host/vulkan_backend.h"
 #include "host/scheduler/scheduler.h"
-#include "sim/dataset_writer.h"
-#include "sim/scenarios.h"
 #include "test_support.h"
 
 namespace vkp {
@@ -124,14 +122,7 @@ TEST(DeviceFaults, TwoUsersOfOneCacheFileLeaveAWholeOne) {
   EXPECT_TRUE(reader.loaded_from_disk());
 }
 
-const std::string& office() {
-  static const std::string dir = [] {
-    const auto d = test::temp_dir("device-fault-office") / "office";
-    sim::write_dataset(sim::make_scenario("office", 4242, 12), d.string(), {});
-    return d.string();
-  }();
-  return dir;
-}
+const std::string& office() { return test::small_office_dataset(); }
 
 // The scheduler re-creates a lost device's backend and detectors and goes on from the next frame.
 TEST(DeviceFaults, TheSchedulerGoesOnAfterALostDevice) {

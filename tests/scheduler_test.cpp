@@ -10,22 +10,13 @@
 #include "engine/core/error.h"
 #include "host/scheduler/bounded_queue.h"
 #include "host/scheduler/scheduler.h"
-#include "sim/dataset_writer.h"
-#include "sim/scenarios.h"
 #include "test_support.h"
 
 namespace vkp::scheduler {
 namespace {
 
 // A short simulated office sequence, written once per process.
-const std::string& office() {
-  static const std::string dir = [] {
-    const auto d = test::temp_dir("scheduler-office") / "office";
-    sim::write_dataset(sim::make_scenario("office", 4242, 12), d.string(), {});
-    return d.string();
-  }();
-  return dir;
-}
+const std::string& office() { return test::small_office_dataset(); }
 
 SchedulerOptions options(int in_flight, BackendKind kind) {
   SchedulerOptions o;

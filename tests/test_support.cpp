@@ -14,6 +14,8 @@
 #include "engine/core/error.h"
 #include "host/vulkan_backend.h"
 #include "kernels_cpu/cpu_backend.h"
+#include "sim/dataset_writer.h"
+#include "sim/scenarios.h"
 
 namespace vkp::test {
 
@@ -61,6 +63,15 @@ std::filesystem::path temp_dir(const std::string& name) {
   const auto dir = root.path / name;
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
+  return dir;
+}
+
+const std::string& small_office_dataset() {
+  static const std::string dir = [] {
+    const auto d = temp_dir("small-office") / "office";
+    sim::write_dataset(sim::make_scenario("office", 4242, 12), d.string(), {});
+    return d.string();
+  }();
   return dir;
 }
 

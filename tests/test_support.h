@@ -22,6 +22,8 @@ std::filesystem::path shared_data_file(const std::string& relative);
 
 // A fresh empty directory for one test, removed at process exit.
 std::filesystem::path temp_dir(const std::string& name);
+// A 12-frame simulated office sequence (seed 4242), written once per test process.
+const std::string& small_office_dataset();
 
 // The process-wide CPU backend and Vulkan backend (validation on); Vulkan is nullptr
 // when no device could be created, and vulkan_unavailable_reason() says why.

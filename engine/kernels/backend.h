@@ -53,6 +53,14 @@ struct BackendUsage {
   int64_t buffer_bytes = 0;          // their bytes (CPU backend)
   int64_t device_objects = 0;        // live Vulkan objects of the backend's device (buffers included)
   int64_t pipeline_cache_bytes = 0;  // the pipeline cache's data (Vulkan backend)
+
+  BackendUsage& operator+=(const BackendUsage& o) {
+    buffers += o.buffers;
+    buffer_bytes += o.buffer_bytes;
+    device_objects += o.device_objects;
+    pipeline_cache_bytes += o.pipeline_cache_bytes;
+    return *this;
+  }
 };
 
 class Backend;

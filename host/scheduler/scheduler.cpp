@@ -185,13 +185,7 @@ size_t drop_late(std::vector<DetectedFrame>& step, const std::optional<double>& 
 nlohmann::json resource_sample(size_t steps, size_t frames, const std::vector<std::unique_ptr<StreamRun>>& runs) {
   const ProcessUsage p = process_usage();
   BackendUsage b;
-  for (const auto& r : runs) {
-    const BackendUsage u = r->usage();
-    b.buffers += u.buffers;
-    b.buffer_bytes += u.buffer_bytes;
-    b.device_objects += u.device_objects;
-    b.pipeline_cache_bytes += u.pipeline_cache_bytes;
-  }
+  for (const auto& r : runs) b += r->usage();
   return {{"steps", steps},           {"frames", frames},
           {"resident_kib", p.resident_kib}, {"open_files", p.open_files},
           {"buffers", b.buffers},       {"buffer_bytes", b.buffer_bytes},

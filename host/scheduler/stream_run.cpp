@@ -53,13 +53,7 @@ void StreamRun::stop() {
 BackendUsage StreamRun::usage() const {
   std::lock_guard lock(backends_mutex_);
   BackendUsage sum;
-  for (const auto& b : backends_) {
-    const BackendUsage u = b->usage();
-    sum.buffers += u.buffers;
-    sum.buffer_bytes += u.buffer_bytes;
-    sum.device_objects += u.device_objects;
-    sum.pipeline_cache_bytes += u.pipeline_cache_bytes;
-  }
+  for (const auto& b : backends_) sum += b->usage();
   return sum;
 }
 
