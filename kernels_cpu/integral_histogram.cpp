@@ -55,28 +55,32 @@ __attribute__((target_clones("avx2", "default"))) void band_rows(std::span<const
   }
 }
 
-// Step > 1: lattice columns [i0, i1) (1-based cells i0+1 .. i1) of every lattice row. Each
-// pixel of a row band is one increment into the strip of its lattice column; the strips' running
-// sum along the row, added to the lattice row above, is the integral. Pixels left of the band
-// are counted into strip 0 so that the running sum starts where the band does.
+// Step > 1, lattice columns [i0, i1) (1-based cells i0+1 .. i1) of lattice row j: the counts of
+// the row band's pixels in each column strip, strip 0 holding the pixels left of the columns.
+void count_strips(std::span<const uint8_t> bins, const IntegralHistogramShape& s, int j, size_t i0, size_t i1,
+                  std::vector<uint32_t>& strips) {
+  const size_t B = static_cast<size_t>(s.bins);
+  std::fill(strips.begin(), strips.end(), 0u);
+  for (int y = s.pixel_y(j - 1); y < s.pixel_y(j); ++y) {
+    const uint8_t* src = bins.data() + static_cast<size_t>(y) * s.width;
+    for (size_t k = 0; k <= i1 - i0; ++k) {
+      uint32_t* strip = strips.data() + k * B;
+      const int x0 = k == 0 ? 0 : s.pixel_x(static_cast<int>(i0 + k - 1)), x1 = s.pixel_x(static_cast<int>(i0 + k));
+      for (int x = x0; x < x1; ++x)
+        if (src[x] < B) ++strip[src[x]];
+    }
+  }
+}
+
+// Each pixel of a row band is one increment into the strip of its lattice column; the strips'
+// running sum along the row, added to the lattice row above, is the integral.
 void lattice_rows(std::span<const uint8_t> bins, const IntegralHistogramShape& s, std::span<uint32_t> integral,
                   size_t i0, size_t i1) {
   const size_t B = static_cast<size_t>(s.bins);
   std::vector<uint32_t> strips((i1 - i0 + 1) * B);
   std::array<uint32_t, DepthBinning::kMaxBins> run{};
-  const int x_left = s.pixel_x(static_cast<int>(i0));
   for (int j = 1; j <= s.lattice_height(); ++j) {
-    std::fill(strips.begin(), strips.end(), 0u);
-    for (int y = s.pixel_y(j - 1); y < s.pixel_y(j); ++y) {
-      const uint8_t* src = bins.data() + static_cast<size_t>(y) * s.width;
-      for (int x = 0; x < x_left; ++x)
-        if (src[x] < B) ++strips[src[x]];
-      for (size_t k = 1; k <= i1 - i0; ++k) {
-        uint32_t* strip = strips.data() + k * B;
-        for (int x = s.pixel_x(static_cast<int>(i0 + k - 1)); x < s.pixel_x(static_cast<int>(i0 + k)); ++x)
-          if (src[x] < B) ++strip[src[x]];
-      }
-    }
+    count_strips(bins, s, j, i0, i1, strips);
     const uint32_t* up = integral.data() + s.cell_offset(0, j - 1);
     uint32_t* row = integral.data() + s.cell_offset(0, j);
     if (i0 == 0) std::fill_n(row, B, 0u);
