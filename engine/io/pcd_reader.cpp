@@ -260,11 +260,10 @@ OrganizedCloud read_ascii(std::string_view data, const PcdHeader& h, const Roles
 
 }  // namespace
 
-OrganizedCloud read_pcd(const std::string& path) {
-  const std::string bytes = read_file_bytes(path);
+OrganizedCloud parse_pcd(std::string_view bytes, const std::string& path) {
   const PcdHeader h = parse_pcd_header(bytes, path);
   const Roles roles = find_roles(h, path);
-  const std::string_view data = std::string_view(bytes).substr(h.data_offset);
+  const std::string_view data = bytes.substr(h.data_offset);
   switch (h.data) {
     case PcdData::Ascii: return read_ascii(data, h, roles, path);
     case PcdData::Binary: return read_binary(data, h, roles, path);
@@ -272,6 +271,8 @@ OrganizedCloud read_pcd(const std::string& path) {
   }
   fail(path, "unknown PCD data encoding");
 }
+
+OrganizedCloud read_pcd(const std::string& path) { return parse_pcd(read_file_bytes(path), path); }
 
 DepthFrame depth_from_cloud(const OrganizedCloud& cloud) {
   DepthFrame f;

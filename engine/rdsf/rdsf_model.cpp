@@ -71,8 +71,10 @@ void Model::validate(const std::string& name) const {
   }
 }
 
-Model read_model(const std::string& path) {
-  const json j = read_json_file(path);
+Model read_model(const std::string& path) { return parse_model(read_file_bytes(path), path); }
+
+Model parse_model(const std::string& json_text, const std::string& path) {
+  const json j = parse_json(json_text, path);
   if (!j.is_object() || j.value("format", "") != kFormat) fail(path, std::string("not a ") + kFormat + " model");
   if (get_int(j, "version", 0, kMaxCount, path) != kVersion) fail(path, "unsupported model version");
   Model m;

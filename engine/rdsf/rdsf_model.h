@@ -52,8 +52,10 @@ struct Model {
 // mirrors it line for line).
 float lut_value(std::span<const float> lut, float s);
 
-// JSON, documented in docs/methods/rdsf.md. Both throw Error naming the file.
+// JSON, documented in docs/methods/rdsf.md. Each throws Error naming the file.
 Model read_model(const std::string& path);
+// The same from the file's text in memory; errors name `name`.
+Model parse_model(const std::string& json_text, const std::string& name);
 void write_model(const std::string& path, const Model& model);
 
 // The flat layout the kernels read: per weak classifier [rect_a, rect_b, reject_below bits,

@@ -7,6 +7,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <vkpeople/detections.hpp>
@@ -40,6 +41,8 @@ void write_camera_setup(const std::string& path, const CameraSetup& setup);
 // optional; any other field is skipped. Throws Error naming the file on anything truncated,
 // malformed or inconsistent (e.g. POINTS != WIDTH*HEIGHT, an unorganized cloud).
 OrganizedCloud read_pcd(const std::string& path);
+// The same from the file's bytes in memory; errors name `name_for_errors`.
+OrganizedCloud parse_pcd(std::string_view bytes, const std::string& name_for_errors);
 
 // The cloud's z as a depth frame (NaN where any coordinate is NaN or infinite, or z <= 0),
 // colour copied; no camera.
