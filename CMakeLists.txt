@@ -12,6 +12,7 @@ endif()
 option(VKPEOPLE_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(VKPEOPLE_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(VKPEOPLE_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(VKPEOPLE_FUZZ "Build only the libFuzzer targets of the file readers (needs Clang; scripts/fuzz)" OFF)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
@@ -23,12 +24,17 @@ if(VKPEOPLE_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-find_package(Vulkan REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(nlohmann_json REQUIRED)
-find_package(CLI11 REQUIRED)
 find_package(liblzf REQUIRED)
+if(VKPEOPLE_FUZZ)
+  # The readers and their fuzz targets alone: no Vulkan, shaders, CLI, tests or benchmarks.
+  add_subdirectory(fuzz)
+  return()
+endif()
+find_package(Vulkan REQUIRED)
+find_package(CLI11 REQUIRED)
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 
 include(GNUInstallDirs)
