@@ -31,6 +31,7 @@ add_library(vkp_engine STATIC
   io/pcd_header.cpp
   io/pcd_reader.cpp
   io/pcd_writer.cpp
+  io/printable_text.cpp
   io/sensor_images.cpp
   kernels/backend.cpp
   kernels/backend_background.cpp

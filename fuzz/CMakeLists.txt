@@ -27,6 +27,7 @@ set(reader_sources
   io/pcd_header.cpp
   io/pcd_reader.cpp
   io/pcd_writer.cpp
+  io/printable_text.cpp
   io/sensor_images.cpp
   kernels/depth_binning.cpp
   rdsf/rdsf_model.cpp

@@ -13,6 +13,7 @@
 #include "engine/io/file_io.h"
 #include <vkpeople/io.hpp>
 #include "sim/dataset_writer.h"
+#include "tests/synthetic_cloud.h"
 #include "sim/scenarios.h"
 #include "test_support.h"
 
@@ -124,6 +125,36 @@ TEST(SimDataset, OpenNamesTheMissingFile) {
   fs::remove(dir / "000001_color.png");
   test::expect_file_error([&] { open_dataset(dir.string()); }, dir / "000001_color.png", "missing");
   test::expect_file_error([&] { open_dataset((dir / "nope").string()); }, dir / "nope", "no such");
+}
+
+// scenario.json from elsewhere: kinds that are not names, a seed no integer holds, and a list
+// of cameras nested deep enough that printing it in the message overflowed the stack.
+TEST(SimDataset, OpenRefusesAHostileScenarioNamingIt) {
+  const fs::path dir = write("office", 1, 1, "hostile");
+  const std::string good = read_file_bytes((dir / "scenario.json").string());
+  const auto replaced = [&](const std::string& from, const std::string& to) {
+    std::string text = good;
+    const size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return at == std::string::npos ? text : text.replace(at, from.size(), to);
+  };
+  const std::string frame_files = good.substr(good.find("\"frame_files\""));
+  const std::string kinds = frame_files.substr(0, frame_files.find(']') + 1);
+  struct Case {
+    std::string text;
+    const char* part;
+  };
+  const std::vector<Case> cases = {
+      {replaced(kinds, R"("frame_files": [5])"), "\"frame_files\" must hold the kinds' names"},
+      {replaced(kinds, R"("frame_files": ["../../etc/passwd"])"), "\"frame_files\" must hold the kinds' names"},
+      {replaced("\"seed\": 1", "\"seed\": 1e300"), "\"seed\" must be a non-negative integer"},
+      {"{\"cameras\": [" + std::string(200000, '[') + std::string(200000, ']') + "]}", "nested deeper than 64"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.part);
+    test::write_bytes(dir / "scenario.json", c.text);
+    test::expect_file_error([&] { open_dataset(dir.string()); }, dir / "scenario.json", c.part);
+  }
 }
 
 TEST(SimDataset, UnknownScenarioListsTheValidNames) {

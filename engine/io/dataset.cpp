@@ -1,5 +1,7 @@
 #include <vkpeople/io.hpp>
 
+#include <cctype>
+#include <climits>
 #include <cstdio>
 #include <filesystem>
 
@@ -8,6 +10,7 @@
 #include "engine/core/error.h"
 #include "engine/io/file_io.h"
 #include "engine/io/json_text.h"
+#include "engine/io/printable_text.h"
 
 namespace vkp {
 
@@ -27,12 +30,21 @@ bool is_dataset_dir(const std::string& dir) {
 
 namespace {
 
+// A name that a file name is made from: letters, digits, '_' and `also`, none of "/" or "..":
+// the dataset's files stay in its folder, and messages that quote them stay one line.
+bool is_plain_name(const std::string& name, const std::string& also = "") {
+  if (name.empty() || name == "." || name == "..") return false;
+  for (const char c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && also.find(c) == std::string::npos) return false;
+  return true;
+}
+
 json read_scenario(const fs::path& path) {
   const json j = read_json_file(path.string());
   if (j.is_object() && j.contains("cameras") && j["cameras"].is_array()) {
     std::string folders;
     for (const auto& c : j["cameras"]) {
-      const std::string name = c.is_string() ? c.get<std::string>() : c.dump();
+      const std::string name = printable(c.is_string() ? c.get<std::string>() : c.dump(), 64);
       folders += (folders.empty() ? "" : ", ") + (path.parent_path() / name).string();
     }
     throw io_error(path.parent_path().string() + ": a dataset of " + std::to_string(j["cameras"].size()) +
@@ -40,9 +52,20 @@ json read_scenario(const fs::path& path) {
   }
   for (const char* key : {"scenario", "seed", "frames", "fps", "sensors", "frame_files"})
     require_io(j.contains(key), path.string() + ": missing \"" + key + "\"");
-  require_io(j["frames"].is_number_integer() && j["frames"].get<int>() >= 1,
-          path.string() + ": \"frames\" must be a positive integer");
+  require_io(j["seed"].is_number_unsigned(), path.string() + ": \"seed\" must be a non-negative integer");
+  require_io(j["frames"].is_number_unsigned() && j["frames"].get<unsigned long long>() >= 1 &&
+                 j["frames"].get<unsigned long long>() <= INT_MAX,
+             path.string() + ": \"frames\" must be a positive integer");
   require_io(j["frame_files"].is_array(), path.string() + ": \"frame_files\" must be an array");
+  for (const auto& kind : j["frame_files"])
+    require_io(kind.is_string() && is_plain_name(kind.get<std::string>()),
+               path.string() + ": \"frame_files\" must hold the kinds' names (strings of letters, digits, '_')");
+  if (j.contains("background_files")) {
+    require_io(j["background_files"].is_object(), path.string() + ": \"background_files\" must be an object");
+    for (const auto& [kind, name] : j["background_files"].items())
+      require_io(name.is_string() && is_plain_name(name.get<std::string>(), "._-"),
+                 path.string() + ": \"background_files\": \"" + printable(kind) + "\" must name a file of the folder");
+  }
   return j;
 }
 
@@ -87,7 +110,6 @@ SimDataset open_dataset(const std::string& dir) {
     d.frames.push_back(std::move(f));
   }
   if (j.contains("background_files")) {
-    require_io(j["background_files"].is_object(), (root / "scenario.json").string() + ": \"background_files\" must be an object");
     for (const auto& [kind, name] : j["background_files"].items()) {
       const fs::path p = root / name.get<std::string>();
       require_io(fs::is_regular_file(p, ec), p.string() + ": missing from dataset " + dir);

@@ -7,7 +7,8 @@
 
 namespace vkp {
 
-// Throws Error (ErrorCode::Io) "name: not valid JSON (...)" naming where the parser stopped.
+// Throws Error (ErrorCode::Io) "name: not valid JSON (...)" naming where the parser stopped, or
+// naming the nesting when the text is nested deeper than any of the project's files.
 nlohmann::json parse_json(const std::string& text, const std::string& name);
 
 // parse_json of every byte of the file at path, the path as its name.

@@ -193,13 +193,6 @@ class Parser {
 
 }  // namespace
 
-std::string printable(std::string_view text) {
-  std::string out;
-  for (char c : text.substr(0, 32)) out += (c >= 0x20 && c < 0x7f) ? c : '?';
-  if (text.size() > 32) out += "...";
-  return out;
-}
-
 PcdHeader parse_pcd_header(std::string_view bytes, const std::string& path) {
   return Parser(bytes, path).parse();
 }

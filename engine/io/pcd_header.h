@@ -7,6 +7,8 @@
 #include <string_view>
 #include <vector>
 
+#include "engine/io/printable_text.h"
+
 namespace vkp {
 
 enum class PcdData { Ascii, Binary, BinaryCompressed };
@@ -34,10 +36,6 @@ struct PcdHeader {
 inline constexpr std::uint64_t kPcdMaxPoints = 100'000'000;
 inline constexpr std::uint64_t kPcdMaxFields = 10'000;
 inline constexpr std::uint64_t kPcdMaxCount = 1'000'000;
-
-// Text from a file made safe to quote in a one-line message: at most 32 characters, control
-// and non-ASCII bytes shown as '?' (a binary file misnamed .pcd must not garble a terminal).
-std::string printable(std::string_view text);
 
 // Parses the header at the start of bytes. Requires an organized cloud (HEIGHT > 1) and
 // POINTS == WIDTH*HEIGHT. Throws Error "path: ..." on anything missing or malformed.
