@@ -23,6 +23,7 @@ Detection person_of(const json& p, const std::string& where) {
   d.center = {0, 0, p["center_depth_m"].get<double>()};
   d.score = 1;
   d.method = "truth";
+  require_io(!p.contains("truncated") || p["truncated"].is_boolean(), where + ": \"truncated\" must be true or false");
   const bool truncated = p.value("truncated", false);
   d.visible = truncated ? 0.0 : 1.0;
   return d;
@@ -49,6 +50,7 @@ DetectionsFile parse_recorded_truth(const std::string& json_text, const std::str
                where + ": \"persons\" must be an array");
     FrameDetections frame;
     frame.frame = static_cast<int>(k);
+    require_io(!f.contains("name") || f["name"].is_string(), where + ": \"name\" must be a string");
     frame.source = f.value("name", "");
     for (size_t i = 0; i < f["persons"].size(); ++i)
       frame.detections.push_back(person_of(f["persons"][i], where + ".persons[" + std::to_string(i) + "]"));

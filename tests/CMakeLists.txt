@@ -16,6 +16,7 @@ add_executable(vkpeople_tests test_main.cpp test_support.cpp equivalence_support
   depth_png_test.cpp
   depth_quantize_equivalence_test.cpp
   detect_cli_test.cpp
+  detections_file_test.cpp
   disparity_cli_test.cpp
   disparity_lr_check_equivalence_test.cpp
   disparity_metric_test.cpp

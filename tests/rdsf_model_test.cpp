@@ -50,6 +50,9 @@ TEST(RdsfModel, RefusesBadModels) {
   test::expect_file_error([&] { rdsf::read_model(not_json.string()); }, not_json, "not valid JSON");
   const auto other = write("other.json", R"({"format": "something-else"})");
   test::expect_file_error([&] { rdsf::read_model(other.string()); }, other, "not a vkpeople-rdsf model");
+  // A format that is not a string once escaped as nlohmann's type_error (a fuzz regression).
+  const auto number = test::fuzz_regression("rdsf_model_fuzz", "regression-format-is-a-number.json");
+  test::expect_file_error([&] { rdsf::read_model(number.string()); }, number, "not a vkpeople-rdsf model");
   rdsf::Model bad = small_model();
   bad.weak[0].rect_b = 3;  // same rectangle twice
   EXPECT_THROW(rdsf::write_model((dir / "same.json").string(), bad), Error);

@@ -59,6 +59,21 @@ TEST(RecordedTruth, BadPersonIsNamed) {
   }
 }
 
+// A "name" or "truncated" of the wrong type once escaped as nlohmann's type_error, which the
+// command line printed as an internal error without the file.
+TEST(RecordedTruth, KeysOfTheWrongTypeAreNamedWithTheFile) {
+  const auto path = test::fuzz_regression("detections_fuzz", "regression-recorded-truth-name-is-a-number.json");
+  const std::string text = read_file_bytes(path.string());
+  ASSERT_TRUE(is_recorded_truth(text));
+  test::expect_file_error([&] { parse_recorded_truth(text, path.string()); }, path, "frames[0]: \"name\" must be a string");
+  test::expect_file_error(
+      [&] {
+        parse_recorded_truth(R"({"frames": [{"persons": [{"box": [1, 2, 3, 4], "center_depth_m": 1, "truncated": "yes"}]}]})",
+                             "T.json");
+      },
+      "T.json", "persons[0]: \"truncated\" must be true or false");
+}
+
 TEST(RecordedTruth, MatchesByOverlapOrByColumnAndDepth) {
   // The standing window is taller than the box of the pixels with a reading: IoU 0.3 or more.
   EXPECT_EQ(score({pred(95, 20, 70, 400, 5.0)}).tp, 1) << "IoU 0.64 matches whatever the depth";

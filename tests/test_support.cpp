@@ -101,6 +101,17 @@ uint64_t g_expected_errors = 0;
 uint64_t expected_validation_errors() { return g_expected_errors; }
 void add_expected_validation_errors(uint64_t n) { g_expected_errors += n; }
 
+std::filesystem::path fuzz_regression(const std::string& target, const std::string& name) {
+  return std::filesystem::path(VKP_SOURCE_DIR) / "fuzz" / "corpus" / target / name;
+}
+
+std::string repeated(const std::string& text, std::size_t n) {
+  std::string out;
+  out.reserve(text.size() * n);
+  for (std::size_t i = 0; i < n; ++i) out += text;
+  return out;
+}
+
 void expect_file_error(const std::function<void()>& read, const std::filesystem::path& path,
                        const std::string& part) {
   try {

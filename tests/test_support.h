@@ -48,6 +48,13 @@ CliRun run_vkpeople(const std::string& args, const std::string& streams = "2>&1"
 // exit, exactly one line of output, containing `names`, and (when given) no file at `never`.
 void expect_one_line_error(const std::string& args, const std::string& names, const std::filesystem::path& never = {});
 
+// An input a fuzz target found (or that was made to pin a finding down), kept in the target's
+// corpus: fuzz/corpus/<target>/<name>.
+std::filesystem::path fuzz_regression(const std::string& target, const std::string& name);
+
+// `text` n times over.
+std::string repeated(const std::string& text, std::size_t n);
+
 // Runs `read` and expects a one-line vkp::Error naming path's file name and containing `part`.
 void expect_file_error(const std::function<void()>& read, const std::filesystem::path& path,
                        const std::string& part);

@@ -1,5 +1,7 @@
 #include <vkpeople/io.hpp>
 
+#include <climits>
+#include <cmath>
 
 #include <nlohmann/json.hpp>
 
@@ -12,6 +14,8 @@ namespace vkp {
 namespace {
 
 using nlohmann::json;
+
+constexpr long long kMaxImageSide = 100'000;  // as for camera files: beyond any sensor
 
 [[noreturn]] void fail(const std::string& name, const std::string& what) { throw io_error(name + ": " + what); }
 
@@ -39,10 +43,37 @@ std::array<double, N> numbers(const json& j, const char* key, const std::string&
   return array_of<N>(j[key], what, where, name);
 }
 
+// A whole number within [lo, hi], read without wrapping or overflow: 2^32 + 1 is not 1, and 1e300
+// is no frame number. JSON integers, and (with whole_floats) numbers like 640.0 that writers
+// print for integers.
+int integer(const json& v, const char* key, bool whole_floats, long long lo, long long hi, const std::string& where,
+            const std::string& name) {
+  bool ok = false;
+  if (v.is_number_unsigned()) {
+    const unsigned long long u = v.get<unsigned long long>();
+    ok = u <= static_cast<unsigned long long>(hi) && static_cast<long long>(u) >= lo;
+  } else if (v.is_number_integer()) {
+    ok = v.get<long long>() >= lo && v.get<long long>() <= hi;
+  } else if (v.is_number_float() && whole_floats) {
+    const double d = v.get<double>();
+    ok = d == std::floor(d) && d >= static_cast<double>(lo) && d <= static_cast<double>(hi);
+  }
+  if (!ok)
+    fail(name, where + "\"" + key + "\" must be " + (whole_floats ? "a whole number" : "an integer") + " in " +
+                   std::to_string(lo) + ".." + std::to_string(hi));
+  return static_cast<int>(v.is_number_float() ? v.get<double>() : v.get<long long>());
+}
+
+int whole_number(const json& j, const char* key, long long lo, long long hi, const std::string& where,
+                 const std::string& name) {
+  if (!j.contains(key)) fail(name, where + "\"" + key + "\" must be a number");
+  return integer(j[key], key, true, lo, hi, where, name);
+}
+
 std::optional<int> optional_int(const json& j, const char* key, const std::string& where, const std::string& name) {
   if (!j.contains(key) || j[key].is_null()) return std::nullopt;
   if (!j[key].is_number_integer()) fail(name, where + "\"" + key + "\" must be an integer or null");
-  return j[key].get<int>();
+  return integer(j[key], key, false, INT_MIN, INT_MAX, where, name);
 }
 
 DetectionSource parse_source(const json& j, const std::string& where, const std::string& name) {
@@ -132,8 +163,8 @@ DetectionsFile parse_detections(const std::string& text, const std::string& name
     k.fy = number(c, "fy", "camera: ", name);
     k.cx = number(c, "cx", "camera: ", name);
     k.cy = number(c, "cy", "camera: ", name);
-    k.width = static_cast<int>(number(c, "width", "camera: ", name));
-    k.height = static_cast<int>(number(c, "height", "camera: ", name));
+    k.width = whole_number(c, "width", 1, kMaxImageSide, "camera: ", name);
+    k.height = whole_number(c, "height", 1, kMaxImageSide, "camera: ", name);
     f.camera = k;
   }
   if (root.contains("ground_plane") && !root["ground_plane"].is_null()) {
@@ -144,7 +175,7 @@ DetectionsFile parse_detections(const std::string& text, const std::string& name
   if (root.contains("timing_ms") && root["timing_ms"].is_object()) {
     const json& t = root["timing_ms"];
     f.timing_ms = TimingStats{number(t, "median", "timing_ms: ", name), number(t, "p90", "timing_ms: ", name),
-                              static_cast<int>(number(t, "runs", "timing_ms: ", name))};
+                              whole_number(t, "runs", 0, INT_MAX, "timing_ms: ", name)};
   }
   if (!root.contains("frames") || !root["frames"].is_array()) fail(name, "\"frames\" must be an array");
   for (size_t i = 0; i < root["frames"].size(); ++i) {
@@ -152,7 +183,7 @@ DetectionsFile parse_detections(const std::string& text, const std::string& name
     const std::string where = "frames[" + std::to_string(i) + "]: ";
     if (!fr.is_object()) fail(name, where + "must be an object");
     FrameDetections out;
-    out.frame = fr.contains("frame") ? static_cast<int>(number(fr, "frame", where, name)) : static_cast<int>(i);
+    out.frame = fr.contains("frame") ? whole_number(fr, "frame", 0, INT_MAX, where, name) : static_cast<int>(i);
     if (fr.contains("source") && fr["source"].is_string()) out.source = fr["source"].get<std::string>();
     if (fr.contains("time_s") && !fr["time_s"].is_null()) out.time_s = number(fr, "time_s", where, name);
     if (fr.contains("camera_to_world") && !fr["camera_to_world"].is_null())

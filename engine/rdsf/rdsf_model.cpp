@@ -75,7 +75,8 @@ Model read_model(const std::string& path) { return parse_model(read_file_bytes(p
 
 Model parse_model(const std::string& json_text, const std::string& path) {
   const json j = parse_json(json_text, path);
-  if (!j.is_object() || j.value("format", "") != kFormat) fail(path, std::string("not a ") + kFormat + " model");
+  if (!j.is_object() || !j.contains("format") || j["format"] != kFormat)
+    fail(path, std::string("not a ") + kFormat + " model");
   if (get_int(j, "version", 0, kMaxCount, path) != kVersion) fail(path, "unsupported model version");
   Model m;
   m.binning = {get_int(j, "bins", 1, kMaxCount, path), get<float>(j, "min_depth_m", path), get<float>(j, "bin_m", path)};
