@@ -21,6 +21,7 @@ add_library(vkp_engine STATIC
   geometry/projection.cpp
   histograms/depth_histograms.cpp
   io/camera_file.cpp
+  io/camera_text_check.cpp
   io/dataset.cpp
   io/depth_png.cpp
   io/file_io.cpp

@@ -17,6 +17,7 @@ set(reader_sources
   geometry/focal_length_check.cpp
   geometry/intrinsics_recovery.cpp
   io/camera_file.cpp
+  io/camera_text_check.cpp
   io/dataset.cpp
   io/depth_png.cpp
   io/file_io.cpp

@@ -117,7 +117,7 @@ TEST(CameraFile, RefusesBadFiles) {
        "key width"},
       {"nan_cx.yml", "%YAML:1.0\n---\nfx: 525\nfy: 525\ncx: .nan\ncy: 239.5\nwidth: 640\nheight: 480\n", "finite"},
       {"malformed.yml", "%YAML:1.0\n---\nfx: [525, 1\nfy: {\n", "malformed camera file: line 4"},
-      {"nested.json", "{\"fx\": " + std::string(200000, '[') + std::string(200000, ']') + "}", "nested deeper than 32"},
+      {"nested.json", "{\"fx\": " + std::string(200000, '[') + std::string(200000, ']') + "}", "more than 1024 brackets"},
       {"malformed.json", "{\"fx\": 525, \"fy\": ", "malformed camera file"},
       {"list.json", "[1, 2, 3]", "camera file"},
       {"empty.yml", "", "empty camera file"},
@@ -137,6 +137,42 @@ TEST(CameraFile, RefusesBadFiles) {
     expect_camera_error(dir / c.name, c.part);
   }
   expect_camera_error(dir / "absent.yml", "no such file");
+}
+
+// Shapes on which OpenCV's own parser overflows the stack, loops forever, reads past its buffer
+// or throws a standard exception: each is refused first, in one line naming the file.
+TEST(CameraFile, RefusesWhatOpenCVsParserCannotSurvive) {
+  const auto dir = test::temp_dir("camera_hostile");
+  struct Case {
+    const char* name;
+    std::string text;
+    const char* part;
+  };
+  const std::vector<Case> cases = {
+      // An apostrophe in a comment once hid every bracket after it from the nesting count.
+      {"apostrophe.yml", "%YAML:1.0\n# it's a camera\nfx: " + std::string(200000, '['), "more than 1024"},
+      {"dashes.yml", "%YAML:1.0\nfx:\n  " + test::repeated("- ", 100000) + "1\n", "more than 1024"},
+      {"tags.yml", "<?xml version=\"1.0\"?>\n<opencv_storage>" + test::repeated("<a>", 100000), "more than 1024"},
+      {"after_end.yml", "%YAML:1.0\nfx: 1\n...\n-\n", "line 4: text after the end of the YAML document"},
+      {"two_documents.yml", "%YAML:1.0\n---\nfx: 1\n---\n- 2\n-\n", "line 4: a second YAML document"},
+      {"indented.yml", "%YAML:1.0\n  fx: 1\n-\n", "line 2: the top level must be a map of keys starting in column 0"},
+      {"huge_matrix.yml",
+       "%YAML:1.0\n---\nimage_width: 4\nimage_height: 3\ncamera_matrix: !!opencv-matrix\n   rows: 20000\n"
+       "   cols: 20000\n   dt: d\n   data: [ 3.5, 0., 1.5, 0., 3.5, 1., 0., 0., 1. ]\n",
+       "camera_matrix must be an OpenCV matrix (rows, cols, dt, data) of at most 9 values"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    write_bytes(dir / c.name, c.text);
+    expect_camera_error(dir / c.name, c.part);
+  }
+  // Found by the fuzz target: a NUL byte made OpenCV throw std::length_error, and "----x" then
+  // "-" made it loop forever.
+  for (const auto& [name, part] : {std::pair{"regression-nul-in-tag.yml", "a NUL byte at offset 64"},
+                                   std::pair{"regression-yaml-second-document-hangs.yml", "\"---\" must be alone"}}) {
+    SCOPED_TRACE(name);
+    expect_camera_error(test::fuzz_regression("camera_file_fuzz", name), part);
+  }
 }
 
 CameraSetup full_setup() {

@@ -10,7 +10,9 @@
 
 #include "engine/core/error.h"
 #include "engine/geometry/focal_length_check.h"
+#include "engine/io/camera_text_check.h"
 #include "engine/io/file_io.h"
+#include "engine/io/printable_text.h"
 
 namespace vkp {
 
@@ -41,10 +43,22 @@ int side_of(const cv::FileNode& root, const char* opencv_key, const char* plain_
   fail(path, std::string("missing key ") + opencv_key + " (or " + plain_key + ")");
 }
 
+// OpenCV allocates the rows x cols a matrix claims before it reads the data, so the claim is
+// checked first: a few bytes of file must not make us allocate gigabytes.
+cv::Mat small_matrix(const cv::FileNode& node, const char* key, int max_values, const std::string& path) {
+  const cv::FileNode rows = node["rows"], cols = node["cols"];
+  if (!rows.isInt() || !cols.isInt() || static_cast<int>(rows) < 1 || static_cast<int>(cols) < 1 ||
+      static_cast<long long>(static_cast<int>(rows)) * static_cast<int>(cols) > max_values)
+    fail(path, std::string(key) + " must be an OpenCV matrix (rows, cols, dt, data) of at most " +
+                   std::to_string(max_values) + " values");
+  cv::Mat m;
+  node >> m;
+  return m;
+}
+
 Intrinsics from_matrix(const cv::FileNode& root, const std::string& path) {
   if (!root["camera_matrix"].isMap()) fail(path, "camera_matrix is not an OpenCV matrix (rows, cols, dt, data)");
-  cv::Mat m;
-  root["camera_matrix"] >> m;
+  cv::Mat m = small_matrix(root["camera_matrix"], "camera_matrix", 9, path);
   if (m.rows != 3 || m.cols != 3 || m.channels() != 1) fail(path, "camera_matrix must be a 3x3 matrix");
   m.convertTo(m, CV_64F);
   Intrinsics k;
@@ -127,8 +141,7 @@ std::optional<Distortion> read_distortion(const cv::FileNode& root, const std::s
   if (!root["distortion"].isNone()) {
     d = reals(root, "distortion", 5, path, "");
   } else if (root["distortion_coefficients"].isMap()) {
-    cv::Mat m;
-    root["distortion_coefficients"] >> m;
+    cv::Mat m = small_matrix(root["distortion_coefficients"], "distortion_coefficients", 14, path);
     m.convertTo(m, CV_64F);
     if (m.total() < 4) fail(path, "distortion_coefficients must hold at least 4 values");
     for (size_t i = 0; i < 5; ++i) d.push_back(i < m.total() ? m.at<double>(static_cast<int>(i)) : 0.0);
@@ -203,31 +216,14 @@ void write_storage(const std::filesystem::path& temp, const CameraSetup& setup, 
   if (!std::filesystem::exists(temp)) fail(path, "cannot write camera file");
 }
 
-// OpenCV's FileStorage parser recurses once per bracket, so a file of deeply nested brackets
-// overflows the stack before it can say anything: sizes and nesting are bounded here first.
-// A camera file is a few hundred bytes, nested three deep.
 constexpr std::uintmax_t kMaxCameraFileBytes = 1 << 20;
-constexpr int kMaxNesting = 32;
 
 void check_shape(const std::string& path) {
   std::error_code ec;
   const std::uintmax_t size = std::filesystem::file_size(path, ec);
   if (!ec && size > kMaxCameraFileBytes)
     fail(path, "not a camera file: " + std::to_string(size) + " bytes (a camera file is under 1 MiB)");
-  const std::string text = read_file_bytes(path);
-  int depth = 0;
-  char quote = 0;
-  for (const char c : text) {
-    if (quote) {
-      if (c == quote) quote = 0;
-    } else if (c == '"' || c == '\'') {
-      quote = c;
-    } else if (c == '[' || c == '{') {
-      if (++depth > kMaxNesting) fail(path, "malformed camera file: brackets nested deeper than " + std::to_string(kMaxNesting));
-    } else if ((c == ']' || c == '}') && depth > 0) {
-      --depth;
-    }
-  }
+  if (const std::string why = camera_text_problem(read_file_bytes(path)); !why.empty()) fail(path, why);
 }
 
 }  // namespace
@@ -244,8 +240,13 @@ CameraSetup read_camera_setup(const std::string& path) {
     const cv::FileNode root = fs.root();
     if (!root.isMap()) fail(path, "not a camera file: top level is not a map of keys");
     return read_setup_node(root, path);
+  } catch (const Error&) {
+    throw;
   } catch (const cv::Exception& e) {
     fail(path, "malformed camera file: " + one_line(e));
+  } catch (const std::exception& e) {
+    // OpenCV's parser lets standard exceptions through (std::length_error on some malformed files).
+    fail(path, "malformed camera file: " + printable(e.what()));
   }
 }
 
