@@ -28,6 +28,8 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(nlohmann_json REQUIRED)
 find_package(liblzf REQUIRED)
+find_package(PNG REQUIRED)   # images are checked by their own libraries before OpenCV decodes them
+find_package(JPEG REQUIRED)
 if(VKPEOPLE_FUZZ)
   # The readers and their fuzz targets alone: no Vulkan, shaders, CLI, tests or benchmarks.
   add_subdirectory(fuzz)

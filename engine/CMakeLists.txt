@@ -27,11 +27,15 @@ add_library(vkp_engine STATIC
   io/file_io.cpp
   io/frame_loader.cpp
   io/frame_source.cpp
+  io/image_check.cpp
   io/image_file.cpp
+  io/jpeg_check.cpp
   io/json_text.cpp
   io/pcd_header.cpp
   io/pcd_reader.cpp
   io/pcd_writer.cpp
+  io/png_check.cpp
+  io/pnm_check.cpp
   io/printable_text.cpp
   io/sensor_images.cpp
   kernels/backend.cpp
@@ -61,4 +65,4 @@ add_library(vkp_engine STATIC
 )
 target_include_directories(vkp_engine PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
 target_link_libraries(vkp_engine PUBLIC opencv_core opencv_imgcodecs Eigen3::Eigen nlohmann_json::nlohmann_json
-                                  PRIVATE liblzf::liblzf)
+                                  PRIVATE liblzf::liblzf PNG::PNG JPEG::JPEG)

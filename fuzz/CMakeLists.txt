@@ -23,11 +23,15 @@ set(reader_sources
   io/file_io.cpp
   io/frame_loader.cpp
   io/frame_source.cpp
+  io/image_check.cpp
   io/image_file.cpp
+  io/jpeg_check.cpp
   io/json_text.cpp
   io/pcd_header.cpp
   io/pcd_reader.cpp
   io/pcd_writer.cpp
+  io/png_check.cpp
+  io/pnm_check.cpp
   io/printable_text.cpp
   io/sensor_images.cpp
   kernels/depth_binning.cpp
@@ -39,7 +43,7 @@ list(TRANSFORM reader_sources PREPEND ${PROJECT_SOURCE_DIR}/engine/)
 add_library(vkp_fuzz_readers STATIC ${reader_sources} ${PROJECT_SOURCE_DIR}/eval/recorded_truth.cpp fuzz_support.cpp)
 target_include_directories(vkp_fuzz_readers PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/include)
 target_link_libraries(vkp_fuzz_readers PUBLIC opencv_core opencv_imgcodecs Eigen3::Eigen nlohmann_json::nlohmann_json
-                                       PRIVATE liblzf::liblzf)
+                                       PRIVATE liblzf::liblzf PNG::PNG JPEG::JPEG)
 target_compile_options(vkp_fuzz_readers PUBLIC ${VKP_SANITIZE} PRIVATE -fsanitize=fuzzer-no-link)
 target_link_options(vkp_fuzz_readers PUBLIC ${VKP_SANITIZE})
 

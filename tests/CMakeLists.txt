@@ -29,6 +29,7 @@ add_executable(vkpeople_tests test_main.cpp test_support.cpp equivalence_support
   geometry_test.cpp
   ground_cli_test.cpp
   hota_test.cpp
+  image_file_test.cpp
   integral_histogram_equivalence_test.cpp
   intrinsics_recovery_test.cpp
   kalman_tracker_test.cpp
