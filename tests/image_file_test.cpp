@@ -128,12 +128,17 @@ TEST(ImageFile, CorruptJpegIsOurOneLineAndNothingPrinted) {
 }
 
 // Inputs the fuzz targets found: a chunk type of control bytes quoted raw in the message (two
-// lines), and PNM files whose numbers OpenCV's decoder read otherwise than the check did (a
-// comment right after a number, a comment ended by a carriage return), so that it complained on
-// stderr.
+// lines), damage the image libraries reported on stderr themselves, and PNM files whose numbers
+// OpenCV's decoder read otherwise than the check did (a comment right after a number, a comment
+// ended by a carriage return), so that it complained on stderr.
 TEST(ImageFile, FuzzRegressions) {
   expect_refused(test::fuzz_regression("sensor_images_fuzz", "regression-png-chunk-type-control-bytes.png"),
                  "not a whole PNG (truncated in its NG?? chunk)");
+  // libpng and libjpeg printing beside our line (the fuzz targets' stderr check found both).
+  expect_refused(test::fuzz_regression("sensor_images_fuzz", "regression-png-idat-crc-error.png"),
+                 "not a valid PNG (IDAT: CRC error)");
+  expect_refused(test::fuzz_regression("sensor_images_fuzz", "regression-jpeg-extraneous-bytes.jpg"),
+                 "not a valid JPEG (Corrupt JPEG data: 4 extraneous bytes before marker 0xda)");
   expect_refused(test::fuzz_regression("sensor_images_fuzz", "regression-pgm-ascii-not-a-number.pgm"),
                  "not a valid PNM (ascii value 1 is not a number");
   expect_refused(test::fuzz_regression("sensor_images_fuzz", "regression-pbm-comment-right-after-a-number.pbm"),
