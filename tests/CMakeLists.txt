@@ -16,6 +16,7 @@ add_executable(vkpeople_tests test_main.cpp test_support.cpp equivalence_support
   depth_png_test.cpp
   depth_quantize_equivalence_test.cpp
   detect_cli_test.cpp
+  detections_file_test.cpp
   disparity_cli_test.cpp
   disparity_lr_check_equivalence_test.cpp
   disparity_metric_test.cpp
@@ -28,6 +29,7 @@ add_executable(vkpeople_tests test_main.cpp test_support.cpp equivalence_support
   geometry_test.cpp
   ground_cli_test.cpp
   hota_test.cpp
+  image_file_test.cpp
   integral_histogram_equivalence_test.cpp
   intrinsics_recovery_test.cpp
   kalman_tracker_test.cpp
