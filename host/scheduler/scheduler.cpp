@@ -235,10 +235,10 @@ RunResult run_streams(const std::vector<StreamSpec>& streams, const SchedulerOpt
                                                "frame, so each camera needs its pose");
     const Clock::time_point t0 = Clock::now();
     last_t = earliest(step);
-    const FrameDetections tracked_frame = tracker.step(*last_t, static_cast<int>(progress.steps), step);
+    FrameDetections tracked_frame = tracker.step(*last_t, static_cast<int>(progress.steps), step);
     telemetry.record("track", ms_since(t0));
     if (options.on_step) options.on_step(tracked_frame, step.front().depth.get());
-    if (options.keep_frames) result.tracks.frames.push_back(tracked_frame);
+    if (options.keep_frames) result.tracks.frames.push_back(std::move(tracked_frame));
     for (const DetectedFrame& f : step) {
       telemetry.record("latency", ms_since(f.loaded_at));
       if (!result.tracks.camera && f.depth && f.depth->camera && !world) result.tracks.camera = *f.depth->camera;
