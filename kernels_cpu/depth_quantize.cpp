@@ -1,6 +1,7 @@
 #include "kernels_cpu/depth_quantize.h"
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <cstdint>
 #include <vector>
@@ -31,21 +32,50 @@ uint8_t depth_bin_reference(float z, std::span<const float> edges) {
   return static_cast<uint8_t>(bin);
 }
 
-uint8_t depth_bin(float z, std::span<const float> edges, float inv_bin_m) {
-  if (!in_range(z, edges)) return DepthBinning::kNoBin;
-  const int last = static_cast<int>(edges.size()) - 2;
-  int b = std::clamp(static_cast<int>((z - edges[0]) * inv_bin_m), 0, last);
-  while (b > 0 && z < edges[b]) --b;
-  while (b < last && z >= edges[b + 1]) ++b;
-  return static_cast<uint8_t>(b);
+namespace {
+
+constexpr size_t kBlock = 256;
+
+// One block of pixels with the reference's rule as arithmetic: the bin is the number of interior
+// edges at or below z, counted edge by edge over the whole block, so every loop is straight
+// vector code (compare, subtract the mask) and the result is the reference's by definition.
+// Compiled for AVX2 and for the baseline; the comparisons are the same in both. z holds kBlock
+// readable floats, of which the first n are pixels.
+__attribute__((target_clones("avx2", "default"))) void quantize_block(const float* z, size_t n, const float* edges,
+                                                                      int bins, uint8_t* out) {
+  std::array<int32_t, kBlock> count{};
+  for (int k = 1; k < bins; ++k) {
+    const float e = edges[k];
+    for (size_t j = 0; j < kBlock; ++j) count[j] += e <= z[j] ? 1 : 0;
+  }
+  const float lo = edges[0], hi = edges[bins];
+  for (size_t j = 0; j < n; ++j) {
+    const uint32_t u = std::bit_cast<uint32_t>(z[j]);
+    const uint32_t exponent = (u >> 23) & 0xffu;
+    const bool reading = (u >> 31) == 0 && exponent != 0 && exponent != 0xffu;
+    const bool inside = reading && z[j] >= lo && z[j] < hi;
+    out[j] = inside ? static_cast<uint8_t>(count[j]) : DepthBinning::kNoBin;
+  }
 }
+
+}  // namespace
 
 void depth_quantize(std::span<const float> depth, const DepthBinning& binning, std::span<uint8_t> bins, ThreadPool* pool) {
   require(bins.size() >= depth.size(), "depth_quantize: bins buffer smaller than the depth buffer");
   const std::vector<float> edges = binning.edges();
-  const float inv = 1.0f / binning.bin_m;
-  parallel_for(pool, depth.size(), 8192, [&](size_t first, size_t end) {
-    for (size_t i = first; i < end; ++i) bins[i] = depth_bin(depth[i], edges, inv);
+  const size_t blocks = (depth.size() + kBlock - 1) / kBlock;
+  parallel_for(pool, blocks, 32, [&](size_t first, size_t end) {
+    for (size_t b = first; b < end; ++b) {
+      const size_t at = b * kBlock, n = std::min(kBlock, depth.size() - at);
+      if (n == kBlock) {
+        quantize_block(depth.data() + at, n, edges.data(), binning.bins, bins.data() + at);
+        continue;
+      }
+      std::array<float, kBlock> tail;  // the last, partial block, padded with no reading
+      tail.fill(0.0f);
+      std::copy_n(depth.data() + at, n, tail.data());
+      quantize_block(tail.data(), n, edges.data(), binning.bins, bins.data() + at);
+    }
   });
   std::fill(bins.begin() + static_cast<std::ptrdiff_t>(depth.size()), bins.end(), DepthBinning::kNoBin);
 }
