@@ -5,6 +5,7 @@
 #include <random>
 
 #include <vkpeople/io.hpp>
+#include "engine/core/error.h"
 #include "engine/rdsf/rdsf_detector.h"
 #include "sim/synthetic_depth.h"
 #include "equivalence_support.h"
@@ -63,6 +64,17 @@ TEST(RdsfDetector, RasterScanWindowsStandOnTheFloorAndScaleWithDistance) {
   EXPECT_NEAR(w3->box.h, 1.8 * 525 / 3.0, 0.5);
   EXPECT_NEAR(w3->box.v + w3->box.h, 239.5 + 1.2 * 525 / 3.0, 0.5);
   EXPECT_FALSE(det.window_at(f, camera, level, {0, 1.2, -1.0}).has_value()) << "behind the camera";
+}
+
+TEST(RdsfDetector, ReadsTheHistogramAtTheModelsStepUnlessTold) {
+  rdsf::Model m;
+  m.histogram_step = 3;
+  EXPECT_EQ(rdsf::Detector(test::cpu_backend(), m).options().histogram_step, 3);
+  rdsf::DetectorOptions o;
+  o.histogram_step = 1;
+  EXPECT_EQ(rdsf::Detector(test::cpu_backend(), m, o).options().histogram_step, 1);
+  o.histogram_step = 9;
+  EXPECT_THROW(rdsf::Detector(test::cpu_backend(), m, o), Error);
 }
 
 // Mostly positive values, so that many windows pass the threshold and the merge has work.

@@ -18,6 +18,7 @@ rdsf::Model small_model() {
   rdsf::Model m;
   m.lut_bins = 4;
   m.threshold = 0.25f;
+  m.histogram_step = 2;
   m.weak = {{3, 17, {0.1f, -0.2f, 0.3f, -0.4f}, -1.5f}, {491, 0, {1, 2, 3, 4}, -std::numeric_limits<float>::infinity()}};
   return m;
 }
@@ -32,6 +33,7 @@ TEST(RdsfModel, RoundTripsAndPacks) {
   EXPECT_FLOAT_EQ(m.weak[0].reject_below, -1.5f);
   EXPECT_TRUE(std::isinf(m.weak[1].reject_below));
   EXPECT_FLOAT_EQ(m.threshold, 0.25f);
+  EXPECT_EQ(m.histogram_step, 2);
   const auto packed = rdsf::pack_weak_classifiers(m);
   ASSERT_EQ(packed.size(), 2u * rdsf::packed_stride(4));
   EXPECT_EQ(packed[0], 3u);
@@ -57,6 +59,9 @@ TEST(RdsfModel, RefusesBadModels) {
   bad.weak[0].rect_b = 3;  // same rectangle twice
   EXPECT_THROW(rdsf::write_model((dir / "same.json").string(), bad), Error);
   bad = small_model();
+  bad.histogram_step = 9;  // past IntegralHistogramShape::kMaxStep
+  EXPECT_THROW(rdsf::write_model((dir / "step.json").string(), bad), Error);
+  bad = small_model();
   bad.weak[1].lut.pop_back();
   EXPECT_THROW(rdsf::write_model((dir / "short.json").string(), bad), Error);
   EXPECT_FALSE(std::filesystem::exists(dir / "short.json")) << "nothing half-written";
@@ -66,7 +71,9 @@ TEST(RdsfModel, RefusesBadModels) {
   const std::string good = read_file_bytes(dir / "good.json");
   for (const auto& [from, to, why] : {std::tuple{"\"a\": 3", "\"a\": 4294967297", "key a must be in 0..65535"},
                                       std::tuple{"\"a\": 3", "\"a\": -1", "key a must be in 0..65535"},
-                                      std::tuple{"\"a\": 3", "\"a\": 3.5", "key a must be an integer"}}) {
+                                      std::tuple{"\"a\": 3", "\"a\": 3.5", "key a must be an integer"},
+                                      std::tuple{"\"histogram_step\": 2", "\"histogram_step\": 0",
+                                                 "histogram_step must be in 1..8"}}) {
     std::string text = good;
     const size_t at = text.find(from);
     ASSERT_NE(at, std::string::npos) << "the written model has " << from;

@@ -32,7 +32,7 @@ double auc(Model m, const std::vector<std::string>& dirs) {
   Detector det(test::cpu_backend(), m);
   std::vector<float> pos, neg;
   const SampleOptions o;
-  for_each_frame(test::cpu_backend(), open_datasets(dirs, "--held-out"), m.binning, o, 1, [&](const LoadedFrame& f) {
+  for_each_frame(test::cpu_backend(), open_datasets(dirs, "--held-out"), m, o, 1, [&](const LoadedFrame& f) {
     std::mt19937_64 rng = frame_rng(99, f.dataset, f.frame);
     std::vector<Window> ws;
     std::vector<int8_t> labels;

@@ -3,6 +3,7 @@
 // the table (with and without occlusion weighting) equals what rdsf_score computes.
 #include <cmath>
 #include <random>
+#include <tuple>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -24,7 +25,7 @@ struct Frame {
 };
 
 // A background at 5 m, a "person" slab at 3 m, a near occluder at 1.5 m, and holes.
-Frame make_frame(const Model& m, int w, int h) {
+Frame make_frame(const Model& m, int w, int h, int step = 1) {
   std::mt19937 g(9);
   std::vector<float> depth(static_cast<size_t>(w) * h);
   for (int y = 0; y < h; ++y)
@@ -35,7 +36,7 @@ Frame make_frame(const Model& m, int w, int h) {
       if ((x * 7 + y * 3) % 23 == 0) z = NAN;
       depth[static_cast<size_t>(y) * w + x] = z;
     }
-  Frame f{{w, h, m.binning.bins}, {}};
+  Frame f{{w, h, m.binning.bins, step}, {}};
   std::vector<uint8_t> bins((depth.size() + 3) / 4 * 4);
   cpu::depth_quantize(depth, m.binning, bins);
   f.integral.resize(f.shape.words());
@@ -89,12 +90,14 @@ TEST(RdsfTrainFeatures, DotProductOfRootedHistogramsIsTheKernelsBhattacharyya) {
   }
 }
 
-class RdsfTrainFeaturesRange : public testing::TestWithParam<int> {};  // Model::relative_bins
+// Model::relative_bins and the integral's lattice step (the occlusion rate's areas are the
+// pixels counted, the rectangles' edges on the lattice).
+class RdsfTrainFeaturesRange : public testing::TestWithParam<std::tuple<int, int>> {};
 
 TEST_P(RdsfTrainFeaturesRange, RunningSumsAgreeWithTheScoringKernel) {
   Model m = random_model(40, 4);
-  m.relative_bins = GetParam();
-  const Frame f = make_frame(m, 96, 80);
+  m.relative_bins = std::get<0>(GetParam());
+  const Frame f = make_frame(m, 96, 80, std::get<1>(GetParam()));
   const auto ws = windows(m);
   ASSERT_GT(ws[2].occluding_bins, 0u);  // the 5 m window sees the 1.5 m occluder as occluding
   FeatureTable table(m.binning.bins);
@@ -112,9 +115,13 @@ TEST_P(RdsfTrainFeaturesRange, RunningSumsAgreeWithTheScoringKernel) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Histograms, RdsfTrainFeaturesRange, testing::Values(0, 2, 5),
-                         [](const testing::TestParamInfo<int>& p) {
-                           return p.param ? "Relative" + std::to_string(p.param) : std::string("Absolute");
+INSTANTIATE_TEST_SUITE_P(Histograms, RdsfTrainFeaturesRange,
+                         testing::Values(std::tuple{0, 1}, std::tuple{2, 1}, std::tuple{5, 1}, std::tuple{0, 2},
+                                         std::tuple{0, 3}, std::tuple{2, 4}),
+                         [](const testing::TestParamInfo<std::tuple<int, int>>& p) {
+                           const int relative = std::get<0>(p.param);
+                           return (relative ? "Relative" + std::to_string(relative) : std::string("Absolute")) +
+                                  "Step" + std::to_string(std::get<1>(p.param));
                          });
 
 TEST(RdsfTrainFeatures, OcclusionRateCountsOccludingBinsOverBothAreas) {

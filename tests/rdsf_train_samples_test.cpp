@@ -32,7 +32,7 @@ Drawn draw(uint64_t seed, const SampleOptions& o = {}) {
   const Model model;
   const Detector det(test::cpu_backend(), model);
   Drawn d;
-  for_each_frame(test::cpu_backend(), open_datasets({corridor_dataset()}, "--data"), model.binning, o, 1,
+  for_each_frame(test::cpu_backend(), open_datasets({corridor_dataset()}, "--data"), model, o, 1,
                  [&](const LoadedFrame& f) {
                    std::mt19937_64 rng = frame_rng(seed, f.dataset, f.frame);
                    for (Sample& s : frame_samples(det, f.depth, *f.camera, f.ground, f.people, o, rng)) {

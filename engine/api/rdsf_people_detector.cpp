@@ -37,8 +37,8 @@ rdsf::DetectorOptions options_of(const RdsfParams& p, const std::optional<double
           "RdsfParams::grid_step_m: must be in 0.02..0.5 m, got " + std::to_string(p.grid_step_m));
   require(p.decimation >= 1 && p.decimation <= 4,
           "RdsfParams::decimation: must be 1..4, got " + std::to_string(p.decimation));
-  require(p.histogram_step >= 1 && p.histogram_step <= IntegralHistogramShape::kMaxStep,
-          "RdsfParams::histogram_step: must be 1.." + std::to_string(IntegralHistogramShape::kMaxStep) + ", got " +
+  require(p.histogram_step >= 0 && p.histogram_step <= IntegralHistogramShape::kMaxStep,
+          "RdsfParams::histogram_step: must be 0 (the model's) or 1.." + std::to_string(IntegralHistogramShape::kMaxStep) + ", got " +
               std::to_string(p.histogram_step));
   rdsf::DetectorOptions o;
   o.grid_step_m = p.grid_step_m;

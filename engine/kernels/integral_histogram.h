@@ -48,6 +48,10 @@ struct IntegralHistogramShape {
   // The pixel edge of lattice line i.
   int pixel_x(int i) const { return i * step < width ? i * step : width; }
   int pixel_y(int j) const { return j * step < height ? j * step : height; }
+  // The rectangle with its edges moved to their lattice lines: the pixels a query of r counts.
+  PixelRect on_lattice(const PixelRect& r) const {
+    return {pixel_x(lattice_x(r.x0)), pixel_y(lattice_y(r.y0)), pixel_x(lattice_x(r.x1)), pixel_y(lattice_y(r.y1))};
+  }
   bool contains(const PixelRect& r) const {
     return 0 <= r.x0 && r.x0 <= r.x1 && r.x1 <= width && 0 <= r.y0 && r.y0 <= r.y1 && r.y1 <= height;
   }

@@ -56,6 +56,10 @@ double inside_fraction(const ImageBox& b, int width, int height) {
 Detector::Detector(Backend& backend, Model model, DetectorOptions options)
     : backend_(backend), model_(std::move(model)), options_(options) {
   model_.validate("RDSF model");
+  if (options_.histogram_step == 0) options_.histogram_step = model_.histogram_step;
+  require(options_.histogram_step >= 1 && options_.histogram_step <= IntegralHistogramShape::kMaxStep,
+          "RDSF detector: histogram step must be 0 (the model's) or 1.." +
+              std::to_string(IntegralHistogramShape::kMaxStep));
   require(options_.grid_step_m > 0 && options_.max_range_m > options_.min_range_m && options_.bandwidth_m > 0,
           "RDSF detector: grid step, range and bandwidth must be positive");
 }

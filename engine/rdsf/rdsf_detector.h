@@ -32,7 +32,7 @@ struct DetectorOptions {
   double min_support = 0.1;
   double support_m = 0.45;
   bool occlusion = true;            // seed 001 eq. 11
-  int histogram_step = 1;           // the integral histogram's lattice pitch (IntegralHistogramShape::step)
+  int histogram_step = 0;           // the integral histogram's lattice pitch (IntegralHistogramShape::step); 0: the model's
   double bandwidth_m = 0.3;         // seed 001 eq. 12: mean-shift bandwidth
   bool snap_votes = true;           // vote at the measured depth (vote_position.h), not the window's
   std::optional<float> min_score;   // report modes above this, not above the model's detection_threshold

@@ -8,6 +8,7 @@
 #include "engine/core/error.h"
 #include "engine/io/file_io.h"
 #include "engine/io/json_text.h"
+#include "engine/kernels/integral_histogram.h"
 #include "engine/rdsf/rdsf_rectangles.h"
 
 namespace vkp::rdsf {
@@ -57,6 +58,8 @@ void Model::validate(const std::string& name) const {
   if (!(window_top_fraction > 0 && window_top_fraction <= 1)) fail(name, "window_top_fraction must be in (0, 1]");
   if (!(occlusion_margin_m >= 0)) fail(name, "occlusion_margin_m must be >= 0");
   if (relative_bins < 0 || relative_bins > DepthBinning::kMaxBins) fail(name, "relative_bins must be in 0..64");
+  if (histogram_step < 1 || histogram_step > IntegralHistogramShape::kMaxStep)
+    fail(name, "histogram_step must be in 1.." + std::to_string(IntegralHistogramShape::kMaxStep));
   if (!(detection_threshold >= 0) || !std::isfinite(detection_threshold)) fail(name, "detection_threshold must be >= 0");
   for (size_t t = 0; t < weak.size(); ++t) {
     const auto& w = weak[t];
@@ -88,6 +91,7 @@ Model parse_model(const std::string& json_text, const std::string& path) {
   m.threshold = get<float>(j, "threshold", path);
   if (j.contains("detection_threshold")) m.detection_threshold = get<float>(j, "detection_threshold", path);
   if (j.contains("relative_bins")) m.relative_bins = get_int(j, "relative_bins", 0, kMaxCount, path);
+  if (j.contains("histogram_step")) m.histogram_step = get_int(j, "histogram_step", 0, kMaxCount, path);
   if (!j.contains("weak") || !j["weak"].is_array()) fail(path, "\"weak\" must be an array");
   for (const json& w : j["weak"]) {
     WeakClassifier c;
@@ -109,7 +113,7 @@ void write_model(const std::string& path, const Model& m) {
             {"window_width_m", m.window_width_m}, {"window_height_m", m.window_height_m},
             {"window_top_fraction", m.window_top_fraction}, {"occlusion_margin_m", m.occlusion_margin_m},
             {"threshold", m.threshold},   {"detection_threshold", m.detection_threshold},
-            {"relative_bins", m.relative_bins},
+            {"relative_bins", m.relative_bins}, {"histogram_step", m.histogram_step},
             {"weak", json::array()}};
   for (const auto& w : m.weak)
     j["weak"].push_back({{"a", w.rect_a},

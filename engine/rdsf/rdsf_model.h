@@ -42,6 +42,10 @@ struct Model {
   // window's depth, normalised over those, so that the background far behind and occluders far
   // in front drop out. 0 = absolute: all bins (seed 001).
   int relative_bins = 0;
+  // The integral histogram's lattice pitch the model was trained at (IntegralHistogramShape::step):
+  // its windows' cell edges were rounded to every histogram_step-th pixel edge, so the detector
+  // reads them the same way unless told otherwise. 1 = every pixel edge (seed 001).
+  int histogram_step = 1;
   std::vector<WeakClassifier> weak;
 
   void validate(const std::string& name) const;  // throws Error naming `name`

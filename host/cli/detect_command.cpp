@@ -37,7 +37,7 @@ struct DetectOptions {
   bool no_occlusion = false;
   double grid_step = 0.1;
   int decimation = 1;
-  int histogram_step = 1;
+  int histogram_step = 0;  // the model's
 };
 
 std::optional<FloorPlane> parse_ground(const std::string& text) {
@@ -159,7 +159,8 @@ CommandRunner add_detect_command(CLI::App& app) {
                   "frame's pixels)")
       ->check(CLI::Range(1, 4));
   cmd->add_option("--histogram-step", o->histogram_step,
-                  "integral histogram on every N-th pixel edge (window cells rounded to it; all pixels count)")
+                  "integral histogram on every N-th pixel edge (window cells rounded to it; all pixels count; "
+                  "default: the step the model was trained at)")
       ->check(CLI::Range(1, 8));
   return [o] { return run_detect(*o); };
 }

@@ -93,6 +93,10 @@ CommandRunner add_train_command(CLI::App& app) {
                   "histograms relative to the window's depth: keep this many bins each side of its own (0: absolute)")
       ->check(CLI::Range(0, 24))
       ->capture_default_str();
+  cmd->add_option("--histogram-step", t.histogram_step,
+                  "integral histogram on every N-th pixel edge, window cells rounded to it; the model keeps N")
+      ->check(CLI::Range(1, 8))
+      ->capture_default_str();
   cmd->add_option("--backend", o->backend.name, "backend of histograms, scoring and the feature search: cpu|vulkan|auto (the same model on either)")
       ->check(CLI::IsMember({"cpu", "vulkan", "auto"}))
       ->capture_default_str();

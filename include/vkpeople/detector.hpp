@@ -39,8 +39,9 @@ struct RdsfParams {
   int decimation = 1;
   // The integral histogram's lattice pitch in pixels, 1..8: every window cell edge is rounded to
   // the nearest multiple of it, and the histogram to write and read shrinks by its square. The
-  // pixels all count, unlike decimation. docs/methods/rdsf.md measures 1 to 4.
-  int histogram_step = 1;
+  // pixels all count, unlike decimation. 0 (default): the step the model was trained at
+  // (its histogram_step). docs/methods/rdsf.md measures 1 to 4.
+  int histogram_step = 0;
 };
 
 struct DetectorParams {

@@ -54,7 +54,7 @@ void FeatureTable::add(const IntegralHistogramView& view, const WindowCells& w) 
       h.push_back(kept && total > 0 ? std::sqrt(static_cast<float>(counts[n]) / static_cast<float>(total)) : 0.0f);
     }
     occluded_[r].push_back(static_cast<uint32_t>(occluded));
-    area_[r].push_back(static_cast<uint32_t>(px.area()));
+    area_[r].push_back(static_cast<uint32_t>(view.shape().on_lattice(px).area()));  // the pixels counted
   }
   ++samples_;
 }

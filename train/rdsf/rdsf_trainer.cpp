@@ -44,7 +44,7 @@ struct Sets {
 
 Sets collect(Backend& backend, const Detector& det, const std::vector<SimDataset>& data, const TrainOptions& o) {
   Sets sets(det.model().binning.bins, static_cast<int>(data.size()) >= o.calibration_every);
-  for_each_frame(backend, data, det.model().binning, o.samples, o.frame_step, [&](const LoadedFrame& f) {
+  for_each_frame(backend, data, det.model(), o.samples, o.frame_step, [&](const LoadedFrame& f) {
     std::mt19937_64 rng = frame_rng(o.seed, f.dataset, f.frame);
     TrainingSet& set = sets.of(f, o);
     for (const Sample& s : frame_samples(det, f.depth, *f.camera, f.ground, f.people, o.samples, rng))
@@ -155,7 +155,7 @@ json mine(Backend& backend, const Model& m, const std::vector<SimDataset>& data,
           Sets& sets) {
   Detector det(backend, m);
   size_t windows = 0, evaluated = 0, false_pos = 0, added = 0, frames = 0;
-  for_each_frame(backend, data, m.binning, o.samples, o.frame_step, [&](const LoadedFrame& f) {
+  for_each_frame(backend, data, m, o.samples, o.frame_step, [&](const LoadedFrame& f) {
     const std::vector<Window> scan = det.scan(f.depth, *f.camera, f.ground);
     const std::vector<WindowScore> scores = det.score(f.depth, scan);
     std::vector<int> hard;
@@ -231,7 +231,7 @@ std::vector<HeldOut> score_held_out(Backend& backend, const std::vector<Model>& 
     plain.emplace_back(backend, m, plain_options);
   }
   std::vector<HeldOut> out(models.size());
-  for_each_frame(backend, data, models[0].binning, o.samples, 1, [&](const LoadedFrame& f) {
+  for_each_frame(backend, data, models[0], o.samples, 1, [&](const LoadedFrame& f) {
     std::mt19937_64 rng = frame_rng(o.seed ^ 0x5EEDull, 1000 + f.dataset, f.frame);
     std::vector<Window> windows;
     std::vector<int8_t> labels;
@@ -351,7 +351,7 @@ json calibrate_detections(Backend& backend, Model& m, const std::vector<SimDatas
   Detector det(backend, m);
   MatchedScores scores;
   int frames = 0;
-  for_each_frame(backend, data, m.binning, o.samples, o.frame_step, [&](const LoadedFrame& f) {
+  for_each_frame(backend, data, m, o.samples, o.frame_step, [&](const LoadedFrame& f) {
     if (!sets.calibrates(f, o)) return;
     match_detections(det.detect(f.depth, *f.camera, f.ground).detections, f.ground, f.people, o.match_distance_m,
                      scores);
@@ -393,9 +393,10 @@ TrainResult train_rdsf(Backend& backend, const TrainOptions& o, std::ostream* lo
   Model model;
   model.lut_bins = o.boost.lut_bins;
   model.relative_bins = o.relative_bins;
+  model.histogram_step = o.histogram_step;
   json report = {{"seed", o.seed}, {"rounds", o.boost.rounds}, {"search", "exhaustive"},
                  {"search_backend", backend.device().name}, {"lut_bins", o.boost.lut_bins},
-                 {"relative_bins", o.relative_bins}, {"data", o.data}, {"held_out", o.held_out}, {"phases", json::array()}};
+                 {"relative_bins", o.relative_bins}, {"histogram_step", o.histogram_step}, {"data", o.data}, {"held_out", o.held_out}, {"phases", json::array()}};
 
   auto t = Clock::now();
   Sets sets = collect(backend, Detector(backend, model), data, o);

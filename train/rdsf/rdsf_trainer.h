@@ -37,6 +37,7 @@ struct TrainOptions {
   // a detection within this of a person along the floor is theirs (scripts/evaluate_rdsf's rule).
   double match_distance_m = 0.3;
   int relative_bins = 0;  // Model::relative_bins of the model trained (0: absolute histograms)
+  int histogram_step = 1;  // Model::histogram_step of the model trained (1: every pixel edge)
 };
 
 struct TrainResult {

@@ -15,7 +15,7 @@ std::vector<SimDataset> open_datasets(const std::vector<std::string>& dirs, cons
   return out;
 }
 
-void for_each_frame(Backend& backend, const std::vector<SimDataset>& datasets, const DepthBinning& binning,
+void for_each_frame(Backend& backend, const std::vector<SimDataset>& datasets, const Model& model,
                     const SampleOptions& options, int frame_step, const std::function<void(const LoadedFrame&)>& visit) {
   require(frame_step >= 1, "frame step must be at least 1");
   std::unique_ptr<DepthHistograms> hist;
@@ -31,7 +31,8 @@ void for_each_frame(Backend& backend, const std::vector<SimDataset>& datasets, c
       f.ground = *ds.truth.ground_plane;
       f.people = truth_on_floor(ds.truth.frames.at(i), f.ground, options);
       if (!hist || hist->shape().width != f.depth.width || hist->shape().height != f.depth.height)
-        hist = std::make_unique<DepthHistograms>(backend, f.depth.width, f.depth.height, binning);
+        hist = std::make_unique<DepthHistograms>(backend, f.depth.width, f.depth.height, model.binning,
+                                                 model.histogram_step);
       hist->compute(f.depth);
       f.shape = hist->shape();
       f.integral = hist->download_integral();

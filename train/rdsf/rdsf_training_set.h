@@ -32,8 +32,9 @@ struct LoadedFrame {
 };
 
 // Calls visit for every frame_step-th frame of every dataset, in order; the integral histogram
-// is built on `backend`. Throws Error naming the dataset folder when it has no ground plane.
-void for_each_frame(Backend& backend, const std::vector<SimDataset>& datasets, const DepthBinning& binning,
+// is built on `backend` with the model's binning and lattice step. Throws Error naming the
+// dataset folder when it has no ground plane.
+void for_each_frame(Backend& backend, const std::vector<SimDataset>& datasets, const Model& model,
                     const SampleOptions& options, int frame_step, const std::function<void(const LoadedFrame&)>& visit);
 
 std::vector<SimDataset> open_datasets(const std::vector<std::string>& dirs, const std::string& option);
