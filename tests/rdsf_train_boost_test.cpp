@@ -159,6 +159,25 @@ TEST(RdsfTrainBoost, CombinesWeakFeaturesWhenNoneSeparatesAlone) {
   EXPECT_LT(r.training_error.back(), 0.08);
 }
 
+TEST(RdsfTrainBoost, ShrinkageScalesTheFirstTableAndSlowsTheFit) {
+  std::vector<int8_t> labels;
+  const MatrixSource m = one_informative(600, 40, 23, labels);
+  BoostOptions o;
+  o.rounds = 3;
+  o.lut_bins = 16;
+  const BoostResult plain = boost(m, labels, o);
+  o.shrinkage = 0.25;
+  const BoostResult shrunk = boost(m, labels, o);
+  // The first round sees the same weights, so it picks the same feature with a quarter of its table.
+  ASSERT_EQ(shrunk.weak[0].feature, plain.weak[0].feature);
+  for (size_t k = 0; k < plain.weak[0].lut.size(); ++k)
+    EXPECT_FLOAT_EQ(shrunk.weak[0].lut[k], 0.25f * plain.weak[0].lut[k]);
+  // The weights move less, so the second round's table is not the plain one's.
+  EXPECT_NE(shrunk.weak[1].lut, plain.weak[1].lut);
+  o.shrinkage = 0.0;
+  EXPECT_THROW(boost(m, labels, o), Error);
+}
+
 TEST(RdsfTrainBoost, RefusesASingleClass) {
   MatrixSource m(4, 2);
   const std::vector<int8_t> labels(4, 1);

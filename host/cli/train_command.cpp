@@ -66,6 +66,9 @@ CommandRunner add_train_command(CLI::App& app) {
       ->check(writable_output_file());
   cmd->add_option("--held-out", t.held_out, "evaluation dataset folders (other seeds)")->expected(1, -1);
   cmd->add_option("--rounds", t.boost.rounds, "boosting rounds = weak classifiers")->capture_default_str();
+  cmd->add_option("--shrinkage", t.boost.shrinkage, "each weak classifier's table scaled by this (1: plain Real AdaBoost)")
+      ->check(CLI::Range(0.01, 1.0))
+      ->capture_default_str();
   cmd->add_option("--seed", t.seed, "seed of sampling")->capture_default_str();
   cmd->add_option("--mining-rounds", t.mining_rounds, "hard-negative mining rounds")->capture_default_str();
   cmd->add_option("--mined-per-frame", t.mined_per_frame, "false positives kept per frame per mining round")

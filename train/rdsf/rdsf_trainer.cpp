@@ -395,7 +395,7 @@ TrainResult train_rdsf(Backend& backend, const TrainOptions& o, std::ostream* lo
   model.relative_bins = o.relative_bins;
   model.histogram_step = o.histogram_step;
   json report = {{"seed", o.seed}, {"rounds", o.boost.rounds}, {"search", "exhaustive"},
-                 {"search_backend", backend.device().name}, {"lut_bins", o.boost.lut_bins},
+                 {"search_backend", backend.device().name}, {"lut_bins", o.boost.lut_bins}, {"shrinkage", o.boost.shrinkage},
                  {"relative_bins", o.relative_bins}, {"histogram_step", o.histogram_step}, {"data", o.data}, {"held_out", o.held_out}, {"phases", json::array()}};
 
   auto t = Clock::now();

@@ -59,6 +59,7 @@ BoostResult real_adaboost(const FeatureSource& src, FeatureSearch& search, std::
   require(static_cast<int>(labels.size()) == n, "Real AdaBoost: labels and samples differ in number");
   require(search.features() == src.features(), "Real AdaBoost: the search and the source differ in features");
   require(o.rounds >= 1 && o.lut_bins >= 2, "Real AdaBoost: rounds must be >= 1, lut_bins >= 2");
+  require(o.shrinkage > 0 && o.shrinkage <= 1, "Real AdaBoost: shrinkage must be in (0, 1]");
   const double eps = o.epsilon > 0 ? o.epsilon : 0.5 / n;
   std::vector<double> w = initial_weights(labels);
   std::vector<float> values(n);
@@ -69,6 +70,7 @@ BoostResult real_adaboost(const FeatureSource& src, FeatureSearch& search, std::
     require(best.feature >= 0 && best.feature < src.features(), "Real AdaBoost: the search found no feature");
     src.values(best.feature, values);
     WeakLut weak{best.feature, lut_from(bin_weights(values, labels, w, o.lut_bins), eps), best.z};
+    for (float& h : weak.lut) h = static_cast<float>(h * o.shrinkage);
     double norm = 0.0;
     size_t wrong = 0;
     for (int i = 0; i < n; ++i) {

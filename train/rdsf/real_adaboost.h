@@ -44,6 +44,10 @@ struct BoostOptions {
   int rounds = 200;
   int lut_bins = 32;
   double epsilon = 0.0;   // ε of h = ½ ln((W+ + ε)/(W− + ε)); 0 means 1 / (2 · samples)
+  // Each table is scaled by this (0, 1] before it is used and kept (Friedman's shrinkage): a
+  // round moves the weights less, so later rounds see more of the samples and the sum is an
+  // average of more weak classifiers. 1 is plain Real AdaBoost.
+  double shrinkage = 1.0;
 };
 
 struct WeakLut {
