@@ -17,8 +17,12 @@ namespace vkp::cpu {
 namespace {
 
 // Σ sqrt(a_i·b_i) / sqrt(A·B) over n bins. The square roots in a loop of their own (this file is
-// built with -fno-math-errno, so they vectorise), then added in index order, one by one, as the
-// shader adds them. N = n when known at compile time (0: n at run time).
+// built with -fno-math-errno, so they vectorise); then bin i is added to lane i mod 8 and the
+// lanes are added in a fixed tree, the shader's order (kRootLanes), so the sum is eight short
+// chains instead of one of n additions. The padding up to a multiple of 8 adds +0, which changes
+// no lane. N = n when known at compile time (0: n at run time).
+constexpr size_t kRootLanes = 8;
+
 template <size_t N>
 [[gnu::always_inline]] inline float bhattacharyya_of(const uint32_t* a, const uint32_t* b, size_t n) {
   if constexpr (N != 0) n = N;
@@ -30,8 +34,12 @@ template <size_t N>
     roots[i] = std::sqrt(static_cast<float>(a[i]) * static_cast<float>(b[i]));
   }
   if (na == 0 || nb == 0) return 0.0f;
-  float sum = 0.0f;
-  for (size_t i = 0; i < n; ++i) sum += roots[i];
+  const size_t padded = (n + kRootLanes - 1) / kRootLanes * kRootLanes;
+  for (size_t i = n; i < padded; ++i) roots[i] = 0.0f;
+  std::array<float, kRootLanes> lane{};
+  for (size_t i = 0; i < padded; i += kRootLanes)
+    for (size_t l = 0; l < kRootLanes; ++l) lane[l] += roots[i + l];
+  const float sum = ((lane[0] + lane[4]) + (lane[2] + lane[6])) + ((lane[1] + lane[5]) + (lane[3] + lane[7]));
   const float ta = static_cast<float>(na), tb = static_cast<float>(nb);
   return sum / std::sqrt(ta * tb);
 }

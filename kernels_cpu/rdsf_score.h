@@ -15,7 +15,8 @@
 namespace vkp::cpu {
 
 // Bhattacharyya coefficient of two count histograms, each normalised to sum 1 (eqs. 1-2),
-// in the exact operation order the shader uses: Σ sqrt(a_b·b_b) / sqrt(A·B); 0 if either is empty.
+// in the exact operation order the shader uses: Σ sqrt(a_b·b_b) / sqrt(A·B), the sum as eight
+// lanes (bin i in lane i mod 8) added in a fixed tree; 0 if either is empty.
 float bhattacharyya(std::span<const uint32_t> a, std::span<const uint32_t> b);
 
 void rdsf_score(std::span<const uint32_t> integral, const IntegralHistogramShape& shape,

@@ -108,7 +108,9 @@ float weak_value(uint w, uint t) {
   uint na = 0u, nb = 0u, occluded = 0u;
   uint occluding = uint(win[w + OCCLUDING]);
   uint range = uint(win[w + BIN_RANGE]), first = range & 0xffffu, end = range >> 16;
-  precise float sum = 0.0;
+  // Bin i of the histogram goes to lane (i - first) mod 8, and the lanes are added in the CPU
+  // reference's tree (kernels_cpu/rdsf_score.cpp, bhattacharyya_of).
+  precise float lane[8] = float[8](0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
   for (uint i = 0u; i < pc.bins; ++i) {
     uint ca = kLattice != 0u ? lattice_count(ra, i) : rect_count(a.lines, i);
     uint cb = kLattice != 0u ? lattice_count(rb, i) : rect_count(b.lines, i);
@@ -116,8 +118,9 @@ float weak_value(uint w, uint t) {
     if (i < first || i >= end) continue;  // outside the histogram (Model::relative_bins)
     na += ca;
     nb += cb;
-    sum += sqrt(float(ca) * float(cb));
+    lane[(i - first) & 7u] += sqrt(float(ca) * float(cb));
   }
+  precise float sum = ((lane[0] + lane[4]) + (lane[2] + lane[6])) + ((lane[1] + lane[5]) + (lane[3] + lane[7]));
   float s = (na == 0u || nb == 0u) ? 0.0 : sum / sqrt(float(na) * float(nb));
   float h = lut_value(base + 3u, s);
   if (pc.occlusion != 0u) {

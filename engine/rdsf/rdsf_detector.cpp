@@ -175,6 +175,8 @@ bool Detector::has_depth_support(const DepthFrame& frame, const FloorPlane& grou
   const double min_support = options_.min_support;
   if (min_support <= 0) return true;
   const double depth = (w.floor_point + classified_middle() * ground.normal()).z();
+  // The test is decided as soon as enough cells agree: most scanned windows that pass do so early.
+  const int needed = static_cast<int>(std::ceil(min_support * kCellsX * kCellsY));
   int supported = 0;
   for (int cy = 0; cy < kCellsY; ++cy)
     for (int cx = 0; cx < kCellsX; ++cx) {
@@ -182,8 +184,9 @@ bool Detector::has_depth_support(const DepthFrame& frame, const FloorPlane& grou
       if (x < 0 || y < 0 || x >= frame.width || y >= frame.height) continue;
       const float z = frame.at(x, y);
       supported += z > 0 && std::isfinite(z) && std::abs(z - depth) <= options_.support_m;
+      if (supported >= needed) return true;
     }
-  return supported >= min_support * kCellsX * kCellsY;
+  return false;
 }
 
 Eigen::Vector3d Detector::vote_point(const DepthFrame& frame, const FloorPlane& ground, const Window& w) const {
