@@ -77,6 +77,7 @@ TEST(Cli, UnwritableOutputsAreRefusedBeforeTheWork) {
       {"detect --input " + file.string() + " --ground 1e999,0,0,1", "--ground"},
       {"detect" + input + " --histogram-step 9", "--histogram-step"},
       {"detect" + input + " --histogram-step 0", "--histogram-step"},
+      {"detect" + input + " --max-occluded 1.5", "--max-occluded"},
       {"run" + input + " --resources-every 0", "--resources-every"},
       {"run --input " + file.string() + " --no-frames --mot " + (dir / "t.csv").string(), "--mot"},
   };

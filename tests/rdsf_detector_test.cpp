@@ -2,6 +2,7 @@
 // both backends: same windows, scores within 1e-4, same detections within 1 mm.
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <random>
 
 #include <vkpeople/io.hpp>
@@ -64,6 +65,36 @@ TEST(RdsfDetector, RasterScanWindowsStandOnTheFloorAndScaleWithDistance) {
   EXPECT_NEAR(w3->box.h, 1.8 * 525 / 3.0, 0.5);
   EXPECT_NEAR(w3->box.v + w3->box.h, 239.5 + 1.2 * 525 / 3.0, 0.5);
   EXPECT_FALSE(det.window_at(f, camera, level, {0, 1.2, -1.0}).has_value()) << "behind the camera";
+}
+
+TEST(RdsfDetector, OccludedFractionCountsTheNearerPixelsOfTheClassifiedPart) {
+  DepthFrame f;
+  f.width = 640;
+  f.height = 480;
+  f.camera = Intrinsics{525, 525, 319.5, 239.5, 640, 480};
+  f.depth_m.assign(640 * 480, 6.0f);  // a wall behind the window
+  const PinholeCamera camera(*f.camera);
+  const FloorPlane level{{0, -1, 0, 1.2}};
+  const rdsf::Detector det(test::cpu_backend(), rdsf::Model{});
+  const auto w = det.window_at(f, camera, level, {0, 1.2, 4.0});
+  ASSERT_TRUE(w.has_value());
+  EXPECT_DOUBLE_EQ(det.occluded_fraction(f, *w), 0.0) << "the wall is behind the window";
+  // Something 2 m away over the window's left half and no reading over its right quarter: two
+  // thirds of the readings are hidden (holes count neither way).
+  const int middle = static_cast<int>(w->box.u + w->box.w / 2), right = static_cast<int>(w->box.u + 0.75 * w->box.w);
+  for (int y = 0; y < 480; ++y)
+    for (int x = 0; x < 640; ++x) {
+      if (x < middle) f.depth_m[y * 640 + x] = 2.0f;
+      if (x >= right) f.depth_m[y * 640 + x] = std::numeric_limits<float>::quiet_NaN();
+    }
+  EXPECT_NEAR(det.occluded_fraction(f, *w), 2.0 / 3.0, 0.03);
+  // A nearer surface within the occlusion margin (0.3 m) does not hide the window.
+  for (float& z : f.depth_m)
+    if (z == 2.0f) z = 3.8f;
+  EXPECT_DOUBLE_EQ(det.occluded_fraction(f, *w), 0.0);
+  rdsf::DetectorOptions o;
+  o.max_occluded = 1.5;
+  EXPECT_THROW(rdsf::Detector(test::cpu_backend(), rdsf::Model{}, o), Error);
 }
 
 TEST(RdsfDetector, ReadsTheHistogramAtTheModelsStepUnlessTold) {

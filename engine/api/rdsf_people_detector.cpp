@@ -40,8 +40,11 @@ rdsf::DetectorOptions options_of(const RdsfParams& p, const std::optional<double
   require(p.histogram_step >= 0 && p.histogram_step <= IntegralHistogramShape::kMaxStep,
           "RdsfParams::histogram_step: must be 0 (the model's) or 1.." + std::to_string(IntegralHistogramShape::kMaxStep) + ", got " +
               std::to_string(p.histogram_step));
+  require(p.max_occluded >= 0 && p.max_occluded <= 1,
+          "RdsfParams::max_occluded: must be in 0..1, got " + std::to_string(p.max_occluded));
   rdsf::DetectorOptions o;
   o.grid_step_m = p.grid_step_m;
+  o.max_occluded = p.max_occluded;
   o.occlusion = p.occlusion;
   o.histogram_step = p.histogram_step;
   if (min_score) {

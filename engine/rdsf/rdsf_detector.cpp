@@ -62,6 +62,8 @@ Detector::Detector(Backend& backend, Model model, DetectorOptions options)
               std::to_string(IntegralHistogramShape::kMaxStep));
   require(options_.grid_step_m > 0 && options_.max_range_m > options_.min_range_m && options_.bandwidth_m > 0,
           "RDSF detector: grid step, range and bandwidth must be positive");
+  require(options_.max_occluded >= 0 && options_.max_occluded <= 1,
+          "RDSF detector: max_occluded must be in 0..1");
 }
 
 std::optional<Window> Detector::window_at(const DepthFrame& frame, const PinholeCamera& camera,
@@ -189,6 +191,24 @@ bool Detector::has_depth_support(const DepthFrame& frame, const FloorPlane& grou
   return false;
 }
 
+double Detector::occluded_fraction(const DepthFrame& frame, const Window& w) const {
+  const ImageBox part = classified_part(w.box, model_);
+  const int x0 = std::clamp(static_cast<int>(part.u), 0, frame.width);
+  const int x1 = std::clamp(static_cast<int>(part.u + part.w), 0, frame.width);
+  const int y0 = std::clamp(static_cast<int>(part.v), 0, frame.height);
+  const int y1 = std::clamp(static_cast<int>(part.v + part.h), 0, frame.height);
+  const double nearer = w.center.z() - model_.occlusion_margin_m;
+  int reading = 0, occluding = 0;
+  for (int y = y0; y < y1; y += 2)  // every other pixel: a near window's part holds 50k
+    for (int x = x0; x < x1; x += 2) {
+      const float z = frame.at(x, y);
+      if (!(z > 0) || !std::isfinite(z)) continue;
+      ++reading;
+      occluding += z < nearer;
+    }
+  return reading > 0 ? static_cast<double>(occluding) / reading : 0.0;
+}
+
 Eigen::Vector3d Detector::vote_point(const DepthFrame& frame, const FloorPlane& ground, const Window& w) const {
   const double lift = classified_middle();
   const double window_depth = (w.floor_point + lift * ground.normal()).z();
@@ -231,6 +251,7 @@ FrameResult Detector::merge(const DepthFrame& frame, const PinholeCamera& camera
     if (!(static_cast<float>(m.mass) > options_.min_score.value_or(model_.detection_threshold))) continue;
     const auto w = window_at(frame, camera, ground, m.position);
     if (!w) continue;  // the mode's own window falls off the image: no box to report
+    if (occluded_fraction(frame, *w) > options_.max_occluded) continue;
     Detection d;
     d.height = person_height(frame, camera, ground, *w, model_.window_height_m);
     d.center = w->floor_point + ground.normal() * (0.5 * d.height);

@@ -35,6 +35,13 @@ struct DetectorOptions {
   int histogram_step = 0;           // the integral histogram's lattice pitch (IntegralHistogramShape::step); 0: the model's
   double bandwidth_m = 0.3;         // seed 001 eq. 12: mean-shift bandwidth
   bool snap_votes = true;           // vote at the measured depth (vote_position.h), not the window's
+  // A merged detection whose classified part is hidden by more than this fraction of its pixels
+  // with a reading (nearer than the window's depth less the model's occlusion margin) is dropped:
+  // what stands there is mostly out of sight, and the classifier was trained on people at least
+  // 60% visible (train/rdsf/rdsf_samples.h), so a window that scores high there is scoring the
+  // occluder. But people partly hidden by others are also dropped (docs/methods/rdsf.md
+  // measures it), so 1, which keeps every detection, is the default.
+  double max_occluded = 1.0;
   std::optional<float> min_score;   // report modes above this, not above the model's detection_threshold
 };
 
@@ -76,6 +83,9 @@ class Detector {
 
   // Whether the window passes the depth-support test (DetectorOptions::min_support).
   bool has_depth_support(const DepthFrame& frame, const FloorPlane& ground, const Window& w) const;
+  // The fraction of the classified part's pixels with a reading that lie nearer than the
+  // window's depth less the occlusion margin (seed 001 eq. 9's occluding pixels); 0 when none read.
+  double occluded_fraction(const DepthFrame& frame, const Window& w) const;
   // Where a positive window votes in the mean-shift (vote_position.h).
   Eigen::Vector3d vote_point(const DepthFrame& frame, const FloorPlane& ground, const Window& w) const;
 

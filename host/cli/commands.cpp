@@ -97,6 +97,8 @@ std::string in_flag_terms(std::string message) {
       {"SchedulerOptions::in_flight", "--in-flight"},
       {"SchedulerOptions::weak_fraction", "--weak"},
       {"RdsfParams::grid_step_m", "--grid-step"},
+      {"RdsfParams::max_occluded", "--max-occluded"},
+      {"RdsfParams::histogram_step", "--histogram-step"},
       {"StereoParams::max_disparity", "--max-disparity"},
       {"StereoParams::block", "--block"},
       {"StereoParams::foreground", "--foreground"},

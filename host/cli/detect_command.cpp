@@ -36,6 +36,7 @@ struct DetectOptions {
   std::string windows;
   bool no_occlusion = false;
   double grid_step = 0.1;
+  double max_occluded = 1.0;
   int decimation = 1;
   int histogram_step = 0;  // the model's
 };
@@ -94,6 +95,7 @@ DetectorParams detector_params(const DetectOptions& o, std::shared_ptr<Backend> 
   p.keep_windows = !o.windows.empty();
   p.rdsf.occlusion = !o.no_occlusion;
   p.rdsf.grid_step_m = o.grid_step;
+  p.rdsf.max_occluded = o.max_occluded;
   p.rdsf.decimation = o.decimation;
   p.rdsf.histogram_step = o.histogram_step;
   return p;
@@ -153,6 +155,10 @@ CommandRunner add_detect_command(CLI::App& app) {
   cmd->add_option("--windows", o->windows, "write every scanned window and its score (FILE.csv; numbered per frame)")
       ->check(writable_output_file());
   cmd->add_option("--grid-step", o->grid_step, "raster-scan step on the floor, metres")->check(CLI::Range(0.02, 0.5));
+  cmd->add_option("--max-occluded", o->max_occluded,
+                  "drop a detection when more than this fraction of its upper body's readings are hidden by "
+                  "something nearer (default 1: keep all)")
+      ->check(CLI::Range(0.0, 1.0));
   cmd->add_flag("--no-occlusion", o->no_occlusion, "score without occlusion weighting (seed 001 eq. 6)");
   cmd->add_option("--decimate", o->decimation,
                   "histograms and windows at 1/N of the frame's resolution (every N-th pixel; boxes in the "

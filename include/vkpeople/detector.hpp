@@ -42,6 +42,10 @@ struct RdsfParams {
   // pixels all count, unlike decimation. 0 (default): the step the model was trained at
   // (its histogram_step). docs/methods/rdsf.md measures 1 to 4.
   int histogram_step = 0;
+  // Drop a detection when more than this fraction of its classified part's readings lie in front
+  // of it (hidden behind something nearer), 0..1; 1 (default) keeps every detection.
+  // docs/methods/rdsf.md measures what it removes.
+  double max_occluded = 1.0;
 };
 
 struct DetectorParams {
