@@ -160,12 +160,21 @@ TEST(CameraFile, RefusesWhatOpenCVsParserCannotSurvive) {
        "%YAML:1.0\n---\nimage_width: 4\nimage_height: 3\ncamera_matrix: !!opencv-matrix\n   rows: 20000\n"
        "   cols: 20000\n   dt: d\n   data: [ 3.5, 0., 1.5, 0., 3.5, 1., 0., 0., 1. ]\n",
        "camera_matrix must be an OpenCV matrix (rows, cols, dt, data) of at most 9 values"},
+      // OpenCV would keep the low 32 bits: 4294967360 read as 64, a 64x48 camera.
+      {"wrapping_width.yml", "%YAML:1.0\nfx: 52.5\nfy: 52.5\ncx: 31.5\ncy: 23.5\nwidth: 4294967360\nheight: 48\n",
+       "line 6: the whole number 4294967360 does not fit in 32 bits"},
+      {"wrapping_rows.json", "{\"camera_matrix\": {\"rows\": 4294967299, \"cols\": 3}}",
+       "the whole number 4294967299 does not fit"},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.name);
     write_bytes(dir / c.name, c.text);
     expect_camera_error(dir / c.name, c.part);
   }
+  // Long numbers that are not whole ones, or in comments and quotes, are read as before.
+  write_bytes(dir / "long_reals.yml", "%YAML:1.0\n# serial 123456789012\nfx: 5250000000000e-11\nfy: 52.50000000000\n"
+                                      "cx: 31.5\ncy: 23.5\nwidth: 64\nheight: 48\nname: \"12345678901\"\n");
+  EXPECT_DOUBLE_EQ(read_camera_file((dir / "long_reals.yml").string()).fx, 52.5);
   // Found by the fuzz target: a NUL byte made OpenCV throw std::length_error, and "----x" then
   // "-" made it loop forever.
   for (const auto& [name, part] : {std::pair{"regression-nul-in-tag.yml", "a NUL byte at offset 64"},

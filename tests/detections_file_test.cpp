@@ -52,6 +52,14 @@ TEST(DetectionsFile, RefusesNumbersOutOfRange) {
                      "\"track_id\" must be an integer or null");
 }
 
+// A zero or scaled normal would put every person at a wrong or NaN height above the floor.
+TEST(DetectionsFile, RefusesAGroundPlaneWithoutAUnitNormal) {
+  expect_parse_error(R"({"ground_plane": [0, 0, 0, 1.2], "frames": []})",
+                     "\"ground_plane\": the normal (a, b, c) must have unit length, has 0");
+  expect_parse_error(R"({"ground_plane": [0, -2, 0, 1.2], "frames": []})", "must have unit length, has 2");
+  EXPECT_TRUE(parse_detections(R"({"ground_plane": [0, -0.96, -0.28, 2.2], "frames": []})", "P.json").ground_plane);
+}
+
 TEST(DetectionsFile, RefusesJsonNestedDeeperThanAnyDetectionsFile) {
   expect_parse_error("{\"frames\": " + std::string(100000, '[') + std::string(100000, ']') + "}",
                      "JSON nested deeper than 64 levels");

@@ -170,6 +170,10 @@ DetectionsFile parse_detections(const std::string& text, const std::string& name
   if (root.contains("ground_plane") && !root["ground_plane"].is_null()) {
     const auto g = numbers<4>(root, "ground_plane", "", name);
     f.ground_plane = FloorPlane{{g[0], g[1], g[2], g[3]}};
+    // A zero or scaled normal would put every person at a wrong or NaN height, unsaid.
+    const double n = f.ground_plane->normal().norm();
+    if (!(std::abs(n - 1.0) <= 1e-3))
+      fail(name, "\"ground_plane\": the normal (a, b, c) must have unit length, has " + std::to_string(n));
   }
   if (root.contains("backend") && root["backend"].is_string()) f.backend = root["backend"].get<std::string>();
   if (root.contains("timing_ms") && root["timing_ms"].is_object()) {

@@ -1,5 +1,6 @@
 #include "engine/io/camera_text_check.h"
 
+#include <algorithm>
 #include <cstddef>
 #include <string_view>
 #include <vector>
@@ -86,6 +87,42 @@ std::string yaml_document_problem(std::string_view text) {
   return "";
 }
 
+bool is_digit(char c) { return c >= '0' && c <= '9'; }
+bool is_word(char c) { return is_digit(c) || (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_' || c == '.'; }
+
+// OpenCV reads a number written as a whole one into an int and keeps its low 32 bits, so that
+// "width: 4294967360" would be read as 64. Whole numbers (outside comments and quotes) that do
+// not fit are refused before they can lie.
+std::string oversized_whole_number(std::string_view text) {
+  int line = 1;
+  bool quoted = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '\n') {
+      ++line;
+      quoted = false;
+    } else if (c == '"') {
+      quoted = !quoted;
+    } else if (c == '#' && !quoted && (i == 0 || is_blank(text[i - 1]))) {
+      while (i + 1 < text.size() && text[i + 1] != '\n') ++i;
+    } else if (is_digit(c) && !quoted && (i == 0 || !is_word(text[i - 1]))) {
+      std::size_t end = i;
+      unsigned long long value = 0;
+      bool big = false;
+      for (; end < text.size() && is_digit(text[end]); ++end) {
+        value = value * 10 + static_cast<unsigned>(text[end] - '0');
+        big = big || value > 2147483647ull;
+      }
+      const bool real = end < text.size() && (text[end] == '.' || text[end] == 'e' || text[end] == 'E');
+      if (big && !real)
+        return "line " + std::to_string(line) + ": the whole number " +
+               std::string(text.substr(i, std::min<std::size_t>(end - i, 24))) + " does not fit in 32 bits";
+      i = end - 1;
+    }
+  }
+  return "";
+}
+
 }  // namespace
 
 std::string camera_text_problem(const std::string& text) {
@@ -99,6 +136,7 @@ std::string camera_text_problem(const std::string& text) {
   if (yaml) {
     if (const std::string why = yaml_document_problem(text); !why.empty()) return "malformed camera file: " + why;
   }
+  if (const std::string why = oversized_whole_number(text); !why.empty()) return "malformed camera file: " + why;
   return "";
 }
 
