@@ -27,7 +27,7 @@ void check_options(const EvalOptions& o) {
   require(std::isfinite(o.rule.max_distance_m) && o.rule.max_distance_m >= 0,
           "match distance must be a finite number >= 0, got " + std::to_string(o.rule.max_distance_m));
   require(o.rule.min_iou > 0 && o.rule.min_iou <= 1, "minimum IoU must be in (0, 1]");
-  require(std::isfinite(o.min_visible), "minimum visible fraction must be finite");
+  require(std::isfinite(o.min_visible), "EvalOptions::min_visible: must be a finite number");
 }
 
 // Box IoU matching on files without boxes would score every person a miss without a word.

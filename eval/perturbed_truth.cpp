@@ -32,8 +32,10 @@ Detection detection_at(const Pose& floor_to_cam, const Eigen::Vector2d& p, doubl
 
 DetectionsFile perturb_truth(const DetectionsFile& truth, const PerturbOptions& o, const std::string& name) {
   require(truth.ground_plane.has_value(), name + ": the truth has no ground_plane to perturb positions on");
-  require(o.drop >= 0 && o.drop <= 1 && o.false_per_frame >= 0 && o.jitter_m >= 0,
-          "PerturbOptions: drop must be in 0..1, false_per_frame and jitter_m non-negative");
+  // Written so that NaN fails too; the bounds keep an absurd request from filling the memory.
+  require(o.drop >= 0 && o.drop <= 1, "PerturbOptions::drop: must be a probability, in 0..1");
+  require(o.false_per_frame >= 0 && o.false_per_frame <= 100, "PerturbOptions::false_per_frame: must be in 0..100");
+  require(o.jitter_m >= 0 && o.jitter_m <= 10, "PerturbOptions::jitter_m: must be in 0..10 metres");
   const Pose to_cam = floor_to_camera(*truth.ground_plane);
   const Pose to_floor = to_cam.inverse();
   FloorArea area;

@@ -3,6 +3,8 @@
 // dropped frames, weak detections in the second pass, out-of-order time, and the empty cases.
 #include <gtest/gtest.h>
 
+#include <functional>
+#include <limits>
 #include <map>
 #include <set>
 
@@ -187,6 +189,34 @@ TEST(TrackDetections, FramesOutOfOrderAreTrackedInTimeOrder) {
   ASSERT_EQ(b.frames.size(), 12u);
   EXPECT_EQ(b.frames[5].frame, 5);
   EXPECT_EQ(b.frames[5].detections.at(0).track_id, 1);
+}
+
+// Options that are not numbers, or out of their range, are refused naming the field, NaN too
+// (a comparison alone would let it through).
+TEST(TrackerOptionsCheck, EveryBadValueIsRefusedNamingItsField) {
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  const std::vector<std::pair<std::function<void(TrackingOptions&)>, std::string>> cases = {
+      {[&](TrackingOptions& o) { o.kalman.gate = nan; }, "TrackerOptions::gate"},
+      {[&](TrackingOptions& o) { o.kalman.accel_sigma = 0; }, "TrackerOptions::accel_sigma"},
+      {[&](TrackingOptions& o) { o.kalman.coast_report_s = nan; }, "TrackerOptions::coast_report_s"},
+      {[&](TrackingOptions& o) { o.kalman.appearance_weight = -1; }, "TrackerOptions::appearance_weight"},
+      {[&](TrackingOptions& o) { o.kalman.max_unseen_s = inf; }, "TrackerOptions::max_unseen_s"},
+      {[&](TrackingOptions& o) { o.kalman.high_score = inf; }, "TrackerOptions::high_score"},
+      {[&](TrackingOptions& o) { o.kalman.birth_window_s = nan; }, "TrackerOptions::birth_window_s"},
+      {[&](TrackingOptions& o) { o.noise.base_m = nan; }, "MeasurementNoise::base_m"},
+      {[&](TrackingOptions& o) { o.noise.per_range2 = -1; }, "MeasurementNoise::per_range2"},
+      {[&](TrackingOptions& o) { o.fps = nan; }, "TrackingOptions::fps"},
+  };
+  for (const auto& [harm, field] : cases) {
+    TrackingOptions o;
+    harm(o);
+    try {
+      PeopleTracker tracker(o);
+      ADD_FAILURE() << field << " was accepted";
+    } catch (const Error& e) {
+      EXPECT_EQ(std::string(e.what()).rfind(field + ": ", 0), 0u) << e.what();
+    }
+  }
 }
 
 TEST(TrackDetections, AFrameWithoutTimeNeedsTheFrameRate) {

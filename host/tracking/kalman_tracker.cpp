@@ -24,15 +24,34 @@ std::vector<int> where(size_t n, const std::function<bool(int)>& keep) {
   return out;
 }
 
+// Written so that NaN fails too.
+void require_positive(double v, const char* field) {
+  require(v > 0 && std::isfinite(v), std::string("TrackerOptions::") + field + ": must be a positive number, is " +
+                                         std::to_string(v));
+}
+
+void require_non_negative(double v, const char* field) {
+  require(v >= 0 && std::isfinite(v), std::string("TrackerOptions::") + field +
+                                          ": must be a number that is not negative, is " + std::to_string(v));
+}
+
 }  // namespace
 
 KalmanTracker::KalmanTracker(TrackerOptions options) : options_(options) {
-  require(options_.accel_sigma > 0 && options_.initial_velocity_sigma > 0 && options_.gate > 0,
-          "TrackerOptions: accel_sigma, initial_velocity_sigma and gate must be positive");
+  require_positive(options_.accel_sigma, "accel_sigma");
+  require_positive(options_.initial_velocity_sigma, "initial_velocity_sigma");
+  require_positive(options_.gate, "gate");
+  require_positive(options_.bearing_gate, "bearing_gate");
   require(options_.birth_hits >= 1, "TrackerOptions::birth_hits: must be at least 1");
+  require(std::isfinite(options_.high_score), "TrackerOptions::high_score: must be a finite number");
+  require(std::isfinite(options_.low_score), "TrackerOptions::low_score: must be a finite number");
   require(options_.low_score <= options_.high_score, "TrackerOptions::low_score: must not exceed high_score");
-  require(options_.max_unseen_s >= 0, "TrackerOptions::max_unseen_s: must not be negative");
-  require(options_.max_occluded_s >= 0, "TrackerOptions::max_occluded_s: must not be negative");
+  require_non_negative(options_.max_unseen_s, "max_unseen_s");
+  require_non_negative(options_.max_occluded_s, "max_occluded_s");
+  require_non_negative(options_.coast_report_s, "coast_report_s");
+  require_non_negative(options_.appearance_weight, "appearance_weight");
+  require(options_.colour_memory >= 0 && options_.colour_memory <= 1, "TrackerOptions::colour_memory: must be in 0..1");
+  require_non_negative(options_.birth_window_s, "birth_window_s");
   require(options_.birth_hits == 1 || options_.birth_window_s > 0,
           "TrackerOptions::birth_window_s: must be positive when a track needs more than one hit");
 }

@@ -1,6 +1,7 @@
 #include "host/tracking/people_tracker.h"
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 #include <string>
 
@@ -8,8 +9,23 @@
 
 namespace vkp::tracking {
 
+namespace {
+
+const TrackingOptions& checked(const TrackingOptions& o) {
+  require(o.noise.base_m > 0 && std::isfinite(o.noise.base_m),
+          "MeasurementNoise::base_m: must be a positive number of metres, is " + std::to_string(o.noise.base_m));
+  require(o.noise.per_range2 >= 0 && std::isfinite(o.noise.per_range2),
+          "MeasurementNoise::per_range2: must be a number that is not negative, is " +
+              std::to_string(o.noise.per_range2));
+  require(!o.fps || (*o.fps > 0 && std::isfinite(*o.fps)),
+          "TrackingOptions::fps: must be a positive number, is " + std::to_string(o.fps.value_or(0)));
+  return o;
+}
+
+}  // namespace
+
 PeopleTracker::PeopleTracker(const TrackingOptions& options)
-    : options_(options), kalman_(options.kalman), greedy_(options.greedy_options), colour_(options.colour_options) {}
+    : options_(checked(options)), kalman_(options.kalman), greedy_(options.greedy_options), colour_(options.colour_options) {}
 
 std::vector<TrackReport> PeopleTracker::step(double t, const std::vector<Measurement>& z,
                                              const OcclusionTest& occluded) {

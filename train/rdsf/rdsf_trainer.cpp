@@ -7,6 +7,7 @@
 #include <span>
 
 #include "engine/core/error.h"
+#include "engine/kernels/integral_histogram.h"
 #include "train/rdsf/detection_threshold.h"
 #include "train/rdsf/pair_search.h"
 #include "engine/rdsf/rdsf_detector.h"
@@ -21,6 +22,7 @@ namespace {
 using nlohmann::json;
 using Clock = std::chrono::steady_clock;
 constexpr float kRejected = -std::numeric_limits<float>::infinity();
+constexpr int kMaxRounds = 100000;
 
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
@@ -380,13 +382,31 @@ json samples_json(const Sets& s) {
           {"calibration_unit", s.by_dataset ? "dataset" : "frame"}};
 }
 
+// Every option before any dataset is read: a bad one must not cost a training run to find. The
+// upper bounds are far above any useful run and keep an absurd one from running for days.
+void check_options(const TrainOptions& o) {
+  const auto in = [](double v, double lo, double hi) { return v >= lo && v <= hi; };  // NaN fails
+  require(!o.data.empty(), "TrainOptions::data: at least one dataset folder is required");
+  require(in(o.boost.rounds, 1, kMaxRounds), "BoostOptions::rounds: must be in 1.." + std::to_string(kMaxRounds));
+  require(in(o.boost.lut_bins, 2, 128), "BoostOptions::lut_bins: must be in 2..128");
+  require(o.boost.shrinkage > 0 && o.boost.shrinkage <= 1, "BoostOptions::shrinkage: must be in (0, 1]");
+  require(o.target_fp > 0 && o.target_fp < 1, "TrainOptions::target_fp: must be in (0, 1)");
+  require(in(o.mining_rounds, 0, 100), "TrainOptions::mining_rounds: must be in 0..100");
+  require(in(o.mined_per_frame, 1, 100000), "TrainOptions::mined_per_frame: must be in 1..100000");
+  require(o.frame_step >= 1, "TrainOptions::frame_step: must be at least 1");
+  require(o.calibration_every >= 2, "TrainOptions::calibration_every: must be at least 2");
+  require(in(o.relative_bins, 0, DepthBinning::kMaxBins), "TrainOptions::relative_bins: must be in 0..64");
+  require(in(o.histogram_step, 1, IntegralHistogramShape::kMaxStep), "TrainOptions::histogram_step: must be in 1..8");
+  require(o.cascade.keep_positives > 0 && o.cascade.keep_positives <= 1, "CascadeOptions::keep_positives: must be in (0, 1]");
+  require(std::isfinite(o.cascade.margin), "CascadeOptions::margin: must be a finite number");
+  require(in(o.cascade.loss, 0, 0.5), "CascadeOptions::loss: must be in 0..0.5");
+  require(in(o.cascade.stage_loss, 0, 0.5), "CascadeOptions::stage_loss: must be in 0..0.5");
+}
+
 }  // namespace
 
 TrainResult train_rdsf(Backend& backend, const TrainOptions& o, std::ostream* log) {
-  require(!o.data.empty(), "TrainOptions::data: at least one dataset folder is required");
-  require(o.target_fp > 0 && o.target_fp < 1, "target false-positive rate must be in (0, 1)");
-  require(o.mining_rounds >= 0 && o.mined_per_frame >= 1, "mining rounds must be >= 0 and mined per frame >= 1");
-  require(o.calibration_every >= 2, "calibration frame interval must be at least 2");
+  check_options(o);
   const auto start = Clock::now();
   const auto data = open_datasets(o.data, "TrainOptions::data");
   const auto held = open_datasets(o.held_out, "TrainOptions::held_out");
