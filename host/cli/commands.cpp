@@ -3,6 +3,9 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <utility>
@@ -29,9 +32,60 @@ std::vector<RegisteredCommand> registered_commands() {
   return r;
 }
 
+namespace {
+
+std::string finite_number(const std::string& text) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (!text.empty() && end == text.c_str() + text.size() && std::isfinite(v)) return "";
+  return "must be a finite number, got '" + text + "'";
+}
+
+std::string unsigned_number(const std::string& text) {
+  const size_t first = text.find_first_not_of(" \t");
+  if (first != std::string::npos && text[first] != '-' && text[first] != '+') {
+    errno = 0;
+    char* end = nullptr;
+    std::strtoull(text.c_str(), &end, 0);
+    if (errno == 0 && end == text.c_str() + text.size()) return "";
+  }
+  return "must be a whole number from 0 to 2^64 - 1, got '" + text + "'";
+}
+
+bool of_type(const CLI::Option& o, const std::string& type) { return o.get_type_name().rfind(type, 0) == 0; }
+
+CLI::Validator number_where(bool (*holds)(double), const std::string& what) {
+  return CLI::Validator(
+      [holds, what](const std::string& text) -> std::string {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        if (!text.empty() && end == text.c_str() + text.size() && holds(v)) return "";
+        return "must be " + what + ", got '" + text + "'";
+      },
+      "");
+}
+
+}  // namespace
+
+CLI::Validator positive_number() {
+  return number_where([](double v) { return v > 0; }, "a positive number");
+}
+
+CLI::Validator non_negative_number() {
+  return number_where([](double v) { return v >= 0; }, "a number that is not negative");
+}
+
+void check_numbers(CLI::App& app) {
+  for (CLI::Option* o : app.get_options()) {
+    if (of_type(*o, "FLOAT")) o->check(CLI::Validator(finite_number, ""));
+    else if (of_type(*o, "UINT")) o->check(CLI::Validator(unsigned_number, ""));
+  }
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) check_numbers(*sub);
+}
+
 void add_backend_options(CLI::App* cmd, BackendChoice& choice) {
   cmd->add_option("--backend", choice.name, "auto | cpu | vulkan")->check(CLI::IsMember({"auto", "cpu", "vulkan"}));
-  cmd->add_option("--device", choice.device, "Vulkan device index (see vkpeople info)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--device", choice.device, "Vulkan device index (see vkpeople info)")->check(non_negative_number());
   cmd->add_option("--threads", choice.threads, "CPU backend threads (default 0: one per hardware thread)")
       ->check(CLI::Range(0, 1024));
 }
@@ -90,8 +144,24 @@ std::string in_flag_terms(std::string message) {
       {"(DepthFrame::camera)", "(give --camera)"},
       {"(camera_path)", "(--camera)"},
       {"DetectorParams::model_path", "--model"},
-      {"(TrackingOptions::fps)", "(--fps)"},
+      {"TrackingOptions::fps", "--fps"},
       {"TrackerOptions::low_score", "--low-score"},
+      {"TrackerOptions::high_score", "--high-score"},
+      {"TrackerOptions::accel_sigma", "--accel-sigma"},
+      {"TrackerOptions::gate", "--gate"},
+      {"TrackerOptions::max_unseen_s", "--max-unseen"},
+      {"TrackerOptions::max_occluded_s", "--max-occluded"},
+      {"TrackerOptions::coast_report_s", "--coast"},
+      {"TrackerOptions::appearance_weight", "--appearance-weight"},
+      {"MeasurementNoise::base_m", "--noise-base"},
+      {"MeasurementNoise::per_range2", "--noise-range2"},
+      {"PerturbOptions::drop", "--drop"},
+      {"PerturbOptions::false_per_frame", "--false-per-frame"},
+      {"PerturbOptions::jitter_m", "--jitter"},
+      {"EvalOptions::min_visible", "--min-visible"},
+      {"DepthBinning::bins", "--bins"},
+      {"DepthBinning::bin_m", "--bin-width"},
+      {"DepthBinning::min_m", "--min-depth"},
       {"TrackerOptions::birth_hits", "--birth-hits"},
       {"TrackerOptions::birth_window_s", "--birth-window"},
       {"SchedulerOptions::in_flight", "--in-flight"},
@@ -108,6 +178,20 @@ std::string in_flag_terms(std::string message) {
       {"VulkanOptions::local_size", "VKPEOPLE_LOCAL_SIZE"},
       {"TrainOptions::held_out", "--held-out"},
       {"TrainOptions::data", "--data"},
+      {"TrainOptions::mining_rounds", "--mining-rounds"},
+      {"TrainOptions::mined_per_frame", "--mined-per-frame"},
+      {"TrainOptions::frame_step", "--frame-step"},
+      {"TrainOptions::calibration_every", "--calibration-every"},
+      {"TrainOptions::relative_bins", "--relative-bins"},
+      {"BoostOptions::rounds", "--rounds"},
+      {"BoostOptions::shrinkage", "--shrinkage"},
+      {"TrainOptions::histogram_step", "--histogram-step"},
+      {"CascadeOptions::keep_positives", "--cascade-keep"},
+      {"CascadeOptions::margin", "--cascade-margin"},
+      {"CascadeOptions::loss", "--cascade-loss"},
+      {"CascadeOptions::stage_loss", "--stage-loss"},
+      {"SchedulerOptions::methods", "--method"},
+      {"PeopleDetector::create", "--method"},
       {"Scenario::frames", "--frames"},
       {"write_dataset out_dir", "--out"},
       {"make_scenario name", "--scenario"},

@@ -29,6 +29,17 @@ struct RegisteredCommand {
 // Sorted by name, so --help lists them in a stable order.
 std::vector<RegisteredCommand> registered_commands();
 
+// CLI11 reads "nan", "inf" and "" into floating-point options and lets NaN through its ranges, and
+// reads "-1" or an overflowing number into unsigned ones as 2^64 - 1. This holds every option of
+// `app` and its subcommands, present and to come, to finite numbers and to unsigned values that
+// are written without a sign and fit.
+void check_numbers(CLI::App& app);
+
+// CLI11's PositiveNumber and NonNegativeNumber, with a message that does not spell out the
+// largest double in 300 digits.
+CLI::Validator positive_number();
+CLI::Validator non_negative_number();
+
 // --backend auto|cpu|vulkan and --device N, as every command that runs kernels takes them.
 void add_backend_options(CLI::App* cmd, BackendChoice& choice);
 

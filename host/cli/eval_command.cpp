@@ -1,6 +1,5 @@
 // vkpeople eval: detection and tracking scores of a prediction file against a truth file
 // (docs/methods/evaluation.md defines them; docs/formats.md gives the --json output).
-#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <string>
@@ -26,17 +25,6 @@ struct EvalCommandOptions {
   bool json = false;
   bool distance_given = false;
 };
-
-// CLI11's NonNegativeNumber lets "nan" and "inf" through.
-std::string finite_non_negative(const std::string& text) {
-  try {
-    size_t used = 0;
-    const double v = std::stod(text, &used);
-    if (used == text.size() && std::isfinite(v) && v >= 0) return "";
-  } catch (const std::exception&) {
-  }
-  return "must be a finite number >= 0, got '" + text + "'";
-}
 
 std::string png_name(const std::string& path) {
   return lower_extension(path) == ".png" ? "" : "must name a .png file, got '" + path + "'";
@@ -82,7 +70,7 @@ CommandRunner add_eval_command(CLI::App& app) {
   auto* distance = cmd->add_option("--match-distance", o->match_distance,
                                    "metres between the floor points of a truth and a prediction that still match "
                                    "(default 0.5); HOTA's similarity 1 - d / M falls to 0 there")
-                       ->check(CLI::Validator(finite_non_negative, "METRES", "finite_non_negative"));
+                       ->check(non_negative_number());
   cmd->add_flag("--iou", o->iou, "match image boxes at IoU >= 0.5 instead of floor distance")->excludes(distance);
   cmd->add_option("--min-visible", o->min_visible,
                   "truth persons with a smaller visible fraction are don't care (default 0: none)")

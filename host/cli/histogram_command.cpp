@@ -31,6 +31,10 @@ struct HistogramOptions {
   bool json = false;
 };
 
+// A generated frame is for timing the kernels: its integral histogram is held to what any
+// machine can hold, not to what the command line can say.
+constexpr size_t kMaxGeneratedIntegralBytes = size_t{1} << 31;
+
 DepthFrame load_or_generate(const HistogramOptions& o) {
   if (!o.input.empty()) return load_depth_frame(o.input, o.camera);
   std::smatch m;
@@ -38,6 +42,10 @@ DepthFrame load_or_generate(const HistogramOptions& o) {
   require(std::regex_match(o.generate, m, size_re), "--generate: expected WxH or WxH:SEED, got '" + o.generate + "'");
   const int w = std::stoi(m[1]), h = std::stoi(m[2]);
   require(w > 0 && h > 0 && w <= 8192 && h <= 8192, "--generate: size must be 1..8192 on each side");
+  const size_t bytes = IntegralHistogramShape{w, h, o.binning.bins, 1}.bytes();
+  require(bytes <= kMaxGeneratedIntegralBytes, "--generate, --bins: the integral histogram of " + o.generate + " with " +
+                                                   std::to_string(o.binning.bins) + " bins would take " +
+                                                   std::to_string(bytes >> 20) + " MiB (at most 2048)");
   return synthetic_depth_frame(w, h, m[3].matched ? std::stoull(m[3]) : 1);
 }
 
@@ -93,7 +101,7 @@ CommandRunner add_histogram_command(CLI::App& app) {
   cmd->add_option("--generate", o->generate, "use a generated frame of WxH[:SEED] pixels instead of --input");
   add_backend_options(cmd, o->backend);
   cmd->add_option("--bins", o->binning.bins, "number of depth bins")->check(CLI::Range(1, DepthBinning::kMaxBins));
-  cmd->add_option("--bin-width", o->binning.bin_m, "bin width in metres")->check(CLI::PositiveNumber);
+  cmd->add_option("--bin-width", o->binning.bin_m, "bin width in metres")->check(positive_number());
   cmd->add_option("--min-depth", o->binning.min_m, "first bin edge in metres");
   cmd->add_option("--repeat", o->repeat, "run N times and report the median")->check(CLI::Range(1, 100000));
   cmd->add_flag("--json", o->json, "print JSON");

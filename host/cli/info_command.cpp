@@ -104,7 +104,7 @@ CommandRunner add_info_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("info", "Vulkan devices found, the one chosen, its limits and subgroup size");
   cmd->add_flag("--json", o->json, "print JSON");
   cmd->add_option("--device", o->device, "index of the Vulkan device to choose (default: best; $VKPEOPLE_DEVICE)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative_number());
   return [o] { return run_info(*o); };
 }
 

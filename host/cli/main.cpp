@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   std::map<std::string, vkp::cli::CommandRunner> runners;
   for (const auto& c : vkp::cli::registered_commands()) runners[c.name] = c.factory(app);
+  vkp::cli::check_numbers(app);
 
   if (argc > 1 && argv[1][0] != '-' && runners.count(argv[1]) == 0) {
     std::cerr << "vkpeople: unknown command '" << argv[1] << "' (see vkpeople --help)\n";

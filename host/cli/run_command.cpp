@@ -6,7 +6,6 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -41,11 +40,11 @@ struct RunOptions {
 
 std::vector<std::string> split_methods(const std::string& text) {
   std::vector<std::string> out;
-  std::stringstream s(text);
-  for (std::string m; std::getline(s, m, ',');) {
-    require(!m.empty(), "--method: an empty name in '" + text + "'");
-    out.push_back(m);
-  }
+  size_t start = 0;
+  for (size_t comma; (comma = text.find(',', start)) != std::string::npos; start = comma + 1)
+    out.push_back(text.substr(start, comma - start));
+  out.push_back(text.substr(start));  // "rdsf," ends in an empty name, which getline would drop
+  for (const std::string& m : out) require(!m.empty(), "--method: an empty name in '" + text + "'");
   return out;
 }
 

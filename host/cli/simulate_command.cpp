@@ -18,6 +18,9 @@ namespace vkp::cli {
 
 namespace {
 
+// Hours of frames at any scenario's rate, and tens of gigabytes: far beyond a useful dataset.
+constexpr int kMaxFrames = 100000;
+
 struct SimulateOptions {
   std::string scenario;
   int frames = 100;
@@ -57,7 +60,6 @@ int run_simulate(const SimulateOptions& o) {
     return 0;
   }
   require(!o.scenario.empty(), "--scenario: required (see --list)");
-  require(o.frames >= 1, "--frames: must be at least 1, is " + std::to_string(o.frames));
   const sim::Scenario s = sim::make_scenario(o.scenario, o.seed, o.frames);
   if (!o.preview.empty()) {
     write_preview(s, o.preview);
@@ -76,11 +78,9 @@ CommandRunner add_simulate_command(CLI::App& app) {
   auto o = std::make_shared<SimulateOptions>();
   CLI::App* cmd = app.add_subcommand("simulate", "Render a deterministic labelled dataset of people (depth, stereo, thermal)");
   cmd->add_option("--scenario", o->scenario, "scenario name (see --list)");
-  cmd->add_option("--frames", o->frames, "number of frames (>= 1, default 100)");
-  cmd->add_option("--seed", o->seed, "random seed: the same seed gives identical files (default 1)")
-      ->check(CLI::Validator(
-          [](const std::string& v) { return v.find('-') == std::string::npos ? "" : "must not be negative, got " + v; },
-          "UINT"));
+  cmd->add_option("--frames", o->frames, "number of frames (1 .. 100000, default 100)")
+      ->check(CLI::Range(1, kMaxFrames));
+  cmd->add_option("--seed", o->seed, "random seed: the same seed gives identical files (default 1)");
   cmd->add_option("--out", o->out, "dataset folder to write (new, empty, or an earlier simulate output)");
   cmd->add_flag("--list", o->list, "print the scenarios and exit");
   cmd->add_option("--preview", o->preview, "also write a picture of the last frame with its truth boxes (.png)");

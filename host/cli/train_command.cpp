@@ -42,7 +42,6 @@ void print_summary(const nlohmann::json& r) {
 
 int run_train(const TrainCliOptions& o) {
   require(!o.out.empty(), "--out: required (the model file to write)");
-  require(o.train.boost.rounds >= 1, "--rounds: must be at least 1");
   const auto backend = make_backend(o.backend);
   const rdsf::TrainResult r = rdsf::train_rdsf(*backend, o.train, &std::cerr);
   rdsf::write_model(o.out, r.model);
