@@ -66,5 +66,6 @@ add_executable(vkpeople
   cli/track_command.cpp
   cli/tracking_options.cpp
   cli/train_command.cpp
+  cli/written_outputs.cpp
 )
 target_link_libraries(vkpeople PRIVATE vkpeople_lib vkp_scheduler vkp_tracking vkp_sim vkp_train vkp_eval CLI11::CLI11 opencv_imgproc opencv_imgcodecs)

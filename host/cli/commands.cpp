@@ -1,5 +1,6 @@
 #include "host/cli/commands.h"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -10,8 +11,12 @@
 #include <iostream>
 #include <utility>
 
+#include <opencv2/imgcodecs.hpp>
+
 #include <vkpeople/io.hpp>
 #include <vkpeople/log.hpp>
+
+#include "engine/io/file_io.h"
 
 namespace vkp::cli {
 
@@ -92,12 +97,23 @@ void add_backend_options(CLI::App* cmd, BackendChoice& choice) {
 
 namespace {
 
+// Whether a file can be made in dir, found by making one: permission bits alone do not say it for
+// root, a read-only mount or a folder such as /proc.
+bool can_create_file_in(const std::filesystem::path& dir) {
+  const std::filesystem::path probe = dir / (".vkpeople-probe-" + std::to_string(::getpid()));
+  const int fd = ::open(probe.c_str(), O_WRONLY | O_CREAT | O_EXCL, 0600);
+  if (fd < 0) return false;
+  ::close(fd);
+  ::unlink(probe.c_str());
+  return true;
+}
+
 // "" when `dir` is a folder this process may write into, else why not.
 std::string unwritable_folder(const std::filesystem::path& dir) {
   std::error_code ec;
   if (!std::filesystem::exists(dir, ec)) return "the folder " + dir.string() + " does not exist";
   if (!std::filesystem::is_directory(dir, ec)) return dir.string() + " is not a folder";
-  if (::access(dir.c_str(), W_OK) != 0) return "the folder " + dir.string() + " cannot be written";
+  if (!can_create_file_in(dir)) return "the folder " + dir.string() + " cannot be written";
   return "";
 }
 
@@ -105,18 +121,36 @@ std::filesystem::path folder_of(const std::filesystem::path& p) {
   return p.parent_path().empty() ? std::filesystem::path(".") : p.parent_path();
 }
 
+std::string output_file_problem(const std::string& path) {
+  if (path == "-") return "";
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) return path + " is a folder, not a file";
+  const std::string why = unwritable_folder(folder_of(path));
+  return why.empty() ? "" : "cannot write " + path + ": " + why;
+}
+
 }  // namespace
 
-CLI::Validator writable_output_file() {
+CLI::Validator writable_output_file() { return CLI::Validator(output_file_problem, "FILE"); }
+
+CLI::Validator writable_output_image() {
   return CLI::Validator(
       [](const std::string& path) -> std::string {
-        if (path == "-") return "";
-        std::error_code ec;
-        if (std::filesystem::is_directory(path, ec)) return path + " is a folder, not a file";
-        const std::string why = unwritable_folder(folder_of(path));
-        return why.empty() ? "" : "cannot write " + path + ": " + why;
+        if (std::string why = output_file_problem(path); !why.empty()) return why;
+        if (cv::haveImageWriter(path)) return "";
+        return "cannot write " + path + ": no image format has the extension '" +
+               std::filesystem::path(path).extension().string() + "' (use .png)";
       },
-      "FILE");
+      "IMAGE");
+}
+
+CLI::Validator writable_png_file() {
+  return CLI::Validator(
+      [](const std::string& path) -> std::string {
+        if (std::string why = output_file_problem(path); !why.empty()) return why;
+        return lower_extension(path) == ".png" ? "" : "must name a .png file, got '" + path + "'";
+      },
+      "FILE.png");
 }
 
 CLI::Validator writable_output_folder() {

@@ -46,6 +46,11 @@ void add_backend_options(CLI::App* cmd, BackendChoice& choice);
 // An output file's path, checked when the options are parsed, before any work: its folder exists
 // and can be written, and the path is not a folder ("-", stdout, passes).
 CLI::Validator writable_output_file();
+// An output image: writable_output_file(), with an extension OpenCV has an encoder for (.png,
+// .jpg, ...), so that the picture drawn at the end of the work can be written.
+CLI::Validator writable_output_image();
+// An output that must be a PNG: writable_output_file() with the extension .png.
+CLI::Validator writable_png_file();
 // The same for an output folder: it exists and can be written, or it can be made in a folder
 // that exists and can be written.
 CLI::Validator writable_output_folder();

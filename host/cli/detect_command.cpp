@@ -17,6 +17,7 @@
 #include "host/backend_factory.h"
 #include "host/cli/commands.h"
 #include "host/cli/depth_drawing.h"
+#include "host/cli/written_outputs.h"
 #include "host/model_paths.h"
 
 namespace vkp::cli {
@@ -110,6 +111,7 @@ int run_detect(const DetectOptions& o) {
 
   DetectionsFile out;
   out.backend = detector->backend().description;
+  WrittenOutputs written;  // a frame that fails takes back the pictures and windows of those before it
   std::vector<double> ms;
   for (size_t i = 0; i < source.size(); ++i) {
     const SensorFrame frame = source.load_frame(i);
@@ -123,8 +125,16 @@ int run_detect(const DetectOptions& o) {
     if (i == 0) out.camera = *depth.camera;
     if (!out.ground_plane && d.floor_origin != FloorOrigin::Missing) out.ground_plane = d.floor;
     out.frames.push_back({source.frame_number(i), source.name(i), d.people, source.time_s(i), source.camera_to_world(i)});
-    if (!o.windows.empty()) write_windows(numbered(o.windows, source.frame_number(i), source.size() > 1), d.windows);
-    if (!o.draw.empty()) draw_detections(numbered(o.draw, source.frame_number(i), source.size() > 1), depth, d.people);
+    if (!o.windows.empty()) {
+      const std::string path = numbered(o.windows, source.frame_number(i), source.size() > 1);
+      write_windows(path, d.windows);
+      written.wrote(path);
+    }
+    if (!o.draw.empty()) {
+      const std::string path = numbered(o.draw, source.frame_number(i), source.size() > 1);
+      draw_detections(path, depth, d.people);
+      written.wrote(path);
+    }
     double kernel_ms = 0;
     for (const auto& k : d.kernel_times) kernel_ms += k.ms;
     std::cerr << "vkpeople: " << source.path(i) << ": " << d.windows_scanned << " windows, " << d.people.size()
@@ -135,6 +145,7 @@ int run_detect(const DetectOptions& o) {
   }
   out.timing_ms = timing_stats(ms);
   write_detections_or_stdout(o.out, out);
+  written.done();
   return 0;
 }
 
@@ -151,7 +162,7 @@ CommandRunner add_detect_command(CLI::App& app) {
   cmd->add_option("--out", o->out, "detections file (default: stdout)")->check(writable_output_file());
   cmd->add_option("--repeat", o->repeat, "detect N times per frame and report the timing")->check(CLI::Range(1, 100000));
   cmd->add_option("--draw", o->draw, "write the depth image with boxes and distances (FILE.png; numbered per frame)")
-      ->check(writable_output_file());
+      ->check(writable_output_image());
   cmd->add_option("--windows", o->windows, "write every scanned window and its score (FILE.csv; numbered per frame)")
       ->check(writable_output_file());
   cmd->add_option("--grid-step", o->grid_step, "raster-scan step on the floor, metres")->check(CLI::Range(0.02, 0.5));

@@ -12,7 +12,6 @@
 
 #include <vkpeople/io.hpp>
 #include "engine/core/error.h"
-#include "engine/io/file_io.h"
 #include "engine/stereo/stereo_image.h"
 #include "engine/core/timing_stats.h"
 #include "host/backend_factory.h"
@@ -92,7 +91,6 @@ int run_disparity(const DisparityOptions& o) {
   const StereoPair pair = read_stereo_pair(o.left, o.right);
   const std::optional<GrayImage> mask = read_mask(o.foreground, pair.left.shape);
   const std::optional<StereoPair> empty_views = read_background(o, pair.left.shape);
-  require(lower_extension(o.out) == ".png", o.out + ": disparity map must be written as .png");
 
   StereoParams params = stereo_params(o, make_backend(o.backend));
   params.foreground = mask;
@@ -149,7 +147,7 @@ CommandRunner add_disparity_command(CLI::App& app) {
   add_backend_options(cmd, o->backend);
   cmd->add_option("--out", o->out, "disparity PNG: 16-bit, value = round(16 d), 0 = no match")
       ->required()
-      ->check(writable_output_file());
+      ->check(writable_png_file());
   cmd->add_option("--repeat", o->repeat, "compute N times and report the median time")->check(CLI::Range(1, 100000));
   cmd->add_flag("--json", o->json, "print a JSON summary (size, method, valid fraction, timing, device)");
   return [o] { return run_disparity(*o); };

@@ -26,10 +26,6 @@ struct EvalCommandOptions {
   bool distance_given = false;
 };
 
-std::string png_name(const std::string& path) {
-  return lower_extension(path) == ".png" ? "" : "must name a .png file, got '" + path + "'";
-}
-
 std::string plot_subtitle(const Evaluation& e, const EvalCommandOptions& o) {
   char rule[64];
   if (o.iou) std::snprintf(rule, sizeof rule, "box IoU >= 0.5");
@@ -77,8 +73,7 @@ CommandRunner add_eval_command(CLI::App& app) {
       ->check(CLI::Range(0.0, 1.0));
   cmd->add_flag("--json", o->json, "print one JSON object");
   cmd->add_option("--plot", o->plot, "write the precision-recall curve to this .png")
-      ->check(CLI::Validator(png_name, "FILE.png", "png_name"))
-      ->check(writable_output_file());
+      ->check(writable_png_file());
   return [o, distance] {
     o->distance_given = distance->count() > 0;
     return run_eval(*o);

@@ -16,6 +16,7 @@
 #include "host/cli/commands.h"
 #include "host/cli/depth_drawing.h"
 #include "host/cli/tracking_options.h"
+#include "host/cli/written_outputs.h"
 #include "host/model_paths.h"
 #include "host/scheduler/scheduler.h"
 #include "host/tracking/mot_csv.h"
@@ -68,6 +69,30 @@ std::function<void(const scheduler::Progress&)> progress_bar() {
   };
 }
 
+// Each frame's depth with its tracks, drawn into dir as frame_NNNNNN.png. The folder is made with
+// the first picture, so that a run that fails before it leaves none; a folder it made is taken
+// back whole, one that was there keeps what it held before.
+std::function<void(const FrameDetections&, const DepthFrame*)> draw_into(const std::string& dir,
+                                                                        WrittenOutputs& written) {
+  std::error_code ec;
+  const bool existed = std::filesystem::exists(dir, ec);
+  return [dir, existed, &written, made = false](const FrameDetections& f, const DepthFrame* depth) mutable {
+    if (!depth) return;
+    if (!made) {
+      std::error_code error;
+      std::filesystem::create_directories(dir, error);
+      require_io(!error, "--draw-dir: cannot make " + dir + ": " + error.message());
+      if (!existed) written.wrote(dir);
+      made = true;
+    }
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%06d.png", f.frame);
+    const std::string path = (std::filesystem::path(dir) / name).string();
+    draw_detections(path, *depth, f.detections);
+    if (existed) written.wrote(path);
+  };
+}
+
 int run_run(const RunOptions& o) {
   scheduler::SchedulerOptions s;
   s.methods = split_methods(o.methods);
@@ -80,20 +105,19 @@ int run_run(const RunOptions& o) {
   s.keep_frames = !o.no_frames;
   s.resources_every = o.resources_every;
   require(!o.no_frames || o.mot.empty(), "--mot: there are no frames to write with --no-frames");
+  WrittenOutputs written;  // a run that fails takes back its pictures and the MOT file
   if (!o.draw_dir.empty()) {
     require(o.inputs.size() == 1, "--draw-dir: draws one stream's frames; give one --input");
-    std::filesystem::create_directories(o.draw_dir);
-    s.on_step = [dir = o.draw_dir](const FrameDetections& f, const DepthFrame* depth) {
-      char name[32];
-      std::snprintf(name, sizeof name, "frame_%06d.png", f.frame);
-      if (depth) draw_detections((std::filesystem::path(dir) / name).string(), *depth, f.detections);
-    };
+    s.on_step = draw_into(o.draw_dir, written);
   }
   std::vector<scheduler::StreamSpec> streams;
   for (const std::string& in : o.inputs) streams.push_back({in, o.camera, o.live});
   const scheduler::RunResult r = scheduler::run_streams(streams, s);
   if (s.on_progress) std::fprintf(stderr, "\n");
-  if (!o.mot.empty()) tracking::write_mot_csv(o.mot, r.tracks);
+  if (!o.mot.empty()) {
+    tracking::write_mot_csv(o.mot, r.tracks);
+    written.wrote(o.mot);
+  }
   nlohmann::json j = nlohmann::json::parse(detections_to_json(r.tracks));
   j["telemetry"] = r.telemetry;
   const std::string text = j.dump(1) + "\n";
@@ -102,6 +126,7 @@ int run_run(const RunOptions& o) {
   } else {
     write_file_atomically(o.out, text);
   }
+  written.done();
   return 0;
 }
 

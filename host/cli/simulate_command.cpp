@@ -6,13 +6,13 @@
 
 
 #include "engine/core/error.h"
-#include "engine/io/file_io.h"
 #include "engine/io/image_file.h"
 #include "sim/dataset_writer.h"
 #include "sim/preview.h"
 #include "sim/scenarios.h"
 #include "sim/simulator.h"
 #include "host/cli/commands.h"
+#include "host/cli/written_outputs.h"
 
 namespace vkp::cli {
 
@@ -48,7 +48,6 @@ class Progress {
 };
 
 void write_preview(const sim::Scenario& s, const std::string& path) {
-  require(lower_extension(path) == ".png", "--preview: " + path + ": must be a .png file");
   const sim::RenderedFrame f = sim::render_frame(s, s.frames - 1);
   const cv::Mat img = sim::preview_image(s, f);
   write_image_atomically(path, img, "--preview: ");
@@ -61,16 +60,20 @@ int run_simulate(const SimulateOptions& o) {
   }
   require(!o.scenario.empty(), "--scenario: required (see --list)");
   const sim::Scenario s = sim::make_scenario(o.scenario, o.seed, o.frames);
+  require(!o.out.empty() || !o.preview.empty(), "--out: required (the dataset folder to write)");
+  WrittenOutputs written;  // a dataset that cannot be written takes the preview back
   if (!o.preview.empty()) {
     write_preview(s, o.preview);
-    if (o.out.empty()) return 0;
+    written.wrote(o.preview);
   }
-  require(!o.out.empty(), "--out: required (the dataset folder to write)");
-  Progress progress;
-  sim::WriteOptions w;
-  w.threads = 2;
-  w.progress = [&progress](int done, int total) { progress(done, total); };
-  sim::write_dataset(s, o.out, w);
+  if (!o.out.empty()) {
+    Progress progress;
+    sim::WriteOptions w;
+    w.threads = 2;
+    w.progress = [&progress](int done, int total) { progress(done, total); };
+    sim::write_dataset(s, o.out, w);
+  }
+  written.done();
   return 0;
 }
 
@@ -81,9 +84,11 @@ CommandRunner add_simulate_command(CLI::App& app) {
   cmd->add_option("--frames", o->frames, "number of frames (1 .. 100000, default 100)")
       ->check(CLI::Range(1, kMaxFrames));
   cmd->add_option("--seed", o->seed, "random seed: the same seed gives identical files (default 1)");
-  cmd->add_option("--out", o->out, "dataset folder to write (new, empty, or an earlier simulate output)");
+  cmd->add_option("--out", o->out, "dataset folder to write (new, empty, or an earlier simulate output)")
+      ->check(writable_output_folder());
   cmd->add_flag("--list", o->list, "print the scenarios and exit");
-  cmd->add_option("--preview", o->preview, "also write a picture of the last frame with its truth boxes (.png)");
+  cmd->add_option("--preview", o->preview, "also write a picture of the last frame with its truth boxes (.png)")
+      ->check(writable_png_file());
   return [o] { return run_simulate(*o); };
 }
 

@@ -8,6 +8,7 @@
 
 #include "host/cli/commands.h"
 #include "host/cli/tracking_options.h"
+#include "host/cli/written_outputs.h"
 #include "host/tracking/mot_csv.h"
 #include "host/tracking/people_tracker.h"
 
@@ -23,8 +24,13 @@ struct TrackCommandOptions {
 int run_track(const TrackCommandOptions& o) {
   const DetectionsFile in = read_detections(o.detections);
   const DetectionsFile out = tracking::track_detections(in, o.tracking.options(), o.detections);
-  if (!o.mot.empty()) tracking::write_mot_csv(o.mot, out);
+  WrittenOutputs written;
+  if (!o.mot.empty()) {
+    tracking::write_mot_csv(o.mot, out);
+    written.wrote(o.mot);
+  }
   write_detections_or_stdout(o.out, out);
+  written.done();
   return 0;
 }
 

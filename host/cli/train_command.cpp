@@ -8,6 +8,7 @@
 #include "train/rdsf/rdsf_trainer.h"
 #include "host/backend_factory.h"
 #include "host/cli/commands.h"
+#include "host/cli/written_outputs.h"
 
 namespace vkp::cli {
 
@@ -44,10 +45,13 @@ int run_train(const TrainCliOptions& o) {
   require(!o.out.empty(), "--out: required (the model file to write)");
   const auto backend = make_backend(o.backend);
   const rdsf::TrainResult r = rdsf::train_rdsf(*backend, o.train, &std::cerr);
+  WrittenOutputs written;  // a report that cannot be written takes the model back
   rdsf::write_model(o.out, r.model);
+  written.wrote(o.out);
   const std::string report = report_path(o.out);
   replace_file_atomically(report, report + ".tmp",
                           [&](const std::filesystem::path& tmp) { write_file_bytes(tmp, r.report.dump(1) + "\n"); });
+  written.done();
   print_summary(r.report);
   std::cout << "wrote " << o.out << " and " << report << "\n";
   return 0;
