@@ -7,6 +7,7 @@ add_executable(vkpeople_tests test_main.cpp test_support.cpp equivalence_support
   background_equivalence_test.cpp
   background_model_test.cpp
   background_sim_eval_test.cpp
+  bad_input_cli_test.cpp
   block_match_equivalence_test.cpp
   camera_file_test.cpp
   census_transform_equivalence_test.cpp
