@@ -44,6 +44,15 @@ class ValidIntegral {
 
 ImageBox classified_part(const ImageBox& box, const Model& m) { return {box.u, box.v, box.w, box.h * m.window_top_fraction}; }
 
+// The pixels of a box, its edges truncated and clamped to the frame: [x0, x1) x [y0, y1).
+struct PixelSpan {
+  int x0, x1, y0, y1;
+};
+PixelSpan pixels_of(const ImageBox& b, const DepthFrame& f) {
+  return {std::clamp(static_cast<int>(b.u), 0, f.width), std::clamp(static_cast<int>(b.u + b.w), 0, f.width),
+          std::clamp(static_cast<int>(b.v), 0, f.height), std::clamp(static_cast<int>(b.v + b.h), 0, f.height)};
+}
+
 double inside_fraction(const ImageBox& b, int width, int height) {
   const double u0 = std::max(b.u, 0.0), v0 = std::max(b.v, 0.0);
   const double u1 = std::min(b.u + b.w, static_cast<double>(width)), v1 = std::min(b.v + b.h, static_cast<double>(height));
@@ -157,10 +166,9 @@ namespace {
 double person_height(const DepthFrame& f, const PinholeCamera& camera, const FloorPlane& ground, const Window& w,
                      double fallback) {
   std::vector<double> heights;
-  const int x0 = std::clamp(static_cast<int>(w.box.u), 0, f.width), x1 = std::clamp(static_cast<int>(w.box.u + w.box.w), 0, f.width);
-  const int y0 = std::clamp(static_cast<int>(w.box.v), 0, f.height), y1 = std::clamp(static_cast<int>(w.box.v + w.box.h), 0, f.height);
-  for (int y = y0; y < y1; y += 2)
-    for (int x = x0; x < x1; x += 2) {
+  const PixelSpan p = pixels_of(w.box, f);
+  for (int y = p.y0; y < p.y1; y += 2)
+    for (int x = p.x0; x < p.x1; x += 2) {
       const float z = f.at(x, y);
       if (!(z > 0) || !std::isfinite(z) || std::abs(z - w.center.z()) > 0.3) continue;
       heights.push_back(ground.height_of(camera.back_project(x, y, z)));
@@ -192,15 +200,11 @@ bool Detector::has_depth_support(const DepthFrame& frame, const FloorPlane& grou
 }
 
 double Detector::occluded_fraction(const DepthFrame& frame, const Window& w) const {
-  const ImageBox part = classified_part(w.box, model_);
-  const int x0 = std::clamp(static_cast<int>(part.u), 0, frame.width);
-  const int x1 = std::clamp(static_cast<int>(part.u + part.w), 0, frame.width);
-  const int y0 = std::clamp(static_cast<int>(part.v), 0, frame.height);
-  const int y1 = std::clamp(static_cast<int>(part.v + part.h), 0, frame.height);
+  const PixelSpan p = pixels_of(classified_part(w.box, model_), frame);
   const double nearer = w.center.z() - model_.occlusion_margin_m;
   int reading = 0, occluding = 0;
-  for (int y = y0; y < y1; y += 2)  // every other pixel: a near window's part holds 50k
-    for (int x = x0; x < x1; x += 2) {
+  for (int y = p.y0; y < p.y1; y += 2)  // every other pixel: a near window's part holds 50k
+    for (int x = p.x0; x < p.x1; x += 2) {
       const float z = frame.at(x, y);
       if (!(z > 0) || !std::isfinite(z)) continue;
       ++reading;
@@ -251,7 +255,8 @@ FrameResult Detector::merge(const DepthFrame& frame, const PinholeCamera& camera
     if (!(static_cast<float>(m.mass) > options_.min_score.value_or(model_.detection_threshold))) continue;
     const auto w = window_at(frame, camera, ground, m.position);
     if (!w) continue;  // the mode's own window falls off the image: no box to report
-    if (occluded_fraction(frame, *w) > options_.max_occluded) continue;
+    // A fraction never exceeds 1, so the default gate (1) needs no count.
+    if (options_.max_occluded < 1 && occluded_fraction(frame, *w) > options_.max_occluded) continue;
     Detection d;
     d.height = person_height(frame, camera, ground, *w, model_.window_height_m);
     d.center = w->floor_point + ground.normal() * (0.5 * d.height);
