@@ -48,6 +48,14 @@ add_library(vkp_engine STATIC
   kernels/depth_binning.cpp
   kernels/integral_histogram.cpp
   kernels/yd_plane_layout.cpp
+  kernels/backend_plan_view.cpp
+  kernels/plan_view_layout.cpp
+  planview/density_blobs.cpp
+  planview/fourier_descriptors.cpp
+  planview/planview_detector.cpp
+  planview/planview_model.cpp
+  planview/plan_view_params.cpp
+  planview/silhouette.cpp
   rdsf/mean_shift.cpp
   rdsf/rdsf_detector.cpp
   rdsf/rdsf_model.cpp
@@ -64,5 +72,5 @@ add_library(vkp_engine STATIC
   stereo/yd_plane.cpp
 )
 target_include_directories(vkp_engine PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
-target_link_libraries(vkp_engine PUBLIC opencv_core opencv_imgcodecs Eigen3::Eigen nlohmann_json::nlohmann_json
+target_link_libraries(vkp_engine PUBLIC opencv_core opencv_imgcodecs opencv_imgproc Eigen3::Eigen nlohmann_json::nlohmann_json
                                   PRIVATE liblzf::liblzf PNG::PNG JPEG::JPEG)

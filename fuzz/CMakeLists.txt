@@ -35,6 +35,7 @@ set(reader_sources
   io/printable_text.cpp
   io/sensor_images.cpp
   kernels/depth_binning.cpp
+  planview/planview_model.cpp
   rdsf/rdsf_model.cpp
   rdsf/rdsf_rectangles.cpp
   stereo/stereo_image.cpp
@@ -54,6 +55,7 @@ set(VKP_FUZZ_TARGETS
   detections_fuzz
   frame_list_fuzz
   pcd_reader_fuzz
+  planview_model_fuzz
   rdsf_model_fuzz
   sensor_images_fuzz
   stereo_views_fuzz

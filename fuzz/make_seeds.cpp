@@ -16,6 +16,7 @@
 #include <vkpeople/io.hpp>
 
 #include "engine/io/file_io.h"
+#include "engine/planview/planview_model.h"
 #include "engine/rdsf/rdsf_model.h"
 #include "fuzz/fuzz_support.h"
 
@@ -193,6 +194,7 @@ void detections_seeds() {
   d.sources.push_back(vkp::DetectionSource{0, "rdsf", {0.1, 0.2, 2.5}, 0.9});
   d.id = 7;
   d.visible = 0.8;
+  d.facing_deg = 30;
   d.pose = "walking";
   fr.detections = {d, vkp::Detection{}};
   f.frames = {fr, vkp::FrameDetections{1, "frame1.pcd", {}, {}, {}}};
@@ -213,6 +215,47 @@ void model_seeds(const fs::path& repo_model) {
   vkp::rdsf::Model real = vkp::rdsf::read_model(repo_model.string());
   real.weak.resize(std::min<size_t>(real.weak.size(), 3));
   seed("rdsf_model_fuzz", "rdsf-first-3.json", written("m.json", [&](const std::string& p) { vkp::rdsf::write_model(p, real); }));
+}
+
+// A plan-view model with one support vector per class, and the shipped one cut to the support
+// vectors its decision functions name first.
+vkp::planview::Model small_planview() {
+  vkp::planview::Model m;
+  m.scale_min.assign(16, 0.0);
+  m.scale_max.assign(16, 1.0);
+  m.svm.gamma = 0.5;
+  for (int c = 0; c < 3; ++c) m.svm.support_vectors.push_back(std::vector<double>(16, c - 1.0));
+  for (int i = 0; i < 3; ++i)
+    for (int j = i + 1; j < 3; ++j) {
+      vkp::planview::DecisionFunction f;
+      f.classes[0] = i;
+      f.classes[1] = j;
+      f.rho = 0.1;
+      f.alpha = {1.0, -1.0};
+      f.index = {i, j};
+      m.svm.decisions.push_back(f);
+    }
+  return m;
+}
+
+void planview_model_seeds(const fs::path& repo_model) {
+  const vkp::planview::Model small = small_planview();
+  seed("planview_model_fuzz", "small.json",
+       written("m.json", [&](const std::string& p) { vkp::planview::write_model(p, small); }));
+  if (!fs::exists(repo_model)) return;
+  vkp::planview::Model real = vkp::planview::read_model(repo_model.string());
+  constexpr size_t kKeep = 4;
+  real.svm.support_vectors.resize(std::min(real.svm.support_vectors.size(), kKeep));
+  for (auto& f : real.svm.decisions) {
+    vkp::planview::DecisionFunction kept = f;
+    kept.alpha.clear();
+    kept.index.clear();
+    for (size_t k = 0; k < f.index.size(); ++k)
+      if (static_cast<size_t>(f.index[k]) < kKeep) kept.alpha.push_back(f.alpha[k]), kept.index.push_back(f.index[k]);
+    f = kept;
+  }
+  seed("planview_model_fuzz", "planview-first-4.json",
+       written("m.json", [&](const std::string& p) { vkp::planview::write_model(p, real); }));
 }
 
 void frame_list_seeds() {
@@ -254,6 +297,7 @@ int main(int argc, char** argv) {
     image_seeds();
     detections_seeds();
     model_seeds(fs::path(VKP_SOURCE_DIR) / "models" / "rdsf.json");
+    planview_model_seeds(fs::path(VKP_SOURCE_DIR) / "models" / "planview.json");
     frame_list_seeds();
     dataset_seeds();
   } catch (const std::exception& e) {

@@ -9,6 +9,7 @@ add_library(vkp_kernels_cpu STATIC
   cpu_backend_stereo_bm.cpp
   cpu_backend_stereo_sgm.cpp
   cpu_backend_yd.cpp
+  cpu_backend_plan_view.cpp
   cpu_backend_rdsf_search.cpp
   depth_quantize.cpp
   disparity_lr_check.cpp
@@ -16,6 +17,7 @@ add_library(vkp_kernels_cpu STATIC
   integral_histogram.cpp
   mask_despeckle.cpp
   mask_morphology.cpp
+  plan_view_density.cpp
   rdsf_bin_weights.cpp
   rdsf_pair_bins.cpp
   rdsf_score.cpp

@@ -24,4 +24,6 @@ vkp_embed_shaders(vkp_shaders
   block_match.comp
   disparity_lr_check.comp
   disparity_to_depth.comp
+  plan_view_density_clear.comp
+  plan_view_density.comp
 )

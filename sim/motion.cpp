@@ -166,6 +166,10 @@ std::vector<PersonPlan> plan_meeting(int first_id, const Layout& l, double t0, s
   return out;
 }
 
+double facing_deg(const BodyState& s, const Vector2d& camera) {
+  return std::abs(wrap(s.heading - yaw_of(camera - s.position))) * 180.0 / M_PI;
+}
+
 std::string pose_name(const BodyState& s, const Vector2d& camera) {
   switch (s.activity) {
     case Activity::kSit: return "sitting";

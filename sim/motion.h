@@ -76,5 +76,7 @@ std::vector<PersonPlan> plan_meeting(int first_id, const Layout& layout, double 
 // The pose word of the truth file: "walking", "sitting", "arms_out", "phone", "waving", "carrying",
 // or for a person standing, "front", "back" or "side" by the angle between its facing and the camera.
 std::string pose_name(const BodyState& s, const Eigen::Vector2d& camera);
+// The angle along the floor between where the body faces and the way to the camera, 0..180 deg.
+double facing_deg(const BodyState& s, const Eigen::Vector2d& camera);
 
 }  // namespace vkp::sim

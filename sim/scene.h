@@ -18,6 +18,7 @@ struct PersonInstance {
   int end_prim = 0;
   Aabb extent;                // world bounds of the body
   std::string pose;           // "front", "back", "side", "walking", "arms_out", "sitting", "carrying"
+  double facing_deg = 0;      // 0..180: the angle between its heading and the way to the camera
 };
 
 struct Scene {

@@ -24,6 +24,7 @@ Scene scene_at(const Scenario& s, int frame) {
     p.end_prim = body.end;
     p.extent = body.extent;
     p.pose = pose_name(*state, camera);
+    p.facing_deg = facing_deg(*state, camera);
   }
   return scene;
 }

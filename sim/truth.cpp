@@ -34,6 +34,7 @@ FrameDetections frame_truth(const Scene& scene, const GBuffer& g, const std::vec
     d.id = person.id;
     d.visible = static_cast<double>(visible[k]) / c.pixels;
     d.pose = person.pose;
+    d.facing_deg = person.facing_deg;
     out.detections.push_back(d);
   }
   return out;

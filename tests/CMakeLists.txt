@@ -38,6 +38,9 @@ add_executable(vkpeople_tests test_main.cpp test_support.cpp equivalence_support
   mask_despeckle_equivalence_test.cpp
   mask_morphology_equivalence_test.cpp
   pcd_reader_test.cpp
+  plan_view_density_equivalence_test.cpp
+  planview_test.cpp
+  planview_train_test.cpp
   public_api_test.cpp
   rdsf_detector_test.cpp
   rdsf_five_people_robustness_test.cpp

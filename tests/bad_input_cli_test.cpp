@@ -745,6 +745,27 @@ TEST(BadInputCli, TrainRdsf) {
   expect_all_refused("train rdsf", cases);
 }
 
+TEST(BadInputCli, TrainPlanview) {
+  const std::string data = "--data {in}/ds";
+  std::vector<Case> cases = {
+      {"--data {in}/missing", "missing"},
+      {"--data {in}/notes.txt", "notes.txt"},
+      {"--data {in}/ds_truncated_truth", "truth.json"},
+      {"--data {in}/ds_no_camera", "camera.yml"},
+      {data + " --held-out {in}/missing", "missing"},
+      {data + " --folds 1", "--folds"},
+      {data + " --folds 21", "--folds"},
+      {data + " --frame-step 0", "--frame-step"},
+      {data + " --backend gpu", "--backend"},
+      {data + " --seed -1", "--seed"},
+  };
+  append(cases, bad_integer({"--folds", "--frame-step"}, data));
+  append(cases, unwritable("--out", "m.json", data));
+  for (Case& c : cases)
+    if (c.args.find(" --out ") == std::string::npos) c.args += " --out {out}/m.json";
+  expect_all_refused("train planview", cases);
+}
+
 TEST(BadInputCli, TheCommandItself) {
   expect_all_refused("", {{"frobnicate", "frobnicate"},
                           {"train", "rdsf"},

@@ -1,6 +1,10 @@
 # The trainers of the shipped models (seed 001's RDSF + Real AdaBoost + soft cascade). Linked by
 # the CLI and tests; never by the runtime library.
 add_library(vkp_train STATIC
+  sim_datasets.cpp
+  planview/planview_samples.cpp
+  planview/planview_trainer.cpp
+  planview/svm_training.cpp
   rdsf/detection_threshold.cpp
   rdsf/pair_search.cpp
   rdsf/rdsf_feature_table.cpp
@@ -11,4 +15,4 @@ add_library(vkp_train STATIC
   rdsf/soft_cascade.cpp
   rdsf/stage_cascade.cpp
 )
-target_link_libraries(vkp_train PUBLIC vkp_engine vkp_eval)
+target_link_libraries(vkp_train PUBLIC vkp_engine vkp_eval PRIVATE opencv_ml)

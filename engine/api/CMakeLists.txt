@@ -1,7 +1,9 @@
 # The public API (include/vkpeople/) over the runtime: detectors by name, stereo matchers, and
 # backend creation. The library a robot program links, as vkpeople::vkpeople.
 add_library(vkpeople_lib STATIC
+  frame_floor.cpp
   people_detector.cpp
+  planview_people_detector.cpp
   rdsf_people_detector.cpp
   sensor_frame.cpp
   stereo_matcher.cpp

@@ -4,6 +4,7 @@
 
 #include <vkpeople/detector.hpp>
 
+#include "engine/api/planview_people_detector.h"
 #include "engine/api/rdsf_people_detector.h"
 #include "engine/core/error.h"
 
@@ -19,7 +20,9 @@ struct Registry {
 // The library's own detectors are listed here rather than registering themselves from static
 // initialisers, which a static library's linker drops when nothing else names their file.
 Registry& registry() {
-  static Registry r{{}, {{"rdsf", [](const DetectorParams& p) { return make_rdsf_detector(p); }}}};
+  static Registry r{{},
+                    {{"rdsf", [](const DetectorParams& p) { return make_rdsf_detector(p); }},
+                     {"planview", [](const DetectorParams& p) { return make_planview_detector(p); }}}};
   return r;
 }
 

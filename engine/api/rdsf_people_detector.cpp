@@ -6,22 +6,15 @@
 #include <string>
 
 #include "engine/api/backend_choice.h"
+#include "engine/api/frame_floor.h"
+#include "engine/api/model_file.h"
 #include "engine/core/error.h"
-#include "engine/core/log.h"
-#include "engine/floor/floor_tracker.h"
 #include "engine/kernels/backend.h"
 #include "engine/rdsf/rdsf_detector.h"
 
 namespace vkp {
 
 namespace {
-
-std::filesystem::path model_file(const DetectorParams& p, const std::string& name) {
-  if (!p.model_path.empty()) return p.model_path;
-  require(!p.models_dir.empty(), "DetectorParams::model_path: not set, and no DetectorParams::models_dir to find " +
-                                     name + ".json in");
-  return p.models_dir / (name + ".json");
-}
 
 rdsf::Model load_model(const DetectorParams& p) {
   const std::filesystem::path path = model_file(p, "rdsf");
@@ -137,7 +130,7 @@ class RdsfPeopleDetector final : public PeopleDetector {
   explicit RdsfPeopleDetector(const DetectorParams& p)
       : backend_(backend_or_default(p.backend)),
         detector_(*backend_, load_model(p), options_of(p.rdsf, p.min_score)),
-        fixed_floor_(p.floor),
+        floor_(p.floor),
         keep_windows_(p.keep_windows),
         decimation_(p.rdsf.decimation) {}
   ~RdsfPeopleDetector() override { settle(); }
@@ -146,10 +139,7 @@ class RdsfPeopleDetector final : public PeopleDetector {
   std::vector<Sensor> required_sensors() const override { return {Sensor::Depth}; }
   BackendInfo backend() const override { return describe(*backend_); }
   double detection_threshold() const override { return detector_.model().detection_threshold; }
-  void reset() override {
-    tracker_.reset();
-    mount_seeded_ = false;
-  }
+  void reset() override { floor_.reset(); }
 
  protected:
   Detections run_detect(const SensorFrame& frame) override {
@@ -169,50 +159,19 @@ class RdsfPeopleDetector final : public PeopleDetector {
     const DepthFrame& depth = *frame->depth;
     require(depth.camera.has_value(), depth.source + ": the depth frame has no camera intrinsics (DepthFrame::camera)");
     Detections head;
-    const std::optional<TrackedFloor> floor = floor_of(*frame);
+    const std::optional<TrackedFloor> floor = floor_.update(*frame);
     head.floor_origin = floor ? floor->origin : FloorOrigin::Missing;
-    warn_about_floor(depth.source, head.floor_origin);
     if (floor) head.floor = floor->plane;
     auto job = std::make_shared<RdsfJob>(detector_, std::move(frame), std::move(head), decimation_, keep_windows_);
     if (floor) job->submit();
     return job;
   }
 
-  std::optional<TrackedFloor> floor_of(const SensorFrame& frame) {
-    if (fixed_floor_) return TrackedFloor{*fixed_floor_, FloorOrigin::Given};
-    if (!mount_seeded_ && frame.camera.camera_to_world) {
-      tracker_.seed(floor_from_camera_to_world(*frame.camera.camera_to_world));
-      mount_seeded_ = true;
-    }
-    return tracker_.update(*frame.depth);
-  }
-
-  // One line per frame whose own depth did not give the floor.
-  static void warn_about_floor(const std::string& source, FloorOrigin origin) {
-    switch (origin) {
-      case FloorOrigin::Kept:
-        log_message(LogLevel::Warning, source + ": no floor found in this frame; the last floor plane is kept");
-        break;
-      case FloorOrigin::Mount:
-        log_message(LogLevel::Warning,
-                    source + ": no floor found in this frame; using the plane of the camera's mount (camera_to_world)");
-        break;
-      case FloorOrigin::Missing:
-        log_message(LogLevel::Warning, source +
-                                           ": no floor found in this frame and none known before it; no detections "
-                                           "(DetectorParams::floor or the camera's camera_to_world would give one)");
-        break;
-      default: break;
-    }
-  }
-
   std::shared_ptr<Backend> backend_;
   rdsf::Detector detector_;
-  std::optional<FloorPlane> fixed_floor_;
+  FrameFloor floor_;
   bool keep_windows_;
   int decimation_;
-  FloorTracker tracker_;
-  bool mount_seeded_ = false;
 };
 
 }  // namespace

@@ -108,6 +108,7 @@ Detection parse_detection(const json& j, const std::string& where, const std::st
     for (size_t k = 0; k < j["sources"].size(); ++k) d.sources.push_back(parse_source(j["sources"][k], where + "sources[" + std::to_string(k) + "]: ", name));
   d.id = optional_int(j, "id", where, name);
   if (j.contains("visible") && !j["visible"].is_null()) d.visible = number(j, "visible", where, name);
+  if (j.contains("facing_deg") && !j["facing_deg"].is_null()) d.facing_deg = number(j, "facing_deg", where, name);
   if (j.contains("pose") && j["pose"].is_string()) d.pose = j["pose"].get<std::string>();
   return d;
 }
@@ -146,6 +147,7 @@ json detection_json(const Detection& d) {
                             {"center", {s.center.x(), s.center.y(), s.center.z()}}, {"score", s.score}});
   if (d.id) j["id"] = *d.id;
   if (d.visible) j["visible"] = *d.visible;
+  if (d.facing_deg) j["facing_deg"] = *d.facing_deg;
   if (!d.pose.empty()) j["pose"] = d.pose;
   return j;
 }

@@ -30,6 +30,7 @@
 #include "engine/kernels/image_layout.h"
 #include "engine/kernels/integral_histogram.h"
 #include "engine/kernels/kernel_list.h"
+#include "engine/kernels/plan_view_layout.h"
 #include "engine/kernels/rdsf_kernels.h"
 #include "engine/kernels/sgm_volumes.h"
 #include "engine/kernels/yd_plane_layout.h"
@@ -225,6 +226,12 @@ class Backend {
   // eq. 16), with the taps table of scale_adaptive_taps (tap_words uint32). kernels_cpu/scale_adaptive_filter.h
   void scale_adaptive_filter(const Buffer& histogram, const Buffer& taps, size_t tap_words, const YdPlaneShape& plane,
                              Buffer& psi, Buffer& psi_hat);
+
+  // --- plan-view density image ---
+  // Seed 004's weighted density of depth readings on the floor grid (engine/kernels/plan_view_layout.h):
+  // depth (float metres, params.image.pixels()) -> density (uint32 per cell, params.grid.bytes()),
+  // cleared and summed. kernels_cpu/plan_view_density.h
+  void plan_view_density(const Buffer& depth, const PlanViewParams& params, Buffer& density);
 
  protected:
   virtual void run_upload(Buffer& dst, const void* src, size_t bytes, size_t offset) = 0;

@@ -55,7 +55,9 @@
   X(yd_histogram, (const Buffer& disparity, const ImageShape& image, const Buffer& row_limits,           \
                    const YdPlaneShape& plane, Buffer& histogram))                                        \
   X(scale_adaptive_filter, (const Buffer& histogram, const Buffer& taps, size_t tap_words,               \
-                            const YdPlaneShape& plane, Buffer& psi, Buffer& psi_hat))
+                            const YdPlaneShape& plane, Buffer& psi, Buffer& psi_hat))                    \
+  /* plan-view density image */                                                                          \
+  X(plan_view_density, (const Buffer& depth, const PlanViewParams& params, Buffer& density))
 
 #define VKP_KERNEL_RUN_PURE(name, params) virtual void run_##name params = 0;
 #define VKP_KERNEL_RUN_OVERRIDE(name, params) void run_##name params override;

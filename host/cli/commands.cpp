@@ -215,6 +215,7 @@ std::string in_flag_terms(std::string message) {
       {"TrainOptions::mining_rounds", "--mining-rounds"},
       {"TrainOptions::mined_per_frame", "--mined-per-frame"},
       {"TrainOptions::frame_step", "--frame-step"},
+      {"TrainOptions::folds", "--folds"},
       {"TrainOptions::calibration_every", "--calibration-every"},
       {"TrainOptions::relative_bins", "--relative-bins"},
       {"BoostOptions::rounds", "--rounds"},

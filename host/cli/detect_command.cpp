@@ -91,7 +91,7 @@ void write_windows(const std::string& path, const std::vector<ScoredWindow>& win
 DetectorParams detector_params(const DetectOptions& o, std::shared_ptr<Backend> backend) {
   DetectorParams p;
   p.backend = std::move(backend);
-  p.model_path = o.model.empty() ? default_model_path("rdsf.json") : o.model;
+  p.model_path = o.model.empty() ? default_model_path(o.method + ".json") : o.model;
   p.floor = parse_ground(o.ground);
   p.keep_windows = !o.windows.empty();
   p.rdsf.occlusion = !o.no_occlusion;
@@ -103,7 +103,6 @@ DetectorParams detector_params(const DetectOptions& o, std::shared_ptr<Backend> 
 }
 
 int run_detect(const DetectOptions& o) {
-  require(o.method == "rdsf", "--method: only rdsf is built so far, got '" + o.method + "'");
   parse_ground(o.ground);  // the options first: a bad one is said before any file is read
   const FrameSource source(o.input, o.camera);
   std::shared_ptr<Backend> backend = make_backend(o.backend);
@@ -155,10 +154,10 @@ CommandRunner add_detect_command(CLI::App& app) {
   cmd->add_option("--input", o->input, "a .pcd, a depth .png (with --camera), a folder, a pattern, or a simulate dataset")
       ->required();
   cmd->add_option("--camera", o->camera, "camera file (OpenCV YAML/JSON)");
-  cmd->add_option("--method", o->method, "detector: rdsf (default for depth input)");
+  cmd->add_option("--method", o->method, "detector: rdsf (default for depth input) or planview");
   add_backend_options(cmd, o->backend);
   cmd->add_option("--ground", o->ground, "auto, or the floor plane a,b,c,d (normal up, d = camera height)");
-  cmd->add_option("--model", o->model, "model file (default: models/rdsf.json)");
+  cmd->add_option("--model", o->model, "model file (default: models/METHOD.json)");
   cmd->add_option("--out", o->out, "detections file (default: stdout)")->check(writable_output_file());
   cmd->add_option("--repeat", o->repeat, "detect N times per frame and report the timing")->check(CLI::Range(1, 100000));
   cmd->add_option("--draw", o->draw, "write the depth image with boxes and distances (FILE.png; numbered per frame)")

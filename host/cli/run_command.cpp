@@ -1,6 +1,7 @@
 // vkpeople run: the scheduler. Streams of frames through detectors, fused and tracked
 // (host/scheduler/scheduler.h), written as the detections file with track ids, with the run's
 // telemetry under "telemetry".
+#include <filesystem>
 #include <unistd.h>
 
 #include <cstdio>
@@ -99,7 +100,12 @@ int run_run(const RunOptions& o) {
   s.in_flight = o.in_flight;
   s.weak_fraction = o.weak_fraction;
   s.make_backend = backend_maker(o.backend);
-  s.detector.model_path = o.model.empty() ? default_model_path("rdsf.json") : o.model;
+  if (!o.model.empty()) {
+    require(s.methods.size() == 1, "--model: names one model file; give one --method with it");
+    s.detector.model_path = o.model;
+  } else {
+    s.detector.models_dir = std::filesystem::path(default_model_path("rdsf.json")).parent_path();  // where every method's is
+  }
   s.tracking = o.tracking.options();
   s.on_progress = progress_bar();
   s.keep_frames = !o.no_frames;
@@ -138,7 +144,7 @@ CommandRunner add_run_command(CLI::App& app) {
   cmd->add_option("--camera", o->camera, "camera file for every frame of every stream");
   cmd->add_option("--method", o->methods, "detectors, comma-separated (default rdsf)");
   add_backend_options(cmd, o->backend);
-  cmd->add_option("--model", o->model, "RDSF model file (default: models/rdsf.json)");
+  cmd->add_option("--model", o->model, "model file of the one --method (default: models/METHOD.json)");
   cmd->add_option("--in-flight", o->in_flight, "frames per pipeline queue; 1 = no overlap (default 2)")
       ->check(CLI::Range(1, 64));
   cmd->add_option("--weak", o->weak_fraction,

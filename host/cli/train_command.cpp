@@ -1,14 +1,15 @@
-// vkpeople train rdsf: trains an RDSF model on simulated datasets (docs/methods/rdsf_training.md)
-// and writes it with MODEL.report.json beside it.
+// vkpeople train METHOD: trains a detector's model on simulated datasets and writes it with
+// MODEL.report.json beside it. rdsf (docs/methods/rdsf_training.md) is here; planview
+// (docs/methods/planview.md) in train_planview.cpp.
 #include <iostream>
 #include <memory>
 
 #include "engine/core/error.h"
-#include "engine/io/file_io.h"
 #include "train/rdsf/rdsf_trainer.h"
 #include "host/backend_factory.h"
 #include "host/cli/commands.h"
-#include "host/cli/written_outputs.h"
+#include "host/cli/train_outputs.h"
+#include "host/cli/train_planview.h"
 
 namespace vkp::cli {
 
@@ -19,12 +20,6 @@ struct TrainCliOptions {
   std::string out;
   BackendChoice backend{"cpu"};
 };
-
-std::string report_path(const std::string& model_path) {
-  const std::string ext = lower_extension(model_path);
-  const std::string stem = ext == ".json" ? model_path.substr(0, model_path.size() - ext.size()) : model_path;
-  return stem + ".report.json";
-}
 
 void print_summary(const nlohmann::json& r) {
   std::cout << "samples: " << r["samples"].dump() << "\n";
@@ -45,23 +40,14 @@ int run_train(const TrainCliOptions& o) {
   require(!o.out.empty(), "--out: required (the model file to write)");
   const auto backend = make_backend(o.backend);
   const rdsf::TrainResult r = rdsf::train_rdsf(*backend, o.train, &std::cerr);
-  WrittenOutputs written;  // a report that cannot be written takes the model back
-  rdsf::write_model(o.out, r.model);
-  written.wrote(o.out);
-  const std::string report = report_path(o.out);
-  replace_file_atomically(report, report + ".tmp",
-                          [&](const std::filesystem::path& tmp) { write_file_bytes(tmp, r.report.dump(1) + "\n"); });
-  written.done();
+  write_model_and_report(o.out, [&](const std::string& path) { rdsf::write_model(path, r.model); }, r.report);
   print_summary(r.report);
-  std::cout << "wrote " << o.out << " and " << report << "\n";
   return 0;
 }
 
-CommandRunner add_train_command(CLI::App& app) {
+CommandRunner add_train_rdsf(CLI::App& train) {
   auto o = std::make_shared<TrainCliOptions>();
-  CLI::App* train = app.add_subcommand("train", "Train a detector's model on simulated datasets");
-  train->require_subcommand(1);
-  CLI::App* cmd = train->add_subcommand("rdsf", "Real AdaBoost RDSF classifier with a soft cascade and mining");
+  CLI::App* cmd = train.add_subcommand("rdsf", "Real AdaBoost RDSF classifier with a soft cascade and mining");
   auto& t = o->train;
   cmd->add_option("--data", t.data, "training dataset folders (vkpeople simulate --out)")->required()->expected(1, -1);
   cmd->add_option("--out", o->out, "model file to write (JSON); the report goes to MODEL.report.json")
@@ -107,6 +93,14 @@ CommandRunner add_train_command(CLI::App& app) {
       ->check(CLI::IsMember({"cpu", "vulkan", "auto"}))
       ->capture_default_str();
   return [o] { return run_train(*o); };
+}
+
+CommandRunner add_train_command(CLI::App& app) {
+  CLI::App* train = app.add_subcommand("train", "Train a detector's model on simulated datasets");
+  train->require_subcommand(1);
+  const CommandRunner rdsf = add_train_rdsf(*train);
+  const CommandRunner planview = add_train_planview(*train);
+  return [train, rdsf, planview] { return train->got_subcommand("planview") ? planview() : rdsf(); };
 }
 
 const CommandRegistration kRegistration("train", add_train_command);

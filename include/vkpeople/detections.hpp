@@ -47,7 +47,12 @@ struct Detection {
   // Truth only:
   std::optional<int> id;
   std::optional<double> visible;  // fraction of the body visible, 0..1
-  std::string pose;               // "front", "walking", ... ("" when not known)
+  // The angle along the floor between where the person faces and the way to the camera,
+  // 0..180 degrees: 0 facing the camera, 90 side on, 180 its back to it.
+  std::optional<double> facing_deg;
+  // Truth: "front", "walking", ... ("" when not known); the planview detector: "frontal" or
+  // "profile", the shape class it saw.
+  std::string pose;
 };
 
 struct FrameDetections {

@@ -5,16 +5,6 @@
 
 namespace vkp::rdsf {
 
-std::vector<SimDataset> open_datasets(const std::vector<std::string>& dirs, const std::string& option) {
-  std::vector<SimDataset> out;
-  for (const auto& d : dirs) {
-    require(is_dataset_dir(d), option + ": " + d + " is not a simulate dataset (no scenario.json)");
-    out.push_back(open_dataset(d));
-    require(out.back().truth.ground_plane.has_value(), option + ": " + d + "/truth.json has no ground_plane");
-  }
-  return out;
-}
-
 void for_each_frame(Backend& backend, const std::vector<SimDataset>& datasets, const Model& model,
                     const SampleOptions& options, int frame_step, const std::function<void(const LoadedFrame&)>& visit) {
   require(frame_step >= 1, "frame step must be at least 1");

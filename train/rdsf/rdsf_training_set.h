@@ -15,6 +15,7 @@
 #include "train/rdsf/rdsf_feature_table.h"
 #include "train/rdsf/rdsf_samples.h"
 #include "train/rdsf/real_adaboost.h"
+#include "train/sim_datasets.h"
 #include <vkpeople/io.hpp>
 
 namespace vkp::rdsf {
@@ -37,7 +38,6 @@ struct LoadedFrame {
 void for_each_frame(Backend& backend, const std::vector<SimDataset>& datasets, const Model& model,
                     const SampleOptions& options, int frame_step, const std::function<void(const LoadedFrame&)>& visit);
 
-std::vector<SimDataset> open_datasets(const std::vector<std::string>& dirs, const std::string& option);
 
 class TrainingSet {
  public:
