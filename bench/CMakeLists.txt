@@ -2,6 +2,7 @@ find_package(benchmark REQUIRED)
 add_executable(vkpeople_bench bench_main.cpp bench_support.cpp
   background_bench.cpp
   integral_histogram_bench.cpp
+  planview_detector_bench.cpp
   rdsf_detector_bench.cpp
   rdsf_search_bench.cpp
   rect_histogram_bench.cpp

@@ -43,7 +43,7 @@ add_executable(vkpeople_tests test_main.cpp test_support.cpp equivalence_support
   planview_train_test.cpp
   public_api_test.cpp
   rdsf_detector_test.cpp
-  rdsf_five_people_robustness_test.cpp
+  five_people_robustness_test.cpp
   rdsf_merge_test.cpp
   rdsf_model_test.cpp
   rdsf_bin_weights_equivalence_test.cpp

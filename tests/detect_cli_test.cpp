@@ -63,6 +63,32 @@ TEST(DetectCli, FivePeopleWritesADetectionsFileOnBothBackends) {
   }
 }
 
+// The plan-view detector from the command line: the five people, each once, each with its shape
+// class, on both backends (the density kernel is the same bits on either).
+TEST(DetectCli, FivePeopleWithThePlanViewDetector) {
+  VKP_REQUIRE_DATA(pcd, "five_people/five_people.pcd");
+  const auto dir = test::temp_dir("detect_cli_planview");
+  for (const char* backend : {"cpu", "vulkan"}) {
+    const auto out = dir / (std::string(backend) + ".json");
+    const auto r = test::run_vkpeople("detect --input " + pcd.string() + " --method planview --backend " + backend +
+                                      " --out " + out.string());
+    ASSERT_EQ(r.status, 0) << r.out;
+    const DetectionsFile f = read_detections(out.string());
+    ASSERT_EQ(f.frames.size(), 1u);
+    ASSERT_EQ(f.frames[0].detections.size(), 5u) << backend << "\n" << r.out;
+    std::vector<int> found;
+    for (const auto& d : f.frames[0].detections) {
+      EXPECT_EQ(d.method, "planview");
+      EXPECT_TRUE(d.pose == "frontal" || d.pose == "profile") << d.pose;
+      EXPECT_GT(d.center.z(), 1.6);
+      EXPECT_LT(d.center.z(), 3.2);
+      found.push_back(person_of(d, *f.camera));
+    }
+    std::sort(found.begin(), found.end());
+    EXPECT_EQ(found, (std::vector<int>{0, 1, 2, 3, 4})) << backend << ": a person missed or found twice";
+  }
+}
+
 // --windows: one CSV row per scanned window (as many as detect reports on stderr), and the
 // detections' windows among them score above the model's threshold.
 TEST(DetectCli, WindowsCsvListsEveryScannedWindow) {

@@ -139,7 +139,7 @@ class PeopleDetector {
  public:
   virtual ~PeopleDetector() = default;
 
-  // The detector registered under `name` ("rdsf"; registered() lists them). Throws Error
+  // The detector registered under `name` ("rdsf", "planview"; registered() lists them). Throws Error
   // naming the field at fault (DetectorParams::model_path for a missing or malformed model).
   static std::unique_ptr<PeopleDetector> create(const std::string& name, const DetectorParams& params = {});
   static std::vector<std::string> registered();

@@ -49,14 +49,15 @@ Segmentation try_segmentation(Backend& backend, const Model& model, const std::v
   return s;
 }
 
-// The threshold that finds the most people a blob of their own (the higher one on a tie: fewer
-// blobs to classify), and the least mass a blob needs: 0.8 x the 1st percentile of the people's
-// blob masses at that threshold.
+// The highest threshold whose share of people with a blob of their own is within one point of the
+// best threshold's: a lower threshold that finds a few more people cuts many more blobs out of
+// the noise and clutter of the floor plan, each a chance for a false alarm. And the least mass a
+// blob needs: 0.8 x the 1st percentile of the people's blob masses at that threshold.
 Model choose_segmentation(Backend& backend, Model model, const std::vector<SimDataset>& data, const TrainOptions& o,
                           json& report, std::ostream* log) {
   require(!o.thresholds.empty(), "train planview: no segmentation thresholds to try");
   model.blobs.min_mass_m2 = 0;
-  Segmentation best;
+  std::vector<Segmentation> all;
   json tried = json::array();
   for (double t : o.thresholds) {
     model.blobs.threshold_m2 = t;
@@ -66,8 +67,13 @@ Model choose_segmentation(Backend& backend, Model model, const std::vector<SimDa
                  std::to_string(s.frames) + " frames");
     tried.push_back({{"threshold_m2", t}, {"people", s.people}, {"people_with_a_blob", s.found},
                      {"blobs_per_frame", s.frames > 0 ? static_cast<double>(s.candidates) / s.frames : 0.0}});
-    if (best.people == 0 || s.recall() >= best.recall()) best = std::move(s);
+    all.push_back(std::move(s));
   }
+  double best_recall = 0;
+  for (const Segmentation& s : all) best_recall = std::max(best_recall, s.recall());
+  Segmentation best;
+  for (Segmentation& s : all)
+    if (s.recall() >= best_recall - 0.01 && s.threshold >= best.threshold) best = std::move(s);
   require(!best.person_masses.empty(), "train planview: no person got a blob of their own at any threshold");
   std::sort(best.person_masses.begin(), best.person_masses.end());
   const size_t p1 = best.person_masses.size() / 100;

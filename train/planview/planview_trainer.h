@@ -25,7 +25,7 @@ struct TrainOptions {
   LabelOptions labels;
   // Segmentation thresholds tried (square metres per cell); the one that gives the most people
   // a blob of their own on the training frames is kept.
-  std::vector<double> thresholds = {0.004, 0.006, 0.009, 0.013, 0.018};
+  std::vector<double> thresholds = {0.002, 0.003, 0.004, 0.006, 0.009, 0.013};
 };
 
 struct TrainResult {

@@ -1,6 +1,7 @@
 #include "train/planview/svm_training.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <string>
 
@@ -32,6 +33,10 @@ cv::Mat scaled_rows(const std::vector<Sample>& samples, const Model& model) {
   return x;
 }
 
+// Support vectors (scaled features in [-1, 1]) and coefficients to 6 decimals: the model file
+// stays small (thousands of 16-number vectors), and the classification is checked after it.
+double six_decimals(double v) { return std::round(v * 1e6) / 1e6; }
+
 // OpenCV's decision functions, one per pair of classes in the order (0,1), (0,2), (1,2), each
 // voting for its first class when positive (ml::SVM's predict).
 Svm export_svm(const cv::Ptr<cv::ml::SVM>& svm) {
@@ -40,7 +45,7 @@ Svm export_svm(const cv::Ptr<cv::ml::SVM>& svm) {
   const cv::Mat sv = svm->getSupportVectors();
   for (int r = 0; r < sv.rows; ++r) {
     std::vector<double> v(static_cast<size_t>(sv.cols));
-    for (int c = 0; c < sv.cols; ++c) v[static_cast<size_t>(c)] = sv.at<float>(r, c);
+    for (int c = 0; c < sv.cols; ++c) v[static_cast<size_t>(c)] = six_decimals(sv.at<float>(r, c));
     out.support_vectors.push_back(std::move(v));
   }
   int k = 0;
@@ -51,7 +56,7 @@ Svm export_svm(const cv::Ptr<cv::ml::SVM>& svm) {
       f.classes[0] = i;
       f.classes[1] = j;
       f.rho = svm->getDecisionFunction(k, alpha, index);
-      for (int a = 0; a < alpha.cols * alpha.rows; ++a) f.alpha.push_back(alpha.at<double>(a));
+      for (int a = 0; a < alpha.cols * alpha.rows; ++a) f.alpha.push_back(six_decimals(alpha.at<double>(a)));
       for (int a = 0; a < index.cols * index.rows; ++a) f.index.push_back(index.at<int>(a));
       out.decisions.push_back(std::move(f));
     }

@@ -18,8 +18,8 @@ struct SvmTraining {
   double c = 0, gamma = 0;
   int folds = 5;
   int support_vectors = 0;
-  // Samples whose class the exported model (planview::Model::classify) and OpenCV's predict
-  // disagree on: 0 unless the export is wrong.
+  // Samples whose class the exported model (planview::Model::classify, its numbers rounded to 6
+  // decimals) and OpenCV's predict disagree on: near 0 unless the export is wrong.
   int export_disagreements = 0;
   Confusion training{};  // the trained model on its own samples
 };

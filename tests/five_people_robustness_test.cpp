@@ -1,26 +1,30 @@
-// The shipped RDSF model on the real five_people frame as it would look through other cameras:
-// re-rendered through cameras tilted and rolled by several degrees, at lower resolutions, with
-// more depth noise, and cropped, each with its floor found automatically. The reference people
-// are the detections on the original frame, which tests/detect_cli_test.cpp checks against the
-// five people read off the image; here each variant is scored against the same people (centres
-// within 0.3 m along the floor, the evaluator's match distance).
+// The shipped depth detectors (RDSF, plan view) on the real five_people frame as it would look
+// through other cameras: re-rendered through cameras tilted and rolled by several degrees, at
+// lower resolutions, with more depth noise, and cropped, each with its floor found automatically.
+// The reference people are each detector's detections on the original frame, which must be the
+// five people read off the image (tests/detect_cli_test.cpp's columns); here each variant is
+// scored against the same people (centres within 0.3 m along the floor, the evaluator's match
+// distance).
 //
-// What holds today (models/rdsf.json), and so what is asserted: every variant misses at most one
-// person and has at most one false detection; over all variants of a test at most two false
-// detections appear, and at most one person is missed, except through the turned cameras, where
-// at most six are. Measured: no false detection in any variant; the 7 turned cameras find 29 of
-// the 35 people (6 of them miss one person each; the model before this one found all 35, with
-// two weak false detections); lower resolutions, noise and crops are exact.
+// What holds today, and so what is asserted: every variant misses at most one person and has at
+// most one false detection; over all variants of a test at most two false detections appear, and
+// at most one person is missed, except through the turned cameras, where at most
+// Method::turned_missed are, and each half crop misses at most Method::crop_missed. Measured
+// (models/rdsf.json): no false detection in any variant; the 7 turned cameras find 29 of the 35
+// people (6 of them miss one person each); lower resolutions, noise and crops are exact.
+// models/planview.json: docs/methods/planview.md.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "engine/floor/floor_plane_estimator.h"
 #include <vkpeople/io.hpp>
-#include "engine/rdsf/rdsf_detector.h"
+#include <vkpeople/detector.hpp>
 #include "host/model_paths.h"
 #include "tests/floor_test_frames.h"
 #include "tests/test_support.h"
@@ -35,12 +39,23 @@ struct Found {
   FloorPlane ground;
 };
 
-Found detect(const DepthFrame& f) {
+struct Method {
+  const char* name;
+  int turned_missed;  // people the 7 turned cameras may miss in all
+  int crop_missed;    // people each half crop may miss
+};
+
+void PrintTo(const Method& m, std::ostream* os) { *os << m.name; }
+
+Found detect(const std::string& method, const DepthFrame& f) {
   const auto floor = estimate_floor_plane(f);
   EXPECT_TRUE(floor.has_value()) << f.source << ": no floor found";
   if (!floor) return {};
-  rdsf::Detector det(test::cpu_backend(), rdsf::read_model(default_model_path("rdsf.json")));
-  return {det.detect(f, PinholeCamera(*f.camera), floor->plane).detections, floor->plane};
+  DetectorParams p;
+  p.backend = std::shared_ptr<Backend>(&test::cpu_backend(), [](Backend*) {});
+  p.models_dir = std::filesystem::path(default_model_path(method + ".json")).parent_path();
+  p.floor = floor->plane;
+  return {PeopleDetector::create(method, p)->detect(SensorFrame::from_depth(f)).people, floor->plane};
 }
 
 struct Score {
@@ -94,7 +109,7 @@ class Tally {
   Score total_;
 };
 
-class FivePeopleRobustness : public testing::Test {
+class FivePeopleRobustness : public testing::TestWithParam<Method> {
  protected:
   void SetUp() override {
     VKP_REQUIRE_DATA(path, "five_people/five_people.pcd");
@@ -102,8 +117,9 @@ class FivePeopleRobustness : public testing::Test {
     points_ = test::cloud_points(cloud);
     original_ = load_depth_frame(path.string(), std::nullopt);
     reference_ = detect(original_).detections;
-    ASSERT_EQ(reference_.size(), 5u) << "the original frame must give the five people";
+    ASSERT_EQ(reference_.size(), 5u) << GetParam().name << ": the original frame must give the five people";
   }
+  Found detect(const DepthFrame& f) const { return vkp::detect(GetParam().name, f); }
   // The reference centres as seen by a camera turned by r.
   std::vector<Eigen::Vector3d> reference(const Eigen::Matrix3d& r) const {
     std::vector<Eigen::Vector3d> out;
@@ -119,7 +135,8 @@ class FivePeopleRobustness : public testing::Test {
   }
   Score score_turned(double tilt, double roll, const Intrinsics& k, uint64_t noise = 0) const {
     const DepthFrame f = turned(tilt, roll, k, noise);
-    return score_people(f.source, detect(f), reference(test::camera_turn(tilt, roll)));
+    return score_people(std::string(GetParam().name) + ": " + f.source, detect(f),
+                        reference(test::camera_turn(tilt, roll)));
   }
 
   test::Points points_;
@@ -127,21 +144,21 @@ class FivePeopleRobustness : public testing::Test {
   std::vector<Detection> reference_;
 };
 
-TEST_F(FivePeopleRobustness, CamerasTiltedAndRolled) {
-  Tally tally(6);
+TEST_P(FivePeopleRobustness, CamerasTiltedAndRolled) {
+  Tally tally(GetParam().turned_missed);
   for (const auto& [tilt, roll] :
        std::vector<std::pair<double, double>>{{5, 0}, {-5, 0}, {8, 0}, {0, 5}, {0, -5}, {6, 4}, {-5, -4}})
     tally.add(score_turned(tilt, roll, kKinect));
 }
 
-TEST_F(FivePeopleRobustness, LowerResolutions) {
+TEST_P(FivePeopleRobustness, LowerResolutions) {
   Tally tally;
   tally.add(score_turned(0, 0, test::scaled(kKinect, 320, 240)));
   tally.add(score_turned(4, -3, test::scaled(kKinect, 320, 240)));
   tally.add(score_turned(0, 0, test::scaled(kKinect, 176, 144)));
 }
 
-TEST_F(FivePeopleRobustness, MoreDepthNoise) {
+TEST_P(FivePeopleRobustness, MoreDepthNoise) {
   Tally tally;
   tally.add(score_turned(0, 0, kKinect, 11));
   tally.add(score_turned(-4, 3, kKinect, 12));
@@ -149,7 +166,7 @@ TEST_F(FivePeopleRobustness, MoreDepthNoise) {
 
 // Crops keep the people wholly inside them: the left half holds the two leftmost people, the
 // right half the two rightmost (the middle person straddles the cut and may go either way).
-TEST_F(FivePeopleRobustness, Cropped) {
+TEST_P(FivePeopleRobustness, Cropped) {
   const auto u_of = [](const Detection& d) { return kKinect.cx + kKinect.fx * d.center.x() / d.center.z(); };
   for (const bool left : {true, false}) {
     const DepthFrame f = test::crop(original_, left ? 0 : 320, 0, 320, 480);
@@ -170,10 +187,13 @@ TEST_F(FivePeopleRobustness, Cropped) {
     }
     EXPECT_LE(found.detections.size(), inside.size() + straddling) << (left ? "left" : "right") << " half";
     const Score s = score_people(left ? "left half" : "right half", {kept, found.ground}, inside);
-    EXPECT_EQ(s.matched, s.expected) << (left ? "left" : "right") << " half";
+    EXPECT_GE(s.matched, s.expected - GetParam().crop_missed) << (left ? "left" : "right") << " half";
     EXPECT_EQ(s.false_detections, 0) << (left ? "left" : "right") << " half";
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(Methods, FivePeopleRobustness, testing::Values(Method{"rdsf", 6, 0}, Method{"planview", 3, 1}),
+                         [](const testing::TestParamInfo<Method>& p) { return std::string(p.param.name); });
 
 }  // namespace
 }  // namespace vkp
