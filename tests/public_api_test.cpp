@@ -60,6 +60,7 @@ TEST(PublicApi, AutoReportsWhatItChose) {
 TEST(PublicApi, DetectorsAreFoundByName) {
   const auto names = PeopleDetector::registered();
   EXPECT_NE(std::find(names.begin(), names.end(), "rdsf"), names.end());
+  EXPECT_NE(std::find(names.begin(), names.end(), "planview"), names.end());
   const Error e = error_of([] { PeopleDetector::create("no-such-method", {.backend = cpu()}); });
   EXPECT_TRUE(contains(e.what(), "no-such-method") && contains(e.what(), "rdsf")) << e.what();
 }
@@ -140,24 +141,28 @@ struct Warnings {
 
 }  // namespace
 
+// Both depth detectors track the floor the same way (FrameFloor).
 TEST(PublicApi, AFrameWithoutFloorGivesNoDetectionsAndTheStreamGoesOn) {
   VKP_REQUIRE_DATA(pcd, "five_people/five_people.pcd");
   const DepthFrame depth = load_depth_frame(pcd.string(), std::nullopt);
-  auto api = PeopleDetector::create("rdsf", {.backend = cpu(), .model_path = default_model_path("rdsf.json")});
-  Warnings w;
-  const Detections none = api->detect(SensorFrame::from_depth(blank_like(depth)));
-  EXPECT_EQ(none.floor_origin, FloorOrigin::Missing);
-  EXPECT_TRUE(none.people.empty());
-  ASSERT_EQ(w.lines.size(), 1u);
-  EXPECT_TRUE(contains(w.lines[0], "blank: no floor found")) << w.lines[0];
+  for (const std::string method : {"rdsf", "planview"}) {
+    SCOPED_TRACE(method);
+    auto api = PeopleDetector::create(method, {.backend = cpu(), .model_path = default_model_path(method + ".json")});
+    Warnings w;
+    const Detections none = api->detect(SensorFrame::from_depth(blank_like(depth)));
+    EXPECT_EQ(none.floor_origin, FloorOrigin::Missing);
+    EXPECT_TRUE(none.people.empty());
+    ASSERT_EQ(w.lines.size(), 1u);
+    EXPECT_TRUE(contains(w.lines[0], "blank: no floor found")) << w.lines[0];
 
-  const Detections seen = api->detect(SensorFrame::from_depth(depth));
-  EXPECT_EQ(seen.floor_origin, FloorOrigin::Estimated);
-  EXPECT_EQ(seen.people.size(), 5u);
-  const Detections kept = api->detect(SensorFrame::from_depth(blank_like(depth)));
-  EXPECT_EQ(kept.floor_origin, FloorOrigin::Kept);
-  EXPECT_EQ(kept.floor.coeffs, seen.floor.coeffs);
-  EXPECT_EQ(w.lines.size(), 2u) << "one warning per floorless frame";
+    const Detections seen = api->detect(SensorFrame::from_depth(depth));
+    EXPECT_EQ(seen.floor_origin, FloorOrigin::Estimated);
+    EXPECT_EQ(seen.people.size(), 5u);
+    const Detections kept = api->detect(SensorFrame::from_depth(blank_like(depth)));
+    EXPECT_EQ(kept.floor_origin, FloorOrigin::Kept);
+    EXPECT_EQ(kept.floor.coeffs, seen.floor.coeffs);
+    EXPECT_EQ(w.lines.size(), 2u) << "one warning per floorless frame";
+  }
 }
 
 TEST(PublicApi, TheCameraMountSeedsTheFloor) {

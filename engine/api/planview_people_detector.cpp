@@ -15,12 +15,7 @@ namespace vkp {
 namespace {
 
 planview::Model load_model(const DetectorParams& p) {
-  const std::filesystem::path path = model_file(p, "planview");
-  try {
-    return planview::read_model(path.string());
-  } catch (const Error& e) {
-    throw Error("DetectorParams::model_path: " + std::string(e.what()), e.code());
-  }
+  return read_model_file(p, "planview", [](const std::string& path) { return planview::read_model(path); });
 }
 
 planview::DetectorOptions options_of(const DetectorParams& p) {

@@ -17,12 +17,7 @@ namespace vkp {
 namespace {
 
 rdsf::Model load_model(const DetectorParams& p) {
-  const std::filesystem::path path = model_file(p, "rdsf");
-  try {
-    return rdsf::read_model(path.string());
-  } catch (const Error& e) {
-    throw Error("DetectorParams::model_path: " + std::string(e.what()), e.code());
-  }
+  return read_model_file(p, "rdsf", [](const std::string& path) { return rdsf::read_model(path); });
 }
 
 rdsf::DetectorOptions options_of(const RdsfParams& p, const std::optional<double>& min_score) {
