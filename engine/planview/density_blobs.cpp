@@ -73,17 +73,16 @@ void split_into(Blob b, const cv::Mat& density, const GridFrame& g, const BlobPa
 
 int deepest_valley(const std::vector<double>& profile, double valley_ratio, int min_bins) {
   const int n = static_cast<int>(profile.size());
-  const std::vector<double>& s = profile;
   int best = -1;
   double best_depth = 0;
   // The left part is bins [0, i), the right [i, n): each at least min_bins wide.
   for (int i = std::max(1, min_bins); i <= n - std::max(1, min_bins) && i + 1 < n; ++i) {
-    const double v = s[static_cast<size_t>(i)];
-    const double left = *std::max_element(s.begin(), s.begin() + i);
-    const double right = *std::max_element(s.begin() + i + 1, s.end());
+    const double v = profile[static_cast<size_t>(i)];
+    const double left = *std::max_element(profile.begin(), profile.begin() + i);
+    const double right = *std::max_element(profile.begin() + i + 1, profile.end());
     const double lower_peak = std::min(left, right);
     if (lower_peak <= 0 || v > valley_ratio * lower_peak) continue;
-    const bool minimum = v <= s[static_cast<size_t>(i - 1)] && v <= s[static_cast<size_t>(i + 1)];
+    const bool minimum = v <= profile[static_cast<size_t>(i - 1)] && v <= profile[static_cast<size_t>(i + 1)];
     if (!minimum) continue;
     const double depth = 1.0 - v / lower_peak;
     if (depth > best_depth) best = i, best_depth = depth;

@@ -78,9 +78,10 @@ std::vector<Candidate> candidates_of(const DepthFrame& depth, const PlanViewPara
              static_cast<double>(bp.v1 - bp.v0 + 1)};
     const double spacing = bp.depth_sum / c.readings * static_cast<double>(params.inv_fx);
     c.silhouette = extract_silhouette(on_facing_plane(bp, c.blob.centroid), spacing, model.silhouette);
-    double top = 0;
-    for (const auto& q : bp.points) top = std::max(top, q.y());
-    if (c.silhouette.valid()) {
+    double top = 0;  // the shape's top, or without one the highest reading
+    if (!c.silhouette.valid())
+      for (const auto& q : bp.points) top = std::max(top, q.y());
+    else {
       top = c.silhouette.top_m;
       c.features = fourier_descriptors(c.silhouette.contour, model.contour_samples);
       if (classify) {
