@@ -50,12 +50,20 @@ add_library(vkp_engine STATIC
   kernels/yd_plane_layout.cpp
   kernels/backend_plan_view.cpp
   kernels/plan_view_layout.cpp
+  kernels/backend_slices.cpp
+  kernels/depth_slice_layout.cpp
   planview/density_blobs.cpp
   planview/fourier_descriptors.cpp
   planview/planview_detector.cpp
   planview/planview_model.cpp
   planview/plan_view_params.cpp
   planview/silhouette.cpp
+  slices/head_shoulder_template.cpp
+  slices/histogram_slices.cpp
+  slices/slice_regions.cpp
+  slices/slices_detector.cpp
+  slices/slices_model.cpp
+  slices/template_fit.cpp
   rdsf/mean_shift.cpp
   rdsf/rdsf_detector.cpp
   rdsf/rdsf_model.cpp

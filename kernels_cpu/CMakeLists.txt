@@ -10,8 +10,10 @@ add_library(vkp_kernels_cpu STATIC
   cpu_backend_stereo_sgm.cpp
   cpu_backend_yd.cpp
   cpu_backend_plan_view.cpp
+  cpu_backend_slices.cpp
   cpu_backend_rdsf_search.cpp
   depth_quantize.cpp
+  depth_slice_codes.cpp
   disparity_lr_check.cpp
   disparity_to_depth.cpp
   integral_histogram.cpp
@@ -26,6 +28,8 @@ add_library(vkp_kernels_cpu STATIC
   sgm_aggregate.cpp
   sgm_cost.cpp
   sgm_select.cpp
+  slice_histogram.cpp
+  slice_masks.cpp
   stereo_prefilter.cpp
   thread_pool.cpp
   yd_histogram.cpp

@@ -26,4 +26,8 @@ vkp_embed_shaders(vkp_shaders
   disparity_to_depth.comp
   plan_view_density_clear.comp
   plan_view_density.comp
+  depth_slice_codes.comp
+  slice_histogram_clear.comp
+  slice_histogram.comp
+  slice_masks.comp
 )

@@ -39,6 +39,9 @@ add_executable(vkpeople_tests test_main.cpp test_support.cpp equivalence_support
   mask_morphology_equivalence_test.cpp
   pcd_reader_test.cpp
   plan_view_density_equivalence_test.cpp
+  depth_slices_equivalence_test.cpp
+  slices_test.cpp
+  slices_train_test.cpp
   planview_test.cpp
   planview_train_test.cpp
   public_api_test.cpp

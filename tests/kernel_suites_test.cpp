@@ -20,14 +20,16 @@ const std::vector<std::string> kKernels = {
     "rdsf_pair_bins",      "rdsf_bin_weights",
     "background_classify", "background_update", "mask_morphology",    "mask_despeckle",     "census_transform",
     "sgm_cost",            "sgm_aggregate",     "sgm_select",         "yd_histogram",       "scale_adaptive_filter",
-    "stereo_prefilter",    "block_match",       "disparity_lr_check", "disparity_to_depth", "plan_view_density"};
+    "stereo_prefilter",    "block_match",       "disparity_lr_check", "disparity_to_depth", "plan_view_density",
+    "depth_slice_codes",   "slice_histogram",   "slice_masks"};
 
 const std::map<std::string, std::string> kShaderParts = {
     {"integral_histogram_rows", "integral_histogram"},
     {"integral_histogram_cols", "integral_histogram"},
     {"scale_adaptive_filter_depth", "scale_adaptive_filter"},
     {"scale_adaptive_filter_columns", "scale_adaptive_filter"},
-    {"plan_view_density_clear", "plan_view_density"}};
+    {"plan_view_density_clear", "plan_view_density"},
+    {"slice_histogram_clear", "slice_histogram"}};
 
 std::string camel_case(const std::string& name) {
   std::string out;

@@ -14,5 +14,6 @@ add_library(vkp_train STATIC
   rdsf/real_adaboost.cpp
   rdsf/soft_cascade.cpp
   rdsf/stage_cascade.cpp
+  slices/slices_trainer.cpp
 )
 target_link_libraries(vkp_train PUBLIC vkp_engine vkp_eval PRIVATE opencv_ml)

@@ -5,6 +5,7 @@ add_library(vkpeople_lib STATIC
   people_detector.cpp
   planview_people_detector.cpp
   rdsf_people_detector.cpp
+  slices_people_detector.cpp
   sensor_frame.cpp
   stereo_matcher.cpp
 )

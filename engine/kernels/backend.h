@@ -18,6 +18,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,7 @@
 #include "engine/kernels/block_matching.h"
 #include "engine/kernels/census.h"
 #include "engine/kernels/depth_binning.h"
+#include "engine/kernels/depth_slice_layout.h"
 #include "engine/kernels/image_layout.h"
 #include "engine/kernels/integral_histogram.h"
 #include "engine/kernels/kernel_list.h"
@@ -232,6 +234,18 @@ class Backend {
   // depth (float metres, params.image.pixels()) -> density (uint32 per cell, params.grid.bytes()),
   // cleared and summed. kernels_cpu/plan_view_density.h
   void plan_view_density(const Buffer& depth, const PlanViewParams& params, Buffer& density);
+
+  // --- depth slices ---
+  // Seed 003's conversion (eq. 1; engine/kernels/depth_slice_layout.h): depth (float metres,
+  // params.image.pixels()) -> codes (uint8 per pixel, gray_bytes, padding 0).
+  // kernels_cpu/depth_slice_codes.h
+  void depth_slice_codes(const Buffer& depth, Buffer& codes, const DepthSliceParams& params);
+  // codes -> histogram (kSliceBins uint32, cleared and counted; code 0 in bin 0).
+  // kernels_cpu/slice_histogram.h
+  void slice_histogram(const Buffer& codes, const ImageShape& image, Buffer& histogram);
+  // codes + up to kMaxSlices slices -> masks (uint32 per pixel, slice_mask_bytes): bit k set when
+  // the code lies in slices[k], code 0 in none. kernels_cpu/slice_masks.h
+  void slice_masks(const Buffer& codes, const ImageShape& image, std::span<const SliceRange> slices, Buffer& masks);
 
  protected:
   virtual void run_upload(Buffer& dst, const void* src, size_t bytes, size_t offset) = 0;

@@ -57,7 +57,12 @@
   X(scale_adaptive_filter, (const Buffer& histogram, const Buffer& taps, size_t tap_words,               \
                             const YdPlaneShape& plane, Buffer& psi, Buffer& psi_hat))                    \
   /* plan-view density image */                                                                          \
-  X(plan_view_density, (const Buffer& depth, const PlanViewParams& params, Buffer& density))
+  X(plan_view_density, (const Buffer& depth, const PlanViewParams& params, Buffer& density))            \
+  /* depth slices */                                                                                     \
+  X(depth_slice_codes, (const Buffer& depth, Buffer& codes, const DepthSliceParams& params))             \
+  X(slice_histogram, (const Buffer& codes, const ImageShape& image, Buffer& histogram))                  \
+  X(slice_masks, (const Buffer& codes, const ImageShape& image, std::span<const SliceRange> slices,      \
+                  Buffer& masks))
 
 #define VKP_KERNEL_RUN_PURE(name, params) virtual void run_##name params = 0;
 #define VKP_KERNEL_RUN_OVERRIDE(name, params) void run_##name params override;

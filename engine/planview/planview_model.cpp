@@ -7,6 +7,7 @@
 
 #include "engine/core/error.h"
 #include "engine/io/file_io.h"
+#include "engine/io/json_fields.h"
 #include "engine/io/json_text.h"
 
 namespace vkp::planview {
@@ -14,47 +15,15 @@ namespace vkp::planview {
 namespace {
 
 using nlohmann::json;
+using json_fields::fail;
+using json_fields::integer;
+using json_fields::member;
+using json_fields::number;
+using json_fields::numbers;
+constexpr size_t kMaxVectors = json_fields::kMaxNumbers;
 constexpr const char* kFormat = "vkpeople-planview";
 constexpr int kVersion = 1;
-constexpr size_t kMaxVectors = 1 << 20;  // support vectors and coefficients: far above any model's
 constexpr int kClasses = 3;
-
-[[noreturn]] void fail(const std::string& name, const std::string& what) { throw io_error(name + ": " + what); }
-
-const json& member(const json& j, const char* key, const std::string& name) {
-  if (!j.is_object() || !j.contains(key)) fail(name, std::string("missing key ") + key);
-  return j[key];
-}
-
-double number(const json& j, const char* key, const std::string& name) {
-  const json& v = member(j, key, name);
-  if (!v.is_number()) fail(name, std::string("key ") + key + " must be a number");
-  const double d = v.get<double>();
-  if (!std::isfinite(d)) fail(name, std::string("key ") + key + " must be finite");
-  return d;
-}
-
-// An integer within [lo, hi], read without wrapping.
-long long integer(const json& v, long long lo, long long hi, const std::string& what, const std::string& name) {
-  const std::string range = std::to_string(lo) + ".." + std::to_string(hi);
-  if (!v.is_number_integer()) fail(name, what + " must be an integer in " + range);
-  const bool ok = v.is_number_unsigned() ? v.get<unsigned long long>() <= static_cast<unsigned long long>(hi)
-                                         : v.get<long long>() >= lo && v.get<long long>() <= hi;
-  if (!ok) fail(name, what + " must be in " + range + ", got " + v.dump());
-  return v.get<long long>();
-}
-
-std::vector<double> numbers(const json& v, const std::string& what, const std::string& name) {
-  if (!v.is_array() || v.size() > kMaxVectors) fail(name, what + " must be an array of numbers");
-  std::vector<double> out;
-  out.reserve(v.size());
-  for (const json& x : v) {
-    if (!x.is_number()) fail(name, what + " must hold numbers only");
-    out.push_back(x.get<double>());
-    if (!std::isfinite(out.back())) fail(name, what + " must hold finite numbers");
-  }
-  return out;
-}
 
 Svm parse_svm(const json& j, const std::string& name) {
   Svm s;

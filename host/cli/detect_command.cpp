@@ -154,7 +154,7 @@ CommandRunner add_detect_command(CLI::App& app) {
   cmd->add_option("--input", o->input, "a .pcd, a depth .png (with --camera), a folder, a pattern, or a simulate dataset")
       ->required();
   cmd->add_option("--camera", o->camera, "camera file (OpenCV YAML/JSON)");
-  cmd->add_option("--method", o->method, "detector: rdsf (default for depth input) or planview");
+  cmd->add_option("--method", o->method, "detector: rdsf (default for depth input), planview or slices");
   add_backend_options(cmd, o->backend);
   cmd->add_option("--ground", o->ground, "auto, or the floor plane a,b,c,d (normal up, d = camera height)");
   cmd->add_option("--model", o->model, "model file (default: models/METHOD.json)");

@@ -1,6 +1,7 @@
 // vkpeople train METHOD: trains a detector's model on simulated datasets and writes it with
 // MODEL.report.json beside it. rdsf (docs/methods/rdsf_training.md) is here; planview
-// (docs/methods/planview.md) in train_planview.cpp.
+// (docs/methods/planview.md) in train_planview.cpp, slices (docs/methods/slices.md) in
+// train_slices.cpp.
 #include <iostream>
 #include <memory>
 
@@ -10,6 +11,7 @@
 #include "host/cli/commands.h"
 #include "host/cli/train_outputs.h"
 #include "host/cli/train_planview.h"
+#include "host/cli/train_slices.h"
 
 namespace vkp::cli {
 
@@ -100,7 +102,12 @@ CommandRunner add_train_command(CLI::App& app) {
   train->require_subcommand(1);
   const CommandRunner rdsf = add_train_rdsf(*train);
   const CommandRunner planview = add_train_planview(*train);
-  return [train, rdsf, planview] { return train->got_subcommand("planview") ? planview() : rdsf(); };
+  const CommandRunner slices = add_train_slices(*train);
+  return [train, rdsf, planview, slices] {
+    if (train->got_subcommand("planview")) return planview();
+    if (train->got_subcommand("slices")) return slices();
+    return rdsf();
+  };
 }
 
 const CommandRegistration kRegistration("train", add_train_command);

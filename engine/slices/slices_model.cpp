@@ -1,0 +1,118 @@
+#include "engine/slices/slices_model.h"
+
+#include <nlohmann/json.hpp>
+
+#include "engine/io/file_io.h"
+#include "engine/io/json_fields.h"
+#include "engine/io/json_text.h"
+#include "engine/kernels/depth_slice_layout.h"
+
+namespace vkp::slices {
+
+namespace {
+
+using nlohmann::json;
+using json_fields::fail;
+using json_fields::integer;
+using json_fields::member;
+using json_fields::number;
+constexpr const char* kFormat = "vkpeople-slices";
+constexpr int kVersion = 1;
+
+void in_range(double v, double lo, double hi, const char* field, const std::string& name) {
+  if (!(v >= lo && v <= hi))
+    fail(name, std::string(field) + " must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
+                   std::to_string(v));
+}
+
+int integer_field(const json& j, const char* key, long long lo, long long hi, const std::string& prefix,
+                  const std::string& name) {
+  return static_cast<int>(integer(member(j, key, name), lo, hi, prefix + key, name));
+}
+
+}  // namespace
+
+void Model::validate(const std::string& name) const {
+  in_range(slices.near_m, 0.1, 100, "slices.near_m", name);
+  in_range(slices.far_m, slices.near_m + 0.1, 100, "slices.far_m", name);
+  in_range(slices.omega_fraction, 0, 0.5, "slices.omega_fraction", name);
+  in_range(slices.max_slices, 1, kMaxSlices, "slices.max_slices", name);
+  in_range(regions.min_contour_fraction, 0, 0.5, "regions.min_contour_fraction", name);
+  in_range(regions.flood_codes, 0, 255, "regions.flood_codes", name);
+  in_range(regions.floor_cut_m, -1, 2, "regions.floor_cut_m", name);
+  in_range(regions.max_aspect, 0.05, 100, "regions.max_aspect", name);
+  in_range(regions.area_a, 1, 1e9, "regions.area_a", name);
+  in_range(regions.area_beta, -regions.area_a + 1, 1e9, "regions.area_beta", name);
+  in_range(regions.area_decay, 0, 10, "regions.area_decay", name);
+  in_range(regions.reference_focal_px, 1, 1e6, "regions.reference_focal_px", name);
+  in_range(regions.min_area_fraction, 0, 1, "regions.min_area_fraction", name);
+  in_range(fit.scale_a, -1e4, 1e4, "fit.scale_a", name);
+  in_range(fit.scale_b, -1e4, 1e4, "fit.scale_b", name);
+  in_range(fit.scale_metre, 1e-3, 1e6, "fit.scale_metre", name);
+  in_range(fit.sections, 1, 64, "fit.sections", name);
+  in_range(fit.iterations, 0, 1000, "fit.iterations", name);
+  in_range(fit.c_m, 1e-4, 1, "fit.c_m", name);
+  in_range(fit.initial_step_m, 1e-4, 1, "fit.initial_step_m", name);
+  in_range(fit.max_step_m, fit.initial_step_m, 10, "fit.max_step_m", name);
+  in_range(max_error, 0, 1, "max_error", name);
+  in_range(min_separation_m, 0, 10, "min_separation_m", name);
+}
+
+Model read_model(const std::string& path) { return parse_model(read_file_bytes(path), path); }
+
+Model parse_model(const std::string& text, const std::string& name) {
+  const json j = parse_json(text, name);
+  if (!j.is_object() || !j.contains("format") || j["format"] != kFormat) fail(name, std::string("not a ") + kFormat + " model");
+  if (integer(member(j, "version", name), 0, 1 << 20, "version", name) != kVersion) fail(name, "unsupported model version");
+  Model m;
+  const json& s = member(j, "slices", name);
+  m.slices = {number(s, "near_m", name), number(s, "far_m", name), number(s, "omega_fraction", name),
+              integer_field(s, "max_slices", 1, kMaxSlices, "slices.", name)};
+  const json& r = member(j, "regions", name);
+  m.regions = {number(r, "min_contour_fraction", name),
+               integer_field(r, "flood_codes", 0, 255, "regions.", name),
+               number(r, "floor_cut_m", name),
+               number(r, "max_aspect", name),
+               number(r, "area_a", name),
+               number(r, "area_beta", name),
+               number(r, "area_decay", name),
+               number(r, "reference_focal_px", name),
+               number(r, "min_area_fraction", name)};
+  const json& f = member(j, "fit", name);
+  m.fit = {number(f, "scale_a", name),
+           number(f, "scale_b", name),
+           number(f, "scale_metre", name),
+           integer_field(f, "sections", 1, 64, "fit.", name),
+           integer_field(f, "iterations", 0, 1000, "fit.", name),
+           number(f, "c_m", name),
+           number(f, "initial_step_m", name),
+           number(f, "max_step_m", name)};
+  m.max_error = number(j, "max_error", name);
+  m.min_separation_m = number(j, "min_separation_m", name);
+  m.validate(name);
+  return m;
+}
+
+void write_model(const std::string& path, const Model& m) {
+  m.validate(path);
+  const json j = {
+      {"format", kFormat},
+      {"version", kVersion},
+      {"slices",
+       {{"near_m", m.slices.near_m}, {"far_m", m.slices.far_m}, {"omega_fraction", m.slices.omega_fraction},
+        {"max_slices", m.slices.max_slices}}},
+      {"regions",
+       {{"min_contour_fraction", m.regions.min_contour_fraction}, {"flood_codes", m.regions.flood_codes},
+        {"floor_cut_m", m.regions.floor_cut_m}, {"max_aspect", m.regions.max_aspect},
+        {"area_a", m.regions.area_a}, {"area_beta", m.regions.area_beta}, {"area_decay", m.regions.area_decay},
+        {"reference_focal_px", m.regions.reference_focal_px}, {"min_area_fraction", m.regions.min_area_fraction}}},
+      {"fit",
+       {{"scale_a", m.fit.scale_a}, {"scale_b", m.fit.scale_b}, {"scale_metre", m.fit.scale_metre},
+        {"sections", m.fit.sections}, {"iterations", m.fit.iterations}, {"c_m", m.fit.c_m},
+        {"initial_step_m", m.fit.initial_step_m}, {"max_step_m", m.fit.max_step_m}}},
+      {"max_error", m.max_error},
+      {"min_separation_m", m.min_separation_m}};
+  write_file_atomically(path, j.dump(1) + "\n");
+}
+
+}  // namespace vkp::slices
