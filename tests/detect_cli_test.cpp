@@ -89,6 +89,41 @@ TEST(DetectCli, FivePeopleWithThePlanViewDetector) {
   }
 }
 
+// The depth-slice detector from the command line, both backends giving the same detections (its
+// kernels are the same bits on either). What holds with models/slices.json: four of the five
+// people (the two in the middle stand at one depth, touching, and make one region, whose fits
+// find one head) and two false detections behind them (docs/methods/slices.md).
+TEST(DetectCli, FivePeopleWithTheSlicesDetector) {
+  VKP_REQUIRE_DATA(pcd, "five_people/five_people.pcd");
+  const auto dir = test::temp_dir("detect_cli_slices");
+  std::vector<std::vector<Eigen::Vector3d>> centres;
+  for (const char* backend : {"cpu", "vulkan"}) {
+    const auto out = dir / (std::string(backend) + ".json");
+    const auto r = test::run_vkpeople("detect --input " + pcd.string() + " --method slices --backend " + backend +
+                                      " --out " + out.string());
+    ASSERT_EQ(r.status, 0) << r.out;
+    const DetectionsFile f = read_detections(out.string());
+    ASSERT_EQ(f.frames.size(), 1u);
+    std::vector<int> found;
+    int others = 0;
+    centres.emplace_back();
+    for (const auto& d : f.frames[0].detections) {
+      EXPECT_EQ(d.method, "slices");
+      centres.back().push_back(d.center);
+      const bool near = d.center.z() > 1.6 && d.center.z() < 3.2;
+      const int person = near ? person_of(d, *f.camera) : -1;
+      if (person >= 0) found.push_back(person);
+      else ++others;
+    }
+    std::sort(found.begin(), found.end());
+    EXPECT_EQ(std::unique(found.begin(), found.end()), found.end()) << backend << ": a person found twice";
+    EXPECT_GE(found.size(), 4u) << backend << "\n" << r.out;
+    EXPECT_LE(others, 2) << backend << "\n" << r.out;
+  }
+  ASSERT_EQ(centres[0].size(), centres[1].size());
+  for (size_t i = 0; i < centres[0].size(); ++i) EXPECT_LT((centres[0][i] - centres[1][i]).norm(), 1e-9);
+}
+
 // --windows: one CSV row per scanned window (as many as detect reports on stderr), and the
 // detections' windows among them score above the model's threshold.
 TEST(DetectCli, WindowsCsvListsEveryScannedWindow) {

@@ -1,4 +1,4 @@
-// The shipped depth detectors (RDSF, plan view) on the real five_people frame as it would look
+// The shipped depth detectors (RDSF, plan view, depth slices) on the real five_people frame as it would look
 // through other cameras: re-rendered through cameras tilted and rolled by several degrees, at
 // lower resolutions, with more depth noise, and cropped, each with its floor found automatically.
 // The reference people are each detector's detections on the original frame, which must be the
@@ -12,7 +12,9 @@
 // Method::turned_missed are, and each half crop misses at most Method::crop_missed. Measured
 // (models/rdsf.json): no false detection in any variant; the 7 turned cameras find 29 of the 35
 // people (6 of them miss one person each); lower resolutions, noise and crops are exact.
-// models/planview.json: docs/methods/planview.md.
+// models/planview.json: docs/methods/planview.md. models/slices.json finds 4 of the 5 people
+// with 2 false detections on the original frame, so it is scored against RDSF's five with those
+// allowed on top (Method::reference); its figures are in docs/methods/slices.md.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -43,6 +45,12 @@ struct Method {
   const char* name;
   int turned_missed;  // people the 7 turned cameras may miss in all
   int crop_missed;    // people each half crop may miss
+  // A detector that does not give the five people on the original frame is scored against
+  // another's (`reference`), with the misses and false detections it has there allowed on top.
+  const char* reference = nullptr;
+  int own_missed = 0;  // people missed on the original frame
+  int own_false = 0;   // false detections on the original frame
+  int variant_missed = 1;  // people one variant may miss
 };
 
 void PrintTo(const Method& m, std::ostream* os) { *os << m.name; }
@@ -62,8 +70,11 @@ struct Score {
   int expected = 0, matched = 0, false_detections = 0;
 };
 
-// Each expected person matched by at most one detection within 0.3 m; the rest are false.
-Score score_people(const std::string& name, const Found& found, const std::vector<Eigen::Vector3d>& expected) {
+// Each expected person matched by at most one detection within 0.3 m; the rest are false. A
+// variant may miss Method::variant_missed people and add one false detection beyond the method's
+// own on the original frame.
+Score score_people(const std::string& name, const Found& found, const std::vector<Eigen::Vector3d>& expected,
+                   const Method& method) {
   std::vector<int> taken(expected.size(), 0);
   Score s;
   s.expected = static_cast<int>(expected.size());
@@ -85,15 +96,15 @@ Score score_people(const std::string& name, const Found& found, const std::vecto
     seen += line;
   }
   std::printf("[ robust   ] %s: %d of %d people, %d false\n", name.c_str(), s.matched, s.expected, s.false_detections);
-  EXPECT_GE(s.matched, s.expected - 1) << name << ": people missed; found\n" << seen;
-  EXPECT_LE(s.false_detections, 1) << name << ": false detections; found\n" << seen;
+  EXPECT_GE(s.matched, s.expected - method.variant_missed) << name << ": people missed; found\n" << seen;
+  EXPECT_LE(s.false_detections, 1 + method.own_false) << name << ": false detections; found\n" << seen;
   return s;
 }
 
-// Over all variants of one test: at most `missed` people missed and two false detections.
+// Over all variants of one test: at most `missed` people missed and `false_detections` false ones.
 class Tally {
  public:
-  explicit Tally(int missed = 1) : missed_(missed) {}
+  explicit Tally(int missed = 1, int false_detections = 2) : missed_(missed), false_(false_detections) {}
   void add(const Score& s) {
     total_.expected += s.expected;
     total_.matched += s.matched;
@@ -101,11 +112,11 @@ class Tally {
   }
   ~Tally() {
     EXPECT_GE(total_.matched, total_.expected - missed_) << "people missed over all variants";
-    EXPECT_LE(total_.false_detections, 2) << "false detections over all variants";
+    EXPECT_LE(total_.false_detections, false_) << "false detections over all variants";
   }
 
  private:
-  int missed_;
+  int missed_, false_;
   Score total_;
 };
 
@@ -116,8 +127,14 @@ class FivePeopleRobustness : public testing::TestWithParam<Method> {
     const OrganizedCloud cloud = read_pcd(path.string());
     points_ = test::cloud_points(cloud);
     original_ = load_depth_frame(path.string(), std::nullopt);
-    reference_ = detect(original_).detections;
-    ASSERT_EQ(reference_.size(), 5u) << GetParam().name << ": the original frame must give the five people";
+    const Method& m = GetParam();
+    reference_ = vkp::detect(m.reference != nullptr ? m.reference : m.name, original_).detections;
+    ASSERT_EQ(reference_.size(), 5u) << m.name << ": the reference must give the five people";
+    if (m.reference != nullptr) {
+      const Score own = score_people(std::string(m.name) + ": the original frame", detect(original_), reference(Eigen::Matrix3d::Identity()), m);
+      EXPECT_GE(own.matched, 5 - m.own_missed);
+      EXPECT_LE(own.false_detections, m.own_false);
+    }
   }
   Found detect(const DepthFrame& f) const { return vkp::detect(GetParam().name, f); }
   // The reference centres as seen by a camera turned by r.
@@ -136,7 +153,7 @@ class FivePeopleRobustness : public testing::TestWithParam<Method> {
   Score score_turned(double tilt, double roll, const Intrinsics& k, uint64_t noise = 0) const {
     const DepthFrame f = turned(tilt, roll, k, noise);
     return score_people(std::string(GetParam().name) + ": " + f.source, detect(f),
-                        reference(test::camera_turn(tilt, roll)));
+                        reference(test::camera_turn(tilt, roll)), GetParam());
   }
 
   test::Points points_;
@@ -145,21 +162,22 @@ class FivePeopleRobustness : public testing::TestWithParam<Method> {
 };
 
 TEST_P(FivePeopleRobustness, CamerasTiltedAndRolled) {
-  Tally tally(GetParam().turned_missed);
+  const Method& m = GetParam();
+  Tally tally(m.turned_missed + 7 * m.own_missed, 2 + 7 * m.own_false);
   for (const auto& [tilt, roll] :
        std::vector<std::pair<double, double>>{{5, 0}, {-5, 0}, {8, 0}, {0, 5}, {0, -5}, {6, 4}, {-5, -4}})
     tally.add(score_turned(tilt, roll, kKinect));
 }
 
 TEST_P(FivePeopleRobustness, LowerResolutions) {
-  Tally tally;
+  Tally tally(1 + 3 * GetParam().own_missed, 2 + 3 * GetParam().own_false);
   tally.add(score_turned(0, 0, test::scaled(kKinect, 320, 240)));
   tally.add(score_turned(4, -3, test::scaled(kKinect, 320, 240)));
   tally.add(score_turned(0, 0, test::scaled(kKinect, 176, 144)));
 }
 
 TEST_P(FivePeopleRobustness, MoreDepthNoise) {
-  Tally tally;
+  Tally tally(1 + 2 * GetParam().own_missed, 2 + 2 * GetParam().own_false);
   tally.add(score_turned(0, 0, kKinect, 11));
   tally.add(score_turned(-4, 3, kKinect, 12));
 }
@@ -185,14 +203,17 @@ TEST_P(FivePeopleRobustness, Cropped) {
         if ((found.ground.project(c) - found.ground.project(d.center)).norm() <= 0.3) of_straddler = false;
       if (!of_straddler || straddling == 0) kept.push_back(d);
     }
-    EXPECT_LE(found.detections.size(), inside.size() + straddling) << (left ? "left" : "right") << " half";
-    const Score s = score_people(left ? "left half" : "right half", {kept, found.ground}, inside);
+    EXPECT_LE(found.detections.size(), inside.size() + straddling + GetParam().own_false)
+        << (left ? "left" : "right") << " half";
+    const Score s = score_people(left ? "left half" : "right half", {kept, found.ground}, inside, GetParam());
     EXPECT_GE(s.matched, s.expected - GetParam().crop_missed) << (left ? "left" : "right") << " half";
-    EXPECT_EQ(s.false_detections, 0) << (left ? "left" : "right") << " half";
+    EXPECT_LE(s.false_detections, GetParam().own_false) << (left ? "left" : "right") << " half";
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Methods, FivePeopleRobustness, testing::Values(Method{"rdsf", 6, 0}, Method{"planview", 3, 1}),
+INSTANTIATE_TEST_SUITE_P(Methods, FivePeopleRobustness,
+                         testing::Values(Method{"rdsf", 6, 0}, Method{"planview", 3, 1},
+                                         Method{"slices", 7, 2, "rdsf", 1, 2, 4}),
                          [](const testing::TestParamInfo<Method>& p) { return std::string(p.param.name); });
 
 }  // namespace

@@ -61,6 +61,7 @@ TEST(PublicApi, DetectorsAreFoundByName) {
   const auto names = PeopleDetector::registered();
   EXPECT_NE(std::find(names.begin(), names.end(), "rdsf"), names.end());
   EXPECT_NE(std::find(names.begin(), names.end(), "planview"), names.end());
+  EXPECT_NE(std::find(names.begin(), names.end(), "slices"), names.end());
   const Error e = error_of([] { PeopleDetector::create("no-such-method", {.backend = cpu()}); });
   EXPECT_TRUE(contains(e.what(), "no-such-method") && contains(e.what(), "rdsf")) << e.what();
 }
@@ -141,11 +142,11 @@ struct Warnings {
 
 }  // namespace
 
-// Both depth detectors track the floor the same way (FrameFloor).
+// The depth detectors track the floor the same way (FrameFloor).
 TEST(PublicApi, AFrameWithoutFloorGivesNoDetectionsAndTheStreamGoesOn) {
   VKP_REQUIRE_DATA(pcd, "five_people/five_people.pcd");
   const DepthFrame depth = load_depth_frame(pcd.string(), std::nullopt);
-  for (const std::string method : {"rdsf", "planview"}) {
+  for (const std::string method : {"rdsf", "planview", "slices"}) {
     SCOPED_TRACE(method);
     auto api = PeopleDetector::create(method, {.backend = cpu(), .model_path = default_model_path(method + ".json")});
     Warnings w;
@@ -157,7 +158,7 @@ TEST(PublicApi, AFrameWithoutFloorGivesNoDetectionsAndTheStreamGoesOn) {
 
     const Detections seen = api->detect(SensorFrame::from_depth(depth));
     EXPECT_EQ(seen.floor_origin, FloorOrigin::Estimated);
-    EXPECT_EQ(seen.people.size(), 5u);
+    EXPECT_EQ(seen.people.size(), method == "slices" ? 6u : 5u);  // slices: 4 people, 2 false (detect_cli_test)
     const Detections kept = api->detect(SensorFrame::from_depth(blank_like(depth)));
     EXPECT_EQ(kept.floor_origin, FloorOrigin::Kept);
     EXPECT_EQ(kept.floor.coeffs, seen.floor.coeffs);

@@ -64,11 +64,15 @@ TEST(HistogramSlices, SlicesGrowDownBothSidesUntilTheSlopeTurns) {
   // 58..62 and the filled 100 at 57 and 63.
   EXPECT_EQ(grow_slice(h, 60).lo, 57u);
   EXPECT_EQ(grow_slice(h, 60).hi, 63u);
-  const auto slices = histogram_slices(two_mounds(), 100, 32);
+  const auto slices = histogram_slices(two_mounds(), 100, 32, true);
   ASSERT_EQ(slices.size(), 2u);
   EXPECT_EQ(slices[0].lo, 15u);  // the highest first
   EXPECT_EQ(slices[1].lo, 57u);
-  EXPECT_EQ(histogram_slices(two_mounds(), 100, 1).size(), 1u);
+  EXPECT_EQ(histogram_slices(two_mounds(), 100, 1, true).size(), 1u);
+  // Over adjacent bins the bump at 25 (50 over 24) and the small peak at 41 stand out by 10.
+  EXPECT_EQ(steep_maxima(h, local_maxima(h), 10), (std::vector<int>{20, 25, 41, 60}));
+  EXPECT_EQ(steep_maxima(h, local_maxima(h), 100), (std::vector<int>{20, 60}));
+  EXPECT_EQ(histogram_slices(two_mounds(), 10, 32, false).size(), 4u);
 }
 
 // A distance map of one point: the template of one point must descend onto it.
@@ -143,6 +147,7 @@ TEST(SliceRegions, TheAreaRuleAndProportion) {
   EXPECT_NEAR(max_region_area(3.0, 1050, 525, p), 2 * max_region_area(3.0, 525, 525, p), 1e-6);
   Region r;
   r.mean_depth_m = 3.0;
+  r.top_height_m = 1.7;
   r.box = cv::Rect(0, 0, 80, 240);
   r.area = 12000;
   EXPECT_TRUE(passes_rules(r, 525, 525, p));
@@ -152,6 +157,9 @@ TEST(SliceRegions, TheAreaRuleAndProportion) {
   EXPECT_FALSE(passes_rules(r, 525, 525, p));
   r.area = 12000;
   r.box = cv::Rect(0, 0, 180, 100);  // 1.8 wide for 1 high
+  EXPECT_FALSE(passes_rules(r, 525, 525, p));
+  r.box = cv::Rect(0, 0, 80, 240);
+  r.top_height_m = 2.5;  // up to the ceiling: a wall, not a head
   EXPECT_FALSE(passes_rules(r, 525, 525, p));
 }
 

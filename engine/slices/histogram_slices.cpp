@@ -41,6 +41,15 @@ std::vector<int> second_order_maxima(const std::vector<double>& h, const std::ve
   return out;
 }
 
+std::vector<int> steep_maxima(const std::vector<double>& h, const std::vector<int>& maxima, double omega) {
+  std::vector<int> out;
+  for (int b : maxima) {
+    const double here = at(h, b);
+    if (here - at(h, b - 1) > omega || here - at(h, b + 1) > omega) out.push_back(b);
+  }
+  return out;
+}
+
 SliceRange grow_slice(const std::vector<double>& h, int peak) {
   int lo = peak, hi = peak;
   while (lo - 1 >= 1 && at(h, lo - 1) > 0 && at(h, lo - 1) <= at(h, lo)) --lo;
@@ -48,9 +57,11 @@ SliceRange grow_slice(const std::vector<double>& h, int peak) {
   return {static_cast<uint32_t>(lo), static_cast<uint32_t>(hi)};
 }
 
-std::vector<SliceRange> histogram_slices(std::span<const uint32_t> histogram, double omega, int max_slices) {
+std::vector<SliceRange> histogram_slices(std::span<const uint32_t> histogram, double omega, int max_slices,
+                                         bool over_maxima) {
   const std::vector<double> h = fill_empty_bins(histogram);
-  std::vector<int> peaks = second_order_maxima(h, local_maxima(h), omega);
+  const std::vector<int> maxima = local_maxima(h);
+  std::vector<int> peaks = over_maxima ? second_order_maxima(h, maxima, omega) : steep_maxima(h, maxima, omega);
   std::stable_sort(peaks.begin(), peaks.end(),
                    [&](int a, int b) { return h[static_cast<size_t>(a)] > h[static_cast<size_t>(b)]; });
   if (peaks.size() > static_cast<size_t>(max_slices)) peaks.resize(static_cast<size_t>(max_slices));

@@ -24,12 +24,17 @@ std::vector<int> local_maxima(const std::vector<double>& h);
 // bins it would restate eq. 3).
 std::vector<int> second_order_maxima(const std::vector<double>& h, const std::vector<int>& maxima, double omega);
 
+// Eq. 4 read on adjacent bins: the local maxima b that exceed h(b-1) or h(b+1) by more than
+// omega (its first clause is then eq. 3 again).
+std::vector<int> steep_maxima(const std::vector<double>& h, const std::vector<int>& maxima, double omega);
+
 // The slice of a mound: from its peak outwards, bin by bin, while the counts do not rise and stay
 // above 0; the last bins reached are its ends.
 SliceRange grow_slice(const std::vector<double>& h, int peak);
 
-// Eqs. 2-4 and the growth: the slices of the max_slices highest second-order maxima, highest
-// first.
-std::vector<SliceRange> histogram_slices(std::span<const uint32_t> histogram, double omega, int max_slices);
+// Eqs. 2-4 and the growth: the slices of the max_slices highest maxima that eq. 4 keeps (read
+// over the maxima, second_order_maxima, or over adjacent bins, steep_maxima), highest first.
+std::vector<SliceRange> histogram_slices(std::span<const uint32_t> histogram, double omega, int max_slices,
+                                         bool over_maxima);
 
 }  // namespace vkp::slices

@@ -17,6 +17,7 @@ double max_region_area(double depth_m, double fx, double fy, const RegionParams&
 
 bool passes_rules(const Region& r, double fx, double fy, const RegionParams& p) {
   if (r.box.height <= 0 || static_cast<double>(r.box.width) / r.box.height > p.max_aspect) return false;
+  if (!(r.top_height_m >= p.min_top_m && r.top_height_m <= p.max_top_m)) return false;
   const double limit = max_region_area(r.mean_depth_m, fx, fy, p);
   return r.area <= limit && r.area >= p.min_area_fraction * limit;
 }
@@ -132,7 +133,7 @@ std::vector<Region> slice_regions(const DepthFrame& depth, const cv::Mat& codes,
       const cv::Point seed = seed_of(slice_mask, cv::boundingRect(contour));
       if (fill.at<uint8_t>(seed.y + 1, seed.x + 1) != 0) continue;  // taken, or below the floor cut
       cv::Rect box;
-      const int flags = 8 | (next_label << 8) | cv::FLOODFILL_FIXED_RANGE | cv::FLOODFILL_MASK_ONLY;
+      const int flags = 8 | (next_label << 8) | (p.fixed_range ? cv::FLOODFILL_FIXED_RANGE : 0) | cv::FLOODFILL_MASK_ONLY;
       const cv::Scalar diff(p.flood_codes);
       cv::floodFill(codes, fill, seed, cv::Scalar(), &box, diff, diff, flags);
       Region r = describe(depth, fill, box, static_cast<uint8_t>(next_label), heights);

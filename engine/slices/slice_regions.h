@@ -30,7 +30,7 @@ struct Region {
 // The area rule's limit in pixels at depth d for a camera of focal lengths fx, fy.
 double max_region_area(double depth_m, double fx, double fy, const RegionParams& p);
 
-// The proportion and area rules, and the smallest area a region may have.
+// The proportion and area rules, the smallest area a region may have, and its top's height band.
 bool passes_rules(const Region& r, double fx, double fy, const RegionParams& p);
 
 // Each pixel's height above the floor (CV_32F, NaN without a reading).

@@ -66,7 +66,7 @@ SliceImages SliceKernels::run(const DepthFrame& depth, const SliceParams& params
   backend_.download(*codes_, out.codes.data, pixels);
 
   const double omega = params.omega_fraction * static_cast<double>(pixels);
-  out.slices = histogram_slices(out.histogram, omega, params.max_slices);
+  out.slices = histogram_slices(out.histogram, omega, params.max_slices, params.over_maxima);
   {
     Frame frame = backend_.begin_frame();
     backend_.slice_masks(*codes_, shape, out.slices, *masks_);
@@ -95,19 +95,28 @@ Candidate fit_region(Region region, const DepthFrame& depth, const FitParams& fi
   std::vector<cv::Point> contour = *outer;
   for (cv::Point& q : contour) q += cv::Point(margin, margin);
   const cv::Mat distance = contour_distance(contour, r.box.size() + cv::Size(2 * margin, 2 * margin));
-  const cv::Point2d start =
-      start_position(r.mask, fit.sections, kHeadRadiusM * c.pixels_per_metre) + cv::Point2d(margin, margin);
+  const double head_px = kHeadRadiusM * c.pixels_per_metre;
+  std::vector<cv::Point2d> starts;
+  if (fit.every_peak) {
+    const int sections = std::max(fit.sections, static_cast<int>(std::ceil(r.box.width / (fit.section_m * c.pixels_per_metre))));
+    starts = start_positions(r.mask, sections, head_px);
+  } else {
+    starts = {start_position(r.mask, fit.sections, head_px)};
+  }
   RpropParams rp;
   rp.iterations = fit.iterations;
   rp.initial_step = fit.initial_step_m * c.pixels_per_metre;
   rp.max_step = fit.max_step_m * c.pixels_per_metre;
-  c.fit = rprop_fit(distance, points, start, fit.c_m * c.pixels_per_metre, rp);
   // Back to image coordinates.
   const cv::Point2d to_image(r.box.x - margin, r.box.y - margin);
-  c.fit.start += to_image;
-  c.fit.position += to_image;
+  for (const cv::Point2d& start : starts) {
+    FitResult f = rprop_fit(distance, points, start + cv::Point2d(margin, margin), fit.c_m * c.pixels_per_metre, rp);
+    f.start += to_image;
+    f.position += to_image;
+    c.fits.push_back(f);
+  }
+  std::stable_sort(c.fits.begin(), c.fits.end(), [](const FitResult& a, const FitResult& b) { return a.error < b.error; });
   c.fitted = true;
-  c.score = 1 - c.fit.error;
   return c;
 }
 
@@ -130,20 +139,20 @@ std::vector<Candidate> candidates_of(const DepthFrame& depth, const FloorPlane& 
   return out;
 }
 
-Detection detection_of(const Candidate& c, const DepthFrame& depth, const FloorPlane& floor) {
+Detection detection_of(const Candidate& c, const FitResult& fit, const DepthFrame& depth, const FloorPlane& floor) {
   Detection d;
   const Intrinsics& k = *depth.camera;
   const double z = c.region.mean_depth_m;
   // The head's centre at the region's depth, its floor point below it, the body's centre half
   // the region's top above that.
-  const Eigen::Vector3d head((c.fit.position.x - k.cx) / k.fx * z, (c.fit.position.y - k.cy) / k.fy * z, z);
+  const Eigen::Vector3d head((fit.position.x - k.cx) / k.fx * z, (fit.position.y - k.cy) / k.fy * z, z);
   const Eigen::Vector3d foot = floor.project(head);
   d.height = c.region.top_height_m;
   d.center = foot + floor.normal() * (d.height / 2);
   const cv::Rect& b = c.region.box;
   d.box = {static_cast<double>(b.x), static_cast<double>(b.y), static_cast<double>(b.width),
            static_cast<double>(b.height)};
-  d.score = c.score;
+  d.score = 1 - fit.error;
   d.method = "slices";
   return d;
 }
@@ -160,7 +169,8 @@ FrameResult Detector::detect(const DepthFrame& depth, const FloorPlane& floor) {
   r.candidates = candidates_of(depth, floor, r.images, model_);
   const double threshold = options_.min_score.value_or(detection_threshold());
   for (const Candidate& c : r.candidates)
-    if (c.fitted && c.score > threshold) r.detections.push_back(detection_of(c, depth, floor));
+    for (const FitResult& f : c.fits)
+      if (1 - f.error > threshold) r.detections.push_back(detection_of(c, f, depth, floor));
   std::stable_sort(r.detections.begin(), r.detections.end(),
                    [](const Detection& a, const Detection& b) { return a.score > b.score; });
   r.detections = suppress_neighbours(std::move(r.detections), floor, model_.min_separation_m);

@@ -21,13 +21,14 @@
 
 namespace vkp::slices {
 
-// A region and what the template fit made of it.
+// A region and what the template fits made of it.
 struct Candidate {
   Region region;
-  bool fitted = false;     // the rules kept it and the template was fitted
-  FitResult fit;           // image coordinates
+  bool fitted = false;          // the rules kept it and the template was fitted
+  std::vector<FitResult> fits;  // image coordinates, one per start, lowest error first
   double pixels_per_metre = 0;
-  double score = -std::numeric_limits<double>::infinity();  // 1 - fit error; -inf unfitted
+  // 1 - the lowest fit error; -inf unfitted.
+  double score() const { return fits.empty() ? -std::numeric_limits<double>::infinity() : 1 - fits.front().error; }
 };
 
 // What the backend computes for a frame.
@@ -68,8 +69,9 @@ Candidate fit_region(Region region, const DepthFrame& depth, const FitParams& fi
 std::vector<Candidate> candidates_of(const DepthFrame& depth, const FloorPlane& floor, const SliceImages& images,
                                      const Model& model);
 
-// A candidate as a detection: its head on the image, the person's top and its floor point.
-Detection detection_of(const Candidate& c, const DepthFrame& depth, const FloorPlane& floor);
+// One fit of a candidate as a detection: its head on the image, the person's top and its floor
+// point, score 1 - the fit's error.
+Detection detection_of(const Candidate& c, const FitResult& fit, const DepthFrame& depth, const FloorPlane& floor);
 
 // Detections sorted best first, each dropped whose floor point is within min_separation_m of a
 // better one's: one person's body cut into two regions gives one detection.

@@ -30,6 +30,12 @@ int integer_field(const json& j, const char* key, long long lo, long long hi, co
   return static_cast<int>(integer(member(j, key, name), lo, hi, prefix + key, name));
 }
 
+bool boolean(const json& j, const char* key, const std::string& name) {
+  const json& v = member(j, key, name);
+  if (!v.is_boolean()) fail(name, std::string("key ") + key + " must be true or false");
+  return v.get<bool>();
+}
+
 }  // namespace
 
 void Model::validate(const std::string& name) const {
@@ -46,11 +52,14 @@ void Model::validate(const std::string& name) const {
   in_range(regions.area_decay, 0, 10, "regions.area_decay", name);
   in_range(regions.reference_focal_px, 1, 1e6, "regions.reference_focal_px", name);
   in_range(regions.min_area_fraction, 0, 1, "regions.min_area_fraction", name);
+  in_range(regions.min_top_m, -10, 10, "regions.min_top_m", name);
+  in_range(regions.max_top_m, regions.min_top_m, 10, "regions.max_top_m", name);
   in_range(fit.scale_a, -1e4, 1e4, "fit.scale_a", name);
   in_range(fit.scale_b, -1e4, 1e4, "fit.scale_b", name);
   in_range(fit.scale_metre, 1e-3, 1e6, "fit.scale_metre", name);
   in_range(fit.sections, 1, 64, "fit.sections", name);
   in_range(fit.iterations, 0, 1000, "fit.iterations", name);
+  in_range(fit.section_m, 0.01, 10, "fit.section_m", name);
   in_range(fit.c_m, 1e-4, 1, "fit.c_m", name);
   in_range(fit.initial_step_m, 1e-4, 1, "fit.initial_step_m", name);
   in_range(fit.max_step_m, fit.initial_step_m, 10, "fit.max_step_m", name);
@@ -67,22 +76,27 @@ Model parse_model(const std::string& text, const std::string& name) {
   Model m;
   const json& s = member(j, "slices", name);
   m.slices = {number(s, "near_m", name), number(s, "far_m", name), number(s, "omega_fraction", name),
-              integer_field(s, "max_slices", 1, kMaxSlices, "slices.", name)};
+              integer_field(s, "max_slices", 1, kMaxSlices, "slices.", name), boolean(s, "over_maxima", name)};
   const json& r = member(j, "regions", name);
   m.regions = {number(r, "min_contour_fraction", name),
                integer_field(r, "flood_codes", 0, 255, "regions.", name),
+               boolean(r, "fixed_range", name),
                number(r, "floor_cut_m", name),
                number(r, "max_aspect", name),
                number(r, "area_a", name),
                number(r, "area_beta", name),
                number(r, "area_decay", name),
                number(r, "reference_focal_px", name),
-               number(r, "min_area_fraction", name)};
+               number(r, "min_area_fraction", name),
+               number(r, "min_top_m", name),
+               number(r, "max_top_m", name)};
   const json& f = member(j, "fit", name);
   m.fit = {number(f, "scale_a", name),
            number(f, "scale_b", name),
            number(f, "scale_metre", name),
            integer_field(f, "sections", 1, 64, "fit.", name),
+           boolean(f, "every_peak", name),
+           number(f, "section_m", name),
            integer_field(f, "iterations", 0, 1000, "fit.", name),
            number(f, "c_m", name),
            number(f, "initial_step_m", name),
@@ -100,15 +114,17 @@ void write_model(const std::string& path, const Model& m) {
       {"version", kVersion},
       {"slices",
        {{"near_m", m.slices.near_m}, {"far_m", m.slices.far_m}, {"omega_fraction", m.slices.omega_fraction},
-        {"max_slices", m.slices.max_slices}}},
+        {"max_slices", m.slices.max_slices}, {"over_maxima", m.slices.over_maxima}}},
       {"regions",
        {{"min_contour_fraction", m.regions.min_contour_fraction}, {"flood_codes", m.regions.flood_codes},
+        {"fixed_range", m.regions.fixed_range},
         {"floor_cut_m", m.regions.floor_cut_m}, {"max_aspect", m.regions.max_aspect},
         {"area_a", m.regions.area_a}, {"area_beta", m.regions.area_beta}, {"area_decay", m.regions.area_decay},
-        {"reference_focal_px", m.regions.reference_focal_px}, {"min_area_fraction", m.regions.min_area_fraction}}},
+        {"reference_focal_px", m.regions.reference_focal_px}, {"min_area_fraction", m.regions.min_area_fraction},
+        {"min_top_m", m.regions.min_top_m}, {"max_top_m", m.regions.max_top_m}}},
       {"fit",
        {{"scale_a", m.fit.scale_a}, {"scale_b", m.fit.scale_b}, {"scale_metre", m.fit.scale_metre},
-        {"sections", m.fit.sections}, {"iterations", m.fit.iterations}, {"c_m", m.fit.c_m},
+        {"sections", m.fit.sections}, {"every_peak", m.fit.every_peak}, {"section_m", m.fit.section_m}, {"iterations", m.fit.iterations}, {"c_m", m.fit.c_m},
         {"initial_step_m", m.fit.initial_step_m}, {"max_step_m", m.fit.max_step_m}}},
       {"max_error", m.max_error},
       {"min_separation_m", m.min_separation_m}};

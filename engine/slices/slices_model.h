@@ -11,13 +11,18 @@ struct SliceParams {
   double far_m = 9.0;   // gamma of eq. 1
   // omega of eq. 4 as a fraction of the image's pixels, so that one model serves any resolution.
   double omega_fraction = 0.0005;
-  int max_slices = 32;  // the highest second-order maxima kept (at most kMaxSlices)
+  int max_slices = 32;  // the highest maxima kept (at most kMaxSlices)
+  // Eq. 4 over the sequence of local maxima (second-order maxima), or over adjacent bins.
+  bool over_maxima = false;
 };
 
 struct RegionParams {
   // A slice's contour smaller than this fraction of the image seeds no flood fill.
   double min_contour_fraction = 0.0002;
-  int flood_codes = 6;       // the flood fill takes codes within this of the seed's (fixed range)
+  // The flood fill takes a neighbour whose code is within flood_codes of the seed's (fixed
+  // range), or of the pixel it is reached from (floating range).
+  int flood_codes = 3;
+  bool fixed_range = true;
   double floor_cut_m = 0.2;  // pixels lower than this above the floor belong to no region
   double max_aspect = 1.7;   // box width / height, at most
   // The area rule, (area_a + area_beta) exp(-area_decay d) pixels, for a camera of
@@ -27,6 +32,11 @@ struct RegionParams {
   double area_decay = 0.561;
   double reference_focal_px = 525;
   double min_area_fraction = 0.08;  // of the area rule's limit: smaller regions are fragments
+  // The region's highest pixel above the floor must lie in [min_top_m, max_top_m]: a person's
+  // head height. Not one of the seed's rules; without it wall and shelf regions reaching the
+  // ceiling fit the template as well as people do.
+  double min_top_m = 1.0;
+  double max_top_m = 2.2;
 };
 
 struct FitParams {
@@ -37,6 +47,10 @@ struct FitParams {
   double scale_b = 130.06;
   double scale_metre = 208;
   int sections = 5;          // vertical sections of the region; the most occupied starts the fit
+  // One fit from each section more occupied than its neighbours (start_positions), with
+  // sections of at most section_m each, rather than the seed's one from the most occupied.
+  bool every_peak = false;
+  double section_m = 0.2;
   int iterations = 15;       // RPROP steps
   double c_m = 0.04;         // Perfect Match's error constant c, in template metres
   double initial_step_m = 0.03;

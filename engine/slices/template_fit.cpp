@@ -100,16 +100,17 @@ FitResult rprop_fit(const cv::Mat& distance, const std::vector<cv::Point2d>& poi
   return r;
 }
 
-cv::Point2d start_position(const cv::Mat& mask, int sections, double head_radius_px) {
-  require(mask.type() == CV_8U && !mask.empty() && sections >= 1, "start_position: needs a CV_8U mask and sections >= 1");
-  const int n = std::min(sections, mask.cols);
-  int best = 0, best_count = -1;
-  for (int s = 0; s < n; ++s) {
-    const int x0 = s * mask.cols / n, x1 = (s + 1) * mask.cols / n;
-    const int count = cv::countNonZero(mask.colRange(x0, x1));
-    if (count > best_count) best = s, best_count = count;
-  }
-  const int x0 = best * mask.cols / n, x1 = (best + 1) * mask.cols / n;
+namespace {
+
+// Region pixels per section, and the start in section s.
+std::vector<int> section_counts(const cv::Mat& mask, int n) {
+  std::vector<int> counts(static_cast<size_t>(n));
+  for (int s = 0; s < n; ++s) counts[static_cast<size_t>(s)] = cv::countNonZero(mask.colRange(s * mask.cols / n, (s + 1) * mask.cols / n));
+  return counts;
+}
+
+cv::Point2d section_start(const cv::Mat& mask, int s, int n, double head_radius_px) {
+  const int x0 = s * mask.cols / n, x1 = (s + 1) * mask.cols / n;
   int top = 0;
   for (int y = 0; y < mask.rows; ++y)
     if (cv::countNonZero(mask.row(y).colRange(x0, x1)) > 0) {
@@ -117,6 +118,39 @@ cv::Point2d start_position(const cv::Mat& mask, int sections, double head_radius
       break;
     }
   return {(x0 + x1 - 1) / 2.0, top + head_radius_px};
+}
+
+int section_count(const cv::Mat& mask, int sections) {
+  require(mask.type() == CV_8U && !mask.empty() && sections >= 1, "start_position: needs a CV_8U mask and sections >= 1");
+  return std::min(sections, mask.cols);
+}
+
+}  // namespace
+
+cv::Point2d start_position(const cv::Mat& mask, int sections, double head_radius_px) {
+  const int n = section_count(mask, sections);
+  const std::vector<int> counts = section_counts(mask, n);
+  const int best = static_cast<int>(std::max_element(counts.begin(), counts.end()) - counts.begin());
+  return section_start(mask, best, n, head_radius_px);
+}
+
+std::vector<cv::Point2d> start_positions(const cv::Mat& mask, int sections, double head_radius_px) {
+  const int n = section_count(mask, sections);
+  const std::vector<int> counts = section_counts(mask, n);
+  std::vector<int> peaks;
+  for (int s = 0; s < n; ++s) {
+    const int here = counts[static_cast<size_t>(s)];
+    const bool above_left = s == 0 || here > counts[static_cast<size_t>(s - 1)];
+    int right = s + 1;
+    while (right < n && counts[static_cast<size_t>(right)] == here) ++right;  // a plateau: compare past it
+    const bool above_right = right == n || here > counts[static_cast<size_t>(right)];
+    if (above_left && above_right && here > 0) peaks.push_back(s);
+  }
+  std::stable_sort(peaks.begin(), peaks.end(),
+                   [&](int a, int b) { return counts[static_cast<size_t>(a)] > counts[static_cast<size_t>(b)]; });
+  std::vector<cv::Point2d> out;
+  for (int s : peaks) out.push_back(section_start(mask, s, n, head_radius_px));
+  return out;
 }
 
 }  // namespace vkp::slices

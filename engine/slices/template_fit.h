@@ -45,4 +45,9 @@ FitResult rprop_fit(const cv::Mat& distance, const std::vector<cv::Point2d>& poi
 // column and head_radius_px below the section's topmost region pixel.
 cv::Point2d start_position(const cv::Mat& mask, int sections, double head_radius_px);
 
+// The same start in every section that holds more region pixels than each of its neighbours
+// (a plateau counts once, at its first section), the most occupied first: one start per person
+// of a region that holds several side by side.
+std::vector<cv::Point2d> start_positions(const cv::Mat& mask, int sections, double head_radius_px);
+
 }  // namespace vkp::slices

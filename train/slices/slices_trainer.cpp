@@ -141,17 +141,38 @@ TrainResult train_slices(Backend& backend, const TrainOptions& o, std::ostream* 
   r.model = o.start;
   r.model.validate("train slices: the starting model");
 
-  // Every fitted candidate, whatever its error: min_score below any score.
-  std::vector<FrameCandidates> frames;
-  for_each_frame(backend, r.model, -2.0, train, o.frame_step,
-                 [&](const std::vector<Detection>& dets, const std::vector<TruthPerson>& people, const FloorPlane& floor) {
-                   frames.push_back({label(dets, people, floor, o), people_to_find(people, o.min_visible)});
-                 });
-  if (log != nullptr) *log << "train slices: " << frames.size() << " training frames fitted\n";
-  nlohmann::json at_threshold;
-  r.model.max_error = best_error_threshold(frames, &at_threshold);
-  r.report["training"] = {{"datasets", o.data}, {"frames", frames.size()}, {"frame_step", o.frame_step},
-                          {"at_threshold", at_threshold}, {"seconds", seconds_since(start)}};
+  // Every fitted candidate, whatever its error (min_score below any score), for each flood fill
+  // and start rule.
+  require(!o.floods.empty() && !o.every_peak.empty(), "train slices: no flood fill or start rule to try");
+  nlohmann::json searched = nlohmann::json::array();
+  double best_f1 = -1;
+  for (const auto& [fixed, codes] : o.floods)
+  for (const bool peaks : o.every_peak) {
+    Model m = r.model;
+    m.regions.fixed_range = fixed;
+    m.regions.flood_codes = codes;
+    m.fit.every_peak = peaks;
+    std::vector<FrameCandidates> frames;
+    for_each_frame(backend, m, -2.0, train, o.frame_step,
+                   [&](const std::vector<Detection>& dets, const std::vector<TruthPerson>& people, const FloorPlane& floor) {
+                     frames.push_back({label(dets, people, floor, o), people_to_find(people, o.min_visible)});
+                   });
+    nlohmann::json at;
+    m.max_error = best_error_threshold(frames, &at);
+    searched.push_back({{"fixed_range", fixed}, {"flood_codes", codes}, {"every_peak", peaks},
+                        {"max_error", m.max_error}, {"at_threshold", at}});
+    if (log != nullptr)
+      *log << "train slices: flood " << (fixed ? "fixed" : "floating") << " " << codes << (peaks ? ", every peak" : "")
+           << ": F1 " << at["f1"] << " at " << m.max_error << " over " << frames.size() << " frames\n";
+    if (at["f1"].get<double>() > best_f1) {
+      best_f1 = at["f1"].get<double>();
+      r.model = m;
+      r.report["training"] = {{"datasets", o.data}, {"frames", frames.size()}, {"frame_step", o.frame_step},
+                              {"at_threshold", at}};
+    }
+  }
+  r.report["training"]["flood_search"] = searched;
+  r.report["training"]["seconds"] = seconds_since(start);
   r.report["max_error"] = r.model.max_error;
   r.report["labels"] = {{"match_m", o.match_m}, {"negative_m", o.negative_m}, {"min_visible", o.min_visible}};
 
