@@ -246,6 +246,11 @@ void write_model_inputs(const fs::path& in) {
   wrong.replace(wrong.find("\"bins\": 25"), 10, "\"bins\": 2500000000");
   write_text(in / "model_huge_bins.json", wrong);
   fs::create_directories(in / "model_folder.json");
+  const std::string slices = test::read_bytes(fs::path(VKP_SOURCE_DIR) / "models" / "slices.json");
+  write_text(in / "slices_truncated.json", cut(slices, 0.5));
+  std::string inverted = slices;
+  inverted.replace(inverted.find("\"far_m\""), 7, "\"far_x\"");
+  write_text(in / "slices_no_far.json", inverted);
 }
 
 // A two-frame corridor dataset (176x144 ToF, the smallest scenario) and broken copies of it.
@@ -390,6 +395,9 @@ TEST(BadInputCli, Detect) {
       {pcd + " --model {in}/model_huge_bins.json", "model_huge_bins.json"},
       {pcd + " --model {in}/model_folder.json", "model_folder.json"},
       {pcd + " --model {in}/truth.json", "truth.json"},
+      {pcd + " --method slices --model {in}/slices_truncated.json", "slices_truncated.json"},
+      {pcd + " --method slices --model {in}/slices_no_far.json", "slices_no_far.json"},
+      {pcd + " --method slices --model {in}/model_truncated.json", "model_truncated.json"},
       {pcd + " --method RDSF", "--method"},
       {pcd + " --backend gpu", "--backend"},
       {pcd + " --backend vulkan --device 99", "--device|Vulkan"},
@@ -766,10 +774,29 @@ TEST(BadInputCli, TrainPlanview) {
   expect_all_refused("train planview", cases);
 }
 
+TEST(BadInputCli, TrainSlices) {
+  const std::string data = "--data {in}/ds";
+  std::vector<Case> cases = {
+      {"--data {in}/missing", "missing"},
+      {"--data {in}/notes.txt", "notes.txt"},
+      {"--data {in}/ds_truncated_truth", "truth.json"},
+      {"--data {in}/ds_no_camera", "camera.yml"},
+      {data + " --held-out {in}/missing", "missing"},
+      {data + " --held-out {in}/ds_truncated_truth", "truth.json"},
+      {data + " --frame-step 0", "--frame-step"},
+      {data + " --backend gpu", "--backend"},
+  };
+  append(cases, bad_integer({"--frame-step"}, data));
+  append(cases, unwritable("--out", "m.json", data));
+  for (Case& c : cases)
+    if (c.args.find(" --out ") == std::string::npos) c.args += " --out {out}/m.json";
+  expect_all_refused("train slices", cases);
+}
+
 TEST(BadInputCli, TheCommandItself) {
   expect_all_refused("", {{"frobnicate", "frobnicate"},
                           {"train", "rdsf"},
-                          {"train slices --data {in}/ds --out {out}/m.json", "slices"},
+                          {"train template --data {in}/ds --out {out}/m.json", "template"},
                           {"detect --input {in}/cloud.pcd --frobnicate", "--frobnicate"},
                           {"detect --input", "--input"}});
 }
