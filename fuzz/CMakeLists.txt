@@ -37,6 +37,7 @@ set(reader_sources
   kernels/depth_binning.cpp
   planview/planview_model.cpp
   rdsf/rdsf_model.cpp
+  slices/slices_model.cpp
   rdsf/rdsf_rectangles.cpp
   stereo/stereo_image.cpp
 )
@@ -58,6 +59,7 @@ set(VKP_FUZZ_TARGETS
   planview_model_fuzz
   rdsf_model_fuzz
   sensor_images_fuzz
+  slices_model_fuzz
   stereo_views_fuzz
 )
 foreach(target IN LISTS VKP_FUZZ_TARGETS)

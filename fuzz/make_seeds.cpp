@@ -17,6 +17,7 @@
 
 #include "engine/io/file_io.h"
 #include "engine/planview/planview_model.h"
+#include "engine/slices/slices_model.h"
 #include "engine/rdsf/rdsf_model.h"
 #include "fuzz/fuzz_support.h"
 
@@ -283,6 +284,15 @@ void dataset_seeds() {
 
 }  // namespace
 
+// The default depth-slice model and the shipped one.
+void slices_model_seeds(const fs::path& repo_model) {
+  seed("slices_model_fuzz", "defaults.json",
+       written("m.json", [](const std::string& p) { vkp::slices::write_model(p, vkp::slices::Model{}); }));
+  if (!fs::exists(repo_model)) return;
+  const vkp::slices::Model real = vkp::slices::read_model(repo_model.string());
+  seed("slices_model_fuzz", "slices.json", written("m.json", [&](const std::string& p) { vkp::slices::write_model(p, real); }));
+}
+
 int main(int argc, char** argv) {
   if (argc != 2) {
     std::fprintf(stderr, "usage: make_fuzz_seeds CORPUS_DIR (fuzz/corpus)\n");
@@ -298,6 +308,7 @@ int main(int argc, char** argv) {
     detections_seeds();
     model_seeds(fs::path(VKP_SOURCE_DIR) / "models" / "rdsf.json");
     planview_model_seeds(fs::path(VKP_SOURCE_DIR) / "models" / "planview.json");
+    slices_model_seeds(fs::path(VKP_SOURCE_DIR) / "models" / "slices.json");
     frame_list_seeds();
     dataset_seeds();
   } catch (const std::exception& e) {
