@@ -7,6 +7,7 @@ add_executable(vkpeople_bench bench_main.cpp bench_support.cpp
   rdsf_search_bench.cpp
   rect_histogram_bench.cpp
   scheduler_bench.cpp
+  slices_detector_bench.cpp
   stereo_bm_bench.cpp
   stereo_sgm_bench.cpp
   yd_plane_bench.cpp
