@@ -44,7 +44,8 @@ TEST(SlicesTrainEndToEnd, TinyTrainingFindsHeldOutPeople) {
   TrainOptions o;
   o.data = {dataset("office", 71, 6), dataset("crowd", 72, 6)};
   o.held_out = {dataset("office", 73, 6)};
-  o.floods = {{true, 5}, {false, 3}};  // two of the four fills, both start rules
+  o.floods = {{true, 5}, {false, 3}};  // two of the four fills, both start rules, eq. 4 one way
+  o.over_maxima = {false};
   const TrainResult r = train_slices(test::cpu_backend(), o, nullptr);
   const auto& rep = r.report;
   EXPECT_GT(rep["training"]["at_threshold"]["people"].get<int>(), 5) << rep.dump();

@@ -68,10 +68,12 @@ class DensityImage {
 
 class Detector {
  public:
+  using Options = DetectorOptions;
   // Throws Error "planview model: ..." when the model is incomplete.
   Detector(Backend& backend, Model model, DetectorOptions options = {});
 
   const Model& model() const { return model_; }
+  double detection_threshold() const { return model_.detection_threshold; }
   // The density image on the backend, then the blobs and their classification on the host.
   // depth.camera must be set.
   FrameResult detect(const DepthFrame& depth, const FloorPlane& floor);

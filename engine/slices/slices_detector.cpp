@@ -77,40 +77,50 @@ SliceImages SliceKernels::run(const DepthFrame& depth, const SliceParams& params
   return out;
 }
 
-Candidate fit_region(Region region, const DepthFrame& depth, const FitParams& fit) {
-  Candidate c;
-  c.region = std::move(region);
-  const Region& r = c.region;
-  c.pixels_per_metre = template_pixels_per_metre(r.mean_depth_m, depth.camera->fx, fit);
-  const std::vector<cv::Point2d> points = scaled_outline(c.pixels_per_metre);
-  // The distance map over the region's box with room for the template around it.
-  const int margin = static_cast<int>(std::ceil(0.5 * c.pixels_per_metre)) + 2;
+namespace {
+
+// The distance map of a region's outer contour over its box grown by `margin` on each side (room
+// for the template around it); empty when the region has no contour.
+cv::Mat distance_map(const Region& r, int margin) {
   std::vector<std::vector<cv::Point>> contours;
   cv::Mat mask = r.mask.clone();
   cv::findContours(mask, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
-  if (contours.empty()) return c;
+  if (contours.empty()) return {};
   const auto outer = std::max_element(contours.begin(), contours.end(), [](const auto& a, const auto& b) {
     return cv::contourArea(a) < cv::contourArea(b);
   });
   std::vector<cv::Point> contour = *outer;
   for (cv::Point& q : contour) q += cv::Point(margin, margin);
-  const cv::Mat distance = contour_distance(contour, r.box.size() + cv::Size(2 * margin, 2 * margin));
-  const double head_px = kHeadRadiusM * c.pixels_per_metre;
-  std::vector<cv::Point2d> starts;
-  if (fit.every_peak) {
-    const int sections = std::max(fit.sections, static_cast<int>(std::ceil(r.box.width / (fit.section_m * c.pixels_per_metre))));
-    starts = start_positions(r.mask, sections, head_px);
-  } else {
-    starts = {start_position(r.mask, fit.sections, head_px)};
-  }
+  return contour_distance(contour, r.box.size() + cv::Size(2 * margin, 2 * margin));
+}
+
+// Where the fits start, in the region's box.
+std::vector<cv::Point2d> fit_starts(const Region& r, const FitParams& fit, double pixels_per_metre) {
+  const double head_px = kHeadRadiusM * pixels_per_metre;
+  if (!fit.every_peak) return {start_position(r.mask, fit.sections, head_px)};
+  const int sections = std::max(fit.sections, static_cast<int>(std::ceil(r.box.width / (fit.section_m * pixels_per_metre))));
+  return start_positions(r.mask, sections, head_px);
+}
+
+}  // namespace
+
+Candidate fit_region(Region region, const DepthFrame& depth, const FitParams& fit) {
+  Candidate c;
+  c.region = std::move(region);
+  const Region& r = c.region;
+  const double ppm = template_pixels_per_metre(r.mean_depth_m, depth.camera->fx, fit);
+  c.pixels_per_metre = ppm;
+  const int margin = static_cast<int>(std::ceil(0.5 * ppm)) + 2;
+  const cv::Mat distance = distance_map(r, margin);
+  if (distance.empty()) return c;
+  const std::vector<cv::Point2d> points = scaled_outline(ppm);
   RpropParams rp;
   rp.iterations = fit.iterations;
-  rp.initial_step = fit.initial_step_m * c.pixels_per_metre;
-  rp.max_step = fit.max_step_m * c.pixels_per_metre;
-  // Back to image coordinates.
-  const cv::Point2d to_image(r.box.x - margin, r.box.y - margin);
-  for (const cv::Point2d& start : starts) {
-    FitResult f = rprop_fit(distance, points, start + cv::Point2d(margin, margin), fit.c_m * c.pixels_per_metre, rp);
+  rp.initial_step = fit.initial_step_m * ppm;
+  rp.max_step = fit.max_step_m * ppm;
+  const cv::Point2d to_map(margin, margin), to_image(r.box.x - margin, r.box.y - margin);
+  for (const cv::Point2d& start : fit_starts(r, fit, ppm)) {
+    FitResult f = rprop_fit(distance, points, start + to_map, fit.c_m * ppm, rp);
     f.start += to_image;
     f.position += to_image;
     c.fits.push_back(f);

@@ -80,6 +80,7 @@ std::vector<Detection> suppress_neighbours(std::vector<Detection> best_first, co
 
 class Detector {
  public:
+  using Options = DetectorOptions;
   // Throws Error "slices model: ..." when the model is out of range.
   Detector(Backend& backend, Model model, DetectorOptions options = {});
 

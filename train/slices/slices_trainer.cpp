@@ -141,14 +141,17 @@ TrainResult train_slices(Backend& backend, const TrainOptions& o, std::ostream* 
   r.model = o.start;
   r.model.validate("train slices: the starting model");
 
-  // Every fitted candidate, whatever its error (min_score below any score), for each flood fill
-  // and start rule.
-  require(!o.floods.empty() && !o.every_peak.empty(), "train slices: no flood fill or start rule to try");
+  // Every fitted candidate, whatever its error (min_score below any score), for each reading of
+  // eq. 4, flood fill and start rule.
+  require(!o.floods.empty() && !o.every_peak.empty() && !o.over_maxima.empty(),
+          "train slices: no flood fill, start rule or reading of eq. 4 to try");
   nlohmann::json searched = nlohmann::json::array();
   double best_f1 = -1;
+  for (const bool maxima : o.over_maxima)
   for (const auto& [fixed, codes] : o.floods)
   for (const bool peaks : o.every_peak) {
     Model m = r.model;
+    m.slices.over_maxima = maxima;
     m.regions.fixed_range = fixed;
     m.regions.flood_codes = codes;
     m.fit.every_peak = peaks;
@@ -159,10 +162,11 @@ TrainResult train_slices(Backend& backend, const TrainOptions& o, std::ostream* 
                    });
     nlohmann::json at;
     m.max_error = best_error_threshold(frames, &at);
-    searched.push_back({{"fixed_range", fixed}, {"flood_codes", codes}, {"every_peak", peaks},
+    searched.push_back({{"over_maxima", maxima}, {"fixed_range", fixed}, {"flood_codes", codes}, {"every_peak", peaks},
                         {"max_error", m.max_error}, {"at_threshold", at}});
     if (log != nullptr)
-      *log << "train slices: flood " << (fixed ? "fixed" : "floating") << " " << codes << (peaks ? ", every peak" : "")
+      *log << "train slices: eq. 4 over " << (maxima ? "maxima" : "bins") << ", flood " << (fixed ? "fixed" : "floating")
+           << " " << codes << (peaks ? ", every peak" : "")
            << ": F1 " << at["f1"] << " at " << m.max_error << " over " << frames.size() << " frames\n";
     if (at["f1"].get<double>() > best_f1) {
       best_f1 = at["f1"].get<double>();

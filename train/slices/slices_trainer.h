@@ -18,12 +18,14 @@ struct TrainOptions {
   std::vector<std::string> data;      // training datasets
   std::vector<std::string> held_out;  // evaluation datasets (other seeds); may be empty
   int frame_step = 1;                 // use every n-th frame
-  Model start;                        // everything but the flood fill and max_error is kept from it
+  Model start;  // everything but the flood fill, the start rule, eq. 4's reading and max_error is kept
   // The flood fills tried, (fixed range, codes): the one whose best threshold gives the highest
   // F1 on the training frames is kept.
   std::vector<std::pair<bool, int>> floods = {{true, 3}, {true, 5}, {false, 2}, {false, 3}};
-  // With each, the fit from the most occupied section only (the seed's) and from every peak.
+  // With each, the fit from the most occupied section only (the seed's) and from every peak, and
+  // eq. 4 over adjacent bins and over the maxima.
   std::vector<bool> every_peak = {false, true};
+  std::vector<bool> over_maxima = {false, true};
   double match_m = 0.4;               // a candidate within this of a person along the floor is theirs
   double negative_m = 0.8;            // one this far from everyone is a false alarm
   double min_visible = 0.5;           // people seen less count neither as found nor as missed
