@@ -1,6 +1,6 @@
 // VulkanBackend's depth-slice kernels (seed 003): shaders/depth_slice_codes.comp,
 // shaders/slice_histogram_clear.comp + shaders/slice_histogram.comp, shaders/slice_masks.comp.
-#include <vector>
+#include <array>
 
 #include "host/vulkan/command_recorder.h"
 #include "host/vulkan_backend.h"
@@ -25,7 +25,7 @@ struct SliceHistogramPush {
   uint32_t base, count, pixels;
 };
 struct SliceMasksPush {
-  uint32_t base, count, slices;
+  uint32_t base, count;
 };
 
 uint32_t words_of(size_t pixels) { return static_cast<uint32_t>(gray_bytes(pixels) / 4); }
@@ -55,14 +55,10 @@ void VulkanBackend::run_slice_histogram(const Buffer& codes, const ImageShape& i
 
 void VulkanBackend::run_slice_masks(const Buffer& codes, const ImageShape& image, std::span<const SliceRange> slices,
                                     Buffer& masks) {
-  // The ranges as the shader's uvec2 array; one unused range when there are none, since a
-  // binding cannot be empty.
-  std::vector<uint32_t> ranges;
-  for (const SliceRange& s : slices) ranges.insert(ranges.end(), {s.lo, s.hi});
-  if (ranges.empty()) ranges = {1, 0};
-  const vk::DeviceBuffer& table = constants(ranges.data(), ranges.size() * sizeof(uint32_t));
-  const SliceMasksPush push{0, static_cast<uint32_t>(image.pixels()), static_cast<uint32_t>(slices.size())};
-  const vk::Binding b[] = {{&dev(codes), vk::Access::Read}, {&table, vk::Access::Read}, {&dev(masks), vk::Access::Write}};
+  const std::array<uint32_t, kSliceBins> table = slice_words(slices);
+  const vk::DeviceBuffer& words = constants(table.data(), sizeof table);
+  const SliceMasksPush push{0, static_cast<uint32_t>(image.pixels())};
+  const vk::Binding b[] = {{&dev(codes), vk::Access::Read}, {&words, vk::Access::Read}, {&dev(masks), vk::Access::Write}};
   dispatch(ShaderId::slice_masks, b, push);
 }
 

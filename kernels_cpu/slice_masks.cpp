@@ -12,10 +12,7 @@ void slice_masks(std::span<const uint8_t> codes, size_t pixels, std::span<const 
   require(slices.size() <= static_cast<size_t>(kMaxSlices), "slice_masks: more than 32 slices");
   require(codes.size() >= pixels && masks.size() >= pixels, "slice_masks: buffer too small");
   // The word of every code, once: a table lookup per pixel.
-  std::array<uint32_t, kSliceBins> word{};
-  for (size_t k = 0; k < slices.size(); ++k)
-    for (uint32_t c = std::max<uint32_t>(1, slices[k].lo); c <= slices[k].hi && c < kSliceBins; ++c)
-      word[c] |= 1u << k;
+  const std::array<uint32_t, kSliceBins> word = slice_words(slices);
   const auto body = [&](size_t begin, size_t end) {
     for (size_t i = begin; i < end; ++i) masks[i] = word[codes[i]];
   };

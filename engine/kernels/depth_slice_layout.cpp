@@ -1,5 +1,6 @@
 #include "engine/kernels/depth_slice_layout.h"
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <string>
@@ -29,6 +30,14 @@ uint8_t depth_slice_code(float z, float near_mm, float far_mm, float codes_per_m
   if (code < 1.0f) return 1;
   if (code > 255.0f) return 255;
   return static_cast<uint8_t>(code);
+}
+
+std::array<uint32_t, kSliceBins> slice_words(std::span<const SliceRange> slices) {
+  std::array<uint32_t, kSliceBins> word{};
+  for (size_t k = 0; k < slices.size() && k < static_cast<size_t>(kMaxSlices); ++k)
+    for (uint32_t c = std::max<uint32_t>(1, slices[k].lo); c <= slices[k].hi && c < static_cast<uint32_t>(kSliceBins); ++c)
+      word[c] |= 1u << k;
+  return word;
 }
 
 }  // namespace vkp

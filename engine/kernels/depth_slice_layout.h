@@ -3,8 +3,10 @@
 // slices. The code arithmetic is written once here (depth_slice_code) and followed by the shader
 // step for step, so both backends give the same code for every reading.
 #pragma once
+#include <array>
 #include <cstddef>
 #include <cstdint>
+#include <span>
 
 #include "engine/kernels/image_layout.h"
 
@@ -36,6 +38,10 @@ uint8_t depth_slice_code(float z, float near_mm, float far_mm, float codes_per_m
 struct SliceRange {
   uint32_t lo = 0, hi = 0;
 };
+
+// The mask word of every code: bit k set for the codes 1..255 inside slices[k] (at most
+// kMaxSlices), code 0 in none. Both backends look a pixel's word up in it.
+std::array<uint32_t, kSliceBins> slice_words(std::span<const SliceRange> slices);
 
 // Bytes of the slice-mask image: one word per pixel.
 inline size_t slice_mask_bytes(size_t pixels) { return pixels * 4; }
