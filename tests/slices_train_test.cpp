@@ -40,6 +40,25 @@ TEST(SlicesThreshold, MaximisesF1OverPeopleAndFalseAlarms) {
   EXPECT_NEAR(stats["f1"].get<double>(), 4.0 / 7.0, 1e-12);
 }
 
+TEST(SlicesThreshold, TheDistanceLimitDropsFarFalseAlarms) {
+  // Two people near (errors 0.1, 0.2); false alarms at 0.15 near and at 0.05 and 0.12 far (8 m);
+  // a third person far, found at 0.3.
+  std::vector<FrameCandidates> frames(1);
+  frames[0].people = 3;
+  frames[0].candidates = {{0.10, 0, false, 3}, {0.20, 1, false, 4}, {0.15, -1, true, 3.5},
+                          {0.05, -1, true, 8},  {0.12, -1, true, 8}, {0.30, 2, false, 8}};
+  Model m;
+  const nlohmann::json r = choose_max_distance(frames, {5, 9}, m);
+  ASSERT_EQ(r.size(), 2u);
+  // Within 5 m: TP 2, FP 1, FN 1 -> F1 4/6. Within 9 m the best is all six below 0.3 + eps:
+  // TP 3, FP 3 -> F1 6/9; or below 0.2 + eps: TP 2, FP 3, FN 1 -> 4/8.
+  EXPECT_NEAR(r[0]["at_threshold"]["f1"].get<double>(), 4.0 / 6.0, 1e-12);
+  EXPECT_NEAR(r[1]["at_threshold"]["f1"].get<double>(), 6.0 / 9.0, 1e-12);
+  EXPECT_EQ(m.max_distance_m, 5);  // a tie goes to the first
+  EXPECT_GT(m.max_error, 0.2);
+  EXPECT_LT(m.max_error, 0.2000001);
+}
+
 TEST(SlicesTrainEndToEnd, TinyTrainingFindsHeldOutPeople) {
   TrainOptions o;
   o.data = {dataset("office", 71, 6), dataset("crowd", 72, 6)};

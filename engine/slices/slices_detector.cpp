@@ -184,6 +184,7 @@ FrameResult Detector::detect(const DepthFrame& depth, const FloorPlane& floor) {
   std::stable_sort(r.detections.begin(), r.detections.end(),
                    [](const Detection& a, const Detection& b) { return a.score > b.score; });
   r.detections = suppress_neighbours(std::move(r.detections), floor, model_.min_separation_m);
+  std::erase_if(r.detections, [&](const Detection& d) { return d.center.z() > model_.max_distance_m; });
   return r;
 }
 

@@ -65,6 +65,7 @@ void Model::validate(const std::string& name) const {
   in_range(fit.max_step_m, fit.initial_step_m, 10, "fit.max_step_m", name);
   in_range(max_error, 0, 1, "max_error", name);
   in_range(min_separation_m, 0, 10, "min_separation_m", name);
+  in_range(max_distance_m, 0.5, 100, "max_distance_m", name);
 }
 
 Model read_model(const std::string& path) { return parse_model(read_file_bytes(path), path); }
@@ -103,6 +104,7 @@ Model parse_model(const std::string& text, const std::string& name) {
            number(f, "max_step_m", name)};
   m.max_error = number(j, "max_error", name);
   m.min_separation_m = number(j, "min_separation_m", name);
+  m.max_distance_m = number(j, "max_distance_m", name);
   m.validate(name);
   return m;
 }
@@ -127,7 +129,8 @@ void write_model(const std::string& path, const Model& m) {
         {"sections", m.fit.sections}, {"every_peak", m.fit.every_peak}, {"section_m", m.fit.section_m}, {"iterations", m.fit.iterations}, {"c_m", m.fit.c_m},
         {"initial_step_m", m.fit.initial_step_m}, {"max_step_m", m.fit.max_step_m}}},
       {"max_error", m.max_error},
-      {"min_separation_m", m.min_separation_m}};
+      {"min_separation_m", m.min_separation_m},
+      {"max_distance_m", m.max_distance_m}};
   write_file_atomically(path, j.dump(1) + "\n");
 }
 

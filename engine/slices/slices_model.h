@@ -64,6 +64,9 @@ struct Model {
   double max_error = 0.3;  // a region is a person when its fit error is below this
   // Of two detections nearer than this along the floor, the better one is kept.
   double min_separation_m = 0.4;
+  // Detections whose centre is farther than this along the optical axis are dropped: where the
+  // template is too small to tell a head from clutter. The trainer sets it.
+  double max_distance_m = 100;  // 100: no limit
 
   // Throws Error "name: ..." naming the first field at fault.
   void validate(const std::string& name) const;

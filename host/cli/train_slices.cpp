@@ -19,7 +19,7 @@ struct Options {
 };
 
 void print_summary(const nlohmann::json& r) {
-  std::cout << "max_error: " << r["max_error"] << " (training: " << r["training"]["at_threshold"].dump() << ")\n";
+  std::cout << "max_error: " << r["max_error"] << ", max_distance_m: " << r["max_distance_m"] << " (training: " << r["training"]["at_threshold"].dump() << ")\n";
   if (r.contains("held_out_evaluation"))
     std::cout << "held out: precision " << r["held_out_evaluation"]["precision"] << ", recall "
               << r["held_out_evaluation"]["recall"] << "\n";

@@ -51,6 +51,7 @@ std::vector<ScoredCandidate> label(const std::vector<Detection>& dets, const std
     }
     ScoredCandidate s;
     s.error = 1 - d.score;
+    s.distance_m = d.center.z();
     if (best >= 0) {
       taken[static_cast<size_t>(best)] = true;
       s.person = findable[static_cast<size_t>(best)];
@@ -132,6 +133,26 @@ double best_error_threshold(const std::vector<FrameCandidates>& frames, nlohmann
   return std::clamp(best_t, 0.0, 1.0);
 }
 
+nlohmann::json choose_max_distance(const std::vector<FrameCandidates>& frames, const std::vector<double>& limits,
+                                   Model& model) {
+  nlohmann::json out = nlohmann::json::array();
+  double best_f1 = -1;
+  for (double limit : limits) {
+    std::vector<FrameCandidates> within = frames;
+    for (FrameCandidates& f : within)
+      std::erase_if(f.candidates, [&](const ScoredCandidate& c) { return c.distance_m > limit; });
+    nlohmann::json at;
+    const double threshold = best_error_threshold(within, &at);
+    out.push_back({{"max_distance_m", limit}, {"max_error", threshold}, {"at_threshold", at}});
+    if (at["f1"].get<double>() > best_f1) {
+      best_f1 = at["f1"].get<double>();
+      model.max_distance_m = limit;
+      model.max_error = threshold;
+    }
+  }
+  return out;
+}
+
 TrainResult train_slices(Backend& backend, const TrainOptions& o, std::ostream* log) {
   require(o.frame_step >= 1, "train slices: --frame-step must be at least 1");
   const Clock::time_point start = Clock::now();
@@ -143,14 +164,16 @@ TrainResult train_slices(Backend& backend, const TrainOptions& o, std::ostream* 
 
   // Every fitted candidate, whatever its error (min_score below any score), for each reading of
   // eq. 4, flood fill and start rule.
-  require(!o.floods.empty() && !o.every_peak.empty() && !o.over_maxima.empty(),
-          "train slices: no flood fill, start rule or reading of eq. 4 to try");
+  require(!o.floods.empty() && !o.every_peak.empty() && !o.over_maxima.empty() && !o.max_distances.empty(),
+          "train slices: no flood fill, start rule, reading of eq. 4 or distance limit to try");
   nlohmann::json searched = nlohmann::json::array();
   double best_f1 = -1;
+  std::vector<FrameCandidates> best_frames;
   for (const bool maxima : o.over_maxima)
   for (const auto& [fixed, codes] : o.floods)
   for (const bool peaks : o.every_peak) {
     Model m = r.model;
+    m.max_distance_m = *std::max_element(o.max_distances.begin(), o.max_distances.end());
     m.slices.over_maxima = maxima;
     m.regions.fixed_range = fixed;
     m.regions.flood_codes = codes;
@@ -171,11 +194,16 @@ TrainResult train_slices(Backend& backend, const TrainOptions& o, std::ostream* 
     if (at["f1"].get<double>() > best_f1) {
       best_f1 = at["f1"].get<double>();
       r.model = m;
-      r.report["training"] = {{"datasets", o.data}, {"frames", frames.size()}, {"frame_step", o.frame_step},
-                              {"at_threshold", at}};
+      r.report["training"] = {{"datasets", o.data}, {"frames", frames.size()}, {"frame_step", o.frame_step}};
+      best_frames = std::move(frames);
     }
   }
   r.report["training"]["flood_search"] = searched;
+  const nlohmann::json distances = choose_max_distance(best_frames, o.max_distances, r.model);
+  r.report["training"]["distance_search"] = distances;
+  for (const auto& d : distances)
+    if (d["max_distance_m"].get<double>() == r.model.max_distance_m) r.report["training"]["at_threshold"] = d["at_threshold"];
+  r.report["max_distance_m"] = r.model.max_distance_m;
   r.report["training"]["seconds"] = seconds_since(start);
   r.report["max_error"] = r.model.max_error;
   r.report["labels"] = {{"match_m", o.match_m}, {"negative_m", o.negative_m}, {"min_visible", o.min_visible}};
@@ -200,7 +228,8 @@ TrainResult train_slices(Backend& backend, const TrainOptions& o, std::ostream* 
     r.report["held_out_evaluation"]["seconds"] = seconds_since(t);
   }
   r.report["total_seconds"] = seconds_since(start);
-  if (log != nullptr) *log << "train slices: max_error " << r.model.max_error << "\n";
+  if (log != nullptr)
+    *log << "train slices: max_error " << r.model.max_error << ", max_distance_m " << r.model.max_distance_m << "\n";
   return r;
 }
 

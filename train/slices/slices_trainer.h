@@ -26,6 +26,10 @@ struct TrainOptions {
   // eq. 4 over adjacent bins and over the maxima.
   std::vector<bool> every_peak = {false, true};
   std::vector<bool> over_maxima = {false, true};
+  // Then, for the kept setting, the detection distance limits tried (metres along the optical
+  // axis; 100: none): the one with the best training F1 is kept (people beyond it still count as
+  // missed). The settings are searched at the largest.
+  std::vector<double> max_distances = {4, 5, 6, 7, 8, 9, 100};
   double match_m = 0.4;               // a candidate within this of a person along the floor is theirs
   double negative_m = 0.8;            // one this far from everyone is a false alarm
   double min_visible = 0.5;           // people seen less count neither as found nor as missed
@@ -36,6 +40,7 @@ struct ScoredCandidate {
   double error = 1;
   int person = -1;   // which of the frame's people to find it is (0 .. people-1), or -1
   bool negative = false;  // far from every person
+  double distance_m = 0;  // its centre's z, for the distance limit
 };
 
 struct FrameCandidates {
@@ -47,6 +52,12 @@ struct FrameCandidates {
 // TP counting each person once (found when any of their candidates' errors is below), FP the
 // negative candidates below it; ties to the lower threshold. Its counts in `stats` (tp, fp, fn).
 double best_error_threshold(const std::vector<FrameCandidates>& frames, nlohmann::json* stats);
+
+// The distance limit, with its threshold, whose F1 over the frames is best (their candidates
+// farther than it dropped, their people still to find), set in model (max_distance_m,
+// max_error); ties to the first limit. What each limit gave, for the report.
+nlohmann::json choose_max_distance(const std::vector<FrameCandidates>& frames, const std::vector<double>& limits,
+                                   Model& model);
 
 struct TrainResult {
   Model model;
