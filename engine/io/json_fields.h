@@ -56,4 +56,10 @@ inline std::vector<double> numbers(const nlohmann::json& v, const std::string& w
   return out;
 }
 
+// The file's "format" is `format` and its "version" `version`.
+inline void require_format(const nlohmann::json& j, const char* format, int version, const std::string& name) {
+  if (!j.is_object() || !j.contains("format") || j["format"] != format) fail(name, std::string("not a ") + format + " model");
+  if (integer(member(j, "version", name), 0, 1 << 20, "version", name) != version) fail(name, "unsupported model version");
+}
+
 }  // namespace vkp::json_fields

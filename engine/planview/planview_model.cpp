@@ -154,8 +154,7 @@ Model read_model(const std::string& path) { return parse_model(read_file_bytes(p
 
 Model parse_model(const std::string& text, const std::string& name) {
   const json j = parse_json(text, name);
-  if (!j.is_object() || !j.contains("format") || j["format"] != kFormat) fail(name, std::string("not a ") + kFormat + " model");
-  if (integer(member(j, "version", name), 0, 1 << 20, "version", name) != kVersion) fail(name, "unsupported model version");
+  json_fields::require_format(j, kFormat, kVersion, name);
   Model m;
   const json& d = member(j, "density", name);
   m.density = {number(d, "cell_m", name), number(d, "min_height_m", name), number(d, "max_height_m", name),

@@ -72,8 +72,7 @@ Model read_model(const std::string& path) { return parse_model(read_file_bytes(p
 
 Model parse_model(const std::string& text, const std::string& name) {
   const json j = parse_json(text, name);
-  if (!j.is_object() || !j.contains("format") || j["format"] != kFormat) fail(name, std::string("not a ") + kFormat + " model");
-  if (integer(member(j, "version", name), 0, 1 << 20, "version", name) != kVersion) fail(name, "unsupported model version");
+  json_fields::require_format(j, kFormat, kVersion, name);
   Model m;
   const json& s = member(j, "slices", name);
   m.slices = {number(s, "near_m", name), number(s, "far_m", name), number(s, "omega_fraction", name),
