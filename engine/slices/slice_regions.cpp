@@ -78,13 +78,11 @@ cv::Point seed_of(const cv::Mat& slice_mask, const cv::Rect& box) {
 // The region's statistics from the fill's pixels (marked `label` in fill, which has the border).
 Region describe(const DepthFrame& depth, const cv::Mat& fill, const cv::Rect& box, uint8_t label,
                 const cv::Mat& heights) {
-  const Intrinsics& k = *depth.camera;
   Region r;
   r.box = box;
   r.mask = cv::Mat::zeros(box.size(), CV_8U);
   double depth_sum = 0;
   double top = -std::numeric_limits<double>::infinity();
-  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   for (int v = box.y; v < box.y + box.height; ++v) {
     const uint8_t* f = fill.ptr<uint8_t>(v + 1) + 1;
     for (int u = box.x; u < box.x + box.width; ++u) {
@@ -94,12 +92,10 @@ Region describe(const DepthFrame& depth, const cv::Mat& fill, const cv::Rect& bo
       ++r.area;
       depth_sum += z;
       top = std::max(top, static_cast<double>(heights.at<float>(v, u)));
-      sum += Eigen::Vector3d((u - k.cx) / k.fx * z, (v - k.cy) / k.fy * z, z);
     }
   }
   if (r.area > 0) {
     r.mean_depth_m = depth_sum / r.area;
-    r.centroid = sum / r.area;
     r.top_height_m = top;
   }
   return r;

@@ -5,7 +5,6 @@
 #include <cstdint>
 #include <vector>
 
-#include <Eigen/Core>
 #include <opencv2/core.hpp>
 
 #include <vkpeople/frames.hpp>
@@ -23,7 +22,6 @@ struct Region {
   int area = 0;                 // pixels
   double mean_depth_m = 0;      // d of the area rule and of eq. 5
   double top_height_m = 0;      // its highest pixel above the floor
-  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();  // camera frame, mean of its readings
   bool kept = false;            // passed the proportion and area rules
 };
 

@@ -27,12 +27,14 @@ void append(std::vector<KernelTime>* out, std::vector<KernelTime> times) {
 std::vector<Detection> suppress_neighbours(std::vector<Detection> best_first, const FloorPlane& floor,
                                            double min_separation_m) {
   std::vector<Detection> kept;
+  std::vector<Eigen::Vector3d> kept_at;  // their floor points
   for (Detection& d : best_first) {
     const Eigen::Vector3d at = floor.project(d.center);
-    const bool near = std::any_of(kept.begin(), kept.end(), [&](const Detection& k) {
-      return (floor.project(k.center) - at).norm() < min_separation_m;
-    });
-    if (!near) kept.push_back(std::move(d));
+    const bool near = std::any_of(kept_at.begin(), kept_at.end(),
+                                  [&](const Eigen::Vector3d& k) { return (k - at).norm() < min_separation_m; });
+    if (near) continue;
+    kept.push_back(std::move(d));
+    kept_at.push_back(at);
   }
   return kept;
 }
@@ -126,7 +128,6 @@ Candidate fit_region(Region region, const DepthFrame& depth, const FitParams& fi
     c.fits.push_back(f);
   }
   std::stable_sort(c.fits.begin(), c.fits.end(), [](const FitResult& a, const FitResult& b) { return a.error < b.error; });
-  c.fitted = true;
   return c;
 }
 
@@ -151,11 +152,10 @@ std::vector<Candidate> candidates_of(const DepthFrame& depth, const FloorPlane& 
 
 Detection detection_of(const Candidate& c, const FitResult& fit, const DepthFrame& depth, const FloorPlane& floor) {
   Detection d;
-  const Intrinsics& k = *depth.camera;
-  const double z = c.region.mean_depth_m;
   // The head's centre at the region's depth, its floor point below it, the body's centre half
   // the region's top above that.
-  const Eigen::Vector3d head((fit.position.x - k.cx) / k.fx * z, (fit.position.y - k.cy) / k.fy * z, z);
+  const Eigen::Vector3d head =
+      PinholeCamera(*depth.camera).back_project(fit.position.x, fit.position.y, c.region.mean_depth_m);
   const Eigen::Vector3d foot = floor.project(head);
   d.height = c.region.top_height_m;
   d.center = foot + floor.normal() * (d.height / 2);

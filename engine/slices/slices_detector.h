@@ -24,8 +24,9 @@ namespace vkp::slices {
 // A region and what the template fits made of it.
 struct Candidate {
   Region region;
-  bool fitted = false;          // the rules kept it and the template was fitted
-  std::vector<FitResult> fits;  // image coordinates, one per start, lowest error first
+  // Image coordinates, one per start, lowest error first; empty when the rules dropped the
+  // region (or it has no contour).
+  std::vector<FitResult> fits;
   double pixels_per_metre = 0;
   // 1 - the lowest fit error; -inf unfitted.
   double score() const { return fits.empty() ? -std::numeric_limits<double>::infinity() : 1 - fits.front().error; }

@@ -93,7 +93,6 @@ FitResult rprop_fit(const cv::Mat& distance, const std::vector<cv::Point2d>& poi
     match_error(distance, points, at, c, &g);
     at.x += rprop_move(g.x, last.x, step_x, params);
     at.y += rprop_move(g.y, last.y, step_y, params);
-    r.iterations = i + 1;
   }
   r.position = at;
   r.error = match_error(distance, points, at, c);

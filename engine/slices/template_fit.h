@@ -32,7 +32,6 @@ struct FitResult {
   cv::Point2d start;
   cv::Point2d position;  // where the descent ended: the head's centre for a person
   double error = 1;      // match_error there
-  int iterations = 0;
 };
 
 // iRprop- on the template's position: each coordinate moves against its gradient's sign by a

@@ -211,12 +211,12 @@ TrainResult train_slices(Backend& backend, const TrainOptions& o, std::ostream* 
   if (!held.empty()) {
     const Clock::time_point t = Clock::now();
     int tp = 0, fp = 0, people_total = 0;
+    // Held out, every detection counts: found (matched), or a false alarm (matched no one),
+    // beside people hidden too much to count either way.
+    TrainOptions strict = o;
+    strict.negative_m = o.match_m;
     for_each_frame(backend, r.model, 1 - r.model.max_error, held, 1,
                    [&](const std::vector<Detection>& dets, const std::vector<TruthPerson>& people, const FloorPlane& floor) {
-                     // Held out, every detection counts: found (matched), or a false alarm
-                     // (matched no one), beside people hidden too much to count either way.
-                     TrainOptions strict = o;
-                     strict.negative_m = o.match_m;
                      for (const ScoredCandidate& c : label(dets, people, floor, strict)) {
                        if (c.person >= 0) ++tp;
                        if (c.negative) ++fp;
