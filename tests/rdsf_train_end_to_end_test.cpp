@@ -79,6 +79,7 @@ TEST(RdsfTrainEndToEnd, TinyTrainingSeparatesHeldOutWindows) {
 TEST(RdsfTrainEndToEnd, CascadeOfStagesRejectsOnlyAtStageEndsAndPrunesTheBoosting) {
   TrainOptions o;
   o.data = {dataset("crowd", 35, 10)};  // a crowd: the first stages cannot separate every window
+  o.held_out = {dataset("crowd", 36, 4)};
   o.calibration_every = 3;
   o.boost.rounds = 20;
   o.seed = 3;
@@ -98,6 +99,21 @@ TEST(RdsfTrainEndToEnd, CascadeOfStagesRejectsOnlyAtStageEndsAndPrunesTheBoostin
   EXPECT_GT(removed, 0) << "some boosted windows fall below a stage and leave the boosting: " << stages.dump();
   // Each stage rejects at most 5% of the calibration positives still alive: three at most 1 - 0.95^3.
   EXPECT_LE(stages.back().at("calibration_positives_rejected").get<double>(), 1 - std::pow(0.95, 3) + 1e-9);
+  const auto& e = r.report.at("held_out_evaluation");
+  EXPECT_GE(e.at("scan_clear_rejected_within_8").get<double>(), 0.0);
+  EXPECT_LE(e.at("negatives_rejected_within_8").get<double>(), 1.0);
+
+  // The early stages (within 8 weak classifiers) on a budget of their own: they reject more than
+  // the later stages' 5% each would allow, and no more than their own 25% each.
+  o.cascade.early_stage_loss = 0.25;
+  const TrainResult early = train_rdsf(test::cpu_backend(), o, nullptr);
+  const auto& early_stages = early.report.at("phases").at(1).at("stages");
+  ASSERT_EQ(early_stages.size(), 3u);
+  const double after_8 = early_stages.at(1).at("calibration_positives_rejected").get<double>();
+  EXPECT_GT(after_8, 1 - std::pow(0.95, 2)) << early_stages.dump();
+  EXPECT_LE(after_8, 1 - std::pow(0.75, 2) + 1e-9);
+  EXPECT_GT(early.report.at("held_out_evaluation").at("negatives_rejected_within_8").get<double>(),
+            e.at("negatives_rejected_within_8").get<double>());
 }
 
 TEST(RdsfTrainEndToEnd, SameSeedTrainsTheSameModel) {

@@ -225,6 +225,7 @@ std::string in_flag_terms(std::string message) {
       {"CascadeOptions::margin", "--cascade-margin"},
       {"CascadeOptions::loss", "--cascade-loss"},
       {"CascadeOptions::stage_loss", "--stage-loss"},
+      {"CascadeOptions::early_stage_loss", "--early-stage-loss"},
       {"SchedulerOptions::methods", "--method"},
       {"PeopleDetector::create", "--method"},
       {"Scenario::frames", "--frames"},

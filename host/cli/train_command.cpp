@@ -80,6 +80,10 @@ CommandRunner add_train_rdsf(CLI::App& train) {
   cmd->add_option("--stage-loss", t.cascade.stage_loss, "share of the calibration positives each stage may reject")
       ->check(CLI::Range(0.0, 0.5))
       ->capture_default_str();
+  cmd->add_option("--early-stage-loss", t.cascade.early_stage_loss,
+                  "share of the calibration positives each stage within the first 8 weak classifiers may reject "
+                  "(default: --stage-loss)")
+      ->check(CLI::Range(0.0, 0.5));
   cmd->add_option("--calibration-every", t.calibration_every,
                   "every n-th training frame calibrates cascade and threshold instead of being boosted")
       ->capture_default_str();

@@ -186,7 +186,12 @@ struct HeldOut {
   std::vector<SampleKind> neg_kind;   // per negative
   std::vector<char> neg_clear;        // per negative: overlaps no person's window in the image
   size_t neg_evaluated = 0, pos_rejected = 0, scan_windows = 0, scan_evaluated = 0;
+  // Rejected within the early stages (kEarlyStageEnd weak classifiers): held-out negatives, and
+  // full-frame scan windows at least the clearance away from every person.
+  size_t neg_early = 0, scan_clear = 0, scan_clear_early = 0;
 };
+
+bool stopped_early(const WindowScore& s) { return s.rejected && s.evaluated <= kEarlyStageEnd; }
 
 // The image boxes of windows at every truth person (visible or not).
 std::vector<ImageBox> person_boxes(const Detector& det, const LoadedFrame& f) {
@@ -258,12 +263,19 @@ std::vector<HeldOut> score_held_out(Backend& backend, const std::vector<Model>& 
           const float s = scores[i].rejected ? kRejected : scores[i].score;
           (labels[i] > 0 ? h.pos : h.neg)[occ].push_back(s);
           if (occ && labels[i] < 0) h.neg_evaluated += scores[i].evaluated;
+          if (occ && labels[i] < 0) h.neg_early += stopped_early(scores[i]);
           if (occ && labels[i] > 0) h.pos_rejected += scores[i].rejected;
         }
       }
     }
     const auto scan = with[0].scan(f.depth, *f.camera, f.ground);
-    for (const auto& s : with[0].score(f.depth, scan)) out[0].scan_evaluated += s.evaluated;
+    const auto scan_scores = with[0].score(f.depth, scan);
+    for (size_t i = 0; i < scan.size(); ++i) {
+      out[0].scan_evaluated += scan_scores[i].evaluated;
+      if (floor_distance_to_people(scan[i].floor_point, f.people) < o.samples.clearance_m) continue;
+      ++out[0].scan_clear;
+      out[0].scan_clear_early += stopped_early(scan_scores[i]);
+    }
     out[0].scan_windows += scan.size();
   });
   return out;
@@ -342,6 +354,9 @@ json evaluate(Backend& backend, Model& m, const std::vector<SimDataset>& held, c
           {"mean_weak_evaluated_negatives", static_cast<double>(h.neg_evaluated) / h.neg[1].size()},
           {"scan_windows", h.scan_windows},
           {"mean_weak_evaluated_scan", h.scan_windows ? static_cast<double>(h.scan_evaluated) / h.scan_windows : 0.0},
+          {"negatives_rejected_within_8", static_cast<double>(h.neg_early) / h.neg[1].size()},
+          {"scan_windows_clear_of_people", h.scan_clear},
+          {"scan_clear_rejected_within_8", h.scan_clear ? static_cast<double>(h.scan_clear_early) / h.scan_clear : 0.0},
           {"learning_curve", learning_curve(std::span(models).subspan(1), std::span(scored).subspan(1), o)}};
 }
 
@@ -401,6 +416,8 @@ void check_options(const TrainOptions& o) {
   require(std::isfinite(o.cascade.margin), "CascadeOptions::margin: must be a finite number");
   require(in(o.cascade.loss, 0, 0.5), "CascadeOptions::loss: must be in 0..0.5");
   require(in(o.cascade.stage_loss, 0, 0.5), "CascadeOptions::stage_loss: must be in 0..0.5");
+  require(o.cascade.early_stage_loss < 0 || in(o.cascade.early_stage_loss, 0, 0.5),
+          "CascadeOptions::early_stage_loss: must be in 0..0.5, or negative for stage_loss");
 }
 
 }  // namespace

@@ -24,6 +24,10 @@ struct CascadeOptions {
   // after it; stage_loss is the share of the calibration positives each stage may reject.
   bool stages = false;
   double stage_loss = 0.005;
+  // The share the stages ending within the first 8 weak classifiers may reject instead (negative:
+  // stage_loss). Most windows a scan scores are not people, so the cost of a frame is decided by
+  // how many of them these first stages turn away.
+  double early_stage_loss = -1;
 };
 
 // Whether stage t (0-based: after weak classifier t) may reject under these options.

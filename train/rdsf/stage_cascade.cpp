@@ -18,6 +18,7 @@ float cascade_sum(const Model& partial, const FeatureTable& table, int i) {
 StageChain::StageChain(const TrainingSet& calibration, const CascadeOptions& options)
     : calibration_(calibration), options_(options) {
   require(options.stage_loss >= 0 && options.stage_loss < 1, "cascade of stages: stage_loss must be in [0, 1)");
+  require(options.early_stage_loss < 1, "cascade of stages: early_stage_loss must be below 1");
   for (int i = 0; i < calibration.size(); ++i)
     if (calibration.labels()[i] > 0) alive_.push_back(i);
   positives_ = static_cast<int>(alive_.size());
@@ -38,8 +39,11 @@ float StageChain::close_stage(const Model& partial) {
   for (size_t k = 0; k < alive_.size(); ++k) sums[k] = cascade_sum(partial, calibration_.table(), alive_[k]);
   std::vector<float> sorted = sums;
   std::sort(sorted.begin(), sorted.end());
-  // At most stage_loss of the living positives strictly below the threshold.
-  const size_t rank = static_cast<size_t>(std::floor(options_.stage_loss * static_cast<double>(sorted.size()) + 1e-9));
+  // At most the stage's loss of the living positives strictly below the threshold.
+  const double loss = partial.weak.size() <= kEarlyStageEnd && options_.early_stage_loss >= 0
+                          ? options_.early_stage_loss
+                          : options_.stage_loss;
+  const size_t rank = static_cast<size_t>(std::floor(loss * static_cast<double>(sorted.size()) + 1e-9));
   const float threshold = sorted[std::min(rank, sorted.size() - 1)] - static_cast<float>(options_.margin);
   std::vector<int> kept;
   for (size_t k = 0; k < alive_.size(); ++k)

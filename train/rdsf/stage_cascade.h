@@ -21,6 +21,10 @@ namespace vkp::rdsf {
 // plain (eq. 6) and the occlusion-weighted (eq. 11) sum.
 float cascade_sum(const Model& partial, const FeatureTable& table, int i);
 
+// Stages ending at or before this many weak classifiers are the early ones
+// (CascadeOptions::early_stage_loss).
+inline constexpr size_t kEarlyStageEnd = 8;
+
 class StageChain {
  public:
   // calibration: the windows kept out of boosting; its positives set the thresholds.
