@@ -3,6 +3,7 @@
 // that name the stream.
 #include <gtest/gtest.h>
 
+#include <sstream>
 #include <thread>
 
 #include <vkpeople/io.hpp>
@@ -30,6 +31,15 @@ std::string tracks_json(const RunResult& r) {
   DetectionsFile f = r.tracks;
   f.backend.clear();
   return detections_to_json(f, 1);
+}
+
+// One line per detection: method, track, floor position, score.
+std::string describe(const std::vector<Detection>& ds) {
+  std::ostringstream out;
+  for (const Detection& d : ds)
+    out << "  " << d.method << " track " << (d.track_id ? std::to_string(*d.track_id) : "-") << " at ("
+        << d.center.x() << ", " << d.center.y() << ", " << d.center.z() << ") score " << d.score << "\n";
+  return out.str();
 }
 
 size_t tracked(const DetectionsFile& f) {
@@ -76,15 +86,24 @@ TEST(Scheduler, TwoStreamsOfOneSceneAreFusedInTheWorldFrame) {
   EXPECT_EQ(two.telemetry["streams"], 2);
   ASSERT_TRUE(two.tracks.ground_plane.has_value());
   EXPECT_EQ(two.tracks.ground_plane->coeffs, Eigen::Vector4d(0, 0, 1, 0));
+  // The detections of each step, not the tracks coasting without one: a fused detection's
+  // covariance is tighter than one stream's, so the tracker may keep or drop an unconfirmed
+  // track differently.
+  const auto measured = [](const std::vector<Detection>& ds) {
+    std::vector<Detection> out;
+    for (const Detection& d : ds)
+      if (d.method != "track") out.push_back(d);
+    return out;
+  };
   for (size_t i = 0; i < one.tracks.frames.size(); ++i) {
-    const auto& a = one.tracks.frames[i].detections;
-    const auto& b = two.tracks.frames[i].detections;
-    ASSERT_EQ(a.size(), b.size()) << "the same people, each seen twice, fused: frame " << i;
-    for (const Detection& d : b)
-      if (d.method != "track") {
-        ASSERT_EQ(d.sources.size(), 2u);
-        EXPECT_NE(d.sources[0].stream, d.sources[1].stream);
-      }
+    const auto a = measured(one.tracks.frames[i].detections);
+    const auto b = measured(two.tracks.frames[i].detections);
+    ASSERT_EQ(a.size(), b.size()) << "the same people, each seen twice, fused: frame " << i << "\none stream:\n"
+                                  << describe(a) << "two streams:\n" << describe(b);
+    for (const Detection& d : b) {
+      ASSERT_EQ(d.sources.size(), 2u);
+      EXPECT_NE(d.sources[0].stream, d.sources[1].stream);
+    }
   }
 }
 
