@@ -100,8 +100,7 @@ TEST(RdsfTrainEndToEnd, CascadeOfStagesRejectsOnlyAtStageEndsAndPrunesTheBoostin
   // Each stage rejects at most 5% of the calibration positives still alive: three at most 1 - 0.95^3.
   EXPECT_LE(stages.back().at("calibration_positives_rejected").get<double>(), 1 - std::pow(0.95, 3) + 1e-9);
   const auto& e = r.report.at("held_out_evaluation");
-  EXPECT_GE(e.at("scan_clear_rejected_within_8").get<double>(), 0.0);
-  EXPECT_LE(e.at("negatives_rejected_within_8").get<double>(), 1.0);
+  EXPECT_GT(e.at("scan_windows_clear_of_people").get<int>(), 0) << "the held-out crowd has windows away from people";
 
   // The early stages (within 8 weak classifiers) on a budget of their own: they reject more than
   // the later stages' 5% each would allow, and no more than their own 25% each.
