@@ -262,8 +262,10 @@ std::vector<HeldOut> score_held_out(Backend& backend, const std::vector<Model>& 
         for (size_t i = 0; i < windows.size(); ++i) {
           const float s = scores[i].rejected ? kRejected : scores[i].score;
           (labels[i] > 0 ? h.pos : h.neg)[occ].push_back(s);
-          if (occ && labels[i] < 0) h.neg_evaluated += scores[i].evaluated;
-          if (occ && labels[i] < 0) h.neg_early += stopped_early(scores[i]);
+          if (occ && labels[i] < 0) {
+            h.neg_evaluated += scores[i].evaluated;
+            h.neg_early += stopped_early(scores[i]);
+          }
           if (occ && labels[i] > 0) h.pos_rejected += scores[i].rejected;
         }
       }
