@@ -10,10 +10,18 @@ add_executable(vkpeople_bench bench_main.cpp bench_support.cpp
   slices_detector_bench.cpp
   stereo_bm_bench.cpp
   stereo_sgm_bench.cpp
+  template_detector_bench.cpp
   yd_plane_bench.cpp
 )
 target_compile_definitions(vkpeople_bench PRIVATE VKP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(vkpeople_bench PRIVATE vkpeople_lib vkp_scheduler vkp_sim vkp_eval benchmark::benchmark opencv_core opencv_imgproc opencv_calib3d opencv_video opencv_objdetect)
+target_link_libraries(vkpeople_bench PRIVATE vkpeople_lib vkp_scheduler vkp_sim vkp_eval vkp_hog_peer benchmark::benchmark opencv_core opencv_imgproc opencv_calib3d opencv_video opencv_objdetect)
+
+# OpenCV's HOG people detector, seed 000's reference, shared by the benchmark and the table.
+add_library(vkp_hog_peer STATIC hog_people_peer.cpp)
+target_link_libraries(vkp_hog_peer PUBLIC vkp_engine opencv_objdetect opencv_imgproc)
+# Seed 000's Table 1 in one run (docs/methods/template_asc.md).
+add_executable(vkpeople_template_table template_table.cpp)
+target_link_libraries(vkpeople_template_table PRIVATE vkpeople_lib vkp_eval vkp_hog_peer vkp_vulkan CLI11::CLI11)
 
 # PCL's people detector, the RDSF benchmark's peer, when PCL is installed (Debian: libpcl-dev,
 # not in scripts/setup: it pulls in VTK, Qt and Boost). Its headers stay in one library of their

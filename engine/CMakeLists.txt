@@ -52,6 +52,8 @@ add_library(vkp_engine STATIC
   kernels/plan_view_layout.cpp
   kernels/backend_slices.cpp
   kernels/depth_slice_layout.cpp
+  kernels/backend_template.cpp
+  kernels/template_layout.cpp
   planview/density_blobs.cpp
   planview/fourier_descriptors.cpp
   planview/planview_detector.cpp
@@ -64,6 +66,10 @@ add_library(vkp_engine STATIC
   slices/slices_detector.cpp
   slices/slices_model.cpp
   slices/template_fit.cpp
+  template_asc/adaptive_windows.cpp
+  template_asc/template_detector.cpp
+  template_asc/template_model.cpp
+  template_asc/window_clusters.cpp
   rdsf/mean_shift.cpp
   rdsf/rdsf_detector.cpp
   rdsf/rdsf_model.cpp

@@ -21,6 +21,7 @@ add_library(vkp_vulkan STATIC
   vulkan_backend_yd.cpp
   vulkan_backend_plan_view.cpp
   vulkan_backend_slices.cpp
+  vulkan_backend_template.cpp
   vulkan_backend_rdsf_search.cpp
   vulkan_options.cpp
 )
@@ -70,7 +71,9 @@ add_executable(vkpeople
   cli/train_command.cpp
   cli/train_outputs.cpp
   cli/train_planview.cpp
+  cli/stereo_source.cpp
   cli/train_slices.cpp
+  cli/train_template.cpp
   cli/written_outputs.cpp
 )
 target_link_libraries(vkpeople PRIVATE vkpeople_lib vkp_scheduler vkp_tracking vkp_sim vkp_train vkp_eval CLI11::CLI11 opencv_imgproc opencv_imgcodecs)

@@ -11,6 +11,10 @@ add_library(vkp_kernels_cpu STATIC
   cpu_backend_yd.cpp
   cpu_backend_plan_view.cpp
   cpu_backend_slices.cpp
+  cpu_backend_template.cpp
+  edge_gradients.cpp
+  integral_image.cpp
+  template_scores.cpp
   cpu_backend_rdsf_search.cpp
   depth_quantize.cpp
   depth_slice_codes.cpp

@@ -30,4 +30,8 @@ vkp_embed_shaders(vkp_shaders
   slice_histogram_clear.comp
   slice_histogram.comp
   slice_masks.comp
+  edge_gradients.comp
+  integral_image_rows.comp
+  integral_image_cols.comp
+  template_scores.comp
 )

@@ -15,5 +15,6 @@ add_library(vkp_train STATIC
   rdsf/soft_cascade.cpp
   rdsf/stage_cascade.cpp
   slices/slices_trainer.cpp
+  template_asc/template_trainer.cpp
 )
-target_link_libraries(vkp_train PUBLIC vkp_engine vkp_eval PRIVATE opencv_ml)
+target_link_libraries(vkp_train PUBLIC vkp_engine vkp_eval vkp_kernels_cpu PRIVATE opencv_ml)

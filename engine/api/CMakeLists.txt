@@ -6,6 +6,7 @@ add_library(vkpeople_lib STATIC
   planview_people_detector.cpp
   rdsf_people_detector.cpp
   slices_people_detector.cpp
+  template_people_detector.cpp
   sensor_frame.cpp
   stereo_matcher.cpp
 )

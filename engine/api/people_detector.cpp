@@ -7,6 +7,7 @@
 #include "engine/api/planview_people_detector.h"
 #include "engine/api/rdsf_people_detector.h"
 #include "engine/api/slices_people_detector.h"
+#include "engine/api/template_people_detector.h"
 #include "engine/core/error.h"
 
 namespace vkp {
@@ -24,7 +25,8 @@ Registry& registry() {
   static Registry r{{},
                     {{"rdsf", [](const DetectorParams& p) { return make_rdsf_detector(p); }},
                      {"planview", [](const DetectorParams& p) { return make_planview_detector(p); }},
-                     {"slices", [](const DetectorParams& p) { return make_slices_detector(p); }}}};
+                     {"slices", [](const DetectorParams& p) { return make_slices_detector(p); }},
+                     {"template", [](const DetectorParams& p) { return make_template_detector(p); }}}};
   return r;
 }
 

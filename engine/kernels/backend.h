@@ -35,6 +35,7 @@
 #include "engine/kernels/plan_view_layout.h"
 #include "engine/kernels/rdsf_kernels.h"
 #include "engine/kernels/sgm_volumes.h"
+#include "engine/kernels/template_layout.h"
 #include "engine/kernels/yd_plane_layout.h"
 
 namespace vkp {
@@ -246,6 +247,20 @@ class Backend {
   // codes + up to kMaxSlices slices -> masks (uint32 per pixel, slice_mask_bytes): bit k set when
   // the code lies in slices[k], code 0 in none. kernels_cpu/slice_masks.h
   void slice_masks(const Buffer& codes, const ImageShape& image, std::span<const SliceRange> slices, Buffer& masks);
+
+  // --- gradient templates and asc descriptors (engine/kernels/template_layout.h) ---
+  // image (8-bit grey, gray_bytes) -> vertical, horizontal (edge_plane_bytes each): the gradient
+  // magnitude split by orientation. kernels_cpu/edge_gradients.h
+  void edge_gradients(const Buffer& image, Buffer& vertical, Buffer& horizontal, const ImageShape& shape);
+  // plane (gray_bytes or edge_plane_bytes, as params.input says) -> integral (integral_image_bytes).
+  // kernels_cpu/integral_image.h
+  void integral_image(const Buffer& plane, Buffer& integral, const IntegralImageParams& params);
+  // Every window's best template correlation and, inside the cascade's band, its asc codebook
+  // kinds: windows (params.windows TemplateWindow), templates (pack_templates), codebook
+  // (pack_codebook) -> scores (params.windows TemplateScore). kernels_cpu/template_scores.h
+  void template_scores(const Buffer& gradient_integral, const Buffer& mask_integral, const Buffer& horizontal,
+                       const Buffer& windows, const Buffer& templates, const Buffer& codebook,
+                       const TemplateScoreParams& params, Buffer& scores);
 
  protected:
   virtual void run_upload(Buffer& dst, const void* src, size_t bytes, size_t offset) = 0;

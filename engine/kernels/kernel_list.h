@@ -62,7 +62,13 @@
   X(depth_slice_codes, (const Buffer& depth, Buffer& codes, const DepthSliceParams& params))             \
   X(slice_histogram, (const Buffer& codes, const ImageShape& image, Buffer& histogram))                  \
   X(slice_masks, (const Buffer& codes, const ImageShape& image, std::span<const SliceRange> slices,      \
-                  Buffer& masks))
+                  Buffer& masks))                                                                        \
+  /* gradient templates and asc descriptors */                                                          \
+  X(edge_gradients, (const Buffer& image, Buffer& vertical, Buffer& horizontal, const ImageShape& shape)) \
+  X(integral_image, (const Buffer& plane, Buffer& integral, const IntegralImageParams& params))          \
+  X(template_scores, (const Buffer& gradient_integral, const Buffer& mask_integral,                      \
+                      const Buffer& horizontal, const Buffer& windows, const Buffer& templates,          \
+                      const Buffer& codebook, const TemplateScoreParams& params, Buffer& scores))
 
 #define VKP_KERNEL_RUN_PURE(name, params) virtual void run_##name params = 0;
 #define VKP_KERNEL_RUN_OVERRIDE(name, params) void run_##name params override;

@@ -43,4 +43,32 @@ void draw_detections(const std::string& path, const DepthFrame& frame, const std
   write_image_atomically(path, img);
 }
 
+void draw_stereo_detections(const std::string& path, const GrayImage& left, const Detections& d) {
+  const cv::Mat grey(left.shape.height, left.shape.width, CV_8U, const_cast<uint8_t*>(left.pixels.data()));
+  cv::Mat img;
+  cv::cvtColor(grey, img, cv::COLOR_GRAY2BGR);
+  if (d.foreground && d.foreground->shape == left.shape)
+    for (int y = 0; y < left.shape.height; ++y)
+      for (int x = 0; x < left.shape.width; ++x)
+        if (d.foreground->at(x, y) != 0) {
+          cv::Vec3b& p = img.at<cv::Vec3b>(y, x);
+          p = cv::Vec3b(static_cast<uint8_t>(std::min(255, p[0] / 2 + 128)), static_cast<uint8_t>(p[1] / 2),
+                        static_cast<uint8_t>(p[2] / 2));
+        }
+  for (const ScoredWindow& w : d.windows)
+    if (!w.rejected)
+      cv::rectangle(img, cv::Rect(static_cast<int>(w.box.u), static_cast<int>(w.box.v), static_cast<int>(w.box.w),
+                                  static_cast<int>(w.box.h)),
+                    cv::Scalar(0, 220, 255), 1);
+  for (const Detection& p : d.people) {
+    const cv::Rect r(static_cast<int>(p.box.u), static_cast<int>(p.box.v), static_cast<int>(p.box.w),
+                     static_cast<int>(p.box.h));
+    cv::rectangle(img, r, cv::Scalar(0, 255, 0), 2);
+    char label[64];
+    std::snprintf(label, sizeof label, "%.1f m", p.center.norm());
+    cv::putText(img, label, {r.x + 2, std::max(r.y - 4, 12)}, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 255, 0), 1);
+  }
+  write_image_atomically(path, img);
+}
+
 }  // namespace vkp::cli

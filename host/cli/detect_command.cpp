@@ -1,4 +1,5 @@
-// vkpeople detect: people in depth frames (RDSF, seed 001), written as a detections file.
+// vkpeople detect: people in depth frames (RDSF, seed 001, and the other depth methods) or in
+// stereo frames (template, seed 000), written as a detections file.
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -17,6 +18,7 @@
 #include "host/backend_factory.h"
 #include "host/cli/commands.h"
 #include "host/cli/depth_drawing.h"
+#include "host/cli/stereo_source.h"
 #include "host/cli/written_outputs.h"
 #include "host/model_paths.h"
 
@@ -40,6 +42,12 @@ struct DetectOptions {
   double max_occluded = 1.0;
   int decimation = 1;
   int histogram_step = 0;  // the model's
+  // Stereo (--method template):
+  std::string left, right;
+  std::vector<std::string> background;
+  std::string classifier = "both";
+  bool full_scan = false;
+  int max_disparity = 32;
 };
 
 std::optional<FloorPlane> parse_ground(const std::string& text) {
@@ -99,10 +107,79 @@ DetectorParams detector_params(const DetectOptions& o, std::shared_ptr<Backend> 
   p.rdsf.max_occluded = o.max_occluded;
   p.rdsf.decimation = o.decimation;
   p.rdsf.histogram_step = o.histogram_step;
+  p.template_asc.full_scan = o.full_scan;
+  p.template_asc.classifier = o.classifier == "template" ? TemplateClassifier::TemplateOnly
+                              : o.classifier == "asc"    ? TemplateClassifier::AscOnly
+                                                         : TemplateClassifier::Both;
+  p.template_asc.max_disparity = o.max_disparity;
   return p;
 }
 
+StereoSource stereo_source(const DetectOptions& o) {
+  if (!o.input.empty()) {
+    require(o.left.empty() && o.right.empty(), "--input: give a dataset or --left/--right, not both");
+    std::error_code ec;
+    require(std::filesystem::is_directory(o.input, ec) && is_dataset_dir(o.input),
+            "--input: " + o.input + ": --method template reads a stereo dataset folder made by simulate");
+    return StereoSource::dataset(o.input, o.camera);
+  }
+  require(!o.left.empty() && !o.right.empty(), "--left and --right: --method template needs both views (or --input)");
+  require(o.background.size() == 2, "--background: the person-free left and right views are needed with --left/--right");
+  require(o.camera.has_value(), "--camera: the stereo rig's camera file is needed with --left/--right");
+  return StereoSource::files(o.left, o.right, o.background[0], o.background[1], *o.camera);
+}
+
+// The stereo detector's run: frames from a dataset or a pair of files.
+int run_detect_stereo(const DetectOptions& o) {
+  parse_ground(o.ground);
+  const StereoSource source = stereo_source(o);
+  std::shared_ptr<Backend> backend = make_backend(o.backend);
+  DetectorParams params = detector_params(o, backend);
+  params.template_asc.background = source.background();
+  params.keep_windows = params.keep_windows || !o.draw.empty();
+  auto detector = PeopleDetector::create(o.method, params);
+
+  DetectionsFile out;
+  out.backend = detector->backend().description;
+  out.camera = source.camera().depth.intrinsics();
+  WrittenOutputs written;
+  std::vector<double> ms;
+  for (size_t i = 0; i < source.size(); ++i) {
+    const SensorFrame frame = source.load_frame(i);
+    Detections d;
+    for (int k = 0; k < o.repeat; ++k) {
+      const auto t0 = std::chrono::steady_clock::now();
+      d = detector->detect(frame);
+      ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    }
+    if (!out.ground_plane && d.floor_origin != FloorOrigin::Missing) out.ground_plane = d.floor;
+    out.frames.push_back({source.frame_number(i), source.name(i), d.people, source.time_s(i), std::nullopt});
+    if (!o.windows.empty()) {
+      const std::string path = numbered(o.windows, source.frame_number(i), source.size() > 1);
+      write_windows(path, d.windows);
+      written.wrote(path);
+    }
+    if (!o.draw.empty()) {
+      const std::string path = numbered(o.draw, source.frame_number(i), source.size() > 1);
+      draw_stereo_detections(path, frame.stereo->left, d);
+      written.wrote(path);
+    }
+    double kernel_ms = 0;
+    for (const auto& k : d.kernel_times) kernel_ms += k.ms;
+    std::cerr << "vkpeople: " << source.path(i) << ": " << d.windows_scanned << " windows, " << d.people.size()
+              << " people, kernels " << kernel_ms << " ms\n";
+  }
+  out.timing_ms = timing_stats(ms);
+  write_detections_or_stdout(o.out, out);
+  written.done();
+  return 0;
+}
+
 int run_detect(const DetectOptions& o) {
+  if (o.method == "template") return run_detect_stereo(o);
+  require(!o.input.empty(), "--input: required for --method " + o.method);
+  require(o.left.empty() && o.right.empty() && o.background.empty(),
+          "--left/--right/--background: only with --method template (stereo)");
   parse_ground(o.ground);  // the options first: a bad one is said before any file is read
   const FrameSource source(o.input, o.camera);
   std::shared_ptr<Backend> backend = make_backend(o.backend);
@@ -151,10 +228,11 @@ int run_detect(const DetectOptions& o) {
 CommandRunner add_detect_command(CLI::App& app) {
   auto o = std::make_shared<DetectOptions>();
   CLI::App* cmd = app.add_subcommand("detect", "people in depth frames, as a detections file");
-  cmd->add_option("--input", o->input, "a .pcd, a depth .png (with --camera), a folder, a pattern, or a simulate dataset")
-      ->required();
+  cmd->add_option("--input", o->input,
+                  "a .pcd, a depth .png (with --camera), a folder, a pattern, or a simulate dataset (for --method "
+                  "template: a stereo dataset with its person-free views)");
   cmd->add_option("--camera", o->camera, "camera file (OpenCV YAML/JSON)");
-  cmd->add_option("--method", o->method, "detector: rdsf (default for depth input), planview or slices");
+  cmd->add_option("--method", o->method, "detector: rdsf (default for depth input), planview, slices, or template (stereo)");
   add_backend_options(cmd, o->backend);
   cmd->add_option("--ground", o->ground, "auto, or the floor plane a,b,c,d (normal up, d = camera height)");
   cmd->add_option("--model", o->model, "model file (default: models/METHOD.json)");
@@ -178,6 +256,16 @@ CommandRunner add_detect_command(CLI::App& app) {
                   "integral histogram on every N-th pixel edge (window cells rounded to it; all pixels count; "
                   "default: the step the model was trained at)")
       ->check(CLI::Range(1, 8));
+  cmd->add_option("--left", o->left, "template: the left view (with --right, --background, --camera)");
+  cmd->add_option("--right", o->right, "template: the right view");
+  cmd->add_option("--background", o->background, "template: the person-free left and right views")->expected(2);
+  cmd->add_option("--classifier", o->classifier, "template: both (the cascade), template or asc alone")
+      ->check(CLI::IsMember({"both", "template", "asc"}))
+      ->capture_default_str();
+  cmd->add_flag("--full-scan", o->full_scan, "template: the full multi-scale scan instead of the foreground's windows");
+  cmd->add_option("--max-disparity", o->max_disparity, "template: block matching's disparity candidates, pixels")
+      ->check(CLI::Range(4, 256))
+      ->capture_default_str();
   return [o] { return run_detect(*o); };
 }
 

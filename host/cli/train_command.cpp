@@ -1,7 +1,7 @@
 // vkpeople train METHOD: trains a detector's model on simulated datasets and writes it with
 // MODEL.report.json beside it. rdsf (docs/methods/rdsf_training.md) is here; planview
 // (docs/methods/planview.md) in train_planview.cpp, slices (docs/methods/slices.md) in
-// train_slices.cpp.
+// train_slices.cpp, template (docs/methods/template_asc.md) in train_template.cpp.
 #include <iostream>
 #include <memory>
 
@@ -12,6 +12,7 @@
 #include "host/cli/train_outputs.h"
 #include "host/cli/train_planview.h"
 #include "host/cli/train_slices.h"
+#include "host/cli/train_template.h"
 
 namespace vkp::cli {
 
@@ -107,9 +108,11 @@ CommandRunner add_train_command(CLI::App& app) {
   const CommandRunner rdsf = add_train_rdsf(*train);
   const CommandRunner planview = add_train_planview(*train);
   const CommandRunner slices = add_train_slices(*train);
-  return [train, rdsf, planview, slices] {
+  const CommandRunner template_asc = add_train_template(*train);
+  return [train, rdsf, planview, slices, template_asc] {
     if (train->got_subcommand("planview")) return planview();
     if (train->got_subcommand("slices")) return slices();
+    if (train->got_subcommand("template")) return template_asc();
     return rdsf();
   };
 }

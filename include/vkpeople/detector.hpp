@@ -48,6 +48,20 @@ struct RdsfParams {
   double max_occluded = 1.0;
 };
 
+// Seed 000's gradient-template and asc detector ("template"; stereo frames).
+enum class TemplateClassifier { Both, TemplateOnly, AscOnly };
+struct TemplateParams {
+  // The person-free views the background model learns before the first frame (required): what
+  // subtraction stereo subtracts. A dataset written by `simulate` has them (SimDataset::background).
+  std::optional<StereoPair> background;
+  // The full multi-scale scan of the image instead of one window per foreground pixel (seed
+  // 000's comparison; slower, for measuring what the foreground scan gives).
+  bool full_scan = false;
+  // Both: the seed's cascade (template, then asc inside the band); or one of them alone.
+  TemplateClassifier classifier = TemplateClassifier::Both;
+  int max_disparity = 32;  // block matching's disparity candidates, pixels; 4..256
+};
+
 struct DetectorParams {
   // Where the kernels run; default (null): create_backend(BackendKind::Auto). Share one backend
   // between detectors that run on the same device.
@@ -67,6 +81,7 @@ struct DetectorParams {
   // ones (and starts none from them). Default: the detector's threshold.
   std::optional<double> min_score;
   RdsfParams rdsf;
+  TemplateParams template_asc;
 };
 
 // One scanned window, where the detector reports them (DetectorParams::keep_windows).
@@ -87,6 +102,9 @@ struct Detections {
   FloorOrigin floor_origin = FloorOrigin::Estimated;
   size_t windows_scanned = 0;             // candidate windows the detector scored
   std::vector<ScoredWindow> windows;      // DetectorParams::keep_windows only
+  // Stereo detectors with DetectorParams::keep_windows: the left view's foreground (nonzero),
+  // where subtraction stereo matched.
+  std::optional<GrayImage> foreground;
   std::vector<KernelTime> kernel_times;   // device time of each kernel of this frame
 };
 

@@ -1,0 +1,71 @@
+#include "engine/template_asc/adaptive_windows.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <tuple>
+
+namespace vkp::tmpl {
+
+std::optional<TemplateWindow> person_window(const Eigen::Vector3d& foot, const PinholeCamera& camera,
+                                            const FloorPlane& floor, const WindowParams& params) {
+  const Eigen::Vector3d top = foot + params.person_height_m * floor.normal();
+  const Eigen::Vector3d middle = 0.5 * (foot + top);
+  const std::optional<Eigen::Vector2d> f = camera.project(foot), t = camera.project(top);
+  if (!f || !t || !(middle.z() > 0)) return std::nullopt;
+  // Upright in the image: from the head's row to the feet's, centred between them, as wide as
+  // the person at the body's middle. A tilted camera leans people off its centre line; the seed's
+  // windows stay axis-aligned and so do these.
+  const double width = camera.intrinsics().fx * params.person_width_m / middle.z();
+  const double centre = 0.5 * (f->x() + t->x());
+  const int x0 = std::max(0, static_cast<int>(std::lround(centre - 0.5 * width)));
+  const int x1 = std::min(camera.width(), static_cast<int>(std::lround(centre + 0.5 * width)));
+  const int y0 = std::max(0, static_cast<int>(std::lround(std::min(f->y(), t->y()))));
+  const int y1 = std::min(camera.height(), static_cast<int>(std::lround(std::max(f->y(), t->y()))));
+  if (x1 - x0 < 2 || y1 - y0 < 2) return std::nullopt;
+  return TemplateWindow{x0, y0, x1 - x0, y1 - y0};
+}
+
+std::vector<ScanWindow> foreground_windows(const DisparityMap& disparity, const GrayImage& foreground,
+                                           const StereoRig& rig, const FloorPlane& floor, const WindowParams& params) {
+  std::vector<ScanWindow> out;
+  std::set<std::tuple<int, int, int, int>> seen;
+  const PinholeCamera& camera = rig.left;
+  const int step = params.stride_px;
+  for (int y = 0; y < disparity.shape.height; y += step)
+    for (int x = 0; x < disparity.shape.width; x += step) {
+      const uint16_t d16 = disparity.at(x, y);
+      if (d16 == 0 || foreground.at(x, y) == 0) continue;
+      const double z = rig.depth_from_disparity(static_cast<double>(d16) / kDisparityScale);
+      const Eigen::Vector3d foot = floor.project(camera.back_project(x, y, z));
+      const std::optional<TemplateWindow> box = person_window(foot, camera, floor, params);
+      if (!box || box->h < params.min_height_px) continue;
+      if (!seen.insert({box->x, box->y, box->w, box->h}).second) continue;
+      out.push_back({*box, foot, true});
+    }
+  return out;
+}
+
+std::vector<ScanWindow> full_scan_windows(const ImageShape& image, const WindowParams& params) {
+  std::vector<ScanWindow> out;
+  const double aspect = params.person_width_m / params.person_height_m;
+  for (double h = params.min_height_px; h <= image.height; h *= 1.2) {
+    const int wh = static_cast<int>(std::lround(h));
+    const int ww = std::max(2, static_cast<int>(std::lround(h * aspect)));
+    if (ww > image.width) break;
+    const int sx = std::max(1, ww / 8), sy = std::max(1, wh / 8);
+    for (int y = 0; y + wh <= image.height; y += sy)
+      for (int x = 0; x + ww <= image.width; x += sx) out.push_back({{x, y, ww, wh}, Eigen::Vector3d::Zero(), false});
+  }
+  return out;
+}
+
+std::optional<Eigen::Vector3d> floor_point_at(double u, double v, const PinholeCamera& camera, const FloorPlane& floor) {
+  const Eigen::Vector3d ray = camera.back_project(u, v, 1.0);
+  const double along = floor.normal().dot(ray);
+  if (!(along < -1e-9)) return std::nullopt;  // the ray must go down towards the floor
+  const double t = -floor.camera_height() / along;
+  return t > 0 ? std::optional<Eigen::Vector3d>(t * ray) : std::nullopt;
+}
+
+}  // namespace vkp::tmpl

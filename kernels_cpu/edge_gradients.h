@@ -1,0 +1,24 @@
+// Seed 000's gradient images (METHODS.md A.3): central differences Ii = I(x+1, y) - I(x-1, y)
+// and Ij = I(x, y+1) - I(x, y-1) (coordinates clamped to the image) and the magnitude
+// floor(sqrt(Ii^2 + Ij^2)), kept in one of two planes by orientation: `vertical` where
+// |Ij| <= |Ii| (the orientation atan(Ij / Ii) within +-pi/4: vertical edges, what the pose
+// templates match), `horizontal` elsewhere (the head and shoulder edges where asc keypoints sit).
+// The other plane is 0 there. Integer throughout, so both backends agree bit for bit.
+#pragma once
+#include <cstdint>
+#include <span>
+
+#include <vkpeople/frames.hpp>
+
+#include "kernels_cpu/thread_pool.h"
+
+namespace vkp::cpu {
+
+// image: shape.pixels() bytes; vertical, horizontal: shape.pixels() uint16 each.
+void edge_gradients(std::span<const uint8_t> image, const ImageShape& shape, std::span<uint16_t> vertical,
+                    std::span<uint16_t> horizontal, ThreadPool* pool = nullptr);
+
+// floor(sqrt(v)) exactly, for v < 2^24.
+uint32_t integer_sqrt(uint32_t v);
+
+}  // namespace vkp::cpu
