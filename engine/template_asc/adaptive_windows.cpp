@@ -38,6 +38,7 @@ std::vector<ScanWindow> foreground_windows(const DisparityMap& disparity, const 
       if (d16 == 0 || foreground.at(x, y) == 0) continue;
       const double z = rig.depth_from_disparity(static_cast<double>(d16) / kDisparityScale);
       const Eigen::Vector3d foot = floor.project(camera.back_project(x, y, z));
+      if (foot.norm() > params.max_range_m) continue;
       const std::optional<TemplateWindow> box = person_window(foot, camera, floor, params);
       if (!box || box->h < params.min_height_px) continue;
       if (!seen.insert({box->x, box->y, box->w, box->h}).second) continue;
@@ -46,16 +47,35 @@ std::vector<ScanWindow> foreground_windows(const DisparityMap& disparity, const 
   return out;
 }
 
-std::vector<ScanWindow> full_scan_windows(const ImageShape& image, const WindowParams& params) {
+std::pair<int, int> full_scan_heights(const PinholeCamera& camera, const FloorPlane& floor, const WindowParams& params) {
+  int lo = camera.height(), hi = 0;
+  // The person windows standing on the floor seen along the image's rows, at three columns.
+  for (int v = 0; v < camera.height(); v += 8)
+    for (const double u : {0.0, 0.5 * camera.width(), camera.width() - 1.0}) {
+      const std::optional<Eigen::Vector3d> foot = floor_point_at(u, v, camera, floor);
+      if (!foot || foot->norm() > params.max_range_m) continue;
+      const std::optional<TemplateWindow> w = person_window(*foot, camera, floor, params);
+      if (!w || w->y + w->h < v) continue;  // clipped at the top: a person not wholly seen
+      lo = std::min(lo, w->h);
+      hi = std::max(hi, w->h);
+    }
+  lo = std::max(lo, params.min_height_px);
+  return {lo, std::max(lo, hi)};
+}
+
+std::vector<ScanWindow> full_scan_windows(const PinholeCamera& camera, const FloorPlane& floor,
+                                          const WindowParams& params) {
   std::vector<ScanWindow> out;
+  const auto [lo, hi] = full_scan_heights(camera, floor, params);
   const double aspect = params.person_width_m / params.person_height_m;
-  for (double h = params.min_height_px; h <= image.height; h *= 1.2) {
+  for (double h = lo; h <= hi * 1.2 && h <= camera.height(); h *= 1.2) {
     const int wh = static_cast<int>(std::lround(h));
     const int ww = std::max(2, static_cast<int>(std::lround(h * aspect)));
-    if (ww > image.width) break;
-    const int sx = std::max(1, ww / 8), sy = std::max(1, wh / 8);
-    for (int y = 0; y + wh <= image.height; y += sy)
-      for (int x = 0; x + ww <= image.width; x += sx) out.push_back({{x, y, ww, wh}, Eigen::Vector3d::Zero(), false});
+    if (ww > camera.width()) break;
+    const int sx = std::max(2, ww / 4), sy = std::max(2, wh / 8);
+    for (int y = 0; y + wh <= camera.height(); y += sy)
+      for (int x = 0; x + ww <= camera.width(); x += sx)
+        out.push_back({{x, y, ww, wh}, Eigen::Vector3d::Zero(), false});
   }
   return out;
 }

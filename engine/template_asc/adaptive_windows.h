@@ -2,6 +2,7 @@
 // the image of a person of the model's height and width standing upright on the floor at the
 // pixel's measured 3D point; or, for comparison, the full multi-scale scan over the image.
 #pragma once
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -29,13 +30,20 @@ std::optional<TemplateWindow> person_window(const Eigen::Vector3d& foot, const P
 
 // Every stride-th foreground pixel (column and row multiples of stride_px) with a disparity:
 // its 3D point from the rig, moved down the floor normal onto the floor, and the person window
-// there. Windows shorter than min_height_px or identical to one already taken are skipped.
+// there. Windows shorter than min_height_px, standing beyond max_range_m, or identical to one
+// already taken are skipped.
 std::vector<ScanWindow> foreground_windows(const DisparityMap& disparity, const GrayImage& foreground,
                                            const StereoRig& rig, const FloorPlane& floor, const WindowParams& params);
 
-// The full scan: windows of the person's aspect ratio, heights from min_height_px up by a factor
-// 1.2 to the image height, each scale stepped by an eighth of its width and height.
-std::vector<ScanWindow> full_scan_windows(const ImageShape& image, const WindowParams& params);
+// The range of person-window heights the floor in view gives (a person standing anywhere on the
+// floor within max_range_m that the image sees whole), at least min_height_px.
+std::pair<int, int> full_scan_heights(const PinholeCamera& camera, const FloorPlane& floor, const WindowParams& params);
+
+// The full scan, no stereo used: windows of the person's aspect ratio (person_width_m /
+// person_height_m), heights over full_scan_heights by factors of 1.2, each scale stepped by an
+// quarter of its width and an eighth of its height over the whole image.
+std::vector<ScanWindow> full_scan_windows(const PinholeCamera& camera, const FloorPlane& floor,
+                                          const WindowParams& params);
 
 // The floor point seen at pixel (u, v): the ray through it met with the floor; nullopt when the
 // ray does not descend to the floor in front of the camera.

@@ -177,7 +177,7 @@ FrameResult Detector::detect(const StereoPair& views, const StereoRig& rig, cons
   std::vector<ScanWindow> scan =
       options_.scan == Scan::Foreground
           ? foreground_windows(out.stereo.disparity, foreground, rig, floor, model_.windows)
-          : full_scan_windows(views.left.shape, model_.windows);
+          : full_scan_windows(rig.left, floor, model_.windows);
   std::vector<TemplateWindow> boxes;
   boxes.reserve(scan.size());
   for (const ScanWindow& w : scan) boxes.push_back(w.box);

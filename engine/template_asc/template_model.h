@@ -24,6 +24,7 @@ struct WindowParams {
   double person_width_m = 0.7;   // standing upright on the floor (seed 000)
   int stride_px = 4;             // foreground pixels taken every stride_px columns and rows
   int min_height_px = 24;        // windows shorter than this are not scanned
+  double max_range_m = 20;       // nor people standing farther than this from the camera
 };
 
 struct AscParams {

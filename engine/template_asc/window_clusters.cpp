@@ -1,6 +1,8 @@
 #include "engine/template_asc/window_clusters.h"
 
 #include <cmath>
+#include <cstdint>
+#include <unordered_map>
 
 #include <Eigen/Core>
 
@@ -19,12 +21,36 @@ bool near(const Eigen::Vector3d& a, const Eigen::Vector3d& p, double shrink) {
          std::abs(p.z() - a.z()) <= shrink * kScale * h;
 }
 
-Eigen::Vector3d ascend(Eigen::Vector3d x, const std::vector<Eigen::Vector3d>& pts) {
+// The points bucketed by centre in square cells, so that an ascent visits only the cells its
+// neighbourhood overlaps instead of every window (a full scan gives tens of thousands).
+struct Grid {
+  static constexpr double kCell = 16;
+  std::unordered_map<int64_t, std::vector<int>> cells;
+  static int64_t key(int64_t cx, int64_t cy) { return (cx << 32) ^ (cy & 0xffffffff); }
+  explicit Grid(const std::vector<Eigen::Vector3d>& pts) {
+    for (size_t i = 0; i < pts.size(); ++i)
+      cells[key(static_cast<int64_t>(std::floor(pts[i].x() / kCell)), static_cast<int64_t>(std::floor(pts[i].y() / kCell)))]
+          .push_back(static_cast<int>(i));
+  }
+  template <class F>
+  void around(const Eigen::Vector3d& a, F&& visit) const {
+    const double rx = kAcross * a.z(), ry = kAlong * a.z();
+    for (int64_t cx = static_cast<int64_t>(std::floor((a.x() - rx) / kCell)); cx * kCell <= a.x() + rx; ++cx)
+      for (int64_t cy = static_cast<int64_t>(std::floor((a.y() - ry) / kCell)); cy * kCell <= a.y() + ry; ++cy) {
+        const auto it = cells.find(key(cx, cy));
+        if (it != cells.end())
+          for (int i : it->second) visit(i);
+      }
+  }
+};
+
+Eigen::Vector3d ascend(Eigen::Vector3d x, const std::vector<Eigen::Vector3d>& pts, const Grid& grid) {
   for (int iter = 0; iter < 50; ++iter) {
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
     int n = 0;
-    for (const Eigen::Vector3d& p : pts)
-      if (near(x, p, 1.0)) sum += p, ++n;
+    grid.around(x, [&](int i) {
+      if (near(x, pts[i], 1.0)) sum += pts[i], ++n;
+    });
     if (n == 0) return x;
     const Eigen::Vector3d next = sum / n;
     const bool settled = (next - x).norm() < 0.1;
@@ -40,14 +66,34 @@ std::vector<WindowCluster> cluster_windows(const std::vector<TemplateWindow>& wi
   std::vector<Eigen::Vector3d> pts;
   pts.reserve(windows.size());
   for (const TemplateWindow& w : windows) pts.push_back(point_of(w));
+  const Grid grid(pts);
   std::vector<Eigen::Vector3d> modes;
   std::vector<WindowCluster> clusters;
+  // Modes bucketed too: a full scan can leave thousands of them.
+  std::unordered_map<int64_t, std::vector<int>> mode_cells;
   for (size_t i = 0; i < pts.size(); ++i) {
-    const Eigen::Vector3d m = ascend(pts[i], pts);
-    size_t k = 0;
-    while (k < modes.size() && !near(modes[k], m, 0.5)) ++k;
-    if (k == modes.size()) modes.push_back(m), clusters.emplace_back();
-    clusters[k].members.push_back(static_cast<int>(i));
+    const Eigen::Vector3d m = ascend(pts[i], pts, grid);
+    const int64_t cx = static_cast<int64_t>(std::floor(m.x() / Grid::kCell)),
+                  cy = static_cast<int64_t>(std::floor(m.y() / Grid::kCell));
+    int found = -1;
+    const int64_t reach = 1 + static_cast<int64_t>(0.5 * kAcross * m.z() / Grid::kCell);
+    for (int64_t dx = -reach; dx <= reach && found < 0; ++dx)
+      for (int64_t dy = -reach; dy <= reach && found < 0; ++dy) {
+        const auto it = mode_cells.find(Grid::key(cx + dx, cy + dy));
+        if (it == mode_cells.end()) continue;
+        for (int k : it->second)
+          if (near(modes[k], m, 0.5)) {
+            found = k;
+            break;
+          }
+      }
+    if (found < 0) {
+      found = static_cast<int>(modes.size());
+      modes.push_back(m);
+      clusters.emplace_back();
+      mode_cells[Grid::key(cx, cy)].push_back(found);
+    }
+    clusters[found].members.push_back(static_cast<int>(i));
   }
   for (WindowCluster& c : clusters) {
     double x = 0, y = 0, w = 0, h = 0;
