@@ -12,7 +12,7 @@ namespace {
 
 // The shaders' push-constant blocks, each starting with {base, count}.
 struct EdgeGradientsPush {
-  uint32_t base, count, width, height;
+  uint32_t base, count, width, height, use_mask;
 };
 struct IntegralRowsPush {
   uint32_t base, count, width, height, bits;
@@ -28,11 +28,13 @@ struct TemplateScoresPush {
 
 }  // namespace
 
-void VulkanBackend::run_edge_gradients(const Buffer& image, Buffer& vertical, Buffer& horizontal,
-                                       const ImageShape& shape) {
+void VulkanBackend::run_edge_gradients(const Buffer& image, const Buffer* mask, Buffer& vertical,
+                                       Buffer& horizontal, const ImageShape& shape) {
   const EdgeGradientsPush push{0, static_cast<uint32_t>((shape.pixels() + 1) / 2), static_cast<uint32_t>(shape.width),
-                               static_cast<uint32_t>(shape.height)};
+                               static_cast<uint32_t>(shape.height), mask != nullptr ? 1u : 0u};
+  // Without a mask the shader never reads binding 1; the image stands in for it.
   const vk::Binding b[] = {{&dev(image), vk::Access::Read},
+                           {&dev(mask != nullptr ? *mask : image), vk::Access::Read},
                            {&dev(vertical), vk::Access::Write},
                            {&dev(horizontal), vk::Access::Write}};
   dispatch(ShaderId::edge_gradients, b, push);

@@ -13,11 +13,13 @@ namespace vkp {
 
 using cpu_internal::host;
 
-void CpuBackend::run_edge_gradients(const Buffer& image, Buffer& vertical, Buffer& horizontal,
+void CpuBackend::run_edge_gradients(const Buffer& image, const Buffer* mask, Buffer& vertical, Buffer& horizontal,
                                     const ImageShape& shape) {
   timed("edge_gradients", [&] {
     const std::span<uint16_t> v = host(vertical).as<uint16_t>(), h = host(horizontal).as<uint16_t>();
-    cpu::edge_gradients(host(image).as<uint8_t>(), shape, v, h, &pool_);
+    const std::span<const uint8_t> m =
+        mask != nullptr ? std::span<const uint8_t>(host(*mask).as<uint8_t>()) : std::span<const uint8_t>();
+    cpu::edge_gradients(host(image).as<uint8_t>(), m, shape, v, h, &pool_);
     // The padding half word of an odd pixel count is 0, as the shader writes it.
     const size_t n = shape.pixels(), padded = edge_plane_bytes(n) / 2;
     for (size_t i = n; i < padded; ++i) v[i] = h[i] = 0;

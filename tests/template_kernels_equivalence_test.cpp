@@ -1,6 +1,7 @@
 // Seed 000's kernels: edge_gradients against the gradient worked by hand on step edges,
 // integral_image against plain sums, template_scores against correlations whose value is known
 // (a window equal to its template, one inverted, a flat one) and an asc code worked by hand;
+// the gradient's mask on a step edge;
 // then the shaders against the CPU on random images and windows and on a real Middlebury view:
 // integers bit for bit, R within 1e-5.
 #include <gtest/gtest.h>
@@ -31,7 +32,7 @@ struct Planes {
 
 Planes gradients_of(const std::vector<uint8_t>& image, const ImageShape& s) {
   Planes p{std::vector<uint16_t>(s.pixels()), std::vector<uint16_t>(s.pixels())};
-  cpu::edge_gradients(image, s, p.vertical, p.horizontal);
+  cpu::edge_gradients(image, {}, s, p.vertical, p.horizontal);
   return p;
 }
 
@@ -76,6 +77,18 @@ TEST(EdgeGradients, AHorizontalStepAndADiagonalGoWhereTheOrientationSays) {
   EXPECT_EQ(q.vertical[4], cpu::integer_sqrt(20 * 20 + 20 * 20));  // floor(28.28) = 28
   EXPECT_EQ(q.vertical[4], 28);
   EXPECT_EQ(q.horizontal[4], 0);
+}
+
+TEST(EdgeGradients, AMaskKeepsTheGradientNextToItsPixelsOnly) {
+  const ImageShape s{8, 3};
+  std::vector<uint8_t> img(s.pixels()), mask(s.pixels(), 0);
+  for (int y = 0; y < 3; ++y)
+    for (int x = 0; x < 8; ++x) img[y * 8 + x] = x < 4 ? 10 : 70;
+  mask[1 * 8 + 2] = 255;  // (2, 1): its 3x3 neighbourhood reaches column 3, not column 4
+  Planes p{std::vector<uint16_t>(s.pixels()), std::vector<uint16_t>(s.pixels())};
+  cpu::edge_gradients(img, mask, s, p.vertical, p.horizontal);
+  for (int y = 0; y < 3; ++y)
+    for (int x = 0; x < 8; ++x) EXPECT_EQ(p.vertical[y * 8 + x], x == 3 ? 60 : 0) << x << "," << y;
 }
 
 TEST(IntegralImage, EveryRectangleSumsItsPixels) {
@@ -246,7 +259,8 @@ std::vector<TemplateWindow> random_windows(const ImageShape& s, int n, std::mt19
 
 test::KernelCase template_case(const std::vector<uint8_t>& image, const std::vector<uint8_t>& mask, const ImageShape& s,
                                const std::vector<TemplateWindow>& windows, const std::vector<float>& templates,
-                               const std::array<uint32_t, kCodebookWords>& codebook, TemplateScoreParams p) {
+                               const std::array<uint32_t, kCodebookWords>& codebook, TemplateScoreParams p,
+                               bool mask_gradients) {
   test::KernelCase c;
   c.kernel = "edge_gradients + integral_image + template_scores";
   p.image = s;
@@ -264,8 +278,9 @@ test::KernelCase template_case(const std::vector<uint8_t>& image, const std::vec
       .output("scores", std::max<size_t>(16, windows.size() * sizeof(TemplateScore)),
               {test::Element::kF32, test::Element::kU32, test::Element::kU32, test::Element::kU32},
               test::Tolerance::absolute(1e-5));
-  c.record = [s, p](Backend& b, test::KernelBuffers& buf, int) {
-    b.edge_gradients(buf.in("image"), buf.out("vertical"), buf.out("horizontal"), s);
+  c.record = [s, p, mask_gradients](Backend& b, test::KernelBuffers& buf, int) {
+    b.edge_gradients(buf.in("image"), mask_gradients ? &buf.in("mask") : nullptr, buf.out("vertical"),
+                     buf.out("horizontal"), s);
     b.integral_image(buf.out("vertical"), buf.out("gradient_integral"), {s, IntegralInput::Plane16});
     b.integral_image(buf.in("mask"), buf.out("mask_integral"), {s, IntegralInput::Gray8});
     b.template_scores(buf.out("gradient_integral"), buf.out("mask_integral"), buf.out("horizontal"), buf.in("windows"),
@@ -312,7 +327,7 @@ void run_case(const Case& k, float low, float high) {
   p.asc_edge = 8;
   test::expect_equivalent(*vulkan, template_case(img, mask, s, random_windows(s, k.windows, rng),
                                                  random_templates(1 + static_cast<int>(k.seed % 4), rng),
-                                                 random_codebook(rng), p));
+                                                 random_codebook(rng), p, k.seed % 2 == 1));
 }
 
 class EdgeGradientsEquivalence : public testing::TestWithParam<Case> {};
@@ -345,7 +360,7 @@ TEST(TemplateKernelsEquivalenceReal, MiddleburyTeddyMatchesCpu) {
   p.asc_low = -3;
   p.asc_high = 3;
   const test::KernelCase c = template_case(g.pixels, mask, g.shape, random_windows(g.shape, 500, rng),
-                                           random_templates(3, rng), random_codebook(rng), p);
+                                           random_templates(3, rng), random_codebook(rng), p, true);
   const test::Equivalence e = test::expect_equivalent(*vulkan, c);
   // The real view has strong horizontal edges: most windows took keypoints.
   const std::vector<TemplateScore> scores = e.cpu.get<TemplateScore>(c, "scores");

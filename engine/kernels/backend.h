@@ -250,8 +250,10 @@ class Backend {
 
   // --- gradient templates and asc descriptors (engine/kernels/template_layout.h) ---
   // image (8-bit grey, gray_bytes) -> vertical, horizontal (edge_plane_bytes each): the gradient
-  // magnitude split by orientation. kernels_cpu/edge_gradients.h
-  void edge_gradients(const Buffer& image, Buffer& vertical, Buffer& horizontal, const ImageShape& shape);
+  // magnitude split by orientation, near mask's pixels only (gray_bytes, nonzero = foreground;
+  // nullptr: everywhere). kernels_cpu/edge_gradients.h
+  void edge_gradients(const Buffer& image, const Buffer* mask, Buffer& vertical, Buffer& horizontal,
+                      const ImageShape& shape);
   // plane (gray_bytes or edge_plane_bytes, as params.input says) -> integral (integral_image_bytes).
   // kernels_cpu/integral_image.h
   void integral_image(const Buffer& plane, Buffer& integral, const IntegralImageParams& params);

@@ -11,15 +11,20 @@ namespace vkp {
 using checks::check_image_shape;
 using checks::require_bytes;
 
-void Backend::edge_gradients(const Buffer& image, Buffer& vertical, Buffer& horizontal, const ImageShape& shape) {
+void Backend::edge_gradients(const Buffer& image, const Buffer* mask, Buffer& vertical, Buffer& horizontal,
+                             const ImageShape& shape) {
   require_frame("edge_gradients");
   check_image_shape(shape, "edge_gradients");
   require_bytes(image, gray_bytes(shape.pixels()), "edge_gradients image");
+  if (mask != nullptr) {
+    require_bytes(*mask, gray_bytes(shape.pixels()), "edge_gradients mask");
+    require(mask != &vertical && mask != &horizontal, "edge_gradients: the mask must not be an output");
+  }
   require_bytes(vertical, edge_plane_bytes(shape.pixels()), "edge_gradients vertical");
   require_bytes(horizontal, edge_plane_bytes(shape.pixels()), "edge_gradients horizontal");
   require(&vertical != &horizontal && &image != &vertical && &image != &horizontal,
           "edge_gradients: image, vertical and horizontal must be different buffers");
-  run_edge_gradients(image, vertical, horizontal, shape);
+  run_edge_gradients(image, mask, vertical, horizontal, shape);
 }
 
 void Backend::integral_image(const Buffer& plane, Buffer& integral, const IntegralImageParams& params) {

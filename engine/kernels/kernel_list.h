@@ -64,7 +64,8 @@
   X(slice_masks, (const Buffer& codes, const ImageShape& image, std::span<const SliceRange> slices,      \
                   Buffer& masks))                                                                        \
   /* gradient templates and asc descriptors */                                                          \
-  X(edge_gradients, (const Buffer& image, Buffer& vertical, Buffer& horizontal, const ImageShape& shape)) \
+  X(edge_gradients, (const Buffer& image, const Buffer* mask, Buffer& vertical, Buffer& horizontal,        \
+                     const ImageShape& shape))                                                           \
   X(integral_image, (const Buffer& plane, Buffer& integral, const IntegralImageParams& params))          \
   X(template_scores, (const Buffer& gradient_integral, const Buffer& mask_integral,                      \
                       const Buffer& horizontal, const Buffer& windows, const Buffer& templates,          \

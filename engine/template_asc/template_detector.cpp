@@ -59,7 +59,8 @@ std::vector<TemplateScore> TemplateKernels::run(const GrayImage& left, const Gra
                                                 const std::vector<TemplateWindow>& windows,
                                                 const std::vector<float>& templates,
                                                 const std::array<uint32_t, kCodebookWords>& codebook,
-                                                const TemplateScoreParams& params, std::vector<KernelTime>* times) {
+                                                const TemplateScoreParams& params, bool mask_gradients,
+                                                std::vector<KernelTime>* times) {
   require(foreground.shape == left.shape, "template kernels: the foreground mask is not the left view's size");
   reserve(left.shape, windows.size(), templates.size());
   // The mask as 0/1, so that its integral image counts foreground pixels.
@@ -73,7 +74,7 @@ std::vector<TemplateScore> TemplateKernels::run(const GrayImage& left, const Gra
     if (!windows.empty()) backend_.upload(*windows_, windows.data(), windows.size() * sizeof(TemplateWindow));
     backend_.upload(*templates_, templates.data(), templates.size() * sizeof(float));
     backend_.upload(*codebook_, codebook.data(), kCodebookWords * 4);
-    backend_.edge_gradients(*image_, *vertical_, *horizontal_, left.shape);
+    backend_.edge_gradients(*image_, mask_gradients ? mask_.get() : nullptr, *vertical_, *horizontal_, left.shape);
     backend_.integral_image(*vertical_, *gradient_integral_, {left.shape, IntegralInput::Plane16});
     backend_.integral_image(*mask_, *mask_integral_, {left.shape, IntegralInput::Gray8});
     backend_.template_scores(*gradient_integral_, *mask_integral_, *horizontal_, *windows_, *templates_, *codebook_,
@@ -190,7 +191,8 @@ FrameResult Detector::detect(const StereoPair& views, const StereoRig& rig, cons
   p.asc_step = model_.asc.step_px;
   p.asc_edge = model_.asc.edge;
   const std::vector<TemplateScore> scores =
-      kernels_.run(views.left, foreground, boxes, templates_, codebook_, p, &out.kernel_times);
+      kernels_.run(views.left, foreground, boxes, templates_, codebook_, p,
+                   model_.mask_gradients && options_.scan == Scan::Foreground, &out.kernel_times);
 
   std::vector<TemplateWindow> positives;
   out.windows.reserve(scan.size());

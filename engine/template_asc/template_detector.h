@@ -1,7 +1,8 @@
 // Seed 000's people detector as built (METHODS.md A): subtraction stereo (background subtraction
 // on both views, block matching of the foreground), one adaptive window per foreground pixel on a
-// stride, and per window on the backend the accumulated-gradient correlation R against the pose
-// templates and, inside the cascade's band, the asc codebook count (edge_gradients,
+// stride, and per window on the backend the accumulated-gradient correlation R (of the
+// foreground's gradients: the seed applies every step after subtraction stereo to the foreground
+// only) against the pose templates and, inside the cascade's band, the asc codebook count (edge_gradients,
 // integral_image, template_scores in one submission); the cascade, the mean-shift of the positive
 // windows and each person's 3D point from the median disparity of its foreground on the host.
 #pragma once
@@ -52,10 +53,13 @@ class TemplateKernels {
  public:
   explicit TemplateKernels(Backend& backend) : backend_(backend) {}
   // foreground: nonzero = foreground, the left view's size. templates: pack_templates.
+  // mask_gradients: the gradients of the foreground only (the subtraction-stereo scan), else of
+  // the whole view (the full scan).
   std::vector<TemplateScore> run(const GrayImage& left, const GrayImage& foreground,
                                  const std::vector<TemplateWindow>& windows, const std::vector<float>& templates,
                                  const std::array<uint32_t, kCodebookWords>& codebook,
-                                 const TemplateScoreParams& params, std::vector<KernelTime>* times);
+                                 const TemplateScoreParams& params, bool mask_gradients,
+                                 std::vector<KernelTime>* times);
 
  private:
   void reserve(const ImageShape& shape, size_t windows, size_t template_floats);

@@ -95,6 +95,9 @@ Model parse_model(const std::string& text, const std::string& name) {
   m.th2 = number(j, "th2", name);
   m.template_only_th = number(j, "template_only_th", name);
   m.min_support = integer_field(j, "min_support", 1, 10000, "", name);
+  const json& mask = member(j, "mask_gradients", name);
+  if (!mask.is_boolean()) fail(name, "key mask_gradients must be true or false");
+  m.mask_gradients = mask.get<bool>();
   m.template_only_support = integer_field(j, "template_only_support", 1, 10000, "", name);
   m.asc_only_support = integer_field(j, "asc_only_support", 1, 10000, "", name);
   const json& w = member(j, "windows", name);
@@ -124,6 +127,7 @@ void write_model(const std::string& path, const Model& m) {
                   {"th2", m.th2},
                   {"template_only_th", m.template_only_th},
                   {"min_support", m.min_support},
+                  {"mask_gradients", m.mask_gradients},
                   {"template_only_support", m.template_only_support},
                   {"asc_only_support", m.asc_only_support},
                   {"windows",

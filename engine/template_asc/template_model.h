@@ -45,6 +45,10 @@ struct Model {
   int min_support = 1;
   int template_only_support = 1;
   int asc_only_support = 1;
+  // The subtraction-stereo scan correlates the gradients of the foreground only (true) or of the
+  // whole view (false); the trainer keeps the one that calibrates better. The full scan always
+  // takes the whole view's.
+  bool mask_gradients = false;
   WindowParams windows;
   AscParams asc;
   // Throws Error "NAME: FIELD ..." for anything out of range.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <optional>
 
 #include "engine/core/error.h"
 #include "engine/stereo/subtraction_stereo.h"
@@ -30,20 +31,21 @@ struct FramePlanes {
   ImageShape shape;
 };
 
-FramePlanes planes_of(SubtractionStereo& stereo, const StereoPair& views) {
+FramePlanes planes_of(SubtractionStereo& stereo, const StereoPair& views, bool mask_gradients) {
   FramePlanes f;
   f.shape = views.left.shape;
   f.stereo = stereo.compute(views.left, views.right);
   const size_t n = f.shape.pixels();
   f.vertical.resize(n);
   f.horizontal.resize(n);
-  cpu::edge_gradients(views.left.pixels, f.shape, f.vertical, f.horizontal);
+  const cv::Mat& fg = f.stereo.masks.left.foreground;
+  cpu::edge_gradients(views.left.pixels, mask_gradients ? std::span<const uint8_t>(fg.data, n) : std::span<const uint8_t>(),
+                      f.shape, f.vertical, f.horizontal);
   f.gradient_integral.resize(integral_image_bytes(f.shape) / 4);
   f.mask_integral.resize(f.gradient_integral.size());
   const std::span<const uint8_t> vertical_bytes(reinterpret_cast<const uint8_t*>(f.vertical.data()), 2 * n);
   cpu::integral_image(vertical_bytes, {f.shape, IntegralInput::Plane16}, f.gradient_integral);
   std::vector<uint8_t> ones(n);
-  const cv::Mat& fg = f.stereo.masks.left.foreground;
   for (size_t i = 0; i < n; ++i) ones[i] = fg.data[i] != 0 ? 1 : 0;
   cpu::integral_image(ones, {f.shape, IntegralInput::Gray8}, f.mask_integral);
   return f;
@@ -263,7 +265,9 @@ std::vector<uint16_t> choose_codebook(const std::vector<int>& person, int person
   return out;
 }
 
-TrainResult train_template(Backend& backend, const TrainOptions& o, std::ostream* log) {
+namespace {
+
+TrainResult train_with_mask(Backend& backend, const TrainOptions& o, bool mask_gradients, std::ostream* log) {
   require(!o.data.empty(), "train template: --data: no training datasets");
   require(!o.calibration.empty(), "train template: --calibration: no calibration datasets");
   require(o.frame_step >= 1, "train template: frame_step must be >= 1");
@@ -271,6 +275,7 @@ TrainResult train_template(Backend& backend, const TrainOptions& o, std::ostream
   TrainResult r;
   Model& m = r.model;
   m = o.start;
+  m.mask_gradients = mask_gradients;
   const BlockMatchParams bm_defaults = default_block_match_params({1, 1}, 32);
 
   Accumulated acc;
@@ -283,7 +288,7 @@ TrainResult train_template(Backend& backend, const TrainOptions& o, std::ostream
     stereo.learn(s.background.left, s.background.right);
     for (size_t i = 0; i < d.frames.size(); i += static_cast<size_t>(o.frame_step)) {
       const StereoPair views = read_stereo_pair(d.frames[i].path("left"), d.frames[i].path("right"));
-      const FramePlanes f = planes_of(stereo, views);
+      const FramePlanes f = planes_of(stereo, views, m.mask_gradients);
       accumulate_frame(f, d.truth.frames.at(i), s, o, static_cast<int>(i), acc);
       ++training_frames;
     }
@@ -293,10 +298,11 @@ TrainResult train_template(Backend& backend, const TrainOptions& o, std::ostream
   json samples = json::object();
   for (int c = 0; c < 3; ++c) {
     samples[pose_class_name(c)] = acc.samples[c];
-    if (acc.samples[c] == 0) continue;
+    if (acc.samples[c] < o.min_template_samples) continue;
     m.templates.push_back({pose_class_name(c), normalised(acc.sums[c], acc.samples[c]), acc.samples[c]});
   }
-  require(!m.templates.empty(), "train template: --data: no person seen well enough to average into a template");
+  require(!m.templates.empty(), "train template: --data: no pose seen in " + std::to_string(o.min_template_samples) +
+                                    " well-visible people: nothing to average into a template");
   m.codebook = choose_codebook(acc.person_codes, acc.persons, acc.negative_codes, acc.negatives, o.codebook_size);
   m.asc.min_kinds = static_cast<int>(m.codebook.size()) / 2 + 1;  // more than half (seed 000)
   json codebook = json::array();
@@ -360,6 +366,24 @@ TrainResult train_template(Backend& backend, const TrainOptions& o, std::ostream
          << ", asc alone " << asc_only.counts.f1() << ")\n";
   m.validate("train template");
   return r;
+}
+
+}  // namespace
+
+TrainResult train_template(Backend& backend, const TrainOptions& o, std::ostream* log) {
+  require(!o.mask_choices.empty(), "train template: no gradient mask choice to try");
+  std::optional<TrainResult> best;
+  json tried = json::array();
+  for (const bool mask : o.mask_choices) {
+    TrainResult r = train_with_mask(backend, o, mask, log);
+    const double f1 = r.report["calibration"]["both"]["f1"].get<double>();
+    tried.push_back({{"mask_gradients", mask}, {"calibration_f1", f1}});
+    if (log) *log << "vkpeople: train template: gradients " << (mask ? "of the foreground" : "of the whole view")
+                  << ": calibration F1 " << f1 << "\n";
+    if (!best || f1 > best->report["calibration"]["both"]["f1"].get<double>() + 1e-12) best = std::move(r);
+  }
+  best->report["mask_choices"] = tried;
+  return std::move(*best);
 }
 
 }  // namespace vkp::tmpl

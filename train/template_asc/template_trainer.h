@@ -22,9 +22,14 @@ struct TrainOptions {
   Model start;                           // window and asc settings kept; templates, codebook, thresholds learned
   int codebook_size = 15;                // seed 000's
   double template_min_visible = 0.8;     // people averaged into a template
+  int min_template_samples = 10;         // a pose seen less often gets no template (an average of a
+                                         // handful of people matches clutter as well as people)
   double min_visible = 0.3;              // people seen less are neither to find nor false alarms
   double min_iou = 0.5;                  // a detection box overlapping a person's this much is theirs
   double negative_iou = 0.2;             // a window overlapping everyone less is a negative
+  // The gradient images tried, the whole view's (false) and the foreground's (true): each trains
+  // its own templates and codebook, and the one with the better calibration F1 is kept.
+  std::vector<bool> mask_choices = {false, true};
 };
 
 // The template a truth pose label belongs to: 0 front/back, 1 side, 2 walking; -1 none (sitting).
