@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include <opencv2/imgproc.hpp>
+
 #include "engine/api/backend_choice.h"
 #include "engine/api/model_file.h"
 #include "engine/core/error.h"
@@ -108,7 +110,10 @@ class TemplatePeopleDetector final : public PeopleDetector {
         s.rejected = !w.positive;
         out.windows.push_back(s);
       }
-      out.foreground = to_gray_image(r.stereo.masks.left.foreground);
+      cv::Mat mask = r.stereo.masks.left.foreground;
+      if (mask.cols != views.left.shape.width || mask.rows != views.left.shape.height)
+        cv::resize(mask, mask, cv::Size(views.left.shape.width, views.left.shape.height), 0, 0, cv::INTER_NEAREST);
+      out.foreground = to_gray_image(mask);
     }
     return out;
   }

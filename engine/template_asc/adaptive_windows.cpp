@@ -5,6 +5,10 @@
 #include <set>
 #include <tuple>
 
+#include <opencv2/imgproc.hpp>
+
+#include "engine/stereo/stereo_image.h"
+
 namespace vkp::tmpl {
 
 std::optional<TemplateWindow> person_window(const Eigen::Vector3d& foot, const PinholeCamera& camera,
@@ -86,6 +90,32 @@ std::optional<Eigen::Vector3d> floor_point_at(double u, double v, const PinholeC
   if (!(along < -1e-9)) return std::nullopt;  // the ray must go down towards the floor
   const double t = -floor.camera_height() / along;
   return t > 0 ? std::optional<Eigen::Vector3d>(t * ray) : std::nullopt;
+}
+
+}  // namespace vkp::tmpl
+
+namespace vkp::tmpl {
+
+GrayImage decimated(const GrayImage& image, int factor) {
+  if (factor == 1) return image;
+  cv::Mat small;
+  cv::resize(as_mat(image), small, cv::Size(image.shape.width / factor, image.shape.height / factor), 0, 0,
+             cv::INTER_AREA);
+  return to_gray_image(small);
+}
+
+StereoPair decimated(const StereoPair& views, int factor) {
+  return {decimated(views.left, factor), decimated(views.right, factor)};
+}
+
+StereoRig decimated(const StereoRig& rig, int factor) {
+  if (factor == 1) return rig;
+  const Intrinsics& k = rig.left.intrinsics();
+  const double f = factor;
+  // Pixel centres: full-resolution pixel x covers [x, x+1), so centre c maps to (c + 0.5) / f - 0.5.
+  const Intrinsics small{k.fx / f, k.fy / f, (k.cx + 0.5) / f - 0.5, (k.cy + 0.5) / f - 0.5, k.width / factor,
+                         k.height / factor};
+  return {PinholeCamera(small), rig.baseline_m};
 }
 
 }  // namespace vkp::tmpl

@@ -50,3 +50,13 @@ std::vector<ScanWindow> full_scan_windows(const PinholeCamera& camera, const Flo
 std::optional<Eigen::Vector3d> floor_point_at(double u, double v, const PinholeCamera& camera, const FloorPlane& floor);
 
 }  // namespace vkp::tmpl
+
+namespace vkp::tmpl {
+
+// The views at 1/factor of their resolution (area averaging), and the rig that sees them: what
+// the detector and the trainer work on when the model says so (WindowParams::decimation).
+GrayImage decimated(const GrayImage& image, int factor);
+StereoPair decimated(const StereoPair& views, int factor);
+StereoRig decimated(const StereoRig& rig, int factor);
+
+}  // namespace vkp::tmpl

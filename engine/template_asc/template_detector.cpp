@@ -164,13 +164,20 @@ double Detector::detection_threshold() const {
 void Detector::learn(const StereoPair& background) {
   require(background.left.shape == background.right.shape && background.left.shape.pixels() > 0,
           "template detector: the background views must be two non-empty images of one size");
-  stereo_ = std::make_unique<SubtractionStereo>(backend_,
-                                                default_block_match_params(background.left.shape, options_.max_disparity));
-  stereo_->learn(background.left, background.right);
+  const StereoPair small = decimated(background, model_.windows.decimation);
+  stereo_ = std::make_unique<SubtractionStereo>(backend_, default_block_match_params(small.left.shape, max_disparity()));
+  stereo_->learn(small.left, small.right);
 }
 
-FrameResult Detector::detect(const StereoPair& views, const StereoRig& rig, const FloorPlane& floor) {
+int Detector::max_disparity() const {
+  return std::max(4, options_.max_disparity / model_.windows.decimation);
+}
+
+FrameResult Detector::detect(const StereoPair& full_views, const StereoRig& full_rig, const FloorPlane& floor) {
   require(stereo_ != nullptr, "template detector: no background views learned (learn() first)");
+  const int k = model_.windows.decimation;
+  const StereoPair views = decimated(full_views, k);
+  const StereoRig rig = decimated(full_rig, k);
   FrameResult out;
   out.stereo = stereo_->compute(views.left, views.right);
   out.kernel_times = stereo_->last_times();
@@ -210,6 +217,12 @@ FrameResult Detector::detect(const StereoPair& views, const StereoRig& rig, cons
   }
   std::sort(out.detections.begin(), out.detections.end(),
             [](const Detection& a, const Detection& b) { return a.score > b.score; });
+  // Boxes back in the views' own pixels.
+  if (k != 1) {
+    for (Detection& d : out.detections) d.box = {d.box.u * k, d.box.v * k, d.box.w * k, d.box.h * k};
+    for (WindowResult& w : out.windows) w.window.box = {w.window.box.x * k, w.window.box.y * k, w.window.box.w * k,
+                                                        w.window.box.h * k};
+  }
   return out;
 }
 

@@ -40,6 +40,8 @@ struct WindowResult {
   bool positive = false;
 };
 
+// Boxes (detections and windows) in the views' pixels; the stereo result at the model's
+// decimation.
 struct FrameResult {
   SubtractionResult stereo;
   std::vector<WindowResult> windows;
@@ -88,6 +90,8 @@ class Detector {
 
   const Model& model() const { return model_; }
   int options_max_disparity() const { return options_.max_disparity; }
+  // Block matching's candidates at the model's decimation.
+  int max_disparity() const;
   // A cluster of more windows than this is a person (the classifier's minimum support - 1).
   double detection_threshold() const;
   // The person-free views; must come before detect. Sizes the stereo matcher to them.

@@ -55,6 +55,7 @@ void Model::validate(const std::string& name) const {
   in_range(windows.stride_px, 1, 64, "windows.stride_px", name);
   in_range(windows.min_height_px, 4, 4096, "windows.min_height_px", name);
   in_range(windows.max_range_m, 1, 1000, "windows.max_range_m", name);
+  in_range(windows.decimation, 1, 4, "windows.decimation", name);
   in_range(asc.upper_percent, 1, 100, "asc.upper_percent", name);
   in_range(asc.step_px, 1, 16, "asc.step_px", name);
   in_range(asc.edge, 0, 65535, "asc.edge", name);
@@ -103,7 +104,8 @@ Model parse_model(const std::string& text, const std::string& name) {
   const json& w = member(j, "windows", name);
   m.windows = {number(w, "person_height_m", name), number(w, "person_width_m", name),
                integer_field(w, "stride_px", 1, 64, "windows.", name),
-               integer_field(w, "min_height_px", 4, 4096, "windows.", name), number(w, "max_range_m", name)};
+               integer_field(w, "min_height_px", 4, 4096, "windows.", name), number(w, "max_range_m", name),
+               integer_field(w, "decimation", 1, 4, "windows.", name)};
   const json& a = member(j, "asc", name);
   m.asc = {integer_field(a, "upper_percent", 1, 100, "asc.", name), integer_field(a, "step_px", 1, 16, "asc.", name),
            integer_field(a, "edge", 0, 65535, "asc.", name), integer_field(a, "min_kinds", 1, kMaxCodebook, "asc.", name)};
@@ -135,7 +137,8 @@ void write_model(const std::string& path, const Model& m) {
                     {"person_width_m", m.windows.person_width_m},
                     {"stride_px", m.windows.stride_px},
                     {"min_height_px", m.windows.min_height_px},
-                    {"max_range_m", m.windows.max_range_m}}},
+                    {"max_range_m", m.windows.max_range_m},
+                    {"decimation", m.windows.decimation}}},
                   {"asc",
                    {{"upper_percent", m.asc.upper_percent},
                     {"step_px", m.asc.step_px},

@@ -23,8 +23,11 @@ struct WindowParams {
   double person_height_m = 1.7;  // the window is the image of a person this tall and wide,
   double person_width_m = 0.7;   // standing upright on the floor (seed 000)
   int stride_px = 4;             // foreground pixels taken every stride_px columns and rows
-  int min_height_px = 24;        // windows shorter than this are not scanned
+  int min_height_px = 16;        // windows shorter than this are not scanned
   double max_range_m = 20;       // nor people standing farther than this from the camera
+  // The views are scanned at 1/decimation of their resolution (seed 000 worked at 320x240);
+  // boxes are reported in the views' own pixels. The trainer trains at the same.
+  int decimation = 1;
 };
 
 struct AscParams {

@@ -167,7 +167,10 @@ int run_detect_stereo(const DetectOptions& o) {
     double kernel_ms = 0;
     for (const auto& k : d.kernel_times) kernel_ms += k.ms;
     std::cerr << "vkpeople: " << source.path(i) << ": " << d.windows_scanned << " windows, " << d.people.size()
-              << " people, kernels " << kernel_ms << " ms\n";
+              << " people, kernels " << kernel_ms << " ms";
+    if (o.repeat > 1)
+      for (const auto& k : d.kernel_times) std::cerr << (&k == &d.kernel_times.front() ? " (" : ", ") << k.kernel << " " << k.ms;
+    std::cerr << (o.repeat > 1 && !d.kernel_times.empty() ? ")\n" : "\n");
   }
   out.timing_ms = timing_stats(ms);
   write_detections_or_stdout(o.out, out);

@@ -54,6 +54,10 @@ CommandRunner add_train_template(CLI::App& train) {
   cmd->add_option("--out", o->out, "model file to write (JSON); the report goes to MODEL.report.json")
       ->required()
       ->check(writable_output_file());
+  cmd->add_option("--decimation", t.start.windows.decimation,
+                  "scan the views at 1/N of their resolution (seed 000 worked at 320x240); the detector follows the model")
+      ->check(CLI::Range(1, 4))
+      ->capture_default_str();
   cmd->add_option("--frame-step", t.frame_step, "use every n-th frame")->check(CLI::Range(1, 1000))->capture_default_str();
   cmd->add_option("--backend", o->backend.name, "backend of the detector's kernels: cpu|vulkan|auto (the same model on either)")
       ->check(CLI::IsMember({"cpu", "vulkan", "auto"}))

@@ -102,8 +102,9 @@ void accumulate_frame(const FramePlanes& f, const FrameDetections& truth, const 
   const TemplateScoreParams p = asc_params(o.start, f.shape);
   const cpu::TemplateInputs in{f.gradient_integral, f.mask_integral, f.horizontal, {}, {}, {}};
   std::vector<ImageBox> truth_boxes;
+  const double k = o.start.windows.decimation;
   for (const Detection& t : truth.detections) {
-    truth_boxes.push_back(t.box);
+    truth_boxes.push_back({t.box.u / k, t.box.v / k, t.box.w / k, t.box.h / k});
     if (t.visible.value_or(1.0) < o.template_min_visible) continue;
     const std::optional<TemplateWindow> w = person_window(s.floor.project(t.center), s.rig.left, s.floor, o.start.windows);
     if (!w || !inside_image(*w, f.shape) || w->h < o.start.windows.min_height_px) continue;
@@ -280,14 +281,19 @@ TrainResult train_with_mask(Backend& backend, const TrainOptions& o, bool mask_g
 
   Accumulated acc;
   int training_frames = 0;
+  const int k = m.windows.decimation;
   for (const SimDataset& d : open_datasets(o.data, "--data")) {
-    const Sequence s = open_sequence(d);
+    // The training frames at the model's decimation, as the detector will see them.
+    Sequence s = open_sequence(d);
+    s.background = decimated(s.background, k);
+    s.rig = decimated(s.rig, k);
     BlockMatchParams bm = bm_defaults;
     bm.shape = s.background.left.shape;
+    bm.max_disparity = std::max(4, bm.max_disparity / k);
     SubtractionStereo stereo(backend, bm);
     stereo.learn(s.background.left, s.background.right);
     for (size_t i = 0; i < d.frames.size(); i += static_cast<size_t>(o.frame_step)) {
-      const StereoPair views = read_stereo_pair(d.frames[i].path("left"), d.frames[i].path("right"));
+      const StereoPair views = decimated(read_stereo_pair(d.frames[i].path("left"), d.frames[i].path("right")), k);
       const FramePlanes f = planes_of(stereo, views, m.mask_gradients);
       accumulate_frame(f, d.truth.frames.at(i), s, o, static_cast<int>(i), acc);
       ++training_frames;
