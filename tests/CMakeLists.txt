@@ -41,6 +41,7 @@ add_executable(vkpeople_tests test_main.cpp test_support.cpp equivalence_support
   plan_view_density_equivalence_test.cpp
   depth_slices_equivalence_test.cpp
   template_asc_test.cpp
+  template_cli_test.cpp
   template_kernels_equivalence_test.cpp
   slices_test.cpp
   slices_train_test.cpp

@@ -261,6 +261,9 @@ TEST(TemplateTrainEndToEnd, ATemplateFromAFewPeopleTellsThemFromBoxesOnHeldOutFr
   tmpl::TrainOptions o;
   o.data = {simulated("overhead", 4101, 4), simulated("overhead", 4102, 4), simulated("overhead", 4103, 4)};
   o.calibration = {simulated("overhead", 4201, 4)};
+  // The foreground's gradients, which the separation below computes (each object or person masked
+  // by its own silhouette).
+  o.mask_choices = {true};
   const tmpl::TrainResult r = tmpl::train_template(backend, o, nullptr);
   ASSERT_FALSE(r.model.templates.empty());
   EXPECT_EQ(r.model.codebook.size(), 15u);
