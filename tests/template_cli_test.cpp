@@ -93,7 +93,7 @@ TEST(TemplateCli, BadInputIsOneLineNamingWhatIsWrong) {
        "nope.png"},
       {"detect --method template --input " + data + "/000000_left.png", "stereo dataset"},
       {"detect --method rdsf --left " + data + "/000000_left.png --input " + data, "only with --method template"},
-      {"detect --method template --input " + data + " --model " + data + "/camera.yml", "model_path"},
+      {"detect --method template --input " + data + " --model " + data + "/camera.yml", "--model: "},
   };
   for (const auto& c : cases) {
     const auto r = test::run_vkpeople(c.args + " --out " + out);
