@@ -197,7 +197,7 @@ void count_frame(const CalibrationFrame& f, const std::vector<TemplateWindow>& p
   }
 }
 
-const std::vector<int> kSupports = {1, 2, 3, 4, 6, 8, 12, 16, 24};
+const std::vector<int> kSupports = {1, 2, 3, 4, 6, 8, 12, 16, 24, 32, 48, 64, 96};
 
 struct Choice {
   double th1 = 0, th2 = 0;
