@@ -38,6 +38,8 @@ set(reader_sources
   planview/planview_model.cpp
   rdsf/rdsf_model.cpp
   slices/slices_model.cpp
+  kernels/template_layout.cpp
+  template_asc/template_model.cpp
   rdsf/rdsf_rectangles.cpp
   stereo/stereo_image.cpp
 )
@@ -61,6 +63,7 @@ set(VKP_FUZZ_TARGETS
   sensor_images_fuzz
   slices_model_fuzz
   stereo_views_fuzz
+  template_model_fuzz
 )
 foreach(target IN LISTS VKP_FUZZ_TARGETS)
   add_executable(${target} ${target}.cpp)

@@ -18,6 +18,7 @@
 #include "engine/io/file_io.h"
 #include "engine/planview/planview_model.h"
 #include "engine/slices/slices_model.h"
+#include "engine/template_asc/template_model.h"
 #include "engine/rdsf/rdsf_model.h"
 #include "fuzz/fuzz_support.h"
 
@@ -293,6 +294,24 @@ void slices_model_seeds(const fs::path& repo_model) {
   seed("slices_model_fuzz", "slices.json", written("m.json", [&](const std::string& p) { vkp::slices::write_model(p, real); }));
 }
 
+// A small template model (one template, three codes) and the shipped one.
+void template_model_seeds(const fs::path& repo_model) {
+  vkp::tmpl::Model small;
+  vkp::tmpl::PoseTemplate t;
+  t.pose = "walking";
+  for (int k = 0; k < vkp::kTemplateFeatureLength; ++k) t.feature[k] = static_cast<float>(k % 4) / 3.0f;
+  t.samples = 1;
+  small.templates = {t};
+  small.codebook = {1, 72, 510};
+  small.asc.min_kinds = 2;
+  seed("template_model_fuzz", "small.json",
+       written("m.json", [&](const std::string& p) { vkp::tmpl::write_model(p, small); }));
+  if (!fs::exists(repo_model)) return;
+  const vkp::tmpl::Model real = vkp::tmpl::read_model(repo_model.string());
+  seed("template_model_fuzz", "template.json",
+       written("m.json", [&](const std::string& p) { vkp::tmpl::write_model(p, real); }));
+}
+
 int main(int argc, char** argv) {
   if (argc != 2) {
     std::fprintf(stderr, "usage: make_fuzz_seeds CORPUS_DIR (fuzz/corpus)\n");
@@ -309,6 +328,7 @@ int main(int argc, char** argv) {
     model_seeds(fs::path(VKP_SOURCE_DIR) / "models" / "rdsf.json");
     planview_model_seeds(fs::path(VKP_SOURCE_DIR) / "models" / "planview.json");
     slices_model_seeds(fs::path(VKP_SOURCE_DIR) / "models" / "slices.json");
+    template_model_seeds(fs::path(VKP_SOURCE_DIR) / "models" / "template.json");
     frame_list_seeds();
     dataset_seeds();
   } catch (const std::exception& e) {
