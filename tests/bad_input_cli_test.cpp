@@ -793,10 +793,30 @@ TEST(BadInputCli, TrainSlices) {
   expect_all_refused("train slices", cases);
 }
 
+TEST(BadInputCli, TrainTemplate) {
+  // ds is a ToF corridor: a dataset, but no stereo rig and no person-free views.
+  const std::string data = "--data {in}/ds --calibration {in}/ds";
+  std::vector<Case> cases = {
+      {"--data {in}/ds", "--calibration"},
+      {"--data {in}/missing --calibration {in}/ds", "missing"},
+      {"--data {in}/notes.txt --calibration {in}/ds", "notes.txt"},
+      {"--data {in}/ds_truncated_truth --calibration {in}/ds", "truth.json"},
+      {data, "stereo"},
+      {data + " --frame-step 0", "--frame-step"},
+      {data + " --decimation 5", "--decimation"},
+      {data + " --backend gpu", "--backend"},
+  };
+  append(cases, bad_integer({"--frame-step", "--decimation"}, data));
+  append(cases, unwritable("--out", "m.json", data));
+  for (Case& c : cases)
+    if (c.args.find(" --out ") == std::string::npos) c.args += " --out {out}/m.json";
+  expect_all_refused("train template", cases);
+}
+
 TEST(BadInputCli, TheCommandItself) {
   expect_all_refused("", {{"frobnicate", "frobnicate"},
                           {"train", "rdsf"},
-                          {"train template --data {in}/ds --out {out}/m.json", "template"},
+                          {"train nosuchmethod --data {in}/ds --out {out}/m.json", "nosuchmethod"},
                           {"detect --input {in}/cloud.pcd --frobnicate", "--frobnicate"},
                           {"detect --input", "--input"}});
 }

@@ -14,14 +14,16 @@
 namespace vkp {
 namespace {
 
-// Kernels by name; integral_histogram and scale_adaptive_filter run as two shaders each.
+// Kernels by name; integral_histogram, scale_adaptive_filter and integral_image run as two
+// shaders each.
 const std::vector<std::string> kKernels = {
     "copy_buffer",         "depth_quantize",    "integral_histogram", "rect_histogram",     "rdsf_score",
     "rdsf_pair_bins",      "rdsf_bin_weights",
     "background_classify", "background_update", "mask_morphology",    "mask_despeckle",     "census_transform",
     "sgm_cost",            "sgm_aggregate",     "sgm_select",         "yd_histogram",       "scale_adaptive_filter",
     "stereo_prefilter",    "block_match",       "disparity_lr_check", "disparity_to_depth", "plan_view_density",
-    "depth_slice_codes",   "slice_histogram",   "slice_masks"};
+    "depth_slice_codes",   "slice_histogram",   "slice_masks",        "edge_gradients",     "integral_image",
+    "template_scores"};
 
 const std::map<std::string, std::string> kShaderParts = {
     {"integral_histogram_rows", "integral_histogram"},
@@ -29,7 +31,9 @@ const std::map<std::string, std::string> kShaderParts = {
     {"scale_adaptive_filter_depth", "scale_adaptive_filter"},
     {"scale_adaptive_filter_columns", "scale_adaptive_filter"},
     {"plan_view_density_clear", "plan_view_density"},
-    {"slice_histogram_clear", "slice_histogram"}};
+    {"slice_histogram_clear", "slice_histogram"},
+    {"integral_image_rows", "integral_image"},
+    {"integral_image_cols", "integral_image"}};
 
 std::string camel_case(const std::string& name) {
   std::string out;
