@@ -115,6 +115,38 @@ DetectorParams detector_params(const DetectOptions& o, std::shared_ptr<Backend> 
   return p;
 }
 
+// One frame: the detector o.repeat times (each timed into ms), the frame's windows and picture
+// when asked (draw(path, d) writes it), and its line on stderr.
+template <class Draw>
+Detections detect_frame(PeopleDetector& detector, const SensorFrame& frame, const DetectOptions& o, int number,
+                        bool many, const std::string& shown_path, std::vector<double>& ms, WrittenOutputs& written,
+                        Draw draw) {
+  Detections d;
+  for (int k = 0; k < o.repeat; ++k) {
+    const auto t0 = std::chrono::steady_clock::now();
+    d = detector.detect(frame);
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+  }
+  if (!o.windows.empty()) {
+    const std::string path = numbered(o.windows, number, many);
+    write_windows(path, d.windows);
+    written.wrote(path);
+  }
+  if (!o.draw.empty()) {
+    const std::string path = numbered(o.draw, number, many);
+    draw(path, d);
+    written.wrote(path);
+  }
+  double kernel_ms = 0;
+  for (const auto& k : d.kernel_times) kernel_ms += k.ms;
+  std::cerr << "vkpeople: " << shown_path << ": " << d.windows_scanned << " windows, " << d.people.size()
+            << " people, kernels " << kernel_ms << " ms";
+  if (o.repeat > 1)
+    for (const auto& k : d.kernel_times) std::cerr << (&k == &d.kernel_times.front() ? " (" : ", ") << k.kernel << " " << k.ms;
+  std::cerr << (o.repeat > 1 && !d.kernel_times.empty() ? ")\n" : "\n");
+  return d;
+}
+
 StereoSource stereo_source(const DetectOptions& o) {
   if (!o.input.empty()) {
     require(o.left.empty() && o.right.empty(), "--input: give a dataset or --left/--right, not both");
@@ -146,31 +178,12 @@ int run_detect_stereo(const DetectOptions& o) {
   std::vector<double> ms;
   for (size_t i = 0; i < source.size(); ++i) {
     const SensorFrame frame = source.load_frame(i);
-    Detections d;
-    for (int k = 0; k < o.repeat; ++k) {
-      const auto t0 = std::chrono::steady_clock::now();
-      d = detector->detect(frame);
-      ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-    }
+    const Detections d = detect_frame(*detector, frame, o, source.frame_number(i), source.size() > 1, source.path(i), ms,
+                                      written, [&](const std::string& path, const Detections& found) {
+                                        draw_stereo_detections(path, frame.stereo->left, found);
+                                      });
     if (!out.ground_plane && d.floor_origin != FloorOrigin::Missing) out.ground_plane = d.floor;
     out.frames.push_back({source.frame_number(i), source.name(i), d.people, source.time_s(i), std::nullopt});
-    if (!o.windows.empty()) {
-      const std::string path = numbered(o.windows, source.frame_number(i), source.size() > 1);
-      write_windows(path, d.windows);
-      written.wrote(path);
-    }
-    if (!o.draw.empty()) {
-      const std::string path = numbered(o.draw, source.frame_number(i), source.size() > 1);
-      draw_stereo_detections(path, frame.stereo->left, d);
-      written.wrote(path);
-    }
-    double kernel_ms = 0;
-    for (const auto& k : d.kernel_times) kernel_ms += k.ms;
-    std::cerr << "vkpeople: " << source.path(i) << ": " << d.windows_scanned << " windows, " << d.people.size()
-              << " people, kernels " << kernel_ms << " ms";
-    if (o.repeat > 1)
-      for (const auto& k : d.kernel_times) std::cerr << (&k == &d.kernel_times.front() ? " (" : ", ") << k.kernel << " " << k.ms;
-    std::cerr << (o.repeat > 1 && !d.kernel_times.empty() ? ")\n" : "\n");
   }
   out.timing_ms = timing_stats(ms);
   write_detections_or_stdout(o.out, out);
@@ -195,32 +208,13 @@ int run_detect(const DetectOptions& o) {
   for (size_t i = 0; i < source.size(); ++i) {
     const SensorFrame frame = source.load_frame(i);
     const DepthFrame& depth = *frame.depth;
-    Detections d;
-    for (int k = 0; k < o.repeat; ++k) {
-      const auto t0 = std::chrono::steady_clock::now();
-      d = detector->detect(frame);
-      ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-    }
+    const Detections d = detect_frame(*detector, frame, o, source.frame_number(i), source.size() > 1, source.path(i), ms,
+                                      written, [&](const std::string& path, const Detections& found) {
+                                        draw_detections(path, depth, found.people);
+                                      });
     if (i == 0) out.camera = *depth.camera;
     if (!out.ground_plane && d.floor_origin != FloorOrigin::Missing) out.ground_plane = d.floor;
     out.frames.push_back({source.frame_number(i), source.name(i), d.people, source.time_s(i), source.camera_to_world(i)});
-    if (!o.windows.empty()) {
-      const std::string path = numbered(o.windows, source.frame_number(i), source.size() > 1);
-      write_windows(path, d.windows);
-      written.wrote(path);
-    }
-    if (!o.draw.empty()) {
-      const std::string path = numbered(o.draw, source.frame_number(i), source.size() > 1);
-      draw_detections(path, depth, d.people);
-      written.wrote(path);
-    }
-    double kernel_ms = 0;
-    for (const auto& k : d.kernel_times) kernel_ms += k.ms;
-    std::cerr << "vkpeople: " << source.path(i) << ": " << d.windows_scanned << " windows, " << d.people.size()
-              << " people, kernels " << kernel_ms << " ms";
-    if (o.repeat > 1)
-      for (const auto& k : d.kernel_times) std::cerr << (&k == &d.kernel_times.front() ? " (" : ", ") << k.kernel << " " << k.ms;
-    std::cerr << (o.repeat > 1 && !d.kernel_times.empty() ? ")\n" : "\n");
   }
   out.timing_ms = timing_stats(ms);
   write_detections_or_stdout(o.out, out);

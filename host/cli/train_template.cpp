@@ -58,7 +58,7 @@ CommandRunner add_train_template(CLI::App& train) {
                   "scan the views at 1/N of their resolution (seed 000 worked at 320x240); the detector follows the model")
       ->check(CLI::Range(1, 4))
       ->capture_default_str();
-  cmd->add_option("--frame-step", t.frame_step, "use every n-th frame")->check(CLI::Range(1, 1000))->capture_default_str();
+  cmd->add_option("--frame-step", t.frame_step, "use every n-th frame of the --data sequences (calibration: all)")->check(CLI::Range(1, 1000))->capture_default_str();
   cmd->add_option("--backend", o->backend.name, "backend of the detector's kernels: cpu|vulkan|auto (the same model on either)")
       ->check(CLI::IsMember({"cpu", "vulkan", "auto"}))
       ->capture_default_str();

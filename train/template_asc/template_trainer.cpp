@@ -326,7 +326,7 @@ TrainResult train_with_mask(Backend& backend, const TrainOptions& o, bool mask_g
     const Sequence s = open_sequence(d);
     Detector detector(backend, m, {Scan::Foreground, Classifier::AscOnly, bm_defaults.max_disparity, std::nullopt});
     detector.learn(s.background);
-    for (size_t i = 0; i < d.frames.size(); i += static_cast<size_t>(o.frame_step)) {
+    for (size_t i = 0; i < d.frames.size(); ++i) {
       const StereoPair views = read_stereo_pair(d.frames[i].path("left"), d.frames[i].path("right"));
       const FrameResult fr = detector.detect(views, s.rig, s.floor);
       CalibrationFrame cf;

@@ -18,7 +18,7 @@ namespace vkp::tmpl {
 struct TrainOptions {
   std::vector<std::string> data;         // templates and codebook from these datasets
   std::vector<std::string> calibration;  // thresholds chosen on these (other seeds)
-  int frame_step = 1;                    // every n-th frame
+  int frame_step = 1;                    // every n-th frame of the training data (calibration: every frame)
   Model start;                           // window and asc settings kept; templates, codebook, thresholds learned
   int codebook_size = 15;                // seed 000's
   double template_min_visible = 0.8;     // people averaged into a template
