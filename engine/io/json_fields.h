@@ -1,6 +1,6 @@
 // Reading the fields of a model file's JSON with errors that name the file and the key: the
 // shared vocabulary of the model readers (engine/planview/planview_model.cpp,
-// engine/slices/slices_model.cpp).
+// engine/slices/slices_model.cpp, engine/template_asc/template_model.cpp).
 #pragma once
 #include <cmath>
 #include <string>
@@ -41,6 +41,19 @@ inline long long integer(const nlohmann::json& v, long long lo, long long hi, co
                                          : v.get<long long>() >= lo && v.get<long long>() <= hi;
   if (!ok) fail(name, what + " must be in " + range + ", got " + v.dump());
   return v.get<long long>();
+}
+
+// v within [lo, hi] (NaN fails), else io_error "name: field must be in [lo, hi], got v".
+inline void in_range(double v, double lo, double hi, const std::string& field, const std::string& name) {
+  if (!(v >= lo && v <= hi))
+    fail(name, field + " must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
+                   std::to_string(v));
+}
+
+// The integer at j[key] within [lo, hi], named prefix + key in the error.
+inline int integer_field(const nlohmann::json& j, const char* key, long long lo, long long hi,
+                         const std::string& prefix, const std::string& name) {
+  return static_cast<int>(integer(member(j, key, name), lo, hi, prefix + key, name));
 }
 
 // An array of finite numbers.

@@ -7,6 +7,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "engine/core/error.h"
 #include "engine/stereo/stereo_image.h"
 
 namespace vkp::tmpl {
@@ -59,7 +60,7 @@ std::pair<int, int> full_scan_heights(const PinholeCamera& camera, const FloorPl
       const std::optional<Eigen::Vector3d> foot = floor_point_at(u, v, camera, floor);
       if (!foot || foot->norm() > params.max_range_m) continue;
       const std::optional<TemplateWindow> w = person_window(*foot, camera, floor, params);
-      if (!w || w->y + w->h < v) continue;  // clipped at the top: a person not wholly seen
+      if (!w) continue;
       lo = std::min(lo, w->h);
       hi = std::max(hi, w->h);
     }
@@ -98,6 +99,9 @@ namespace vkp::tmpl {
 
 GrayImage decimated(const GrayImage& image, int factor) {
   if (factor == 1) return image;
+  require(image.shape.width >= factor && image.shape.height >= factor,
+          "template detector: a " + std::to_string(image.shape.width) + "x" + std::to_string(image.shape.height) +
+              " view is too small to scan at 1/" + std::to_string(factor) + " of its resolution");
   cv::Mat small;
   cv::resize(as_mat(image), small, cv::Size(image.shape.width / factor, image.shape.height / factor), 0, 0,
              cv::INTER_AREA);

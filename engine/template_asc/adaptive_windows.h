@@ -30,13 +30,14 @@ std::optional<TemplateWindow> person_window(const Eigen::Vector3d& foot, const P
 
 // Every stride-th foreground pixel (column and row multiples of stride_px) with a disparity:
 // its 3D point from the rig, moved down the floor normal onto the floor, and the person window
-// there. Windows shorter than min_height_px, standing beyond max_range_m, or identical to one
-// already taken are skipped.
+// there. Windows shorter than min_height_px, standing farther than max_range_m from the camera,
+// or identical to one already taken are skipped.
 std::vector<ScanWindow> foreground_windows(const DisparityMap& disparity, const GrayImage& foreground,
                                            const StereoRig& rig, const FloorPlane& floor, const WindowParams& params);
 
-// The range of person-window heights the floor in view gives (a person standing anywhere on the
-// floor within max_range_m that the image sees whole), at least min_height_px.
+// The range of person-window heights the floor in view gives (a person standing on any floor
+// point the image sees within max_range_m of the camera, the window clipped to the image), at
+// least min_height_px.
 std::pair<int, int> full_scan_heights(const PinholeCamera& camera, const FloorPlane& floor, const WindowParams& params);
 
 // The full scan, no stereo used: windows of the person's aspect ratio (person_width_m /

@@ -111,8 +111,11 @@ std::optional<Detection> detection_of(const TemplateWindow& box, int windows, co
   std::vector<uint16_t> disparities;
   std::vector<int> rows;
   const cv::Mat& fg = stereo.masks.left.foreground;
-  for (int y = box.y; y < box.y + box.h; ++y)
-    for (int x = box.x; x < box.x + box.w; ++x) {
+  const int x0 = std::max(0, box.x), y0 = std::max(0, box.y);
+  const int x1 = std::min(stereo.disparity.shape.width, box.x + box.w);
+  const int y1 = std::min(stereo.disparity.shape.height, box.y + box.h);
+  for (int y = y0; y < y1; ++y)
+    for (int x = x0; x < x1; ++x) {
       const uint16_t d = stereo.disparity.at(x, y);
       if (d == 0 || fg.at<uint8_t>(y, x) == 0) continue;
       disparities.push_back(d);

@@ -14,22 +14,13 @@ namespace {
 
 using nlohmann::json;
 using json_fields::fail;
+using json_fields::in_range;
 using json_fields::integer;
+using json_fields::integer_field;
 using json_fields::member;
 using json_fields::number;
 constexpr const char* kFormat = "vkpeople-template-asc";
 constexpr int kVersion = 1;
-
-void in_range(double v, double lo, double hi, const std::string& field, const std::string& name) {
-  if (!(v >= lo && v <= hi))
-    fail(name, field + " must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
-                   std::to_string(v));
-}
-
-int integer_field(const json& j, const char* key, long long lo, long long hi, const std::string& prefix,
-                  const std::string& name) {
-  return static_cast<int>(integer(member(j, key, name), lo, hi, prefix + key, name));
-}
 
 }  // namespace
 

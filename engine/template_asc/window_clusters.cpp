@@ -76,7 +76,9 @@ std::vector<WindowCluster> cluster_windows(const std::vector<TemplateWindow>& wi
     const int64_t cx = static_cast<int64_t>(std::floor(m.x() / Grid::kCell)),
                   cy = static_cast<int64_t>(std::floor(m.y() / Grid::kCell));
     int found = -1;
-    const int64_t reach = 1 + static_cast<int64_t>(0.5 * kAcross * m.z() / Grid::kCell);
+    // A mode up to a quarter taller than m may take m within half its neighbourhood.
+    const int64_t reach =
+        1 + static_cast<int64_t>(std::ceil(0.5 * kAcross * m.z() / (1 - 0.5 * kScale) / Grid::kCell));
     for (int64_t dx = -reach; dx <= reach && found < 0; ++dx)
       for (int64_t dy = -reach; dy <= reach && found < 0; ++dy) {
         const auto it = mode_cells.find(Grid::key(cx + dx, cy + dy));
@@ -96,11 +98,13 @@ std::vector<WindowCluster> cluster_windows(const std::vector<TemplateWindow>& wi
     clusters[found].members.push_back(static_cast<int>(i));
   }
   for (WindowCluster& c : clusters) {
-    double x = 0, y = 0, w = 0, h = 0;
-    for (int i : c.members) x += windows[i].x, y += windows[i].y, w += windows[i].w, h += windows[i].h;
+    // The mean edges, rounded: inside every member's image as each member is.
+    double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+    for (int i : c.members)
+      x0 += windows[i].x, y0 += windows[i].y, x1 += windows[i].x + windows[i].w, y1 += windows[i].y + windows[i].h;
     const double n = static_cast<double>(c.members.size());
-    c.box = {static_cast<int32_t>(std::lround(x / n)), static_cast<int32_t>(std::lround(y / n)),
-             static_cast<int32_t>(std::lround(w / n)), static_cast<int32_t>(std::lround(h / n))};
+    const int32_t left = static_cast<int32_t>(std::lround(x0 / n)), top = static_cast<int32_t>(std::lround(y0 / n));
+    c.box = {left, top, static_cast<int32_t>(std::lround(x1 / n)) - left, static_cast<int32_t>(std::lround(y1 / n)) - top};
   }
   return clusters;
 }

@@ -10,7 +10,7 @@ namespace vkp::tmpl {
 
 struct WindowCluster {
   std::vector<int> members;  // indices into the windows given
-  TemplateWindow box;        // the members' mean box
+  TemplateWindow box;        // the members' mean edges (inside the image when they all are)
 };
 
 // Mean-shift with a flat kernel: a window is in the neighbourhood of the point (cx, cy, h) when
