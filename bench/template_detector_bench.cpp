@@ -51,8 +51,7 @@ std::unique_ptr<PeopleDetector> make_detector(std::shared_ptr<Backend> backend, 
   DetectorParams p;
   p.backend = std::move(backend);
   p.model_path = default_model_path("template.json");
-  p.template_asc.background =
-      read_stereo_pair(d.background.at("background_left"), d.background.at("background_right"));
+  p.template_asc.background = read_background_views(d);
   return PeopleDetector::create("template", p);
 }
 

@@ -86,8 +86,7 @@ int run(const std::vector<std::string>& dirs, const std::string& backend_name, c
     const SimDataset d = open_dataset(dir);
     require(d.camera.stereo.has_value() && d.camera.camera_to_world.has_value(),
             dir + ": needs a stereo rig and its mount (a stereo scenario)");
-    const StereoPair background =
-        read_stereo_pair(d.background.at("background_left"), d.background.at("background_right"));
+    const StereoPair background = read_background_views(d);
     const FloorPlane floor = floor_from_camera_to_world(*d.camera.camera_to_world);
     for (size_t r = 0; r < rows.size(); ++r) {
       const Row& row = rows[r];

@@ -287,7 +287,7 @@ TEST(TemplateTrainEndToEnd, ATemplateFromAFewPeopleTellsThemFromBoxesOnHeldOutFr
   // And the detector with the model finds most of the held-out people at IoU 0.5.
   const SimDataset d = open_dataset(held_out[4301]);
   tmpl::Detector det(backend, r.model);
-  det.learn(read_stereo_pair(d.background.at("background_left"), d.background.at("background_right")));
+  det.learn(read_background_views(d));
   int found = 0, people_seen = 0;
   for (int f = 0; f < 2; ++f) {
     const tmpl::FrameResult fr = det.detect(read_stereo_pair(d.frames[f].path("left"), d.frames[f].path("right")),

@@ -119,4 +119,10 @@ SimDataset open_dataset(const std::string& dir) {
   return d;
 }
 
+StereoPair read_background_views(const SimDataset& d) {
+  require_io(d.background.count("background_left") != 0 && d.background.count("background_right") != 0,
+             d.dir + ": the dataset has no person-free views (background_left.png, background_right.png)");
+  return read_stereo_pair(d.background.at("background_left"), d.background.at("background_right"));
+}
+
 }  // namespace vkp

@@ -10,10 +10,6 @@ namespace vkp::tmpl {
 
 namespace {
 
-void ensure(Backend& backend, std::unique_ptr<Buffer>& b, size_t bytes) {
-  if (!b || b->size() < bytes) b = backend.create_buffer(bytes);
-}
-
 void append(std::vector<KernelTime>* out, std::vector<KernelTime> times) {
   if (out != nullptr) out->insert(out->end(), times.begin(), times.end());
 }
@@ -24,6 +20,24 @@ std::vector<uint8_t> padded(const std::vector<uint8_t>& bytes) {
   return out;
 }
 
+// The mask as 0/1 (padded to a word), so that its integral image counts foreground pixels.
+std::vector<uint8_t> ones_of(const std::vector<uint8_t>& mask) {
+  std::vector<uint8_t> out(gray_bytes(mask.size()), 0);
+  for (size_t i = 0; i < mask.size(); ++i) out[i] = mask[i] != 0 ? 1 : 0;
+  return out;
+}
+
+std::vector<float> packed_templates(const Model& m) {
+  std::vector<std::array<float, kTemplateFeatureLength>> features;
+  for (const PoseTemplate& t : m.templates) features.push_back(t.feature);
+  return pack_templates(features);
+}
+
+Model validated(Model m) {
+  m.validate("template model");
+  return m;
+}
+
 template <class T>
 T median_of(std::vector<T> v) {
   std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
@@ -32,7 +46,7 @@ T median_of(std::vector<T> v) {
 
 }  // namespace
 
-void TemplateKernels::reserve(const ImageShape& shape, size_t windows, size_t template_floats) {
+void TemplateKernels::reserve(const ImageShape& shape, size_t windows) {
   if (!(shape == shape_)) {
     const size_t pixels = shape.pixels();
     image_ = backend_.create_buffer(gray_bytes(pixels));
@@ -48,32 +62,26 @@ void TemplateKernels::reserve(const ImageShape& shape, size_t windows, size_t te
     windows_ = backend_.create_buffer(window_capacity_ * sizeof(TemplateWindow));
     scores_ = backend_.create_buffer(window_capacity_ * sizeof(TemplateScore));
   }
-  if (template_floats > template_capacity_) {
-    template_capacity_ = template_floats;
-    templates_ = backend_.create_buffer(template_floats * sizeof(float));
+  if (!templates_) {
+    templates_ = backend_.create_buffer(template_table_.size() * sizeof(float));
+    backend_.upload(*templates_, template_table_.data(), template_table_.size() * sizeof(float));
+    codebook_ = backend_.create_buffer(kCodebookWords * 4);
+    backend_.upload(*codebook_, codebook_table_.data(), kCodebookWords * 4);
   }
-  ensure(backend_, codebook_, kCodebookWords * 4);
 }
 
 std::vector<TemplateScore> TemplateKernels::run(const GrayImage& left, const GrayImage& foreground,
                                                 const std::vector<TemplateWindow>& windows,
-                                                const std::vector<float>& templates,
-                                                const std::array<uint32_t, kCodebookWords>& codebook,
                                                 const TemplateScoreParams& params, bool mask_gradients,
                                                 std::vector<KernelTime>* times) {
   require(foreground.shape == left.shape, "template kernels: the foreground mask is not the left view's size");
-  reserve(left.shape, windows.size(), templates.size());
-  // The mask as 0/1, so that its integral image counts foreground pixels.
-  std::vector<uint8_t> ones(foreground.pixels.size());
-  for (size_t i = 0; i < ones.size(); ++i) ones[i] = foreground.pixels[i] != 0 ? 1 : 0;
-  const std::vector<uint8_t> image = padded(left.pixels), mask = padded(ones);
+  reserve(left.shape, windows.size());
+  const std::vector<uint8_t> image = padded(left.pixels), mask = ones_of(foreground.pixels);
   {
     Frame frame = backend_.begin_frame();
     backend_.upload(*image_, image.data(), image.size());
     backend_.upload(*mask_, mask.data(), mask.size());
     if (!windows.empty()) backend_.upload(*windows_, windows.data(), windows.size() * sizeof(TemplateWindow));
-    backend_.upload(*templates_, templates.data(), templates.size() * sizeof(float));
-    backend_.upload(*codebook_, codebook.data(), kCodebookWords * 4);
     backend_.edge_gradients(*image_, mask_gradients ? mask_.get() : nullptr, *vertical_, *horizontal_, left.shape);
     backend_.integral_image(*vertical_, *gradient_integral_, {left.shape, IntegralInput::Plane16});
     backend_.integral_image(*mask_, *mask_integral_, {left.shape, IntegralInput::Gray8});
@@ -144,12 +152,10 @@ std::optional<Detection> detection_of(const TemplateWindow& box, int windows, co
 }
 
 Detector::Detector(Backend& backend, Model model, DetectorOptions options)
-    : backend_(backend), model_(std::move(model)), options_(options), kernels_(backend) {
-  model_.validate("template model");
-  std::vector<std::array<float, kTemplateFeatureLength>> features;
-  for (const PoseTemplate& t : model_.templates) features.push_back(t.feature);
-  templates_ = pack_templates(features);
-  codebook_ = pack_codebook(model_.codebook);
+    : backend_(backend),
+      model_(validated(std::move(model))),
+      options_(options),
+      kernels_(backend, packed_templates(model_), pack_codebook(model_.codebook)) {
   require(options_.max_disparity >= 4 && options_.max_disparity <= kMaxDisparities,
           "template detector: max_disparity must be 4.." + std::to_string(kMaxDisparities) + ", got " +
               std::to_string(options_.max_disparity));
@@ -201,8 +207,8 @@ FrameResult Detector::detect(const StereoPair& full_views, const StereoRig& full
   p.asc_step = model_.asc.step_px;
   p.asc_edge = model_.asc.edge;
   const std::vector<TemplateScore> scores =
-      kernels_.run(views.left, foreground, boxes, templates_, codebook_, p,
-                   model_.mask_gradients && options_.scan == Scan::Foreground, &out.kernel_times);
+      kernels_.run(views.left, foreground, boxes, p, model_.mask_gradients && options_.scan == Scan::Foreground,
+                   &out.kernel_times);
 
   std::vector<TemplateWindow> positives;
   out.windows.reserve(scan.size());

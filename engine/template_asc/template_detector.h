@@ -53,21 +53,23 @@ struct FrameResult {
 // window's scores, in one submission. Keeps its buffers from one frame to the next.
 class TemplateKernels {
  public:
-  explicit TemplateKernels(Backend& backend) : backend_(backend) {}
-  // foreground: nonzero = foreground, the left view's size. templates: pack_templates.
-  // mask_gradients: the gradients of the foreground only (the subtraction-stereo scan), else of
-  // the whole view (the full scan).
+  // templates: pack_templates; codebook: pack_codebook. Both go to the device once, with the
+  // first frame.
+  TemplateKernels(Backend& backend, std::vector<float> templates, const std::array<uint32_t, kCodebookWords>& codebook)
+      : backend_(backend), template_table_(std::move(templates)), codebook_table_(codebook) {}
+  // foreground: nonzero = foreground, the left view's size. mask_gradients: the gradients of the
+  // foreground only (the subtraction-stereo scan), else of the whole view (the full scan).
   std::vector<TemplateScore> run(const GrayImage& left, const GrayImage& foreground,
-                                 const std::vector<TemplateWindow>& windows, const std::vector<float>& templates,
-                                 const std::array<uint32_t, kCodebookWords>& codebook,
-                                 const TemplateScoreParams& params, bool mask_gradients,
-                                 std::vector<KernelTime>* times);
+                                 const std::vector<TemplateWindow>& windows, const TemplateScoreParams& params,
+                                 bool mask_gradients, std::vector<KernelTime>* times);
 
  private:
-  void reserve(const ImageShape& shape, size_t windows, size_t template_floats);
+  void reserve(const ImageShape& shape, size_t windows);
   Backend& backend_;
+  std::vector<float> template_table_;
+  std::array<uint32_t, kCodebookWords> codebook_table_;
   ImageShape shape_;
-  size_t window_capacity_ = 0, template_capacity_ = 0;
+  size_t window_capacity_ = 0;
   std::unique_ptr<Buffer> image_, mask_, vertical_, horizontal_, gradient_integral_, mask_integral_, windows_,
       templates_, codebook_, scores_;
 };
@@ -103,8 +105,6 @@ class Detector {
   Backend& backend_;
   Model model_;
   DetectorOptions options_;
-  std::vector<float> templates_;
-  std::array<uint32_t, kCodebookWords> codebook_{};
   std::unique_ptr<SubtractionStereo> stereo_;
   TemplateKernels kernels_;
 };

@@ -29,9 +29,7 @@ StereoSource StereoSource::dataset(const std::string& dir, const std::optional<s
     s.times_.push_back(d.fps > 0 ? f.index / d.fps : 0.0);
   }
   require_io(!s.lefts_.empty(), dir + ": the dataset has no stereo views (scenario " + d.scenario + ")");
-  require_io(d.background.count("background_left") && d.background.count("background_right"),
-             dir + ": the dataset has no person-free views (background_left.png, background_right.png)");
-  s.background_ = read_stereo_pair(d.background.at("background_left"), d.background.at("background_right"));
+  s.background_ = read_background_views(d);
   s.camera_ = camera ? stereo_setup(*camera) : d.camera;
   require_io(s.camera_.stereo.has_value(), dir + ": the dataset's camera setup has no stereo rig");
   return s;

@@ -155,6 +155,10 @@ struct SimDataset {
 // each camera's folder is a dataset of its own.
 SimDataset open_dataset(const std::string& dir);
 
+// The dataset's person-free views (background_left, background_right), as read_stereo_pair reads
+// them. Throws Error naming the folder when the dataset has none (a scenario without stereo).
+StereoPair read_background_views(const SimDataset& d);
+
 // Whether dir looks like a simulate dataset (has scenario.json): `detect` can tell it from a
 // folder of images.
 bool is_dataset_dir(const std::string& dir);

@@ -78,10 +78,7 @@ struct Sequence {
 
 Sequence open_sequence(const SimDataset& d) {
   require(d.camera.stereo.has_value(), d.dir + ": the dataset has no stereo rig (scenario " + d.scenario + ")");
-  require(d.background.count("background_left") && d.background.count("background_right"),
-          d.dir + ": the dataset has no person-free views (background_left/right)");
-  return {d, *d.camera.stereo, *d.truth.ground_plane,
-          read_stereo_pair(d.background.at("background_left"), d.background.at("background_right"))};
+  return {d, *d.camera.stereo, *d.truth.ground_plane, read_background_views(d)};
 }
 
 // Per code, how many windows hold it.
