@@ -19,6 +19,7 @@
 #include "engine/template_asc/template_detector.h"
 #include "engine/template_asc/template_model.h"
 #include "engine/template_asc/window_clusters.h"
+#include "eval/frame_matching.h"
 #include "kernels_cpu/cpu_backend.h"
 #include "kernels_cpu/edge_gradients.h"
 #include "kernels_cpu/integral_image.h"
@@ -295,12 +296,8 @@ TEST(TemplateTrainEndToEnd, ATemplateFromAFewPeopleTellsThemFromBoxesOnHeldOutFr
     for (const Detection& t : d.truth.frames.at(f).detections) {
       if (t.visible.value_or(1) < 0.5) continue;
       ++people_seen;
-      found += std::any_of(fr.detections.begin(), fr.detections.end(), [&](const Detection& p) {
-        const double x0 = std::max(p.box.u, t.box.u), x1 = std::min(p.box.u + p.box.w, t.box.u + t.box.w);
-        const double y0 = std::max(p.box.v, t.box.v), y1 = std::min(p.box.v + p.box.h, t.box.v + t.box.h);
-        const double inter = std::max(0.0, x1 - x0) * std::max(0.0, y1 - y0);
-        return inter / (p.box.w * p.box.h + t.box.w * t.box.h - inter) >= 0.5;
-      });
+      found += std::any_of(fr.detections.begin(), fr.detections.end(),
+                           [&](const Detection& p) { return box_iou(p.box, t.box) >= 0.5; });
     }
   }
   ASSERT_GT(people_seen, 4);

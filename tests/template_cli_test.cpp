@@ -7,6 +7,7 @@
 
 #include <vkpeople/io.hpp>
 
+#include "eval/frame_matching.h"
 #include "sim/dataset_writer.h"
 #include "sim/scenarios.h"
 #include "test_support.h"
@@ -20,13 +21,6 @@ std::string overhead_dataset(const std::string& name, uint64_t seed, int frames)
   const fs::path dir = test::temp_dir(name) / "data";
   sim::write_dataset(sim::make_scenario("overhead", seed, frames), dir.string(), {});
   return dir.string();
-}
-
-double iou(const ImageBox& a, const ImageBox& b) {
-  const double x0 = std::max(a.u, b.u), x1 = std::min(a.u + a.w, b.u + b.w);
-  const double y0 = std::max(a.v, b.v), y1 = std::min(a.v + a.h, b.v + b.h);
-  const double inter = std::max(0.0, x1 - x0) * std::max(0.0, y1 - y0);
-  return inter / (a.w * a.h + b.w * b.h - inter);
 }
 
 TEST(TemplateCli, BothBackendsFindTheSamePeopleInAnOverheadSequence) {
@@ -54,7 +48,7 @@ TEST(TemplateCli, BothBackendsFindTheSamePeopleInAnOverheadSequence) {
     for (const Detection& t : truth.frames[f].detections) {
       if (t.visible.value_or(1) < 0.5) continue;
       ++people;
-      found += std::any_of(cpu.begin(), cpu.end(), [&](const Detection& p) { return iou(p.box, t.box) >= 0.5; });
+      found += std::any_of(cpu.begin(), cpu.end(), [&](const Detection& p) { return box_iou(p.box, t.box) >= 0.5; });
     }
   }
   ASSERT_GT(people, 6);
