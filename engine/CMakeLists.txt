@@ -19,6 +19,7 @@ add_library(vkp_engine STATIC
   geometry/focal_length_check.cpp
   geometry/intrinsics_recovery.cpp
   geometry/projection.cpp
+  geometry/stereo_thermal_calibration.cpp
   histograms/depth_histograms.cpp
   io/camera_file.cpp
   io/camera_text_check.cpp
@@ -38,6 +39,7 @@ add_library(vkp_engine STATIC
   io/pnm_check.cpp
   io/printable_text.cpp
   io/sensor_images.cpp
+  io/thermal_points_csv.cpp
   kernels/backend.cpp
   kernels/backend_background.cpp
   kernels/backend_stereo_bm.cpp
@@ -53,6 +55,7 @@ add_library(vkp_engine STATIC
   kernels/backend_slices.cpp
   kernels/depth_slice_layout.cpp
   kernels/backend_template.cpp
+  kernels/backend_thermal.cpp
   kernels/template_layout.cpp
   planview/density_blobs.cpp
   planview/fourier_descriptors.cpp

@@ -12,9 +12,11 @@ add_library(vkp_kernels_cpu STATIC
   cpu_backend_plan_view.cpp
   cpu_backend_slices.cpp
   cpu_backend_template.cpp
+  cpu_backend_thermal.cpp
   edge_gradients.cpp
   integral_image.cpp
   template_scores.cpp
+  thermal_filter.cpp
   cpu_backend_rdsf_search.cpp
   depth_quantize.cpp
   depth_slice_codes.cpp

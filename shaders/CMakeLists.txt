@@ -34,4 +34,5 @@ vkp_embed_shaders(vkp_shaders
   integral_image_rows.comp
   integral_image_cols.comp
   template_scores.comp
+  thermal_filter.comp
 )

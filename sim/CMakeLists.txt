@@ -3,6 +3,7 @@
 add_library(vkp_sim STATIC
   background_views.cpp
   body_model.cpp
+  calibration_board.cpp
   dataset_writer.cpp
   kinect_model.cpp
   materials.cpp

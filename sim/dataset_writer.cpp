@@ -13,6 +13,7 @@
 #include "engine/core/error.h"
 #include <vkpeople/io.hpp>
 #include "engine/io/file_io.h"
+#include "engine/io/thermal_points_csv.h"
 #include "sim/background_views.h"
 #include "sim/simulator.h"
 #include "sim/truth.h"
@@ -112,6 +113,7 @@ void write_frame(const Scenario& s, const RenderedFrame& f, const fs::path& dir)
     else if (kind == "disparity") write_png(p, f.disparity);
     else if (kind == "thermal") write_png(p, f.thermal);
     else if (kind == "labels") write_png(p, f.labels);
+    else if (kind == "thermal_labels") write_png(p, f.thermal_labels);
   }
 }
 
@@ -168,6 +170,9 @@ void write_metadata(const Scenario& s, const fs::path& dir, const std::vector<Fr
   truth.frames = frames;
   write_detections((dir / "truth.json").string(), truth);
   write_text(dir / "scenario.json", scenario_json(s));
+  if (s.board)
+    write_thermal_points_csv((dir / "thermal_points.csv").string(),
+                             board_correspondences(s.setup, *s.board, sensor_seed(s)));
 }
 
 // One camera's dataset folder; returns its truth frames.
@@ -252,6 +257,17 @@ std::string scenario_json(const Scenario& s) {
     j["background_files"] = bg;
   }
   j["people"] = s.people.size();
+  if (s.board) {
+    const CalibrationBoardParams& b = *s.board;
+    j["calibration_board"] = {{"file", "thermal_points.csv"},
+                              {"markers", {b.cols, b.rows}},
+                              {"pitch_m", b.pitch_m},
+                              {"poses", b.poses},
+                              {"depth_m", {b.near_m, b.far_m}},
+                              {"stereo_sigma_px", b.stereo_sigma_px},
+                              {"thermal_sigma_px", b.thermal_sigma_px},
+                              {"model", "markers placed geometrically, not rendered"}};
+  }
   if (s.path) {
     const RobotPath& p = *s.path;
     j["camera_path"] = {{"model", "ellipse, facing the way it drives"},

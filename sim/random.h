@@ -23,6 +23,8 @@ enum class Stream : uint64_t {
   kObjects,         // the negatives scattered per seed (partitions, robots, screens, ...)
   kPath,            // a moving sensor head's path
   kMounts,          // where the cameras of a multi-camera scenario hang
+  kBoard,           // a calibration board's poses
+  kBoardNoise,      // how the stereo pair and the thermal camera locate its markers
 };
 
 // Frame index for draws that belong to the whole run rather than one frame.

@@ -379,6 +379,25 @@ void build_robot_thermal(Scenario& s) {
   populate(s, 3, 4.0, 0.2, h);
 }
 
+// The robot-thermal head in its room with a few people about, and a marker board shown to it in
+// several poses. The markers are placed geometrically (sim/calibration_board.h), not rendered: the
+// frames show the room and its people, thermal_points.csv the board.
+void build_thermal_calibration(Scenario& s) {
+  std::mt19937_64 g = make_rng(s.seed, kWholeRun, Stream::kScene);
+  std::mt19937_64 rig = make_rng(s.seed, kWholeRun, Stream::kRig);
+  add_stereo(s, 531.4, 0.12);
+  add_thermal(s, rig);
+  place_head(s, {0.5, 3.5 + uniform(rig, -0.3, 0.3), 1.375 + uniform(rig, -0.1, 0.1)}, uniform(rig, -0.1, 0.1),
+             uniform(rig, 0.0, 8.0) * kDeg);
+  add_room(s.scene, {0, 0}, {9, 7}, 2.8, g);
+  add_door(s.scene, {9, 2.0}, {-1, 0}, g);
+  s.layout.walk_min = {2.0, 2.4};
+  s.layout.walk_max = {7.6, 4.0};
+  s.layout.entries = {{8.8, 2.0}};
+  populate(s, 3, 6.0, 0.0, Habits{});
+  s.board = CalibrationBoardParams{};
+}
+
 void build_crowd(Scenario& s) {
   std::mt19937_64 g = make_rng(s.seed, kWholeRun, Stream::kScene);
   std::mt19937_64 rig = make_rng(s.seed, kWholeRun, Stream::kRig);
@@ -413,6 +432,10 @@ const std::vector<Entry>& registry() {
       {"overhead", "stereo pair 5.5 m up, tilted 45 degrees, over a hall (like seed 000)", build_overhead},
       {"robot-thermal", "stereo + thermal on a robot among human-shaped and warm distractors (like seed 002)",
        build_robot_thermal},
+      {"thermal-calibration",
+       "the robot-thermal head shown a board of 4x5 warm markers in 12 poses at 1.5-4 m: DIR/thermal_points.csv "
+       "for vkpeople calibrate stereo-thermal",
+       build_thermal_calibration},
       {"crowd", "Kinect v1 2.2-3 m up over a hall with many overlapping people", build_crowd},
       {"office_moving",
        "office's Kinect on a robot driving round the room at 0.3-1.2 m/s: the camera pose changes every frame",

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include <vkpeople/geometry.hpp>
+#include "sim/calibration_board.h"
 #include "sim/kinect_model.h"
 #include "sim/motion.h"
 #include "sim/renderer.h"
@@ -43,6 +44,9 @@ struct Scenario {
   StereoParams stereo;
   ThermalParams thermal;
   ShadingParams shading;
+  // A stereo–thermal calibration board (thermal-calibration): its markers' correspondences are
+  // written as DIR/thermal_points.csv beside the frames.
+  std::optional<CalibrationBoardParams> board;
   Scene scene;  // the static part: room, furniture, distractors
   std::vector<PersonPlan> people;
   Layout layout;

@@ -90,7 +90,9 @@ RenderedFrame render_frame(const Scenario& s, int frame) {
   if (s.has_thermal) {
     std::mt19937_64 pattern = make_rng(sensor_seed(s), kWholeRun, Stream::kThermalPattern);
     std::mt19937_64 noise = make_rng(sensor_seed(s), frame, Stream::kThermalNoise);
-    out.thermal = thermal_image(out.scene, render(out.scene, thermal_view(s, frame)), s.thermal, pattern, noise);
+    const GBuffer seen = render(out.scene, thermal_view(s, frame));
+    out.thermal = thermal_image(out.scene, seen, s.thermal, pattern, noise);
+    out.thermal_labels = person_labels(out.scene, seen);
   }
   out.labels = person_labels(out.scene, out.view);
   out.truth = frame_truth(out.scene, out.view, out.depth.depth_m, view, frame, name(frame, "depth"));
@@ -110,7 +112,10 @@ std::vector<std::pair<std::string, std::string>> frame_files(const Scenario& s, 
       f.push_back({"disparity", name(frame, "disparity")});
       break;
   }
-  if (s.has_thermal) f.push_back({"thermal", name(frame, "thermal")});
+  if (s.has_thermal) {
+    f.push_back({"thermal", name(frame, "thermal")});
+    f.push_back({"thermal_labels", name(frame, "thermal_labels")});
+  }
   f.push_back({"labels", name(frame, "labels")});
   return f;
 }

@@ -25,6 +25,7 @@ struct RenderedFrame {
   cv::Mat disparity;    // stereo: 16-bit round(16·d), true disparity of the left view
   cv::Mat thermal;      // thermal: 16-bit kelvin x 100 in the thermal camera's own view
   cv::Mat labels;       // 16-bit person id + 1 per pixel of the depth/left view
+  cv::Mat thermal_labels;  // thermal: the same for the thermal camera's view
   cv::Mat right_labels; // stereo: the same for the right view (not written; for evaluations)
 };
 

@@ -43,6 +43,9 @@ add_executable(vkpeople_tests test_main.cpp test_support.cpp equivalence_support
   template_asc_test.cpp
   template_cli_test.cpp
   template_kernels_equivalence_test.cpp
+  thermal_filter_equivalence_test.cpp
+  stereo_thermal_calibration_test.cpp
+  calibrate_cli_test.cpp
   slices_test.cpp
   slices_train_test.cpp
   planview_test.cpp

@@ -58,7 +58,8 @@ TEST(SimDataset, EveryScenarioWritesAllItsFilesAndReadsBack) {
       {"office", {"depth", "color", "labels"}},
       {"corridor", {"depth", "amplitude", "labels"}},
       {"overhead", {"depth", "left", "right", "disparity", "labels"}},
-      {"robot-thermal", {"depth", "left", "right", "disparity", "thermal", "labels"}},
+      {"robot-thermal", {"depth", "left", "right", "disparity", "thermal", "thermal_labels", "labels"}},
+      {"thermal-calibration", {"depth", "left", "right", "disparity", "thermal", "thermal_labels", "labels"}},
       {"crowd", {"depth", "color", "labels"}},
       {"office_moving", {"depth", "color", "labels"}}};
   for (const auto& name : scenario_names()) {
@@ -71,15 +72,16 @@ TEST(SimDataset, EveryScenarioWritesAllItsFilesAndReadsBack) {
     ASSERT_EQ(d.truth.frames.size(), 3u);
     ASSERT_TRUE(d.truth.ground_plane.has_value());
     ASSERT_TRUE(d.camera.camera_to_world.has_value());
-    EXPECT_EQ(d.camera.stereo.has_value(), name == "overhead" || name == "robot-thermal");
-    EXPECT_EQ(d.camera.thermal.has_value(), name == "robot-thermal");
+    const bool thermal = name == "robot-thermal" || name == "thermal-calibration";
+    EXPECT_EQ(d.camera.stereo.has_value(), name == "overhead" || thermal);
+    EXPECT_EQ(d.camera.thermal.has_value(), thermal);
     const Intrinsics k = d.camera.depth.intrinsics();
     for (const auto& f : d.frames) {
       ASSERT_EQ(f.files.size(), expected.at(name).size()) << name;
       for (const auto& kind : expected.at(name)) {
         const cv::Mat img = cv::imread(f.path(kind), cv::IMREAD_UNCHANGED);
         ASSERT_FALSE(img.empty()) << f.path(kind);
-        const Intrinsics want = kind == "thermal" ? d.camera.thermal->camera.intrinsics() : k;
+        const Intrinsics want = kind == "thermal" || kind == "thermal_labels" ? d.camera.thermal->camera.intrinsics() : k;
         EXPECT_EQ(img.cols, want.width) << f.path(kind);
         EXPECT_EQ(img.rows, want.height) << f.path(kind);
         const int depth = kind == "color" || kind == "left" || kind == "right" ? CV_8U : CV_16U;

@@ -1,6 +1,8 @@
 // Thermal and colour images from files, as SensorFrame holds them.
 #include <cstring>
+#include <vector>
 
+#include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
 #include <vkpeople/io.hpp>
@@ -10,11 +12,27 @@
 
 namespace vkp {
 
+namespace {
+
+// Infrared cameras that write JPEG (LLVIP's) store their grey image in three equal channels. A
+// colour or pseudo-colour picture (channels that differ) is refused: its luma is not the sensor's value.
+cv::Mat grey_of_equal_channels(const cv::Mat& raw, const std::string& path) {
+  require_io(raw.channels() == 3 || raw.channels() == 4, path + ": a thermal image must have 1, 3 or 4 channels");
+  std::vector<cv::Mat> planes;
+  cv::split(raw, planes);
+  for (int c = 1; c < 3; ++c)
+    require_io(cv::countNonZero(planes[0] != planes[c]) == 0,
+               path + ": a thermal image stored in colour channels must have equal channels (a grey image)");
+  return planes[0];
+}
+
+}  // namespace
+
 ThermalImage read_thermal_image(const std::string& path, double kelvin_per_unit) {
   require(kelvin_per_unit >= 0, "read_thermal_image kelvin_per_unit: must not be negative");
-  const cv::Mat raw = read_image_file(path, cv::IMREAD_UNCHANGED);
-  require_io(raw.channels() == 1 && (raw.depth() == CV_8U || raw.depth() == CV_16U),
-             path + ": a thermal image must be single-channel 8- or 16-bit");
+  cv::Mat raw = read_image_file(path, cv::IMREAD_UNCHANGED);
+  require_io(raw.depth() == CV_8U || raw.depth() == CV_16U, path + ": a thermal image must be 8- or 16-bit");
+  if (raw.channels() > 1) raw = grey_of_equal_channels(raw, path);
   cv::Mat wide;
   raw.convertTo(wide, CV_16U);
   ThermalImage t{{wide.cols, wide.rows}, std::vector<uint16_t>(static_cast<size_t>(wide.cols) * wide.rows),

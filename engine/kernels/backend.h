@@ -36,6 +36,7 @@
 #include "engine/kernels/rdsf_kernels.h"
 #include "engine/kernels/sgm_volumes.h"
 #include "engine/kernels/template_layout.h"
+#include "engine/kernels/thermal_layout.h"
 #include "engine/kernels/yd_plane_layout.h"
 
 namespace vkp {
@@ -263,6 +264,11 @@ class Backend {
   void template_scores(const Buffer& gradient_integral, const Buffer& mask_integral, const Buffer& horizontal,
                        const Buffer& windows, const Buffer& templates, const Buffer& codebook,
                        const TemplateScoreParams& params, Buffer& scores);
+
+  // --- thermal filter bank (engine/kernels/thermal_layout.h) ---
+  // image (uint16 per pixel, thermal_image_bytes) through bank (params.filters ThermalFilter) ->
+  // response (float per pixel, thermal_response_bytes). kernels_cpu/thermal_filter.h
+  void thermal_filter(const Buffer& image, const Buffer& bank, const ThermalFilterParams& params, Buffer& response);
 
  protected:
   virtual void run_upload(Buffer& dst, const void* src, size_t bytes, size_t offset) = 0;

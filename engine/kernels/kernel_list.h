@@ -69,7 +69,10 @@
   X(integral_image, (const Buffer& plane, Buffer& integral, const IntegralImageParams& params))          \
   X(template_scores, (const Buffer& gradient_integral, const Buffer& mask_integral,                      \
                       const Buffer& horizontal, const Buffer& windows, const Buffer& templates,          \
-                      const Buffer& codebook, const TemplateScoreParams& params, Buffer& scores))
+                      const Buffer& codebook, const TemplateScoreParams& params, Buffer& scores))    \
+  /* thermal filter bank */                                                                              \
+  X(thermal_filter, (const Buffer& image, const Buffer& bank, const ThermalFilterParams& params,        \
+                     Buffer& response))
 
 #define VKP_KERNEL_RUN_PURE(name, params) virtual void run_##name params = 0;
 #define VKP_KERNEL_RUN_OVERRIDE(name, params) void run_##name params override;

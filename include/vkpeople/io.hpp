@@ -179,7 +179,8 @@ void write_disparity_png(const std::string& path, const DisparityMap& map);
 DisparityMap read_disparity_png(const std::string& path);
 
 // --- Thermal and colour images ---
-// A single-channel 8- or 16-bit image (PNG, ...) as raw values with their kelvin scale
+// An 8- or 16-bit grey image (PNG, JPEG, ...; a grey image stored in three equal colour channels
+// is read as one; one whose channels differ is refused) as raw values with their kelvin scale
 // (ThermalImage::kelvin_per_unit: 0.01 for the simulator's kelvin x 100 PNGs, 0 for a camera
 // that gives intensity only, such as LLVIP's infrared frames).
 ThermalImage read_thermal_image(const std::string& path, double kelvin_per_unit = 0);
