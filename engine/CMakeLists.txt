@@ -56,6 +56,7 @@ add_library(vkp_engine STATIC
   kernels/depth_slice_layout.cpp
   kernels/backend_template.cpp
   kernels/backend_thermal.cpp
+  kernels/backend_segments.cpp
   kernels/template_layout.cpp
   planview/density_blobs.cpp
   planview/fourier_descriptors.cpp
@@ -73,6 +74,9 @@ add_library(vkp_engine STATIC
   template_asc/template_detector.cpp
   template_asc/template_model.cpp
   template_asc/window_clusters.cpp
+  thermal/thermal_blobs.cpp
+  thermal/thermal_detector.cpp
+  thermal/thermal_model.cpp
   rdsf/mean_shift.cpp
   rdsf/rdsf_detector.cpp
   rdsf/rdsf_model.cpp
@@ -87,6 +91,11 @@ add_library(vkp_engine STATIC
   stereo/yd_mounds.cpp
   stereo/yd_params.cpp
   stereo/yd_plane.cpp
+  stereo_segments/head_shoulder.cpp
+  stereo_segments/segmentation.cpp
+  stereo_segments/stereo_pipeline.cpp
+  stereo_segments/stereo_segmenter.cpp
+  stereo_thermal/thermal_fusion.cpp
 )
 target_include_directories(vkp_engine PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>)
 target_link_libraries(vkp_engine PUBLIC opencv_core opencv_imgcodecs opencv_imgproc Eigen3::Eigen nlohmann_json::nlohmann_json

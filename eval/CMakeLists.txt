@@ -11,6 +11,7 @@ add_library(vkp_eval STATIC
   mask_score.cpp
   perturbed_truth.cpp
   recorded_truth.cpp
+  thermal_boxes.cpp
   tracking_evaluation.cpp
 )
 target_link_libraries(vkp_eval PUBLIC vkp_engine)

@@ -23,6 +23,7 @@ add_library(vkp_vulkan STATIC
   vulkan_backend_slices.cpp
   vulkan_backend_template.cpp
   vulkan_backend_thermal.cpp
+  vulkan_backend_segments.cpp
   vulkan_backend_rdsf_search.cpp
   vulkan_options.cpp
 )
@@ -75,7 +76,10 @@ add_executable(vkpeople
   cli/stereo_source.cpp
   cli/train_slices.cpp
   cli/train_template.cpp
+  cli/train_thermal.cpp
   cli/calibrate_command.cpp
+  cli/thermal_command.cpp
+  cli/thermal_folds.cpp
   cli/written_outputs.cpp
 )
 target_link_libraries(vkpeople PRIVATE vkpeople_lib vkp_scheduler vkp_tracking vkp_sim vkp_train vkp_eval CLI11::CLI11 opencv_imgproc opencv_imgcodecs)

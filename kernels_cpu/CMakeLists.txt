@@ -13,6 +13,9 @@ add_library(vkp_kernels_cpu STATIC
   cpu_backend_slices.cpp
   cpu_backend_template.cpp
   cpu_backend_thermal.cpp
+  cpu_backend_segments.cpp
+  disparity_floor_cut.cpp
+  disparity_segment_cut.cpp
   edge_gradients.cpp
   integral_image.cpp
   template_scores.cpp

@@ -35,4 +35,6 @@ vkp_embed_shaders(vkp_shaders
   integral_image_cols.comp
   template_scores.comp
   thermal_filter.comp
+  disparity_floor_cut.comp
+  disparity_segment_cut.comp
 )

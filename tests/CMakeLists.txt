@@ -44,6 +44,11 @@ add_executable(vkpeople_tests test_main.cpp test_support.cpp equivalence_support
   template_cli_test.cpp
   template_kernels_equivalence_test.cpp
   thermal_filter_equivalence_test.cpp
+  thermal_people_test.cpp
+  thermal_fusion_test.cpp
+  stereo_segments_test.cpp
+  stereo_segments_equivalence_test.cpp
+  stereo_segments_sim_test.cpp
   stereo_thermal_calibration_test.cpp
   calibrate_cli_test.cpp
   slices_test.cpp

@@ -23,7 +23,7 @@ const std::vector<std::string> kKernels = {
     "sgm_cost",            "sgm_aggregate",     "sgm_select",         "yd_histogram",       "scale_adaptive_filter",
     "stereo_prefilter",    "block_match",       "disparity_lr_check", "disparity_to_depth", "plan_view_density",
     "depth_slice_codes",   "slice_histogram",   "slice_masks",        "edge_gradients",     "integral_image",
-    "template_scores",     "thermal_filter"};
+    "template_scores",     "thermal_filter",    "disparity_floor_cut", "disparity_segment_cut"};
 
 const std::map<std::string, std::string> kShaderParts = {
     {"integral_histogram_rows", "integral_histogram"},

@@ -16,5 +16,7 @@ add_library(vkp_train STATIC
   rdsf/stage_cascade.cpp
   slices/slices_trainer.cpp
   template_asc/template_trainer.cpp
+  thermal/fusion_calibration.cpp
+  thermal/thermal_trainer.cpp
 )
 target_link_libraries(vkp_train PUBLIC vkp_engine vkp_eval vkp_kernels_cpu PRIVATE opencv_ml)

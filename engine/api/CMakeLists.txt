@@ -6,7 +6,10 @@ add_library(vkpeople_lib STATIC
   planview_people_detector.cpp
   rdsf_people_detector.cpp
   slices_people_detector.cpp
+  stereo_segments_people_detector.cpp
+  stereo_thermal_people_detector.cpp
   template_people_detector.cpp
+  thermal_people_detector.cpp
   sensor_frame.cpp
   stereo_matcher.cpp
 )

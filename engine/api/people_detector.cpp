@@ -7,6 +7,8 @@
 #include "engine/api/planview_people_detector.h"
 #include "engine/api/rdsf_people_detector.h"
 #include "engine/api/slices_people_detector.h"
+#include "engine/api/stereo_segments_people_detector.h"
+#include "engine/api/stereo_thermal_people_detector.h"
 #include "engine/api/template_people_detector.h"
 #include "engine/core/error.h"
 
@@ -26,7 +28,9 @@ Registry& registry() {
                     {{"rdsf", [](const DetectorParams& p) { return make_rdsf_detector(p); }},
                      {"planview", [](const DetectorParams& p) { return make_planview_detector(p); }},
                      {"slices", [](const DetectorParams& p) { return make_slices_detector(p); }},
-                     {"template", [](const DetectorParams& p) { return make_template_detector(p); }}}};
+                     {"template", [](const DetectorParams& p) { return make_template_detector(p); }},
+                     {"stereo-segments", [](const DetectorParams& p) { return make_stereo_segments_detector(p); }},
+                     {"stereo-thermal", [](const DetectorParams& p) { return make_stereo_thermal_detector(p); }}}};
   return r;
 }
 

@@ -34,6 +34,7 @@
 #include "engine/kernels/kernel_list.h"
 #include "engine/kernels/plan_view_layout.h"
 #include "engine/kernels/rdsf_kernels.h"
+#include "engine/kernels/segment_kernels.h"
 #include "engine/kernels/sgm_volumes.h"
 #include "engine/kernels/template_layout.h"
 #include "engine/kernels/thermal_layout.h"
@@ -269,6 +270,19 @@ class Backend {
   // image (uint16 per pixel, thermal_image_bytes) through bank (params.filters ThermalFilter) ->
   // response (float per pixel, thermal_response_bytes). kernels_cpu/thermal_filter.h
   void thermal_filter(const Buffer& image, const Buffer& bank, const ThermalFilterParams& params, Buffer& response);
+
+  // --- stereo segments, seed 002 sec. 3.2 (engine/kernels/segment_kernels.h) ---
+  // Floor removal before the Y-D plane: disparity (uint16, disparity_bytes) -> out (the same
+  // layout), every pixel whose 3D point lies less than the params' height above the floor set to
+  // 0 (the test is written without a divide, so both backends keep the same pixels). out may not
+  // alias disparity. kernels_cpu/disparity_floor_cut.h
+  void disparity_floor_cut(const Buffer& disparity, const DisparityFloorCutParams& params, Buffer& out);
+  // The segment cut-out of eqs. 29-30 for all of a frame's segments at once: disparity + segments
+  // (params.segments SegmentBox) -> labels (uint16 per pixel, segment_label_bytes: 1 + the first
+  // segment whose columns and value range hold the pixel, 0 for none) and rest (disparity with the
+  // labelled pixels set to 0). labels and rest are buffers of their own. kernels_cpu/disparity_segment_cut.h
+  void disparity_segment_cut(const Buffer& disparity, const Buffer& segments, const DisparitySegmentCutParams& params,
+                             Buffer& labels, Buffer& rest);
 
  protected:
   virtual void run_upload(Buffer& dst, const void* src, size_t bytes, size_t offset) = 0;

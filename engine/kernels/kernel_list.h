@@ -72,7 +72,11 @@
                       const Buffer& codebook, const TemplateScoreParams& params, Buffer& scores))    \
   /* thermal filter bank */                                                                              \
   X(thermal_filter, (const Buffer& image, const Buffer& bank, const ThermalFilterParams& params,        \
-                     Buffer& response))
+                     Buffer& response))                                                                  \
+  /* stereo segments (seed 002): floor removal and segment cut-out */                                   \
+  X(disparity_floor_cut, (const Buffer& disparity, const DisparityFloorCutParams& params, Buffer& out))  \
+  X(disparity_segment_cut, (const Buffer& disparity, const Buffer& segments,                             \
+                            const DisparitySegmentCutParams& params, Buffer& labels, Buffer& rest))
 
 #define VKP_KERNEL_RUN_PURE(name, params) virtual void run_##name params = 0;
 #define VKP_KERNEL_RUN_OVERRIDE(name, params) void run_##name params override;

@@ -29,6 +29,7 @@ namespace {
 struct DetectOptions {
   std::string input;
   std::optional<std::string> camera;
+  bool no_verify = false;
   std::string method = "rdsf";
   BackendChoice backend;
   std::string ground = "auto";
@@ -99,7 +100,10 @@ void write_windows(const std::string& path, const std::vector<ScoredWindow>& win
 DetectorParams detector_params(const DetectOptions& o, std::shared_ptr<Backend> backend) {
   DetectorParams p;
   p.backend = std::move(backend);
-  p.model_path = o.model.empty() ? default_model_path(o.method + ".json") : o.model;
+  // stereo-thermal's model is the thermal one (its filter bank and fusion thresholds); stereo-segments has none.
+  const std::string model = o.method == "stereo-thermal" ? "thermal" : o.method;
+  p.model_path = o.model.empty() ? default_model_path(model + ".json") : o.model;
+  p.stereo_segments.verify = !o.no_verify;
   p.floor = parse_ground(o.ground);
   p.keep_windows = !o.windows.empty();
   p.rdsf.occlusion = !o.no_occlusion;
@@ -152,9 +156,10 @@ StereoSource stereo_source(const DetectOptions& o) {
     require(o.left.empty() && o.right.empty(), "--input: give a dataset or --left/--right, not both");
     std::error_code ec;
     require(std::filesystem::is_directory(o.input, ec) && is_dataset_dir(o.input),
-            "--input: " + o.input + ": --method template reads a stereo dataset folder made by simulate");
+            "--input: " + o.input + ": --method " + o.method + " reads a stereo dataset folder made by simulate");
     return StereoSource::dataset(o.input, o.camera);
   }
+  require(o.method == "template", "--input: --method " + o.method + " reads a stereo dataset folder made by simulate");
   require(!o.left.empty() && !o.right.empty(), "--left and --right: --method template needs both views (or --input)");
   require(o.background.size() == 2, "--background: the person-free left and right views are needed with --left/--right");
   require(o.camera.has_value(), "--camera: the stereo rig's camera file is needed with --left/--right");
@@ -192,7 +197,8 @@ int run_detect_stereo(const DetectOptions& o) {
 }
 
 int run_detect(const DetectOptions& o) {
-  if (o.method == "template") return run_detect_stereo(o);
+  if (o.method == "template" || o.method == "stereo-segments" || o.method == "stereo-thermal")
+    return run_detect_stereo(o);
   require(!o.input.empty(), "--input: required for --method " + o.method);
   require(o.left.empty() && o.right.empty() && o.background.empty(),
           "--left/--right/--background: only with --method template (stereo)");
@@ -229,7 +235,9 @@ CommandRunner add_detect_command(CLI::App& app) {
                   "a .pcd, a depth .png (with --camera), a folder, a pattern, or a simulate dataset (for --method "
                   "template: a stereo dataset with its person-free views)");
   cmd->add_option("--camera", o->camera, "camera file (OpenCV YAML/JSON)");
-  cmd->add_option("--method", o->method, "detector: rdsf (default for depth input), planview, slices, or template (stereo)");
+  cmd->add_option("--method", o->method,
+                  "detector: rdsf (default for depth input), planview, slices, template (stereo), stereo-segments "
+                  "(stereo) or stereo-thermal (stereo + thermal)");
   add_backend_options(cmd, o->backend);
   cmd->add_option("--ground", o->ground, "auto, or the floor plane a,b,c,d (normal up, d = camera height)");
   cmd->add_option("--model", o->model, "model file (default: models/METHOD.json)");
@@ -259,6 +267,8 @@ CommandRunner add_detect_command(CLI::App& app) {
   cmd->add_option("--classifier", o->classifier, "template: both (the cascade), template or asc alone")
       ->check(CLI::IsMember({"both", "template", "asc"}))
       ->capture_default_str();
+  cmd->add_flag("--no-verify", o->no_verify,
+                "stereo-segments, stereo-thermal: every segment, without the head-shoulder verification");
   cmd->add_flag("--full-scan", o->full_scan, "template: the full multi-scale scan instead of the foreground's windows");
   cmd->add_option("--max-disparity", o->max_disparity, "template: block matching's disparity candidates, pixels")
       ->check(CLI::Range(4, 256))

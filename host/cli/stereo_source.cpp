@@ -25,6 +25,7 @@ StereoSource StereoSource::dataset(const std::string& dir, const std::optional<s
     if (!f.has("left") || !f.has("right")) continue;
     s.lefts_.push_back(f.path("left"));
     s.rights_.push_back(f.path("right"));
+    s.thermals_.push_back(f.has("thermal") ? f.path("thermal") : std::string());
     s.numbers_.push_back(f.index);
     s.times_.push_back(d.fps > 0 ? f.index / d.fps : 0.0);
   }
@@ -58,6 +59,8 @@ SensorFrame StereoSource::load_frame(size_t i) const {
   require_io(camera_.stereo->left.width() == shape.width && camera_.stereo->left.height() == shape.height,
              lefts_[i] + ": the view is not the size the camera file gives");
   f.camera = camera_;
+  // The simulator's thermal frames are kelvin x 100.
+  if (!thermals_.empty() && !thermals_.at(i).empty()) f.thermal = read_thermal_image(thermals_[i], 0.01);
   f.timestamp_s = time_s(i).value_or(0.0);
   f.source = lefts_[i];
   return f;

@@ -1,5 +1,6 @@
-// The stereo frames `detect --method template` reads: a simulate dataset's left/right views with
-// its person-free views and camera setup, or one pair of files with --background and --camera.
+// The stereo frames `detect --method template|stereo-segments|stereo-thermal` reads: a simulate
+// dataset's left/right views (and thermal image, where it has one) with its person-free views and
+// camera setup, or (template) one pair of files with --background and --camera.
 #pragma once
 #include <optional>
 #include <string>
@@ -28,7 +29,7 @@ class StereoSource {
   std::optional<double> time_s(size_t i) const;
 
  private:
-  std::vector<std::string> lefts_, rights_;
+  std::vector<std::string> lefts_, rights_, thermals_;  // thermals_: "" where a frame has none
   std::vector<int> numbers_;
   std::vector<double> times_;
   StereoPair background_;

@@ -1,7 +1,8 @@
 // vkpeople train METHOD: trains a detector's model on simulated datasets and writes it with
 // MODEL.report.json beside it. rdsf (docs/methods/rdsf_training.md) is here; planview
 // (docs/methods/planview.md) in train_planview.cpp, slices (docs/methods/slices.md) in
-// train_slices.cpp, template (docs/methods/template_asc.md) in train_template.cpp.
+// train_slices.cpp, template (docs/methods/template_asc.md) in train_template.cpp, thermal
+// (docs/methods/stereo_thermal.md) in train_thermal.cpp.
 #include <iostream>
 #include <memory>
 
@@ -13,6 +14,7 @@
 #include "host/cli/train_planview.h"
 #include "host/cli/train_slices.h"
 #include "host/cli/train_template.h"
+#include "host/cli/train_thermal.h"
 
 namespace vkp::cli {
 
@@ -109,7 +111,9 @@ CommandRunner add_train_command(CLI::App& app) {
   const CommandRunner planview = add_train_planview(*train);
   const CommandRunner slices = add_train_slices(*train);
   const CommandRunner template_asc = add_train_template(*train);
-  return [train, rdsf, planview, slices, template_asc] {
+  const CommandRunner thermal = add_train_thermal(*train);
+  return [train, rdsf, planview, slices, template_asc, thermal] {
+    if (train->got_subcommand("thermal")) return thermal();
     if (train->got_subcommand("planview")) return planview();
     if (train->got_subcommand("slices")) return slices();
     if (train->got_subcommand("template")) return template_asc();

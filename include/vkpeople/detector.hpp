@@ -62,6 +62,14 @@ struct TemplateParams {
   int max_disparity = 32;  // block matching's disparity candidates, pixels; 4..256
 };
 
+// Seed 002's stereo detectors ("stereo-segments": stereo frames; "stereo-thermal": stereo frames
+// with a thermal image and the camera setup's thermal section).
+struct StereoSegmentsParams {
+  // The head-shoulder verification (eqs. 31-43); false: every segment is reported (seed 002's
+  // segmentation alone, for measuring what the verification gives).
+  bool verify = true;
+};
+
 struct DetectorParams {
   // Where the kernels run; default (null): create_backend(BackendKind::Auto). Share one backend
   // between detectors that run on the same device.
@@ -82,6 +90,7 @@ struct DetectorParams {
   std::optional<double> min_score;
   RdsfParams rdsf;
   TemplateParams template_asc;
+  StereoSegmentsParams stereo_segments;
 };
 
 // One scanned window, where the detector reports them (DetectorParams::keep_windows).

@@ -10,4 +10,5 @@
 #include <vkpeople/io.hpp>
 #include <vkpeople/log.hpp>
 #include <vkpeople/stereo.hpp>
+#include <vkpeople/thermal.hpp>
 #include <vkpeople/version.hpp>
