@@ -49,6 +49,7 @@ add_executable(vkpeople_tests test_main.cpp test_support.cpp equivalence_support
   stereo_segments_test.cpp
   stereo_segments_equivalence_test.cpp
   stereo_segments_sim_test.cpp
+  stereo_thermal_sim_test.cpp
   stereo_thermal_calibration_test.cpp
   calibrate_cli_test.cpp
   slices_test.cpp

@@ -60,12 +60,6 @@ WarmBlob measure(const cv::Mat& labels, const std::vector<float>& response, int 
   return b;
 }
 
-bool passes(const WarmBlob& b, const ImageShape& shape, const BlobRules& r) {
-  if (b.pixels == 0 || b.box.h < r.min_height * shape.height) return false;
-  const double aspect = b.box.h / b.box.w, fill = b.pixels / (b.box.w * b.box.h);
-  return aspect >= r.min_aspect && aspect <= r.max_aspect && fill >= r.min_fill && fill <= r.max_fill;
-}
-
 // Pixels at least r.grow that are connected to one at least r.threshold: a body's dimmer clothes
 // stay with its warm face and hands, and dim things that touch nothing warm are dropped.
 cv::Mat hysteresis_mask(std::span<const float> response, const ImageShape& shape, const BlobRules& r) {
@@ -117,7 +111,20 @@ std::vector<std::pair<int, int>> profile_cuts(std::span<const int> profile, doub
   return ranges;
 }
 
+bool shaped_like_a_person(const WarmBlob& b, const ImageShape& shape, const BlobRules& r) {
+  if (b.pixels == 0 || b.box.h < r.min_height * shape.height) return false;
+  const double aspect = b.box.h / b.box.w, fill = b.pixels / (b.box.w * b.box.h);
+  return aspect >= r.min_aspect && aspect <= r.max_aspect && fill >= r.min_fill && fill <= r.max_fill;
+}
+
 std::vector<WarmBlob> warm_people(std::span<const float> response, const ImageShape& shape, const BlobRules& r) {
+  std::vector<WarmBlob> people;
+  for (const WarmBlob& b : warm_candidates(response, shape, r))
+    if (shaped_like_a_person(b, shape, r)) people.push_back(b);
+  return people;
+}
+
+std::vector<WarmBlob> warm_candidates(std::span<const float> response, const ImageShape& shape, const BlobRules& r) {
   cv::Mat mask = hysteresis_mask(response, shape, r);
   if (r.close_px > 0) {
     // Taller than wide: it joins the pieces of one upright body (legs cut off by a cold belt)
@@ -142,10 +149,8 @@ std::vector<WarmBlob> warm_people(std::span<const float> response, const ImageSh
         for (const auto& [a, b] : cuts) pieces.push_back({l, box.x + a, box.x + b, true});
       }
     }
-    for (const Piece& p : pieces) {
-      const WarmBlob b = measure(labels, copy, shape.width, p, box);
-      if (passes(b, shape, r)) people.push_back(b);
-    }
+    for (const Piece& p : pieces)
+      if (const WarmBlob b = measure(labels, copy, shape.width, p, box); b.pixels > 0) people.push_back(b);
   }
   return people;
 }

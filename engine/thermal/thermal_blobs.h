@@ -24,7 +24,15 @@ struct WarmBlob {
 // on either side. One range (the whole) when there is no such valley.
 std::vector<std::pair<int, int>> profile_cuts(std::span<const int> profile, double valley);
 
-// The people the rules find in `response` (shape.pixels() floats).
+// The warm blobs of `response` (shape.pixels() floats) and the pieces wider ones split into, before
+// the shape tests: what the mask rules (threshold, grow, close_px, min_height, max_width_ratio,
+// split_valley) make of the image.
+std::vector<WarmBlob> warm_candidates(std::span<const float> response, const ImageShape& shape, const BlobRules& rules);
+
+// The shape and size tests of one candidate (min_height, aspect, fill).
+bool shaped_like_a_person(const WarmBlob& b, const ImageShape& shape, const BlobRules& rules);
+
+// The candidates that pass the shape tests: the people the rules find.
 std::vector<WarmBlob> warm_people(std::span<const float> response, const ImageShape& shape, const BlobRules& rules);
 
 }  // namespace vkp::thermal

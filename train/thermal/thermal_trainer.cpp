@@ -181,20 +181,32 @@ BlobRules choose_rules(Backend& backend, const std::vector<LabelledImage>& image
   best.min_height = 0.6 * heights[heights.size() / 20];
   double best_f1 = -1;
   BoxScore best_score;
+  // The mask rules make the candidates (the costly part, once per setting); the shape rules only
+  // filter them.
   for (double t : {0.4, 0.55, 0.7})
     for (double g : {0.1, 0.2, 0.3, 1.0})
-    for (int close : {1, 3, 6})
-      for (double aspect : {0.8, 1.2})
-        for (double fill : {0.2, 0.35})
-        for (double full : {0.75, 1.0})
-          for (double valley : {0.3, 0.5, 0.7}) {
-            BlobRules r = best;
-            r.threshold = t * 255, r.grow = std::min(g, t) * 255, r.close_px = close, r.min_aspect = aspect, r.min_fill = fill, r.max_fill = full, r.split_valley = valley;
-            BoxScore s;
-            for (size_t i = 0; i < images.size(); ++i)
-              s += score_boxes(boxes_of(warm_people(filtered[i].response, images[i].image.shape, r)), images[i].truth, 0.3);
-            if (s.f1() > best_f1) best_f1 = s.f1(), best = r, best_score = s;
-          }
+      for (int close : {1, 3, 6})
+        for (double valley : {0.3, 0.5, 0.7}) {
+          BlobRules mask = best;
+          mask.threshold = t * 255, mask.grow = std::min(g, t) * 255, mask.close_px = close, mask.split_valley = valley;
+          std::vector<std::vector<WarmBlob>> candidates;
+          for (size_t i = 0; i < images.size(); ++i)
+            candidates.push_back(warm_candidates(filtered[i].response, images[i].image.shape, mask));
+          for (double aspect : {0.8, 1.2})
+            for (double fill : {0.2, 0.35})
+              for (double full : {0.75, 1.0}) {
+                BlobRules r = mask;
+                r.min_aspect = aspect, r.min_fill = fill, r.max_fill = full;
+                BoxScore s;
+                for (size_t i = 0; i < images.size(); ++i) {
+                  std::vector<ImageBox> boxes;
+                  for (const WarmBlob& c : candidates[i])
+                    if (shaped_like_a_person(c, images[i].image.shape, r)) boxes.push_back(c.box);
+                  s += score_boxes(boxes, images[i].truth, 0.3);
+                }
+                if (s.f1() > best_f1) best_f1 = s.f1(), best = r, best_score = s;
+              }
+        }
   if (report != nullptr)
     (*report)["training_score"] = {{"f1", best_f1},
                                    {"precision", best_score.precision()},
