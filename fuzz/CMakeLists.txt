@@ -40,6 +40,8 @@ set(reader_sources
   slices/slices_model.cpp
   kernels/template_layout.cpp
   template_asc/template_model.cpp
+  thermal/thermal_model.cpp
+  io/thermal_points_csv.cpp
   rdsf/rdsf_rectangles.cpp
   stereo/stereo_image.cpp
 )
@@ -64,6 +66,8 @@ set(VKP_FUZZ_TARGETS
   slices_model_fuzz
   stereo_views_fuzz
   template_model_fuzz
+  thermal_model_fuzz
+  thermal_points_fuzz
 )
 foreach(target IN LISTS VKP_FUZZ_TARGETS)
   add_executable(${target} ${target}.cpp)

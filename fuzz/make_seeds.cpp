@@ -19,6 +19,8 @@
 #include "engine/planview/planview_model.h"
 #include "engine/slices/slices_model.h"
 #include "engine/template_asc/template_model.h"
+#include "engine/thermal/thermal_model.h"
+#include "engine/io/thermal_points_csv.h"
 #include "engine/rdsf/rdsf_model.h"
 #include "fuzz/fuzz_support.h"
 
@@ -312,6 +314,24 @@ void template_model_seeds(const fs::path& repo_model) {
        written("m.json", [&](const std::string& p) { vkp::tmpl::write_model(p, real); }));
 }
 
+// A one-part thermal model, the shipped one, and a few correspondences.
+void thermal_seeds(const fs::path& repo_model) {
+  vkp::thermal::Model small;
+  small.intensity = vkp::thermal::Part{{{200, 60, 100, 255}}, {}};
+  small.fusion = vkp::thermal::Fusion{0.1, 0.2};
+  seed("thermal_model_fuzz", "small.json", written("m.json", [&](const std::string& p) { vkp::thermal::write_model(p, small); }));
+  if (fs::exists(repo_model)) {
+    const vkp::thermal::Model real = vkp::thermal::read_model(repo_model.string());
+    seed("thermal_model_fuzz", "thermal.json",
+         written("m.json", [&](const std::string& p) { vkp::thermal::write_model(p, real); }));
+  }
+  std::vector<vkp::ThermalCorrespondence> points;
+  for (int i = 0; i < 9; ++i)
+    points.push_back({Eigen::Vector3d(0.1 * i - 0.4, 0.05 * (i % 3), 2.0 + 0.1 * i), Eigen::Vector2d(100.0 + 7 * i, 90.5 + i)});
+  seed("thermal_points_fuzz", "nine.csv", vkp::thermal_points_csv(points));
+  seed("thermal_points_fuzz", "crlf.csv", "x,y,z,u,v\r\n 0.1, 0.2 ,2,100,100\r\n\r\n");
+}
+
 int main(int argc, char** argv) {
   if (argc != 2) {
     std::fprintf(stderr, "usage: make_fuzz_seeds CORPUS_DIR (fuzz/corpus)\n");
@@ -329,6 +349,7 @@ int main(int argc, char** argv) {
     planview_model_seeds(fs::path(VKP_SOURCE_DIR) / "models" / "planview.json");
     slices_model_seeds(fs::path(VKP_SOURCE_DIR) / "models" / "slices.json");
     template_model_seeds(fs::path(VKP_SOURCE_DIR) / "models" / "template.json");
+    thermal_seeds(fs::path(VKP_SOURCE_DIR) / "models" / "thermal.json");
     frame_list_seeds();
     dataset_seeds();
   } catch (const std::exception& e) {

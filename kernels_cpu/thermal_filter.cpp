@@ -7,12 +7,6 @@
 
 namespace vkp::cpu {
 
-float thermal_filter_value(const ThermalFilter& f, float v) {
-  const float d = v - f.mean;
-  if (!(std::fabs(d) < f.spread)) return 0.0f;
-  return (f.high - f.low) * std::exp(-(d * d) / (f.spread * f.spread)) + f.low;
-}
-
 void thermal_filter(std::span<const uint16_t> image, std::span<const ThermalFilter> bank,
                     const ThermalFilterParams& p, std::span<float> response, ThreadPool* pool) {
   const size_t n = p.image.pixels();

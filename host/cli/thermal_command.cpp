@@ -2,6 +2,7 @@
 // One JSON object per image: {"source", "width", "height", "detections": [{"box", "score"}]};
 // with --truth, the images it annotates are scored (IoU >= 0.3) and the score is printed instead.
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -137,7 +138,13 @@ int run(const Options& o) {
   int scored = 0;
   for (const fs::path& source : images) {
     const ThermalImage image = read_thermal_image(source.string(), o.kelvin_per_unit);
+    const auto start = std::chrono::steady_clock::now();
     const ThermalDetections d = detector->detect(image);
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    double kernel_ms = 0;
+    for (const KernelTime& k : d.kernel_times) kernel_ms += k.ms;
+    std::cerr << "vkpeople: " << source.filename().string() << ": " << d.people.size() << " people, " << ms
+              << " ms (kernels " << kernel_ms << " ms)\n";
     const ThermalTruthImage* t = annotation_of(truth, source);
     if (t != nullptr) score += score_boxes(boxes_of(d), *t, 0.3), ++scored;
     const json j = image_json(source, image, d);
