@@ -35,6 +35,7 @@ ThermalTruthImage image_of(const json& e, const std::string& where) {
     const std::string at = where + ".persons[" + std::to_string(i) + "]";
     require_io(persons[i].is_object() && persons[i].contains("box"), at + ": needs \"box\"");
     t.people.push_back(box_of(persons[i]["box"], at + ".box"));
+    require_io(!persons[i].contains("rider") || persons[i]["rider"].is_boolean(), at + ".rider must be true or false");
     const bool rider = persons[i].value("rider", false) && persons[i].contains("vehicle_box");
     t.match.push_back(rider ? box_of(persons[i]["vehicle_box"], at + ".vehicle_box") : t.people.back());
   }

@@ -104,8 +104,10 @@ TEST_P(ThermalFilterEquivalence, RandomImagesAndBanksMatchCpu) {
   std::vector<uint16_t> img(s.pixels());
   for (uint16_t& v : img) v = static_cast<uint16_t>(kelvin ? room(rng) : any(rng));
   std::vector<ThermalFilter> bank = random_bank(rng, k.filters, kelvin ? 32000.0f : 65535.0f);
-  // A value exactly at a filter's clip edge and at its mean.
-  if (!img.empty()) img[0] = static_cast<uint16_t>(std::lround(bank[0].mean));
+  // A value exactly at a filter's mean, and one exactly at its clip edge (whole-number mean and spread).
+  bank[0].mean = std::round(bank[0].mean), bank[0].spread = std::max(1.0f, std::round(bank[0].spread));
+  if (!img.empty()) img[0] = static_cast<uint16_t>(bank[0].mean);
+  if (img.size() > 1 && bank[0].mean + bank[0].spread <= 65535) img[1] = static_cast<uint16_t>(bank[0].mean + bank[0].spread);
   test::expect_equivalent(*vulkan, filter_case(img, s, bank, 255));
 }
 

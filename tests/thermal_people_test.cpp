@@ -193,6 +193,8 @@ TEST(ThermalPeopleReal, LlvipPeopleAreTheSameOnBothBackends) {
   ASSERT_EQ(cpu.size(), gpu.size());
   for (size_t i = 0; i < cpu.size(); ++i) {
     EXPECT_EQ(cpu[i].box.u, gpu[i].box.u);
+    EXPECT_EQ(cpu[i].box.v, gpu[i].box.v);
+    EXPECT_EQ(cpu[i].box.w, gpu[i].box.w);
     EXPECT_EQ(cpu[i].box.h, gpu[i].box.h);
     EXPECT_NEAR(cpu[i].score, gpu[i].score, 1e-4);
   }
@@ -281,6 +283,15 @@ TEST(ThermalCli, BadInputGivesOneLineNamingIt) {
                               "--draw", tmp / "x.png");
   test::expect_one_line_error("train thermal --out " + (tmp / "m.json").string(), "--data or --annotations",
                               tmp / "m.json");
+  test::expect_one_line_error("train thermal --data " + tmp.string() + " --hold-out 0/2 --out " + (tmp / "m.json").string(),
+                              "--hold-out: needs --annotations", tmp / "m.json");
+  const fs::path twins = test::temp_dir("thermal_cli_twins");
+  cv::imwrite((twins / "a.png").string(), cv::Mat(20, 20, CV_8UC1, cv::Scalar(90)));
+  cv::imwrite((twins / "a.jpg").string(), cv::Mat(20, 20, CV_8UC1, cv::Scalar(90)));
+  test::expect_one_line_error("thermal --backend cpu --input " + twins.string() + " --out " + (tmp / "out").string(),
+                              "would write the same outputs", tmp / "out");
+  test::expect_one_line_error("thermal --backend cpu --input " + tmp.string() + " --draw " + tmp.string(),
+                              "is the --input folder");
   test::expect_one_line_error("train thermal --data " + tmp.string() + " --out " + (tmp / "m.json").string(),
                               tmp.filename().string(), tmp / "m.json");
 }

@@ -32,11 +32,17 @@ class StereoThermalPeopleDetector final : public PeopleDetector {
         verify_(p.stereo_segments.verify) {
     require(model_.fusion.has_value(),
             "DetectorParams::model_path: " + model_name_ + " has no fusion thresholds (train thermal --fusion-calibration)");
+    warmth_threshold_ = model_.fusion->eta2;
+    if (p.min_score) {
+      require(std::isfinite(*p.min_score), "DetectorParams::min_score: must be finite, got " + std::to_string(*p.min_score));
+      warmth_threshold_ = *p.min_score;
+    }
   }
 
   std::string name() const override { return "stereo-thermal"; }
   std::vector<Sensor> required_sensors() const override { return {Sensor::Stereo, Sensor::Thermal}; }
   BackendInfo backend() const override { return describe(*backend_); }
+  // A segment's score is its warm share S_f / S_p, reported from eta2 (eq. 66) up.
   double detection_threshold() const override { return model_.fusion->eta2; }
   void reset() override { pipeline_.reset(); }
 
@@ -58,7 +64,7 @@ class StereoThermalPeopleDetector final : public PeopleDetector {
     out.kernel_times = r.frame.kernel_times;
     out.kernel_times.insert(out.kernel_times.end(), filtered.times.begin(), filtered.times.end());
     fusion::FusionParams fp;
-    fp.eta1 = model_.fusion->eta1, fp.eta2 = model_.fusion->eta2, fp.warm = part.rules.threshold;
+    fp.eta1 = model_.fusion->eta1, fp.eta2 = warmth_threshold_, fp.warm = part.rules.threshold;
     for (const seg::StereoSegment& s : r.frame.segments) {
       if (s.pixels == 0 || (verify_ && !s.verification.accepted)) continue;
       ++out.windows_scanned;
@@ -83,6 +89,7 @@ class StereoThermalPeopleDetector final : public PeopleDetector {
   std::string model_name_;
   thermal::Model model_;
   bool verify_;
+  double warmth_threshold_ = 0;  // eta2, or DetectorParams::min_score
 };
 
 }  // namespace

@@ -90,7 +90,8 @@ YdSegment cut_one(YdPlane& p, const YdParams& params, const Edge& edge, int b_mi
   const double dh2 = dh / 2;                                                                      // eq. 26
   const double up = k1 - dh2 * d_plus > 0 ? k1 * d_plus / (k1 - dh2 * d_plus) : std::numeric_limits<double>::infinity();
   const double down = k1 * d_minus / (k1 + dh2 * d_minus);
-  const int up_bin = std::min(s.bins - 1, static_cast<int>(std::floor(std::min(up, 1e9) * s.bins_per_pixel)));
+  // Clamped as a double: an unbounded d-hat+ (eq. 26 past the camera) must not reach the int cast.
+  const int up_bin = static_cast<int>(std::min<double>(s.bins - 1, std::floor(up * s.bins_per_pixel)));
   const int down_bin = std::max(b_min, static_cast<int>(std::ceil(down * s.bins_per_pixel)));
   const double floor_mass = o.widen_factor * wb / 8;
   seg.bin_hi = widen(p, hi, up_bin, 1, seg.col_lo, seg.col_hi, floor_mass);                        // eq. 27

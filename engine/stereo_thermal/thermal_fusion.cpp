@@ -1,6 +1,7 @@
 #include "engine/stereo_thermal/thermal_fusion.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "engine/core/error.h"
 
@@ -21,9 +22,12 @@ FusionEvidence fuse_segment(std::span<const SegmentPixel> segment, const StereoR
     const Eigen::Vector3d left = rig.left.back_project(p.x, p.y, rig.depth_from_disparity(p.disparity));
     const Eigen::Vector3d t = thermal.to_thermal.apply(left);
     const std::optional<Eigen::Vector2d> px = cam.project(t);
-    if (!px || !cam.inside(*px)) continue;
+    if (!px) continue;
+    // Pixel centres sit on whole numbers (cx = (width - 1) / 2): pixel i spans [i - 0.5, i + 0.5).
+    const long u = std::lround(px->x()), v = std::lround(px->y());
+    if (u < 0 || v < 0 || u >= cam.width() || v >= cam.height()) continue;
     depths.push_back(t.z());
-    const size_t i = static_cast<size_t>(px->y()) * cam.width() + static_cast<size_t>(px->x());
+    const size_t i = static_cast<size_t>(v) * cam.width() + static_cast<size_t>(u);
     if (covered[i]) continue;
     covered[i] = 1;
     e.sp += 1;

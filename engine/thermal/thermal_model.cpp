@@ -47,9 +47,17 @@ Part parse_part(const json& j, const std::string& where, const std::string& name
   const json& bank = member(j, "bank", name);
   if (!bank.is_array() || bank.empty() || bank.size() > static_cast<size_t>(kMaxThermalFilters))
     fail(name, where + ".bank must be an array of 1.." + std::to_string(kMaxThermalFilters) + " filters");
-  for (const json& f : bank)
-    p.bank.push_back({static_cast<float>(number(f, "mean", name)), static_cast<float>(number(f, "spread", name)),
-                      static_cast<float>(number(f, "low", name)), static_cast<float>(number(f, "high", name))});
+  for (size_t k = 0; k < bank.size(); ++k) {
+    // Each value range-checked as a double, before narrowing to the kernel's float.
+    const std::string at = where + ".bank[" + std::to_string(k) + "].";
+    const auto value = [&](const char* key, double hi) {
+      if (!bank[k].is_object() || !bank[k].contains(key)) fail(name, at + key + " is missing");
+      const double v = number(bank[k], key, name);
+      in_range(v, 0, hi, at + key, name);
+      return static_cast<float>(v);
+    };
+    p.bank.push_back({value("mean", 65535), value("spread", 65535), value("low", 255), value("high", 255)});
+  }
   const json& r = member(j, "rules", name);
   p.rules = {number(r, "threshold", name),      number(r, "grow", name), integer_field(r, "close_px", 0, 32, where + ".rules.", name),
              number(r, "min_height", name),     number(r, "min_aspect", name),

@@ -157,7 +157,7 @@ StereoSource stereo_source(const DetectOptions& o) {
     std::error_code ec;
     require(std::filesystem::is_directory(o.input, ec) && is_dataset_dir(o.input),
             "--input: " + o.input + ": --method " + o.method + " reads a stereo dataset folder made by simulate");
-    return StereoSource::dataset(o.input, o.camera);
+    return StereoSource::dataset(o.input, o.camera, o.method == "template");
   }
   require(o.method == "template", "--input: --method " + o.method + " reads a stereo dataset folder made by simulate");
   require(!o.left.empty() && !o.right.empty(), "--left and --right: --method template needs both views (or --input)");
@@ -172,7 +172,7 @@ int run_detect_stereo(const DetectOptions& o) {
   const StereoSource source = stereo_source(o);
   std::shared_ptr<Backend> backend = make_backend(o.backend);
   DetectorParams params = detector_params(o, backend);
-  params.template_asc.background = source.background();
+  if (o.method == "template") params.template_asc.background = source.background();
   params.keep_windows = params.keep_windows || !o.draw.empty();
   auto detector = PeopleDetector::create(o.method, params);
 

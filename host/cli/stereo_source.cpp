@@ -18,7 +18,8 @@ CameraSetup stereo_setup(const std::string& path) {
 
 }  // namespace
 
-StereoSource StereoSource::dataset(const std::string& dir, const std::optional<std::string>& camera) {
+StereoSource StereoSource::dataset(const std::string& dir, const std::optional<std::string>& camera,
+                                   bool with_background) {
   const SimDataset d = open_dataset(dir);
   StereoSource s;
   for (const SimFrameFiles& f : d.frames) {
@@ -30,7 +31,7 @@ StereoSource StereoSource::dataset(const std::string& dir, const std::optional<s
     s.times_.push_back(d.fps > 0 ? f.index / d.fps : 0.0);
   }
   require_io(!s.lefts_.empty(), dir + ": the dataset has no stereo views (scenario " + d.scenario + ")");
-  s.background_ = read_background_views(d);
+  if (with_background) s.background_ = read_background_views(d);
   s.camera_ = camera ? stereo_setup(*camera) : d.camera;
   require_io(s.camera_.stereo.has_value(), dir + ": the dataset's camera setup has no stereo rig");
   return s;
@@ -52,7 +53,7 @@ SensorFrame StereoSource::load_frame(size_t i) const {
   SensorFrame f;
   f.stereo = read_stereo_pair(lefts_.at(i), rights_.at(i));
   const ImageShape shape = f.stereo->left.shape;
-  require_io(shape == background_.left.shape,
+  require_io(background_.left.shape.pixels() == 0 || shape == background_.left.shape,
              lefts_[i] + ": the view is " + std::to_string(shape.width) + "x" + std::to_string(shape.height) +
                  ", the person-free views " + std::to_string(background_.left.shape.width) + "x" +
                  std::to_string(background_.left.shape.height));

@@ -14,14 +14,15 @@ namespace vkp::cli {
 class StereoSource {
  public:
   // A dataset folder made by `simulate` (a stereo scenario). camera: overrides its camera.yml.
-  static StereoSource dataset(const std::string& dir, const std::optional<std::string>& camera);
+  // with_background: its person-free views are read (and required), for subtraction stereo.
+  static StereoSource dataset(const std::string& dir, const std::optional<std::string>& camera, bool with_background);
   // One pair and the person-free pair; camera: the rig's file (needs a stereo section).
   static StereoSource files(const std::string& left, const std::string& right, const std::string& background_left,
                             const std::string& background_right, const std::string& camera);
 
   size_t size() const { return lefts_.size(); }
   SensorFrame load_frame(size_t i) const;
-  const StereoPair& background() const { return background_; }
+  const StereoPair& background() const { return background_; }  // empty where not read
   const CameraSetup& camera() const { return camera_; }
   int frame_number(size_t i) const { return numbers_.at(i); }
   std::string name(size_t i) const;

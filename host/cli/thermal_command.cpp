@@ -54,6 +54,11 @@ std::vector<fs::path> images_of(const std::string& input) {
   require_io(!ec, "--input: " + input + ": cannot list the folder");
   require_io(!out.empty(), "--input: " + input + ": no .png/.jpg/.tif images in the folder");
   std::sort(out.begin(), out.end());
+  // The outputs are named after the image without its extension: two images may not share it.
+  for (size_t i = 1; i < out.size(); ++i)
+    for (size_t j = 0; j < i; ++j)
+      require_io(out[i].stem() != out[j].stem(), "--input: " + input + ": " + out[j].filename().string() + " and " +
+                                                     out[i].filename().string() + " would write the same outputs");
   return out;
 }
 
@@ -119,6 +124,10 @@ int run(const Options& o) {
   const bool many = images.size() > 1 || fs::is_directory(o.input);
   require(!many || o.draw.empty() || !fs::path(o.draw).has_extension(),
           "--draw: with a folder of images, name a folder (one PNG per image), got " + o.draw);
+  std::error_code same;
+  for (const std::string& dir : {o.draw, o.out})
+    require(!many || dir.empty() || !fs::equivalent(dir, o.input, same),
+            "--draw/--out: " + dir + " is the --input folder; its images would be overwritten");
   std::vector<ThermalTruthImage> truth;
   const HoldOut h = parse_hold_out(o.hold_out, "--hold-out");
   require(o.hold_out.empty() || !o.truth.empty(), "--hold-out: needs --truth");

@@ -38,6 +38,7 @@ thermal::Part trained(Backend& backend, const std::vector<thermal::LabelledImage
 
 int run(const Options& o) {
   require(!o.data.empty() || !o.annotations.empty(), "--data or --annotations: give the images to learn from");
+  require(o.hold_out.empty() || !o.annotations.empty(), "--hold-out: needs --annotations");
   const auto start = std::chrono::steady_clock::now();
   const auto backend = make_backend(o.backend);
   thermal::Model m;

@@ -22,6 +22,7 @@ struct Candidate {
 };
 
 struct Sequence {
+  std::string dir;
   DetectionsFile truth;
   std::vector<std::vector<Candidate>> frames;
   std::vector<int> frame_numbers;
@@ -40,6 +41,7 @@ Sequence candidates_of(Backend& backend, const SimDataset& d, const Part& part, 
   require(d.camera.thermal && d.camera.stereo, d.dir + ": --fusion-calibration needs datasets with stereo and thermal");
   seg::StereoSegmentsPipeline pipeline(backend, std::nullopt);
   Sequence s;
+  s.dir = d.dir;
   s.truth = d.truth;
   fusion::FusionParams fp;
   fp.warm = part.rules.threshold;
@@ -66,6 +68,12 @@ Sequence candidates_of(Backend& backend, const SimDataset& d, const Part& part, 
   return s;
 }
 
+const FrameDetections& truth_frame(const Sequence& s, int frame) {
+  for (const FrameDetections& f : s.truth.frames)
+    if (f.frame == frame) return f;
+  throw io_error(s.dir + ": truth.json has no frame " + std::to_string(frame));
+}
+
 struct Totals {
   int tp = 0, fp = 0, truths = 0;
   double precision() const { return tp + fp > 0 ? static_cast<double>(tp) / (tp + fp) : 1.0; }
@@ -80,7 +88,7 @@ Totals score(const std::vector<Sequence>& seqs, double eta1, double eta2) {
     DetectionsFile truth = s.truth, pred;
     truth.frames.clear();
     for (size_t k = 0; k < s.frames.size(); ++k) {
-      truth.frames.push_back(s.truth.frames.at(static_cast<size_t>(s.frame_numbers[k])));
+      truth.frames.push_back(truth_frame(s, s.frame_numbers[k]));
       FrameDetections f;
       f.frame = s.frame_numbers[k];
       for (const Candidate& c : s.frames[k])
