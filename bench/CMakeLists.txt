@@ -10,6 +10,7 @@ add_executable(vkpeople_bench bench_main.cpp bench_support.cpp
   slices_detector_bench.cpp
   stereo_bm_bench.cpp
   stereo_sgm_bench.cpp
+  stereo_thermal_bench.cpp
   template_detector_bench.cpp
   yd_plane_bench.cpp
 )
