@@ -38,8 +38,9 @@ std::vector<KernelTime> YdPlaneBuilder::run(std::span<const uint16_t> disparity)
   return recording.submit();
 }
 
-YdPlane YdPlaneBuilder::build(std::span<const uint16_t> disparity) {
-  run(disparity);
+YdPlane YdPlaneBuilder::build(std::span<const uint16_t> disparity, std::vector<KernelTime>* times) {
+  std::vector<KernelTime> t = run(disparity);
+  if (times != nullptr) times->insert(times->end(), t.begin(), t.end());
   YdPlane out{plane_, std::vector<float>(plane_.cells())};
   backend_.download(*psi_hat_, out.psi_hat.data(), plane_.bytes());
   return out;

@@ -27,7 +27,8 @@ class YdPlaneBuilder {
 
   // Records upload + yd_histogram + scale_adaptive_filter in one frame, submits, downloads
   // Psi-hat. disparity: image.pixels() values round(16 d), 0 = none.
-  YdPlane build(std::span<const uint16_t> disparity);
+  // times, when given, gets the kernels' device times appended.
+  YdPlane build(std::span<const uint16_t> disparity, std::vector<KernelTime>* times = nullptr);
   // The same without the download, for benchmarks: returns the kernels' device times.
   std::vector<KernelTime> run(std::span<const uint16_t> disparity);
   // After run()/build(): the unfiltered counts P, for tests and pictures.

@@ -141,7 +141,7 @@ SegmentedFrame StereoSegmenter::run(const DisparityMap& disparity, const GrayIma
   out.disparity.values = cut_floor(disparity, floor, out.kernel_times);
   YdPlaneBuilder& builder = plane_for(floor);
   out.params = builder.params();
-  YdPlane plane = builder.build(out.disparity.values);
+  YdPlane plane = builder.build(out.disparity.values, &out.kernel_times);
   std::vector<YdSegment> found = segment_yd_plane(plane, out.params, options_.segmentation);
   if (found.size() > static_cast<size_t>(kMaxSegmentBoxes)) found.resize(kMaxSegmentBoxes);
   std::vector<SegmentBox> boxes;
