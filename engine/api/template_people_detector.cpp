@@ -39,17 +39,7 @@ tmpl::DetectorOptions options_of(const DetectorParams& p) {
 std::optional<FloorPlane> floor_of_background(Backend& backend, const StereoPair& views, const StereoRig& rig,
                                               int max_disparity) {
   BlockMatcher matcher(backend, default_block_match_params(views.left.shape, max_disparity), false);
-  const DisparityMap d = matcher.compute(views.left, views.right, nullptr);
-  DepthFrame depth;
-  depth.width = d.shape.width;
-  depth.height = d.shape.height;
-  depth.depth_m.resize(d.values.size());
-  for (size_t i = 0; i < d.values.size(); ++i)
-    depth.depth_m[i] = static_cast<float>(rig.depth_from_disparity(static_cast<double>(d.values[i]) / kDisparityScale));
-  depth.camera = rig.left.intrinsics();
-  depth.source = "the person-free views";
-  const std::optional<FloorPlaneEstimate> e = estimate_floor_plane(depth);
-  return e ? std::optional<FloorPlane>(e->plane) : std::nullopt;
+  return floor_in_disparity(matcher.compute(views.left, views.right, nullptr), rig, "the person-free views");
 }
 
 class TemplatePeopleDetector final : public PeopleDetector {

@@ -196,4 +196,17 @@ std::optional<FloorPlaneEstimate> estimate_floor_plane(const DepthFrame& frame, 
   return estimate_floor_plane(sample_depth_grid(frame, frame_camera(frame), step), o);
 }
 
+std::optional<FloorPlane> floor_in_disparity(const DisparityMap& d, const StereoRig& rig, const std::string& source) {
+  DepthFrame depth;
+  depth.width = d.shape.width;
+  depth.height = d.shape.height;
+  depth.depth_m.resize(d.values.size());
+  for (size_t i = 0; i < d.values.size(); ++i)
+    depth.depth_m[i] = static_cast<float>(rig.depth_from_disparity(static_cast<double>(d.values[i]) / kDisparityScale));
+  depth.camera = rig.left.intrinsics();
+  depth.source = source;
+  const std::optional<FloorPlaneEstimate> e = estimate_floor_plane(depth);
+  return e ? std::optional<FloorPlane>(e->plane) : std::nullopt;
+}
+
 }  // namespace vkp

@@ -8,6 +8,8 @@
 #include <cstdint>
 #include <optional>
 
+#include <string>
+
 #include <vkpeople/geometry.hpp>
 #include <vkpeople/frames.hpp>
 #include "engine/floor/depth_samples.h"
@@ -57,6 +59,10 @@ struct FloorPlaneEstimate {
 std::optional<FloorPlaneEstimate> estimate_floor_plane(const DepthFrame& frame, const FloorPlaneOptions& options = {});
 // The same on points already sampled (the tracker samples once per frame for both steps).
 std::optional<FloorPlaneEstimate> estimate_floor_plane(const DepthSamples& samples, const FloorPlaneOptions& options);
+
+// The floor in a stereo rig's disparity map: its depth (computed on the host, z = f B / d, stored as
+// float) through estimate_floor_plane; `source` names the map in the frame's messages.
+std::optional<FloorPlane> floor_in_disparity(const DisparityMap& disparity, const StereoRig& rig, const std::string& source);
 
 // The camera the estimator uses for a frame; Error naming the frame when it has none.
 PinholeCamera frame_camera(const DepthFrame& frame);

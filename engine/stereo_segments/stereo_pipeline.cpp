@@ -21,19 +21,6 @@ bool same_rig(const StereoRig& a, const StereoRig& b) {
          x.height == y.height && a.baseline_m == b.baseline_m;
 }
 
-std::optional<FloorPlane> ransac_floor(const DisparityMap& d, const StereoRig& rig, const std::string& source) {
-  DepthFrame depth;
-  depth.width = d.shape.width;
-  depth.height = d.shape.height;
-  depth.depth_m.resize(d.values.size());
-  for (size_t i = 0; i < d.values.size(); ++i)
-    depth.depth_m[i] = static_cast<float>(rig.depth_from_disparity(static_cast<double>(d.values[i]) / kDisparityScale));
-  depth.camera = rig.left.intrinsics();
-  depth.source = source;
-  const std::optional<FloorPlaneEstimate> e = estimate_floor_plane(depth);
-  return e ? std::optional<FloorPlane>(e->plane) : std::nullopt;
-}
-
 }  // namespace
 
 StereoSegmentsPipeline::StereoSegmentsPipeline(Backend& backend, std::optional<FloorPlane> fixed_floor,
@@ -61,7 +48,7 @@ std::optional<FloorPlane> StereoSegmentsPipeline::floor_for(const SensorFrame& f
   if (fixed_floor_) return origin = FloorOrigin::Given, fixed_floor_;
   if (frame.camera.camera_to_world)
     return origin = FloorOrigin::Mount, floor_from_camera_to_world(*frame.camera.camera_to_world);
-  if (std::optional<FloorPlane> f = ransac_floor(d, rig, frame.source)) {
+  if (std::optional<FloorPlane> f = floor_in_disparity(d, rig, frame.source)) {
     found_floor_ = f;
     return origin = FloorOrigin::Estimated, f;
   }
