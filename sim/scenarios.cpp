@@ -349,16 +349,21 @@ void build_overhead(Scenario& s) {
   populate(s, 6, 2.5, 0.2, h);
 }
 
-void build_robot_thermal(Scenario& s) {
-  std::mt19937_64 g = make_rng(s.seed, kWholeRun, Stream::kScene);
-  std::mt19937_64 rig = make_rng(s.seed, kWholeRun, Stream::kRig);
-  // Seed 002: stereo at 1.375 m on a robot, k1 = f·B = 31887 mm·px at 320 px, i.e. 63.77 at 640.
+// Seed 002's robot: stereo at 1.375 m, k1 = f·B = 31887 mm·px at 320 px, i.e. 63.77 at 640, the
+// thermal camera beside it; its 9 x 7 m room with a door.
+void add_robot_head_and_room(Scenario& s, std::mt19937_64& g, std::mt19937_64& rig) {
   add_stereo(s, 531.4, 0.12);
   add_thermal(s, rig);
   place_head(s, {0.5, 3.5 + uniform(rig, -0.3, 0.3), 1.375 + uniform(rig, -0.1, 0.1)}, uniform(rig, -0.1, 0.1),
              uniform(rig, 0.0, 8.0) * kDeg);
   add_room(s.scene, {0, 0}, {9, 7}, 2.8, g);
   add_door(s.scene, {9, 2.0}, {-1, 0}, g);
+}
+
+void build_robot_thermal(Scenario& s) {
+  std::mt19937_64 g = make_rng(s.seed, kWholeRun, Stream::kScene);
+  std::mt19937_64 rig = make_rng(s.seed, kWholeRun, Stream::kRig);
+  add_robot_head_and_room(s, g, rig);
   add_door(s.scene, {5.0, 7}, {0, -1}, g);
   // Distractors within the thermal camera's ±25° so that fusion has to reject them.
   add_radiator(s.scene, {uniform(g, 5.5, 7.5), 0}, {0, 1}, g);
@@ -385,12 +390,7 @@ void build_robot_thermal(Scenario& s) {
 void build_thermal_calibration(Scenario& s) {
   std::mt19937_64 g = make_rng(s.seed, kWholeRun, Stream::kScene);
   std::mt19937_64 rig = make_rng(s.seed, kWholeRun, Stream::kRig);
-  add_stereo(s, 531.4, 0.12);
-  add_thermal(s, rig);
-  place_head(s, {0.5, 3.5 + uniform(rig, -0.3, 0.3), 1.375 + uniform(rig, -0.1, 0.1)}, uniform(rig, -0.1, 0.1),
-             uniform(rig, 0.0, 8.0) * kDeg);
-  add_room(s.scene, {0, 0}, {9, 7}, 2.8, g);
-  add_door(s.scene, {9, 2.0}, {-1, 0}, g);
+  add_robot_head_and_room(s, g, rig);
   s.layout.walk_min = {2.0, 2.4};
   s.layout.walk_max = {7.6, 4.0};
   s.layout.entries = {{8.8, 2.0}};
