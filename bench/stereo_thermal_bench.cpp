@@ -34,15 +34,7 @@ const SimDataset& robot_dataset() {
   return d;
 }
 
-SensorFrame robot_frame() {
-  const SimDataset& d = robot_dataset();
-  SensorFrame f;
-  f.stereo = read_stereo_pair(d.frames.at(0).path("left"), d.frames.at(0).path("right"));
-  f.thermal = read_thermal_image(d.frames.at(0).path("thermal"), 0.01);
-  f.camera = d.camera;
-  f.source = d.frames[0].path("left");
-  return f;
-}
+SensorFrame robot_frame() { return read_dataset_stereo_frame(robot_dataset(), 0); }
 
 std::shared_ptr<Backend> borrowed(Backend& b) { return std::shared_ptr<Backend>(&b, [](Backend*) {}); }
 

@@ -32,13 +32,7 @@ const SimDataset& overhead_dataset() {
   return d;
 }
 
-SensorFrame first_frame(const SimDataset& d) {
-  SensorFrame f;
-  f.stereo = read_stereo_pair(d.frames.at(0).path("left"), d.frames.at(0).path("right"));
-  f.camera = d.camera;
-  f.source = d.frames[0].path("left");
-  return f;
-}
+SensorFrame first_frame(const SimDataset& d) { return read_dataset_stereo_frame(d, 0); }
 
 // What a detector of this backend finds against the CPU backend's: the same people.
 std::string check(const Detections& r, const Detections& cpu) {

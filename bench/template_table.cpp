@@ -48,14 +48,6 @@ double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
-SensorFrame stereo_frame(const SimDataset& d, const SimFrameFiles& f) {
-  SensorFrame s;
-  s.stereo = read_stereo_pair(f.path("left"), f.path("right"));
-  s.camera = d.camera;
-  s.source = f.path("left");
-  return s;
-}
-
 void add(Totals& t, const Evaluation& e) {
   t.truths += e.truths;
   t.tp += e.tp;
@@ -106,8 +98,9 @@ int run(const std::vector<std::string>& dirs, const std::string& backend_name, c
       DetectionsFile pred;
       pred.camera = d.camera.depth.intrinsics();
       pred.ground_plane = floor;
-      for (const SimFrameFiles& f : d.frames) {
-        const SensorFrame frame = stereo_frame(d, f);
+      for (size_t i = 0; i < d.frames.size(); ++i) {
+        const SimFrameFiles& f = d.frames[i];
+        const SensorFrame frame = read_dataset_stereo_frame(d, i);
         const auto t0 = std::chrono::steady_clock::now();
         std::vector<Detection> people =
             row.hog ? hog->detect(frame.stereo->left, d.camera.stereo->left, floor) : detector->detect(frame).people;

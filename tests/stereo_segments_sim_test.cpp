@@ -52,11 +52,7 @@ Scores score_sequence(const std::string& dir) {
   seg::StereoSegmentsPipeline pipeline(test::cpu_backend(), std::nullopt);
   DetectionsFile all, verified;
   for (size_t i = 0; i < ds.frames.size(); ++i) {
-    SensorFrame frame;
-    frame.stereo = read_stereo_pair(ds.frames[i].path("left"), ds.frames[i].path("right"));
-    frame.camera = ds.camera;
-    frame.source = ds.frames[i].path("left");
-    const seg::PipelineResult r = pipeline.run(frame);
+    const seg::PipelineResult r = pipeline.run(read_dataset_stereo_frame(ds, i));
     FrameDetections a, v;
     a.frame = v.frame = ds.frames[i].index;
     for (const seg::StereoSegment& s : r.frame.segments) {
@@ -132,11 +128,7 @@ TEST(StereoSegmentsSim, DetectorIsRegisteredAndReportsVerifiedSegments) {
   DetectorParams p;
   p.backend = create_backend(BackendKind::Cpu).backend;
   auto detector = PeopleDetector::create("stereo-segments", p);
-  SensorFrame frame;
-  frame.stereo = read_stereo_pair(ds.frames[0].path("left"), ds.frames[0].path("right"));
-  frame.camera = ds.camera;
-  frame.source = "seed 962 frame 0";
-  const Detections found = detector->detect(frame);
+  const Detections found = detector->detect(read_dataset_stereo_frame(ds, 0));
   EXPECT_EQ(found.floor_origin, FloorOrigin::Mount);
   EXPECT_FALSE(found.people.empty());
   for (const Detection& d : found.people) {

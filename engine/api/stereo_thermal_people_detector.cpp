@@ -13,15 +13,6 @@ namespace vkp {
 
 namespace {
 
-std::vector<fusion::SegmentPixel> pixels_of(const seg::StereoSegment& s, const DisparityMap& d) {
-  std::vector<fusion::SegmentPixel> out;
-  for (const cv::Point& p : s.image_pixels()) {
-    const uint16_t v = d.values[static_cast<size_t>(p.y) * d.shape.width + p.x];
-    out.push_back({p.x, p.y, static_cast<float>(v) / static_cast<float>(kDisparityScale)});
-  }
-  return out;
-}
-
 class StereoThermalPeopleDetector final : public PeopleDetector {
  public:
   explicit StereoThermalPeopleDetector(const DetectorParams& p)
@@ -69,7 +60,7 @@ class StereoThermalPeopleDetector final : public PeopleDetector {
       if (s.pixels == 0 || (verify_ && !s.verification.accepted)) continue;
       ++out.windows_scanned;
       const fusion::FusionEvidence e =
-          fusion::fuse_segment(pixels_of(s, r.frame.disparity), *frame.camera.stereo, *frame.camera.thermal,
+          fusion::fuse_segment(fusion::segment_pixels(s, r.frame.disparity), *frame.camera.stereo, *frame.camera.thermal,
                                filtered.response, fp);
       if (!e.kept) continue;
       Detection d;

@@ -119,6 +119,16 @@ SimDataset open_dataset(const std::string& dir) {
   return d;
 }
 
+SensorFrame read_dataset_stereo_frame(const SimDataset& d, size_t i) {
+  const SimFrameFiles& files = d.frames.at(i);
+  SensorFrame f;
+  f.stereo = read_stereo_pair(files.path("left"), files.path("right"));
+  if (files.has("thermal")) f.thermal = read_thermal_image(files.path("thermal"), kSimulatorKelvinPerUnit);
+  f.camera = d.camera;
+  f.source = files.path("left");
+  return f;
+}
+
 StereoPair read_background_views(const SimDataset& d) {
   require_io(d.background.count("background_left") != 0 && d.background.count("background_right") != 0,
              d.dir + ": the dataset has no person-free views (background_left.png, background_right.png)");

@@ -41,7 +41,7 @@ void check_header(std::string_view line, const std::string& where) {
 
 double number(std::string_view field, std::string_view column, const std::string& where) {
   double value = 0;
-  // from_chars takes no leading '+', which spreadsheets and printf("%+f") write.
+  // from_chars takes no leading '+', which spreadsheets and C's "%+f" format write.
   const char* begin = field.data() + (field.size() > 1 && field[0] == '+' && field[1] != '-' ? 1 : 0);
   const char* end = field.data() + field.size();
   const auto [ptr, ec] = std::from_chars(begin, end, value);

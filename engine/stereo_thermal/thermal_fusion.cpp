@@ -7,6 +7,15 @@
 
 namespace vkp::fusion {
 
+std::vector<SegmentPixel> segment_pixels(const seg::StereoSegment& s, const DisparityMap& d) {
+  std::vector<SegmentPixel> out;
+  for (const cv::Point& p : s.image_pixels()) {
+    const uint16_t v = d.values[static_cast<size_t>(p.y) * d.shape.width + p.x];
+    out.push_back({p.x, p.y, static_cast<float>(v) / static_cast<float>(kDisparityScale)});
+  }
+  return out;
+}
+
 FusionEvidence fuse_segment(std::span<const SegmentPixel> segment, const StereoRig& rig, const ThermalCamera& thermal,
                             std::span<const float> filtered, const FusionParams& params) {
   const PinholeCamera& cam = thermal.camera;

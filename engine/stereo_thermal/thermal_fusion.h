@@ -7,7 +7,10 @@
 #include <span>
 #include <vector>
 
+#include <vkpeople/frames.hpp>
 #include <vkpeople/geometry.hpp>
+
+#include "engine/stereo_segments/stereo_segmenter.h"
 
 namespace vkp::fusion {
 
@@ -16,6 +19,9 @@ struct SegmentPixel {
   int x = 0, y = 0;
   float disparity = 0;
 };
+
+// A segment's mask pixels with their disparity in the map it was cut from.
+std::vector<SegmentPixel> segment_pixels(const seg::StereoSegment& segment, const DisparityMap& disparity);
 
 struct FusionParams {
   double eta1 = 0.3;  // Sp / St

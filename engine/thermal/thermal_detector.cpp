@@ -1,5 +1,8 @@
 #include "engine/thermal/thermal_detector.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "engine/core/error.h"
 
 namespace vkp::thermal {
@@ -10,6 +13,17 @@ std::vector<ThermalFilter> bank_in_units(const Part& part, const ThermalImage& i
   const float per_unit = static_cast<float>(image.kelvin_per_unit);
   for (ThermalFilter& f : bank) f.mean /= per_unit, f.spread /= per_unit;
   return bank;
+}
+
+ThermalImage automatic_gain(const ThermalImage& r) {
+  std::vector<uint16_t> sorted = r.values;
+  require(!sorted.empty(), "automatic_gain: an empty image");
+  std::sort(sorted.begin(), sorted.end());
+  const double lo = sorted[sorted.size() / 100], hi = sorted[sorted.size() - 1 - sorted.size() / 200];
+  ThermalImage out{r.shape, std::vector<uint16_t>(r.values.size()), 0};
+  for (size_t i = 0; i < r.values.size(); ++i)
+    out.values[i] = static_cast<uint16_t>(std::clamp(std::lround(255.0 * (r.values[i] - lo) / std::max(1.0, hi - lo)), 0L, 255L));
+  return out;
 }
 
 Filtered filter_image(Backend& backend, const ThermalImage& image, const std::vector<ThermalFilter>& bank) {

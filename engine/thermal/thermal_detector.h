@@ -18,6 +18,10 @@ namespace vkp::thermal {
 // grey levels as they are otherwise.
 std::vector<ThermalFilter> bank_in_units(const Part& part, const ThermalImage& image);
 
+// A non-radiometric camera's picture of a frame: its automatic gain maps the frame's 1st..99.5th
+// percentile linearly onto 0..255 (clipped, rounded), as such cameras' AGC does.
+ThermalImage automatic_gain(const ThermalImage& image);
+
 struct Filtered {
   ImageShape shape;
   std::vector<float> response;  // shape.pixels()

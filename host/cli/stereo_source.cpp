@@ -60,8 +60,8 @@ SensorFrame StereoSource::load_frame(size_t i) const {
   require_io(camera_.stereo->left.width() == shape.width && camera_.stereo->left.height() == shape.height,
              lefts_[i] + ": the view is not the size the camera file gives");
   f.camera = camera_;
-  // The simulator's thermal frames are kelvin x 100.
-  if (!thermals_.empty() && !thermals_.at(i).empty()) f.thermal = read_thermal_image(thermals_[i], 0.01);
+  if (!thermals_.empty() && !thermals_.at(i).empty())
+    f.thermal = read_thermal_image(thermals_[i], kSimulatorKelvinPerUnit);
   f.timestamp_s = time_s(i).value_or(0.0);
   f.source = lefts_[i];
   return f;

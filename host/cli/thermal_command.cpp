@@ -16,6 +16,7 @@
 #include "engine/core/error.h"
 #include "engine/io/file_io.h"
 #include "engine/io/image_file.h"
+#include "engine/thermal/thermal_detector.h"
 #include "eval/thermal_boxes.h"
 #include "host/backend_factory.h"
 #include "host/cli/commands.h"
@@ -78,14 +79,11 @@ std::vector<ImageBox> boxes_of(const ThermalDetections& d) {
   return out;
 }
 
-// The image stretched to 8 bits (1st..99.5th percentile), people in green, truth in blue.
+// The image through automatic_gain, people in green, truth in blue.
 void draw(const std::string& path, const ThermalImage& image, const ThermalDetections& d, const ThermalTruthImage* truth) {
-  std::vector<uint16_t> sorted = image.values;
-  std::sort(sorted.begin(), sorted.end());
-  const double lo = sorted[sorted.size() / 100], hi = std::max(lo + 1, double(sorted[sorted.size() - 1 - sorted.size() / 200]));
+  const ThermalImage stretched = thermal::automatic_gain(image);
   cv::Mat grey(image.shape.height, image.shape.width, CV_8UC1);
-  for (size_t i = 0; i < image.values.size(); ++i)
-    grey.data[i] = static_cast<uint8_t>(std::clamp(255.0 * (image.values[i] - lo) / (hi - lo), 0.0, 255.0));
+  for (size_t i = 0; i < stretched.values.size(); ++i) grey.data[i] = static_cast<uint8_t>(stretched.values[i]);
   cv::Mat bgr;
   cv::cvtColor(grey, bgr, cv::COLOR_GRAY2BGR);
   const int thick = std::max(1, image.shape.width / 400);

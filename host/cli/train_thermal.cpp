@@ -10,6 +10,7 @@
 #include "host/cli/thermal_folds.h"
 #include "host/cli/train_outputs.h"
 #include "train/sim_datasets.h"
+#include "engine/thermal/thermal_detector.h"
 #include "train/thermal/fusion_calibration.h"
 #include "train/thermal/thermal_trainer.h"
 

@@ -70,7 +70,7 @@ struct ThermalImage {
   ImageShape shape;
   std::vector<uint16_t> values;  // shape.pixels() values
   // kelvin = values * kelvin_per_unit; 0 (default) = not radiometric (relative intensity only).
-  // The simulator's thermal frames are kelvin x 100: 0.01.
+  // The simulator's thermal frames are kelvin x 100: 0.01 (io.hpp's kSimulatorKelvinPerUnit).
   double kelvin_per_unit = 0;
   bool radiometric() const { return kelvin_per_unit > 0; }
 };

@@ -159,6 +159,14 @@ SimDataset open_dataset(const std::string& dir);
 // them. Throws Error naming the folder when the dataset has none (a scenario without stereo).
 StereoPair read_background_views(const SimDataset& d);
 
+// The simulator's thermal frames are kelvin x 100 (ThermalImage::kelvin_per_unit).
+inline constexpr double kSimulatorKelvinPerUnit = 0.01;
+
+// Frame i of a stereo dataset as a SensorFrame: its left and right views, its thermal image where
+// the dataset has one (kelvin x 100), the dataset's camera setup, the left view's path as source.
+// Throws Error naming the file that is missing or unreadable.
+SensorFrame read_dataset_stereo_frame(const SimDataset& d, size_t i);
+
 // Whether dir looks like a simulate dataset (has scenario.json): `detect` can tell it from a
 // folder of images.
 bool is_dataset_dir(const std::string& dir);

@@ -13,7 +13,6 @@ namespace vkp::thermal {
 namespace {
 
 using nlohmann::json;
-constexpr double kSimKelvinPerUnit = 0.01;
 
 // A verified segment as a detection, with its fusion evidence.
 struct Candidate {
@@ -28,15 +27,6 @@ struct Sequence {
   std::vector<int> frame_numbers;
 };
 
-SensorFrame frame_of(const SimDataset& d, size_t i) {
-  SensorFrame f;
-  f.stereo = read_stereo_pair(d.frames[i].path("left"), d.frames[i].path("right"));
-  f.thermal = read_thermal_image(d.frames[i].path("thermal"), kSimKelvinPerUnit);
-  f.camera = d.camera;
-  f.source = d.frames[i].path("left");
-  return f;
-}
-
 Sequence candidates_of(Backend& backend, const SimDataset& d, const Part& part, int frame_step) {
   require(d.camera.thermal && d.camera.stereo, d.dir + ": --fusion-calibration needs datasets with stereo and thermal");
   seg::StereoSegmentsPipeline pipeline(backend, std::nullopt);
@@ -46,18 +36,14 @@ Sequence candidates_of(Backend& backend, const SimDataset& d, const Part& part, 
   fusion::FusionParams fp;
   fp.warm = part.rules.threshold;
   for (size_t i = 0; i < d.frames.size(); i += static_cast<size_t>(frame_step)) {
-    const SensorFrame frame = frame_of(d, i);
+    const SensorFrame frame = read_dataset_stereo_frame(d, i);
     const seg::PipelineResult r = pipeline.run(frame);
     const Filtered filtered = filter_image(backend, *frame.thermal, bank_in_units(part, *frame.thermal));
     std::vector<Candidate> found;
     for (const seg::StereoSegment& seg : r.frame.segments) {
       if (seg.pixels == 0 || !seg.verification.accepted) continue;
-      std::vector<fusion::SegmentPixel> px;
-      for (const cv::Point& p : seg.image_pixels())
-        px.push_back({p.x, p.y,
-                      static_cast<float>(r.frame.disparity.values[static_cast<size_t>(p.y) * r.frame.disparity.shape.width + p.x]) /
-                          kDisparityScale});
-      const fusion::FusionEvidence e = fusion::fuse_segment(px, *d.camera.stereo, *d.camera.thermal, filtered.response, fp);
+      const fusion::FusionEvidence e = fusion::fuse_segment(fusion::segment_pixels(seg, r.frame.disparity),
+                                                            *d.camera.stereo, *d.camera.thermal, filtered.response, fp);
       Detection det;
       det.center = seg.center, det.height = seg.height, det.box = seg.box, det.method = "stereo-thermal";
       found.push_back({det, e.coverage(), e.warmth()});

@@ -18,7 +18,6 @@ namespace {
 
 using nlohmann::json;
 constexpr int kBins = 256;
-constexpr double kSimKelvinPerUnit = 0.01;
 constexpr int kMinPersonPixels = 150;
 // A filter is placed only where at least this share of person pixels is not yet covered.
 constexpr double kMinUncovered = 0.03;
@@ -48,24 +47,7 @@ ValueBins bin_values(const std::vector<LabelledImage>& images) {
   return b;
 }
 
-std::vector<ImageBox> boxes_of(const std::vector<WarmBlob>& blobs) {
-  std::vector<ImageBox> out;
-  for (const WarmBlob& b : blobs) out.push_back(b.box);
-  return out;
-}
-
 }  // namespace
-
-ThermalImage automatic_gain(const ThermalImage& r) {
-  std::vector<uint16_t> sorted = r.values;
-  require(!sorted.empty(), "automatic_gain: an empty image");
-  std::sort(sorted.begin(), sorted.end());
-  const double lo = sorted[sorted.size() / 100], hi = sorted[sorted.size() - 1 - sorted.size() / 200];
-  ThermalImage out{r.shape, std::vector<uint16_t>(r.values.size()), 0};
-  for (size_t i = 0; i < r.values.size(); ++i)
-    out.values[i] = static_cast<uint16_t>(std::clamp(std::lround(255.0 * (r.values[i] - lo) / std::max(1.0, hi - lo)), 0L, 255L));
-  return out;
-}
 
 std::vector<LabelledImage> dataset_images(const SimDataset& d, int frame_step) {
   require(std::find(d.sensors.begin(), d.sensors.end(), "thermal") != d.sensors.end(),
@@ -73,7 +55,7 @@ std::vector<LabelledImage> dataset_images(const SimDataset& d, int frame_step) {
   std::vector<LabelledImage> out;
   for (size_t f = 0; f < d.frames.size(); f += static_cast<size_t>(frame_step)) {
     LabelledImage im;
-    im.image = read_thermal_image(d.frames[f].path("thermal"), kSimKelvinPerUnit);
+    im.image = read_thermal_image(d.frames[f].path("thermal"), kSimulatorKelvinPerUnit);
     const std::string labels_path = d.frames[f].path("thermal_labels");
     const cv::Mat labels = cv::imread(labels_path, cv::IMREAD_UNCHANGED);
     require_io(labels.type() == CV_16UC1 && labels.cols == im.image.shape.width && labels.rows == im.image.shape.height,

@@ -22,10 +22,6 @@ struct LabelledImage {
   ThermalTruthImage truth;      // the people's boxes, for choosing the rules
 };
 
-// A non-radiometric camera's picture of a radiometric frame: its automatic gain maps the frame's
-// 1st..99.5th percentile of temperature linearly onto 0..255 (clipped), as such cameras' AGC does.
-ThermalImage automatic_gain(const ThermalImage& radiometric);
-
 // The thermal frames of a simulated dataset with their person labels (every frame_step-th frame):
 // people are the labels' boxes; a person showing fewer than min_pixels pixels is an ignore region.
 std::vector<LabelledImage> dataset_images(const SimDataset& d, int frame_step);
